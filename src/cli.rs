@@ -1,0 +1,371 @@
+//! The command line: `record`, `check`, `values`, `snapshot`, `list`.
+//!
+//! Exit codes: 0 success; 1 a lesson is wrong (syntax, evaluation or a failed `expect`), with
+//! every error of the file printed; 2 the command failed (usage, unreadable or unwritable path).
+
+use std::io::{IsTerminal as _, Write as _};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::{Context as _, bail};
+use clap::{Parser, Subcommand, ValueEnum};
+
+use crate::diagnostic::LessonErrors;
+use crate::lesson::Lesson;
+use crate::source::Source;
+use crate::{recording, snapshot, values};
+
+/// Lessons on 3D rotations with quaternions, recorded for the Rerun viewer.
+#[derive(Debug, Parser)]
+#[command(name = "quatlesson", version, about, long_about = None)]
+pub struct Cli {
+    /// When to colour error messages.
+    #[arg(long, value_enum, default_value_t = Color::Auto, global = true)]
+    pub color: Color,
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// When to colour error messages.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Color {
+    /// When standard error is a terminal and `NO_COLOR` is not set.
+    Auto,
+    /// Always.
+    Always,
+    /// Never.
+    Never,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Record lessons as Rerun recordings (.rrd), one per lesson.
+    Record {
+        /// Lesson files, or folders whose .lesson files are all recorded.
+        #[arg(required = true)]
+        lessons: Vec<PathBuf>,
+        /// The recording to write (one lesson only).
+        #[arg(short, long, value_name = "OUT.rrd", conflicts_with = "out_dir")]
+        out: Option<PathBuf>,
+        /// The folder to write recordings to, as <lesson-file-stem>.rrd.
+        #[arg(long, value_name = "DIR", default_value = "recordings")]
+        out_dir: PathBuf,
+        /// Stop the recording at the end of this step; the viewer then opens it there.
+        #[arg(long, value_name = "STEP")]
+        until_step: Option<usize>,
+    },
+    /// Parse and evaluate lessons and test every `expect`; write nothing.
+    Check {
+        /// Lesson files or folders.
+        #[arg(required = true)]
+        lessons: Vec<PathBuf>,
+    },
+    /// Print the state at the end of each step.
+    Values {
+        /// The lesson file.
+        lesson: PathBuf,
+        /// Print JSON, at full precision, instead of text.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Compare each lesson's values with the snapshot kept beside it (NAME.values).
+    Snapshot {
+        /// Write the snapshots instead of comparing.
+        #[arg(long)]
+        update: bool,
+        /// Lesson files or folders.
+        #[arg(required = true)]
+        lessons: Vec<PathBuf>,
+    },
+    /// List lessons with their titles and step counts.
+    List {
+        /// The folder.
+        #[arg(default_value = "lessons")]
+        dir: PathBuf,
+    },
+}
+
+/// Runs the command line and returns the exit code.
+#[must_use]
+pub fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let color = match cli.color {
+        Color::Always => true,
+        Color::Never => false,
+        Color::Auto => std::io::stderr().is_terminal() && std::env::var_os("NO_COLOR").is_none(),
+    };
+    let mut run = Run {
+        color,
+        worst: Outcome::Success,
+    };
+    if let Err(error) = run.command(cli.command) {
+        run.fail(Failure::Command(error));
+    }
+    ExitCode::from(run.worst as u8)
+}
+
+/// How a run ended, worst last.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+enum Outcome {
+    Success = 0,
+    LessonWrong = 1,
+    CommandFailed = 2,
+}
+
+/// Why one lesson's work did not happen.
+enum Failure {
+    Lesson(Box<LessonErrors>),
+    Command(anyhow::Error),
+}
+
+impl From<anyhow::Error> for Failure {
+    fn from(error: anyhow::Error) -> Self {
+        Self::Command(error)
+    }
+}
+
+struct Run {
+    color: bool,
+    worst: Outcome,
+}
+
+impl Run {
+    /// Reports a failure, once, and remembers the worst.
+    fn fail(&mut self, failure: Failure) {
+        let (outcome, text) = match failure {
+            Failure::Lesson(errors) => (Outcome::LessonWrong, errors.render(self.color)),
+            Failure::Command(error) => (Outcome::CommandFailed, format!("error: {error:#}\n")),
+        };
+        eprint!("{text}");
+        self.worst = self.worst.max(outcome);
+    }
+
+    fn command(&mut self, command: Command) -> anyhow::Result<()> {
+        match command {
+            Command::Record {
+                lessons,
+                out,
+                out_dir,
+                until_step,
+            } => {
+                let files = lesson_files(&lessons)?;
+                if out.is_some() && files.len() > 1 {
+                    bail!(
+                        "-o names one recording, but {} lessons were given: use --out-dir for several",
+                        files.len()
+                    );
+                }
+                if out.is_none() {
+                    create_dir(&out_dir)?;
+                }
+                for file in files {
+                    let target = out.clone().unwrap_or_else(|| out_dir.join(recording_name(&file)));
+                    if let Err(failure) = record(&file, &target, until_step) {
+                        self.fail(failure);
+                    }
+                }
+            }
+            Command::Check { lessons } => {
+                for file in lesson_files(&lessons)? {
+                    match load(&file) {
+                        Ok((lesson, _)) => {
+                            let checks: usize = lesson.steps.iter().map(|s| s.checks.len()).sum();
+                            println!(
+                                "ok {}: {} steps, {checks} checks hold",
+                                file.display(),
+                                lesson.steps.len() - 1
+                            );
+                        }
+                        Err(failure) => self.fail(failure),
+                    }
+                }
+            }
+            Command::Values { lesson, json } => match load(&lesson) {
+                Ok((lesson, _)) => {
+                    let text = if json {
+                        values::json(&lesson) + "\n"
+                    } else {
+                        values::text(&lesson)
+                    };
+                    write_stdout(&text)?;
+                }
+                Err(failure) => self.fail(failure),
+            },
+            Command::Snapshot { update, lessons } => {
+                for file in lesson_files(&lessons)? {
+                    if let Err(failure) = self.snapshot(&file, update) {
+                        self.fail(failure);
+                    }
+                }
+            }
+            Command::List { dir } => {
+                for file in lesson_files(&[dir])? {
+                    let name = file
+                        .file_name()
+                        .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+                    match load(&file) {
+                        Ok((lesson, _)) => println!("{name:<36} {:>3} steps  {}", lesson.steps.len() - 1, lesson.title),
+                        Err(Failure::Lesson(errors)) => {
+                            println!(
+                                "{name:<36}   ? steps  (has errors: run `quatlesson check {}`)",
+                                file.display()
+                            );
+                            self.worst = self.worst.max(Outcome::LessonWrong);
+                            drop(errors);
+                        }
+                        Err(failure) => self.fail(failure),
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn snapshot(&mut self, file: &Path, update: bool) -> Result<(), Failure> {
+        let (lesson, _) = load(file)?;
+        let now = values::text(&lesson);
+        let kept_path = snapshot::path_for(file);
+        if update {
+            write_atomically(&kept_path, now.as_bytes())?;
+            println!("wrote {}", kept_path.display());
+            return Ok(());
+        }
+        let kept = match std::fs::read_to_string(&kept_path) {
+            Ok(kept) => kept,
+            Err(error) if error.kind() == std::io::ErrorKind::NotFound => {
+                println!(
+                    "{}: no snapshot {}: run `quatlesson snapshot --update {}`",
+                    file.display(),
+                    kept_path.display(),
+                    file.display()
+                );
+                self.worst = self.worst.max(Outcome::LessonWrong);
+                return Ok(());
+            }
+            Err(error) => {
+                return Err(anyhow::Error::new(error)
+                    .context(format!("cannot read {}", kept_path.display()))
+                    .into());
+            }
+        };
+        let changes = snapshot::diff(&kept, &now);
+        if changes.is_empty() {
+            println!("ok {}: values match {}", file.display(), kept_path.display());
+        } else {
+            println!(
+                "{}: {} value(s) differ from {}:",
+                file.display(),
+                changes.len(),
+                kept_path.display()
+            );
+            for change in changes {
+                println!("{change}");
+            }
+            println!(
+                "(if the change is meant, run `quatlesson snapshot --update {}`)",
+                file.display()
+            );
+            self.worst = self.worst.max(Outcome::LessonWrong);
+        }
+        Ok(())
+    }
+}
+
+/// Reads and compiles a lesson.
+fn load(file: &Path) -> Result<(Lesson, Source), Failure> {
+    let bytes = std::fs::read(file).with_context(|| format!("cannot read {}", file.display()))?;
+    let source = Source::from_bytes(file.display().to_string(), &bytes);
+    match crate::compile(&source) {
+        Ok(lesson) => Ok((lesson, source)),
+        Err(errors) => Err(Failure::Lesson(Box::new(errors))),
+    }
+}
+
+fn record(file: &Path, target: &Path, until_step: Option<usize>) -> Result<(), Failure> {
+    let (lesson, source) = load(file)?;
+    let lesson = match until_step {
+        Some(step) => lesson.until_step(step),
+        None => lesson,
+    };
+    let id = recording::recording_id(&lesson, source.text());
+    let opening = if until_step.is_some() {
+        recording::Opening::AtEnd
+    } else {
+        recording::Opening::AtStart
+    };
+    recording::write_rrd(&lesson, &id, opening, target).with_context(|| format!("cannot record {}", file.display()))?;
+    println!(
+        "recorded {} → {} ({} steps, {} frames)",
+        file.display(),
+        target.display(),
+        lesson.steps.len() - 1,
+        lesson.ticks
+    );
+    Ok(())
+}
+
+/// `<stem>.rrd`: only the lesson's file name is used, so a recording lands in the chosen folder
+/// whatever the lesson is called.
+fn recording_name(lesson: &Path) -> PathBuf {
+    let stem = lesson
+        .file_stem()
+        .map_or_else(|| "lesson".into(), |s| s.to_string_lossy().into_owned());
+    PathBuf::from(format!("{stem}.rrd"))
+}
+
+/// The lesson files named: files as they are, folders by their `*.lesson` files, in name order.
+fn lesson_files(inputs: &[PathBuf]) -> anyhow::Result<Vec<PathBuf>> {
+    let mut files = Vec::new();
+    for input in inputs {
+        let metadata = std::fs::metadata(input).with_context(|| format!("cannot read {}", input.display()))?;
+        if !metadata.is_dir() {
+            files.push(input.clone());
+            continue;
+        }
+        let mut found: Vec<PathBuf> = std::fs::read_dir(input)
+            .with_context(|| format!("cannot read the folder {}", input.display()))?
+            .map(|entry| entry.map(|e| e.path()))
+            .collect::<Result<_, _>>()
+            .with_context(|| format!("cannot read the folder {}", input.display()))?;
+        found.retain(|path| path.extension().is_some_and(|ext| ext == "lesson") && path.is_file());
+        if found.is_empty() {
+            bail!("the folder {} has no .lesson files", input.display());
+        }
+        found.sort();
+        files.extend(found);
+    }
+    Ok(files)
+}
+
+fn create_dir(dir: &Path) -> anyhow::Result<()> {
+    match std::fs::create_dir(dir) {
+        Ok(()) => Ok(()),
+        Err(_) if dir.is_dir() => Ok(()),
+        Err(error) => Err(error).with_context(|| format!("cannot create the folder {}", dir.display())),
+    }
+}
+
+/// Writes a file through a temporary file beside it, so a reader never sees half of it.
+fn write_atomically(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let mut temp = tempfile::NamedTempFile::new_in(dir).with_context(|| format!("cannot write {}", path.display()))?;
+    temp.write_all(bytes)
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    temp.persist(path)
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    Ok(())
+}
+
+fn write_stdout(text: &str) -> anyhow::Result<()> {
+    let mut stdout = std::io::stdout().lock();
+    match stdout.write_all(text.as_bytes()).and_then(|()| stdout.flush()) {
+        // A closed pipe (`quatlesson values x | head`) is not a failure.
+        Err(error) if error.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        result => result.context("cannot write to standard output"),
+    }
+}

@@ -1,0 +1,70 @@
+//! How numbers, vectors and quaternions are written for people: fixed precision, `-0` folded
+//! to `0`, quaternions always labelled scalar first.
+
+use glam::{DQuat, DVec3};
+
+/// Decimals in `values` output and snapshots.
+pub const DECIMALS: usize = 9;
+
+/// Decimals at most in narration, where a student reads the numbers.
+pub const SHORT_DECIMALS: usize = 6;
+
+/// `x` with [`DECIMALS`] decimals; a value that rounds to zero is written `0.000000000`, never
+/// with a minus sign, so that snapshots do not flicker between `-0` and `0`.
+#[must_use]
+pub fn fixed(x: f64) -> String {
+    fold_negative_zero(format!("{x:.DECIMALS$}"))
+}
+
+/// `x` with at most [`SHORT_DECIMALS`] decimals and no trailing zeros: `0.707107`, `0.5`, `1`.
+#[must_use]
+pub fn short(x: f64) -> String {
+    let text = format!("{x:.SHORT_DECIMALS$}");
+    let text = text.trim_end_matches('0').trim_end_matches('.');
+    fold_negative_zero(text.to_owned())
+}
+
+fn fold_negative_zero(text: String) -> String {
+    match text.strip_prefix('-') {
+        Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_owned(),
+        _ => text,
+    }
+}
+
+/// `(w, x, y, z)` with each component written by `number`.
+#[must_use]
+pub fn quat_with(q: DQuat, number: fn(f64) -> String) -> String {
+    format!("({}, {}, {}, {})", number(q.w), number(q.x), number(q.y), number(q.z))
+}
+
+/// `(x, y, z)` with each component written by `number`.
+#[must_use]
+pub fn vec3_with(v: DVec3, number: fn(f64) -> String) -> String {
+    format!("({}, {}, {})", number(v.x), number(v.y), number(v.z))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn negative_zero_is_folded() {
+        assert_eq!(fixed(-0.0), "0.000000000");
+        assert_eq!(fixed(-1e-12), "0.000000000");
+        assert_eq!(fixed(-0.5), "-0.500000000");
+        assert_eq!(short(-1e-12), "0");
+        assert_eq!(short(-0.5), "-0.5");
+    }
+
+    #[test]
+    fn short_numbers_drop_trailing_zeros() {
+        assert_eq!(short(std::f64::consts::FRAC_1_SQRT_2), "0.707107");
+        assert_eq!(short(1.0), "1");
+        assert_eq!(short(10.0), "10");
+    }
+
+    #[test]
+    fn quaternions_are_scalar_first() {
+        assert_eq!(quat_with(DQuat::from_xyzw(1.0, 2.0, 3.0, 4.0), short), "(4, 1, 2, 3)");
+    }
+}

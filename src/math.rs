@@ -1,0 +1,245 @@
+//! Rotation math, under the names the course uses.
+//!
+//! Everything here is plain glam in `f64` and knows nothing of lessons or of Rerun.
+//!
+//! Conventions, as in the note:
+//!
+//! * A quaternion is `q = w + x i + y j + z k`, written scalar first as `(w, x, y, z)`.
+//!   (glam stores it as `x, y, z, w`; only printing code converts.)
+//! * A rotation state `world_from_body` maps a vector given in the body's own axes to the world:
+//!   `(0, v_world) = q (0, v_body) q⁻¹`.
+//! * Applying `g` after `q` is the left product `g q`: every rotation about a *global* axis
+//!   multiplies on the left. A rotation about one of the body's *local* axes is done by mapping
+//!   that axis into the world and multiplying on the left as well (section 11 of the note).
+//! * The frame is right handed; angles are in radians.
+
+use glam::{DQuat, DVec3};
+
+/// Below this length a rotation axis has no direction.
+pub const MIN_AXIS_LENGTH: f64 = 1e-12;
+
+/// Why an axis cannot be used for a rotation.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+pub enum AxisError {
+    /// The axis is the zero vector (or too short to have a direction).
+    #[error("the rotation axis has no direction: its length is {}", if *.length == 0.0 { "0".to_owned() } else { format!("{:.1e}", .length) })]
+    Zero {
+        /// The axis' length.
+        length: f64,
+    },
+    /// The axis has a NaN or infinite component.
+    #[error("the rotation axis is not finite")]
+    NotFinite,
+}
+
+/// Returns the unit vector along `axis`.
+///
+/// # Errors
+///
+/// [`AxisError`] if `axis` is shorter than [`MIN_AXIS_LENGTH`] or not finite.
+pub fn unit_axis(axis: DVec3) -> Result<DVec3, AxisError> {
+    if !axis.is_finite() {
+        return Err(AxisError::NotFinite);
+    }
+    let length = axis.length();
+    if length < MIN_AXIS_LENGTH {
+        return Err(AxisError::Zero { length });
+    }
+    Ok(axis / length)
+}
+
+/// The quaternion that turns vectors by `angle` radians about `axis`, right-handed:
+/// `q(û, θ) = cos θ/2 + û sin θ/2` with `û = axis / |axis|`.
+///
+/// The half angle is what makes the sandwich turn by the whole angle: [`sandwich`] with `q(û, θ)`
+/// rotates by θ (section 5 of the note). It satisfies `q(û, θ) q(û, φ) = q(û, θ + φ)`.
+///
+/// # Errors
+///
+/// [`AxisError`] if the axis has no direction (see [`unit_axis`]).
+pub fn quat_from_axis_angle(axis: DVec3, angle: f64) -> Result<DQuat, AxisError> {
+    let u = unit_axis(axis)?;
+    let (sin, cos) = (angle / 2.0).sin_cos();
+    Ok(DQuat::from_xyzw(u.x * sin, u.y * sin, u.z * sin, cos))
+}
+
+/// The pure quaternion `(0, v)`.
+#[must_use]
+pub fn pure(v: DVec3) -> DQuat {
+    DQuat::from_xyzw(v.x, v.y, v.z, 0.0)
+}
+
+/// The Hamilton product `a b`, FOILed with `i² = j² = k² = ijk = −1`.
+///
+/// glam's `*` on quaternions is this product; the function is here to name it.
+#[must_use]
+pub fn hamilton(a: DQuat, b: DQuat) -> DQuat {
+    a * b
+}
+
+/// The sandwich `q (0, v) q⁻¹`, returning the vector part.
+///
+/// For a unit `q = cos α + û sin α` this is `v` turned by `2α` about `û`: the Rodrigues formula
+/// `v cos 2α + (û × v) sin 2α + û (û · v)(1 − cos 2α)` (see [`rodrigues`]). It preserves
+/// lengths, `|q v q⁻¹| = |v|`, and `q` and `−q` give the same result.
+///
+/// `q` need not be unit: the inverse `q* / |q|²` is used, so any nonzero `q` rotates.
+#[must_use]
+pub fn sandwich(q: DQuat, v: DVec3) -> DVec3 {
+    let product = q * pure(v) * q.inverse();
+    DVec3::new(product.x, product.y, product.z)
+}
+
+/// The Rodrigues formula: `v` turned by `angle` radians about the unit vector `u`,
+/// `v cos θ + (u × v) sin θ + u (u · v)(1 − cos θ)`.
+///
+/// This is the formula that [`sandwich`] reproduces; it is computed here without quaternions.
+#[must_use]
+pub fn rodrigues(u: DVec3, angle: f64, v: DVec3) -> DVec3 {
+    let (sin, cos) = angle.sin_cos();
+    v * cos + u.cross(v) * sin + u * u.dot(v) * (1.0 - cos)
+}
+
+/// Maps a vector given in the body's axes into the world: `Im(q (0, v_body) q⁻¹)`.
+///
+/// This is [`sandwich`] under the name section 7 of the note gives it.
+#[must_use]
+pub fn local_to_world(world_from_body: DQuat, v_in_body: DVec3) -> DVec3 {
+    sandwich(world_from_body, v_in_body)
+}
+
+/// Rotates a state about a *global* axis: `q ← q(â, θ) q`.
+///
+/// # Errors
+///
+/// [`AxisError`] if the axis has no direction.
+pub fn rotate_global(world_from_body: DQuat, axis_in_world: DVec3, angle: f64) -> Result<DQuat, AxisError> {
+    Ok(quat_from_axis_angle(axis_in_world, angle)? * world_from_body)
+}
+
+/// Rotates a state about one of its own *local* axes the way the note teaches it (section 11):
+/// map the axis into the world, `â_world = Im(q (0, â_local) q⁻¹)`, then left-multiply,
+/// `q ← q(â_world, θ) q`.
+///
+/// It equals [`rotate_local_right`], the side note's shortcut: `q(q a q⁻¹, θ) = q q(a, θ) q⁻¹`,
+/// so `q(â_world, θ) q = q q(â_local, θ)`.
+///
+/// # Errors
+///
+/// [`AxisError`] if the axis has no direction.
+pub fn rotate_local(world_from_body: DQuat, axis_in_body: DVec3, angle: f64) -> Result<DQuat, AxisError> {
+    let axis_in_world = local_to_world(world_from_body, axis_in_body);
+    rotate_global(world_from_body, axis_in_world, angle)
+}
+
+/// Rotates a state about one of its local axes by right multiplication with the naive local
+/// quaternion, `q ← q q(â_local, θ)` (section 8.3 of the note). Same result as [`rotate_local`].
+///
+/// # Errors
+///
+/// [`AxisError`] if the axis has no direction.
+pub fn rotate_local_right(world_from_body: DQuat, axis_in_body: DVec3, angle: f64) -> Result<DQuat, AxisError> {
+    Ok(world_from_body * quat_from_axis_angle(axis_in_body, angle)?)
+}
+
+/// The angle in radians of the rotation that takes orientation `a` to orientation `b`,
+/// in `[0, π]`: the length of the shortest arc between them. `q` and `−q` count as one.
+#[must_use]
+pub fn rotation_angle_between(a: DQuat, b: DQuat) -> f64 {
+    let dot = a.dot(b).abs().min(1.0);
+    2.0 * dot.acos()
+}
+
+/// Spherical linear interpolation from `start` (`t = 0`) to `end` (`t = 1`) along the shortest
+/// arc: if `start · end < 0` it heads for `−end`, which is the same rotation.
+///
+/// `slerp(a, b, t) = (sin((1 − t) Ω) a + sin(t Ω) b) / sin Ω`, with `cos Ω = a · b`. The result
+/// stays unit and turns at a constant angular speed: the rotation angle between `start` and the
+/// result is `t` times the angle between `start` and `end`. Both inputs must be unit.
+#[must_use]
+pub fn slerp(start: DQuat, end: DQuat, t: f64) -> DQuat {
+    let (end, dot) = if start.dot(end) < 0.0 {
+        (-end, -start.dot(end))
+    } else {
+        (end, start.dot(end))
+    };
+    slerp_unflipped(start, end, dot, t)
+}
+
+/// Like [`slerp`] but along the *long* way round: it heads for whichever of `end` and `−end` is
+/// farther, so the body turns through `2π` minus the short angle.
+#[must_use]
+pub fn slerp_long(start: DQuat, end: DQuat, t: f64) -> DQuat {
+    let (end, dot) = if start.dot(end) >= 0.0 {
+        (-end, -start.dot(end))
+    } else {
+        (end, start.dot(end))
+    };
+    slerp_unflipped(start, end, dot, t)
+}
+
+fn slerp_unflipped(start: DQuat, end: DQuat, dot: f64, t: f64) -> DQuat {
+    let omega = dot.clamp(-1.0, 1.0).acos();
+    let sin_omega = omega.sin();
+    if sin_omega < 1e-9 {
+        // The two orientations coincide (up to rounding): there is no arc to follow.
+        return (start * (1.0 - t) + end * t).normalize();
+    }
+    let a = ((1.0 - t) * omega).sin() / sin_omega;
+    let b = (t * omega).sin() / sin_omega;
+    (start * a + end * b).normalize()
+}
+
+/// Do `a` and `b` describe the same rotation, within `tolerance` on every component, allowing
+/// for the sign (`q` and `−q` rotate every vector the same way)?
+#[must_use]
+pub fn same_rotation(a: DQuat, b: DQuat, tolerance: f64) -> bool {
+    max_abs_diff(a, b).min(max_abs_diff(a, -b)) <= tolerance
+}
+
+/// The largest component-wise difference between two quaternions.
+#[must_use]
+pub fn max_abs_diff(a: DQuat, b: DQuat) -> f64 {
+    (glam::DVec4::from(a) - glam::DVec4::from(b)).abs().max_element()
+}
+
+/// The unit basis vectors of a body's own axes, x, y and z.
+pub const BODY_AXES: [DVec3; 3] = [DVec3::X, DVec3::Y, DVec3::Z];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::{FRAC_1_SQRT_2, FRAC_PI_2};
+
+    #[test]
+    fn the_notes_q_x() {
+        let q = quat_from_axis_angle(DVec3::X, FRAC_PI_2).unwrap();
+        assert!(max_abs_diff(q, DQuat::from_xyzw(FRAC_1_SQRT_2, 0.0, 0.0, FRAC_1_SQRT_2)) < 1e-15);
+    }
+
+    #[test]
+    fn a_zero_axis_is_an_error() {
+        assert_eq!(
+            quat_from_axis_angle(DVec3::ZERO, 1.0),
+            Err(AxisError::Zero { length: 0.0 })
+        );
+        assert_eq!(
+            quat_from_axis_angle(DVec3::new(f64::NAN, 0.0, 0.0), 1.0),
+            Err(AxisError::NotFinite)
+        );
+    }
+
+    #[test]
+    fn the_axis_is_normalised() {
+        let a = quat_from_axis_angle(DVec3::new(0.0, 0.0, 5.0), 1.0).unwrap();
+        let b = quat_from_axis_angle(DVec3::Z, 1.0).unwrap();
+        assert!(max_abs_diff(a, b) < 1e-15);
+    }
+
+    #[test]
+    fn slerp_between_equal_orientations_stays_put() {
+        let q = quat_from_axis_angle(DVec3::Y, 0.3).unwrap();
+        assert!(max_abs_diff(slerp(q, q, 0.5), q) < 1e-15);
+        assert!(same_rotation(slerp(q, -q, 0.5), q, 1e-15));
+    }
+}
