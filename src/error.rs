@@ -160,6 +160,12 @@ pub enum ErrorKind {
     /// An angle where a plain number is needed.
     #[error("expected a plain number, found an angle")]
     UnexpectedAngle,
+    /// An angle past [`crate::evaluator::MAX_ANGLE_DEG`].
+    #[error("an angle may be at most {max_deg}° (a thousand turns)")]
+    AngleTooLarge {
+        /// The limit, in degrees.
+        max_deg: f64,
+    },
     /// `1/0`, `sqrt(-1)`, `1e308 * 10`.
     #[error("this evaluates to {0}, not a finite number")]
     NotFinite(f64),
@@ -207,7 +213,7 @@ pub enum ErrorKind {
 
     // --- Checks ---
     /// An `expect` that does not hold.
-    #[error("expectation failed: `{name}` differs from the expected value by {max_difference:e}")]
+    #[error("expectation failed: `{name}` differs from the expected value by {}", crate::format::magnitude(*.max_difference))]
     ExpectFailed {
         /// What was checked.
         name: String,
@@ -223,6 +229,8 @@ pub enum ErrorKind {
         tolerance: f64,
         /// Whether −expected was accepted too.
         up_to_sign: bool,
+        /// Whether −expected would have passed, had `up to sign` been written.
+        negative_matches: bool,
     },
 }
 
@@ -253,13 +261,15 @@ impl ErrorKind {
             Self::UnitTwice => "second unit".into(),
             Self::UnexpectedAngle => "remove the unit".into(),
             Self::NotFinite(_) => "not finite".into(),
+            Self::AngleTooLarge { .. } => "too large".into(),
             Self::TupleLength { expected, .. } => format!("expected {expected} numbers"),
             Self::NotUnit { .. } => "not unit".into(),
             Self::Axis(_) => "no direction".into(),
             Self::LocalAxisOfVector(_) => "a vector has no local axes".into(),
-            Self::FrameCount { .. } | Self::TooManyFrames { .. } => "too many or too few frames".into(),
+            Self::FrameCount { .. } => "not a number of frames".into(),
+            Self::TooManyFrames { .. } => "past the limit".into(),
             Self::BadTolerance(_) => "not a positive number".into(),
-            Self::ExpectFailed { tolerance, .. } => format!("not within {tolerance:e}"),
+            Self::ExpectFailed { tolerance, .. } => format!("not within {}", crate::format::magnitude(*tolerance)),
         }
     }
 
@@ -283,9 +293,10 @@ impl ErrorKind {
             Self::LocalAxisOfVector(_) => {
                 Some("rotate the vector about a global axis, or `map` a frame's local axis into a vector first".into())
             }
-            Self::ExpectFailed { up_to_sign: false, .. } => {
-                Some("if −q is acceptable (it is the same rotation), add `up to sign`".into())
-            }
+            Self::ExpectFailed { negative_matches: true, .. } => Some(
+                "the negative of the expected value matches: −q is the same rotation as q, so add `up to sign` if either will do"
+                    .into(),
+            ),
             Self::ReservedName(_) => Some("choose another name, such as `v` or `body`".into()),
             Self::UnexpectedCharacter('\t') => Some("use spaces, not tabs, inside a statement".into()),
             _ => None,

@@ -40,8 +40,8 @@ pub const FIRST_STEP_TITLE: &str = "Start";
 ///
 /// `parse_failed` says that some lines could not be parsed: the statements that were are still
 /// evaluated, for the errors each has on its own, but no `expect` is tested, since the state is
-/// incomplete (see also [`crate::error::ErrorKind::may_be_defined_on`]). Likewise, after the first error no later `expect`
-/// is tested.
+/// incomplete (see also [`crate::error::ErrorKind::may_be_defined_on`]). Likewise, after a statement
+/// fails, no later `expect` is tested; a failed `expect` itself changes nothing.
 ///
 /// # Errors
 ///
@@ -50,8 +50,10 @@ pub fn evaluate(source: &Source, script: &Script, parse_failed: bool) -> std::re
     let mut evaluator = Evaluator::new(source, parse_failed);
     for statement in &script.statements {
         if let Err(error) = evaluator.statement(statement) {
+            // A failed check changes nothing; any other error leaves the state unlike the
+            // teacher meant it.
+            evaluator.unreliable |= !matches!(*error.kind, ErrorKind::ExpectFailed { .. });
             evaluator.errors.push(error);
-            evaluator.unreliable = true;
         }
     }
     evaluator.finish()
@@ -514,6 +516,7 @@ impl<'a> Evaluator<'a> {
         let difference = |sign: f64| -> Vec<f64> { actual.iter().zip(&expected).map(|(a, e)| a - sign * e).collect() };
         let max = |d: &[f64]| d.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
         let mut diff = difference(1.0);
+        let negative_matches = !up_to_sign && max(&difference(-1.0)) <= tolerance;
         let mut expected_shown = expected.clone();
         if up_to_sign && max(&difference(-1.0)) < max(&diff) {
             diff = difference(-1.0);
@@ -531,6 +534,7 @@ impl<'a> Evaluator<'a> {
                     max_difference,
                     tolerance,
                     up_to_sign,
+                    negative_matches,
                 },
             ));
         }
@@ -613,7 +617,7 @@ impl<'a> Evaluator<'a> {
         match self.quantity(expr)? {
             Quantity::Angle(value) if value.to_degrees().abs() > MAX_ANGLE_DEG => Err(Error::new(
                 expr.span,
-                ErrorKind::Units(format!("an angle may be at most {MAX_ANGLE_DEG}° (a thousand turns)")),
+                ErrorKind::AngleTooLarge { max_deg: MAX_ANGLE_DEG },
             )),
             Quantity::Angle(value) => Ok(value),
             Quantity::Number(_) => Err(Error::new(expr.span, ErrorKind::AngleWithoutUnit)),

@@ -24,6 +24,17 @@ pub fn short(x: f64) -> String {
     fold_negative_zero(text.to_owned())
 }
 
+/// A size or a tolerance, readably: `0.25`, `3`, `1e-9`, `2.2e-16`.
+#[must_use]
+pub fn magnitude(x: f64) -> String {
+    if x == 0.0 || (1e-3..1e6).contains(&x.abs()) {
+        short(x)
+    } else {
+        let text = format!("{x:.1e}");
+        text.replace(".0e", "e")
+    }
+}
+
 fn fold_negative_zero(text: String) -> String {
     match text.strip_prefix('-') {
         Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_owned(),
@@ -61,6 +72,14 @@ mod tests {
         assert_eq!(short(std::f64::consts::FRAC_1_SQRT_2), "0.707107");
         assert_eq!(short(1.0), "1");
         assert_eq!(short(10.0), "10");
+    }
+
+    #[test]
+    fn magnitudes() {
+        assert_eq!(magnitude(1.0), "1");
+        assert_eq!(magnitude(0.25), "0.25");
+        assert_eq!(magnitude(1e-9), "1e-9");
+        assert_eq!(magnitude(2.2e-16), "2.2e-16");
     }
 
     #[test]

@@ -1,0 +1,141 @@
+//! The command line, driven as a user drives it: exit codes, output, files written and not.
+
+use crate::support::{code, folder_with, project, quatlesson, stderr, stdout};
+
+const GOOD: &str = "lesson \"A quarter turn\"\nframe body\nstep \"Turn\"\nrotate body global x 90deg\n\
+                    expect body = (sqrt(2)/2, sqrt(2)/2, 0, 0)\n";
+const BROKEN: &str = "lesson \"Broken\"\nframe body\nrotate body globl x 90deg\n";
+
+#[test]
+fn check_passes_on_the_project_lessons() {
+    let output = quatlesson(project(), &["check", "lessons"]);
+    assert_eq!(code(&output), 0, "{}", stderr(&output));
+    assert!(stdout(&output).contains("ok lessons/"), "{}", stdout(&output));
+}
+
+#[test]
+fn a_wrong_lesson_exits_1_with_its_errors() {
+    let dir = folder_with(&[("broken.lesson", BROKEN)]);
+    let output = quatlesson(dir.path(), &["check", "broken.lesson"]);
+    assert_eq!(code(&output), 1);
+    let text = stderr(&output);
+    assert!(text.contains("--> broken.lesson:3:13"), "{text}");
+    assert!(text.contains("did you mean `global`?"), "{text}");
+}
+
+#[test]
+fn a_failed_expect_exits_1() {
+    let dir = folder_with(&[("wrong.lesson", &GOOD.replace("sqrt(2)/2, 0, 0)", "0.5, 0, 0)"))]);
+    let output = quatlesson(dir.path(), &["check", "wrong.lesson"]);
+    assert_eq!(code(&output), 1);
+    assert!(stderr(&output).contains("expectation failed"), "{}", stderr(&output));
+}
+
+#[test]
+fn a_missing_file_or_a_usage_error_exits_2() {
+    let dir = folder_with(&[]);
+    let output = quatlesson(dir.path(), &["check", "nowhere.lesson"]);
+    assert_eq!(code(&output), 2);
+    assert!(
+        stderr(&output).contains("cannot read nowhere.lesson"),
+        "{}",
+        stderr(&output)
+    );
+    assert_eq!(code(&quatlesson(dir.path(), &["frobnicate"])), 2);
+    assert_eq!(code(&quatlesson(dir.path(), &["record"])), 2);
+}
+
+#[test]
+fn values_are_stable_and_start_with_step_0() {
+    let first = quatlesson(project(), &["values", "lessons/06-worked-example.lesson"]);
+    let second = quatlesson(project(), &["values", "lessons/06-worked-example.lesson"]);
+    assert_eq!(code(&first), 0);
+    assert_eq!(first.stdout, second.stdout);
+    let text = stdout(&first);
+    assert!(
+        text.contains(
+            "step 0: Start\n  frame body (w, x, y, z) = (1.000000000, 0.000000000, 0.000000000, 0.000000000)"
+        ),
+        "{text}"
+    );
+    assert!(!text.contains("-0.000000000"), "negative zero is folded: {text}");
+}
+
+#[test]
+fn values_as_json_have_the_documented_shape() {
+    let output = quatlesson(project(), &["values", "--json", "lessons/06-worked-example.lesson"]);
+    assert_eq!(code(&output), 0);
+    let json: serde_json::Value = serde_json::from_slice(&output.stdout).expect("valid JSON");
+    assert_eq!(json["lesson"], "Global X, then the new local Y, then the new local Z");
+    assert_eq!(json["file"], "lessons/06-worked-example.lesson");
+    let steps = json["steps"].as_array().unwrap();
+    assert_eq!(steps[0]["step"], 0);
+    let last = steps.last().unwrap();
+    for component in ["w", "x", "y", "z"] {
+        assert!((last["frames"]["body"][component].as_f64().unwrap() - 0.5).abs() < 1e-15);
+    }
+    assert_eq!(last["vectors"]["z_world"]["x"].as_f64().unwrap(), 1.0);
+    assert!(last["vectors"]["z_world"]["y"].as_f64().unwrap().abs() < 1e-15);
+}
+
+#[test]
+fn list_shows_titles_and_step_counts() {
+    let output = quatlesson(project(), &["list", "lessons"]);
+    assert_eq!(code(&output), 0);
+    let text = stdout(&output);
+    assert!(text.contains("06-worked-example.lesson"), "{text}");
+    assert!(
+        text.contains("7 steps  Global X, then the new local Y, then the new local Z"),
+        "{text}"
+    );
+}
+
+#[test]
+fn record_writes_one_recording_per_lesson_into_the_folder() {
+    let dir = folder_with(&[("a.lesson", GOOD), ("b.lesson", GOOD)]);
+    let output = quatlesson(dir.path(), &["record", "."]);
+    assert_eq!(code(&output), 0, "{}", stderr(&output));
+    assert!(dir.path().join("recordings/a.rrd").is_file());
+    assert!(dir.path().join("recordings/b.rrd").is_file());
+    let output = quatlesson(dir.path(), &["record", "a.lesson", "--out-dir", "out"]);
+    assert_eq!(code(&output), 0, "{}", stderr(&output));
+    assert!(dir.path().join("out/a.rrd").is_file());
+    let output = quatlesson(dir.path(), &["record", "a.lesson", "b.lesson", "-o", "one.rrd"]);
+    assert_eq!(code(&output), 2, "-o names one file");
+}
+
+#[test]
+fn a_failed_run_leaves_the_earlier_recording_untouched_and_nothing_half_written() {
+    let dir = folder_with(&[("turn.lesson", GOOD)]);
+    assert_eq!(
+        code(&quatlesson(dir.path(), &["record", "turn.lesson", "-o", "turn.rrd"])),
+        0
+    );
+    let before = std::fs::read(dir.path().join("turn.rrd")).unwrap();
+
+    std::fs::write(dir.path().join("turn.lesson"), BROKEN).unwrap();
+    assert_eq!(
+        code(&quatlesson(dir.path(), &["record", "turn.lesson", "-o", "turn.rrd"])),
+        1
+    );
+    assert_eq!(std::fs::read(dir.path().join("turn.rrd")).unwrap(), before);
+    let names: Vec<String> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    let mut names = names;
+    names.sort();
+    assert_eq!(names, ["turn.lesson", "turn.rrd"]);
+}
+
+#[test]
+fn an_unwritable_destination_exits_2_naming_the_path() {
+    let dir = folder_with(&[("turn.lesson", GOOD)]);
+    let output = quatlesson(dir.path(), &["record", "turn.lesson", "-o", "missing/folder/turn.rrd"]);
+    assert_eq!(code(&output), 2);
+    assert!(
+        stderr(&output).contains("missing/folder/turn.rrd"),
+        "{}",
+        stderr(&output)
+    );
+}

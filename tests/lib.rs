@@ -1,0 +1,9 @@
+//! Every integration test, in one binary: each test binary links rerun again, and links are slow.
+
+mod support;
+
+mod cli;
+mod errors;
+mod lesson_snapshots;
+mod math_properties;
+mod recording;

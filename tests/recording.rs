@@ -1,0 +1,121 @@
+//! Recordings read back with the rerun crate's own decoder.
+
+use std::path::Path;
+
+use glam::{DQuat, DVec3};
+use rerun::external::re_log_encoding::DecoderApp;
+use rerun::external::re_log_types::LogMsg;
+use rerun::log::Chunk;
+use rerun::{Arrows3D, Transform3D};
+
+use crate::assert_close;
+use crate::support::{code, project_path, quatlesson, stderr};
+
+/// Every data chunk of a recording, in file order, and its application and recording ids.
+fn read_rrd(path: &Path) -> (String, String, Vec<Chunk>) {
+    let file = std::io::BufReader::new(std::fs::File::open(path).expect("the recording exists"));
+    let mut ids = None;
+    let mut chunks = Vec::new();
+    for message in DecoderApp::decode_lazy(file) {
+        match message.expect("the recording decodes") {
+            LogMsg::SetStoreInfo(info) if info.info.store_id.is_recording() => {
+                let id = &info.info.store_id;
+                ids = Some((id.application_id().to_string(), id.recording_id().to_string()));
+            }
+            LogMsg::ArrowMsg(store, arrow) if store.is_recording() => {
+                chunks.push(Chunk::from_arrow_msg(&arrow).expect("a chunk"));
+            }
+            _ => {}
+        }
+    }
+    let (application, recording) = ids.expect("a recording store");
+    (application, recording, chunks)
+}
+
+/// The value of a component at the latest `frame` tick of an entity.
+fn last_value<C: rerun::Component + Clone>(chunks: &[Chunk], entity: &str, component: rerun::ComponentIdentifier) -> C {
+    let mut latest: Option<(i64, C)> = None;
+    for chunk in chunks.iter().filter(|c| c.entity_path().to_string() == entity) {
+        let Some(frames) = chunk.timelines().get(&rerun::TimelineName::from_static_str("frame")) else {
+            continue;
+        };
+        for (tick, batch) in frames.times_raw().iter().zip(chunk.iter_component::<C>(component)) {
+            if let Some(value) = batch.last()
+                && latest.as_ref().is_none_or(|(t, _)| tick >= t)
+            {
+                latest = Some((*tick, value.clone()));
+            }
+        }
+    }
+    latest.unwrap_or_else(|| panic!("{entity} has no value")).1
+}
+
+fn record(lesson: &str, out: &Path) {
+    let output = quatlesson(
+        crate::support::project(),
+        &["record", lesson, "-o", out.to_str().unwrap()],
+    );
+    assert_eq!(code(&output), 0, "{}", stderr(&output));
+}
+
+#[test]
+fn the_worked_example_records_the_final_state_and_z_world() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("worked.rrd");
+    record("lessons/06-worked-example.lesson", &out);
+    let (application, recording, chunks) = read_rrd(&out);
+    assert_eq!(application, "quatlesson");
+    assert!(recording.starts_with("06-worked-example-"), "{recording}");
+
+    let q: rerun::components::RotationQuat = last_value(
+        &chunks,
+        "/world/frames/body",
+        Transform3D::descriptor_quaternion().component,
+    );
+    let [x, y, z, w] = q.0.0;
+    assert_close!(
+        DQuat::from_xyzw(x.into(), y.into(), z.into(), w.into()),
+        DQuat::from_xyzw(0.5, 0.5, 0.5, 0.5),
+        1e-7
+    );
+
+    let v: rerun::components::Vector3D = last_value(
+        &chunks,
+        "/world/vectors/z_world",
+        Arrows3D::descriptor_vectors().component,
+    );
+    let [x, y, z] = v.0.0;
+    assert_close!(DVec3::new(x.into(), y.into(), z.into()), DVec3::X, 1e-7);
+}
+
+#[test]
+fn every_temporal_row_has_the_step_and_frame_timelines_and_no_clock() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("worked.rrd");
+    record("lessons/06-worked-example.lesson", &out);
+    let (_, _, chunks) = read_rrd(&out);
+    let temporal: Vec<&Chunk> = chunks.iter().filter(|c| !c.is_static()).collect();
+    assert!(temporal.len() > 10);
+    for chunk in temporal {
+        let mut names: Vec<String> = chunk.timelines().keys().map(ToString::to_string).collect();
+        names.sort();
+        assert_eq!(names, ["frame", "step"], "{}", chunk.entity_path());
+    }
+}
+
+#[test]
+fn the_same_lesson_gives_the_same_recording() {
+    let dir = tempfile::tempdir().unwrap();
+    let (a, b) = (dir.path().join("a.rrd"), dir.path().join("b.rrd"));
+    record("lessons/06-worked-example.lesson", &a);
+    record("lessons/06-worked-example.lesson", &b);
+    let (app_a, id_a, chunks_a) = read_rrd(&a);
+    let (app_b, id_b, chunks_b) = read_rrd(&b);
+    assert_eq!((app_a, id_a), (app_b, id_b));
+    assert_eq!(chunks_a.len(), chunks_b.len());
+    for (x, y) in chunks_a.iter().zip(&chunks_b) {
+        // What `rerun rrd compare` checks: the same data, whatever the row ids.
+        Chunk::ensure_similar(x, y).unwrap_or_else(|e| panic!("{}: {e:#}", x.entity_path()));
+    }
+    assert!(project_path("lessons/06-worked-example.lesson").is_file());
+}
