@@ -96,10 +96,7 @@ pub fn main() -> ExitCode {
         Color::Never => false,
         Color::Auto => std::io::stderr().is_terminal() && std::env::var_os("NO_COLOR").is_none(),
     };
-    let mut run = Run {
-        color,
-        worst: Outcome::Success,
-    };
+    let mut run = Run { color, worst: Outcome::Success };
     if let Err(error) = run.command(cli.command) {
         run.fail(Failure::Command(error));
     }
@@ -144,18 +141,10 @@ impl Run {
 
     fn command(&mut self, command: Command) -> anyhow::Result<()> {
         match command {
-            Command::Record {
-                lessons,
-                out,
-                out_dir,
-                until_step,
-            } => {
+            Command::Record { lessons, out, out_dir, until_step } => {
                 let files = lesson_files(&lessons)?;
                 if out.is_some() && files.len() > 1 {
-                    bail!(
-                        "-o names one recording, but {} lessons were given: use --out-dir for several",
-                        files.len()
-                    );
+                    bail!("-o names one recording, but {} lessons were given: use --out-dir for several", files.len());
                 }
                 if out.is_none() {
                     create_dir(&out_dir)?;
@@ -172,11 +161,7 @@ impl Run {
                     match load(&file) {
                         Ok((lesson, _)) => {
                             let checks: usize = lesson.steps.iter().map(|s| s.checks.len()).sum();
-                            println!(
-                                "ok {}: {} steps, {checks} checks hold",
-                                file.display(),
-                                lesson.steps.len() - 1
-                            );
+                            println!("ok {}: {} steps, {checks} checks hold", file.display(), lesson.steps.len() - 1);
                         }
                         Err(failure) => self.fail(failure),
                     }
@@ -184,11 +169,7 @@ impl Run {
             }
             Command::Values { lesson, json } => match load(&lesson) {
                 Ok((lesson, _)) => {
-                    let text = if json {
-                        values::json(&lesson) + "\n"
-                    } else {
-                        values::text(&lesson)
-                    };
+                    let text = if json { values::json(&lesson) + "\n" } else { values::text(&lesson) };
                     write_stdout(&text)?;
                 }
                 Err(failure) => self.fail(failure),
@@ -202,16 +183,11 @@ impl Run {
             }
             Command::List { dir } => {
                 for file in lesson_files(&[dir])? {
-                    let name = file
-                        .file_name()
-                        .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+                    let name = file.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
                     match load(&file) {
                         Ok((lesson, _)) => println!("{name:<36} {:>3} steps  {}", lesson.steps.len() - 1, lesson.title),
                         Err(Failure::Lesson(errors)) => {
-                            println!(
-                                "{name:<36}   ? steps  (has errors: run `quatlesson check {}`)",
-                                file.display()
-                            );
+                            println!("{name:<36}   ? steps  (has errors: run `quatlesson check {}`)", file.display());
                             self.worst = self.worst.max(Outcome::LessonWrong);
                             drop(errors);
                         }
@@ -228,7 +204,8 @@ impl Run {
         let now = values::text(&lesson);
         let kept_path = snapshot::path_for(file);
         if update {
-            write_atomically(&kept_path, now.as_bytes())?;
+            crate::atomic::write(&kept_path, now.as_bytes())
+                .with_context(|| format!("cannot write {}", kept_path.display()))?;
             println!("wrote {}", kept_path.display());
             return Ok(());
         }
@@ -245,28 +222,18 @@ impl Run {
                 return Ok(());
             }
             Err(error) => {
-                return Err(anyhow::Error::new(error)
-                    .context(format!("cannot read {}", kept_path.display()))
-                    .into());
+                return Err(anyhow::Error::new(error).context(format!("cannot read {}", kept_path.display())).into());
             }
         };
         let changes = snapshot::diff(&kept, &now);
         if changes.is_empty() {
             println!("ok {}: values match {}", file.display(), kept_path.display());
         } else {
-            println!(
-                "{}: {} value(s) differ from {}:",
-                file.display(),
-                changes.len(),
-                kept_path.display()
-            );
+            println!("{}: {} value(s) differ from {}:", file.display(), changes.len(), kept_path.display());
             for change in changes {
                 println!("{change}");
             }
-            println!(
-                "(if the change is meant, run `quatlesson snapshot --update {}`)",
-                file.display()
-            );
+            println!("(if the change is meant, run `quatlesson snapshot --update {}`)", file.display());
             self.worst = self.worst.max(Outcome::LessonWrong);
         }
         Ok(())
@@ -290,11 +257,7 @@ fn record(file: &Path, target: &Path, until_step: Option<usize>) -> Result<(), F
         None => lesson,
     };
     let id = recording::recording_id(&lesson, source.text());
-    let opening = if until_step.is_some() {
-        recording::Opening::AtEnd
-    } else {
-        recording::Opening::AtStart
-    };
+    let opening = if until_step.is_some() { recording::Opening::AtEnd } else { recording::Opening::AtStart };
     recording::write_rrd(&lesson, &id, opening, target).with_context(|| format!("cannot record {}", file.display()))?;
     println!(
         "recorded {} → {} ({} steps, {} frames)",
@@ -309,9 +272,7 @@ fn record(file: &Path, target: &Path, until_step: Option<usize>) -> Result<(), F
 /// `<stem>.rrd`: only the lesson's file name is used, so a recording lands in the chosen folder
 /// whatever the lesson is called.
 fn recording_name(lesson: &Path) -> PathBuf {
-    let stem = lesson
-        .file_stem()
-        .map_or_else(|| "lesson".into(), |s| s.to_string_lossy().into_owned());
+    let stem = lesson.file_stem().map_or_else(|| "lesson".into(), |s| s.to_string_lossy().into_owned());
     PathBuf::from(format!("{stem}.rrd"))
 }
 
@@ -345,20 +306,6 @@ fn create_dir(dir: &Path) -> anyhow::Result<()> {
         Err(_) if dir.is_dir() => Ok(()),
         Err(error) => Err(error).with_context(|| format!("cannot create the folder {}", dir.display())),
     }
-}
-
-/// Writes a file through a temporary file beside it, so a reader never sees half of it.
-fn write_atomically(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let mut temp = tempfile::NamedTempFile::new_in(dir).with_context(|| format!("cannot write {}", path.display()))?;
-    temp.write_all(bytes)
-        .with_context(|| format!("cannot write {}", path.display()))?;
-    temp.persist(path)
-        .with_context(|| format!("cannot write {}", path.display()))?;
-    Ok(())
 }
 
 fn write_stdout(text: &str) -> anyhow::Result<()> {

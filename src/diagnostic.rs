@@ -26,11 +26,7 @@ impl LessonErrors {
             out.push_str("\n\n");
         }
         let count = self.errors.len();
-        out.push_str(&format!(
-            "{}: {count} error{}\n",
-            self.source.name(),
-            if count == 1 { "" } else { "s" }
-        ));
+        out.push_str(&format!("{}: {count} error{}\n", self.source.name(), if count == 1 { "" } else { "s" }));
         out
     }
 
@@ -66,18 +62,11 @@ impl LessonErrors {
         let line_end = text[span.end..].find('\n').map_or(text.len(), |i| span.end + i);
         let line = self.source.position(span.start).line + 1;
         // An empty span (the end of a line or of the file) is shown as one column wide.
-        let annotated = if span.start == span.end {
-            span.start..span.end
-        } else {
-            span.range()
-        };
+        let annotated = if span.start == span.end { span.start..span.end } else { span.range() };
         Snippet::source(&text[line_start..line_end])
             .line_start(line)
             .path(self.source.name())
-            .annotation(
-                kind.span(annotated.start - line_start..annotated.end - line_start)
-                    .label(label),
-            )
+            .annotation(kind.span(annotated.start - line_start..annotated.end - line_start).label(label))
     }
 }
 

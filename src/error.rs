@@ -17,10 +17,7 @@ impl Error {
     /// An error of `kind` at `span`.
     #[must_use]
     pub fn new(span: Span, kind: ErrorKind) -> Self {
-        Self {
-            span,
-            kind: Box::new(kind),
-        }
+        Self { span, kind: Box::new(kind) }
     }
 }
 
@@ -307,13 +304,7 @@ impl ErrorKind {
     #[must_use]
     pub fn notes(&self) -> Vec<String> {
         match self {
-            Self::ExpectFailed {
-                expected,
-                actual,
-                difference,
-                up_to_sign,
-                ..
-            } => {
+            Self::ExpectFailed { expected, actual, difference, up_to_sign, .. } => {
                 let mut notes = vec![
                     format!("expected   {expected}"),
                     format!("actual     {actual}"),
@@ -336,24 +327,17 @@ impl ErrorKind {
             Self::UnknownName { name, .. } | Self::WrongKind { name, .. } => name,
             _ => return false,
         };
-        broken_lines.iter().any(|line| {
-            line.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_'))
-                .any(|word| word == name)
-        })
+        broken_lines
+            .iter()
+            .any(|line| line.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_')).any(|word| word == name))
     }
 
     /// A second place to point at.
     #[must_use]
     pub fn earlier(&self) -> Option<Earlier> {
         match self {
-            Self::Duplicate { first, .. } => Some(Earlier {
-                span: *first,
-                label: "first defined here",
-            }),
-            Self::SecondTitle { first } => Some(Earlier {
-                span: *first,
-                label: "first title here",
-            }),
+            Self::Duplicate { first, .. } => Some(Earlier { span: *first, label: "first defined here" }),
+            Self::SecondTitle { first } => Some(Earlier { span: *first, label: "first title here" }),
             _ => None,
         }
     }

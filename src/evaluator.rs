@@ -134,9 +134,7 @@ impl<'a> Evaluator<'a> {
             self.errors.sort_by_key(|error| error.span.start);
             return Err(self.errors);
         }
-        let title = self
-            .title
-            .map_or_else(|| default_title(self.source.name()), |(title, _)| title);
+        let title = self.title.map_or_else(|| default_title(self.source.name()), |(title, _)| title);
         Ok(Lesson {
             title,
             file: self.source.name().to_owned(),
@@ -154,22 +152,8 @@ impl<'a> Evaluator<'a> {
 
     /// Records the state at the end of the current step.
     fn close_step(&mut self) {
-        let frames = self
-            .frames
-            .iter()
-            .map(|f| Named {
-                name: f.name.clone(),
-                value: last(&f.samples),
-            })
-            .collect();
-        let vectors = self
-            .vectors
-            .iter()
-            .map(|v| Named {
-                name: v.name.clone(),
-                value: last(&v.samples),
-            })
-            .collect();
+        let frames = self.frames.iter().map(|f| Named { name: f.name.clone(), value: last(&f.samples) }).collect();
+        let vectors = self.vectors.iter().map(|v| Named { name: v.name.clone(), value: last(&v.samples) }).collect();
         let step = self.current_step();
         step.frames = frames;
         step.vectors = vectors;
@@ -206,24 +190,15 @@ impl<'a> Evaluator<'a> {
                 });
             }
             StatementKind::Frame { name, value, at } => {
-                let q = value
-                    .as_ref()
-                    .map_or(Ok(DQuat::IDENTITY), |value| self.quat_value(value));
+                let q = value.as_ref().map_or(Ok(DQuat::IDENTITY), |value| self.quat_value(value));
                 let position = at.as_ref().map_or(Ok(DVec3::ZERO), |at| self.vec_value(at));
                 // The name is defined even if its value is wrong, so that later lines using it
                 // are not reported too.
                 self.define(name, Entity::Frame(self.frames.len()))?;
                 let tick = self.tick;
-                let samples = vec![Sample {
-                    tick,
-                    value: *q.as_ref().unwrap_or(&DQuat::IDENTITY),
-                }];
+                let samples = vec![Sample { tick, value: *q.as_ref().unwrap_or(&DQuat::IDENTITY) }];
                 let position_value = *position.as_ref().unwrap_or(&DVec3::ZERO);
-                self.frames.push(FrameTrack {
-                    name: name.text.clone(),
-                    position: position_value,
-                    samples,
-                });
+                self.frames.push(FrameTrack { name: name.text.clone(), position: position_value, samples });
                 q?;
                 position?;
             }
@@ -231,30 +206,17 @@ impl<'a> Evaluator<'a> {
                 let v = self.vec_value(value);
                 let origin = at.as_ref().map_or(Ok(DVec3::ZERO), |at| self.vec_value(at));
                 self.define(name, Entity::Vector(self.vectors.len()))?;
-                self.new_vector(
-                    name,
-                    *v.as_ref().unwrap_or(&DVec3::ZERO),
-                    *origin.as_ref().unwrap_or(&DVec3::ZERO),
-                );
+                self.new_vector(name, *v.as_ref().unwrap_or(&DVec3::ZERO), *origin.as_ref().unwrap_or(&DVec3::ZERO));
                 v?;
                 origin?;
             }
-            StatementKind::Rotate {
-                target,
-                space,
-                axis,
-                angle,
-                frames,
-            } => {
+            StatementKind::Rotate { target, space, axis, angle, frames } => {
                 self.rotate(target, *space, axis, angle, frames.as_ref())?;
             }
             StatementKind::Map { frame, axis, name } => {
                 let mapped = self.frame(frame).and_then(|index| {
                     let world_from_body = last(&self.frames[index].samples);
-                    Ok((
-                        math::local_to_world(world_from_body, self.axis(axis)?),
-                        self.frames[index].position,
-                    ))
+                    Ok((math::local_to_world(world_from_body, self.axis(axis)?), self.frames[index].position))
                 });
                 self.define(name, Entity::Vector(self.vectors.len()))?;
                 let (v, origin) = *mapped.as_ref().unwrap_or(&(DVec3::ZERO, DVec3::ZERO));
@@ -262,12 +224,7 @@ impl<'a> Evaluator<'a> {
                 mapped?;
             }
             StatementKind::Slerp { frame, target, frames } => self.slerp(frame, target, frames.as_ref())?,
-            StatementKind::Expect {
-                name,
-                value,
-                tolerance,
-                up_to_sign,
-            } => {
+            StatementKind::Expect { name, value, tolerance, up_to_sign } => {
                 self.expect(statement, name, value, tolerance.as_ref(), *up_to_sign)?;
             }
         }
@@ -279,13 +236,7 @@ impl<'a> Evaluator<'a> {
             return Err(Error::new(name.span, ErrorKind::ReservedName(name.text.clone())));
         }
         if let Some((_, first)) = self.names.get(&name.text) {
-            return Err(Error::new(
-                name.span,
-                ErrorKind::Duplicate {
-                    name: name.text.clone(),
-                    first: *first,
-                },
-            ));
+            return Err(Error::new(name.span, ErrorKind::Duplicate { name: name.text.clone(), first: *first }));
         }
         self.names.insert(name.text.clone(), (entity, name.span));
         Ok(())
@@ -293,11 +244,7 @@ impl<'a> Evaluator<'a> {
 
     fn new_vector(&mut self, name: &Name, value: DVec3, origin: DVec3) {
         let tick = self.tick;
-        self.vectors.push(VectorTrack {
-            name: name.text.clone(),
-            origin,
-            samples: vec![Sample { tick, value }],
-        });
+        self.vectors.push(VectorTrack { name: name.text.clone(), origin, samples: vec![Sample { tick, value }] });
     }
 
     fn lookup(&self, name: &Name, wanted: &'static str) -> Result<Entity> {
@@ -305,14 +252,8 @@ impl<'a> Evaluator<'a> {
             Some((entity, _)) => Ok(*entity),
             None => {
                 let suggestion = suggest(&name.text, self.names.keys().map(String::as_str));
-                let error = Error::new(
-                    name.span,
-                    ErrorKind::UnknownName {
-                        name: name.text.clone(),
-                        wanted,
-                        suggestion,
-                    },
-                );
+                let error =
+                    Error::new(name.span, ErrorKind::UnknownName { name: name.text.clone(), wanted, suggestion });
                 Err(error)
             }
         }
@@ -349,13 +290,7 @@ impl<'a> Evaluator<'a> {
         };
         let found = self.number(expr)?;
         if found.fract() != 0.0 || found < 1.0 || found >= MAX_TICKS as f64 {
-            return Err(Error::new(
-                expr.span,
-                ErrorKind::FrameCount {
-                    max: MAX_TICKS - 1,
-                    found,
-                },
-            ));
+            return Err(Error::new(expr.span, ErrorKind::FrameCount { max: MAX_TICKS - 1, found }));
         }
         Ok(found as u64)
     }
@@ -385,10 +320,7 @@ impl<'a> Evaluator<'a> {
             }
             Entity::Vector(index) => {
                 if space != Space::Global {
-                    return Err(Error::new(
-                        target.span,
-                        ErrorKind::LocalAxisOfVector(target.text.clone()),
-                    ));
+                    return Err(Error::new(target.span, ErrorKind::LocalAxisOfVector(target.text.clone())));
                 }
                 let q =
                     math::quat_from_axis_angle(axis_value, angle_rad).map_err(|e| Error::new(axis.span(), e.into()))?;
@@ -420,14 +352,8 @@ impl<'a> Evaluator<'a> {
     fn animate_frame(&mut self, index: usize, count: u64, end_tick: u64, at: impl Fn(f64) -> DQuat, end: DQuat) {
         let start_tick = self.tick;
         let track = &mut self.frames[index];
-        track.samples.extend((1..count).map(|k| Sample {
-            tick: start_tick + k,
-            value: at(k as f64 / count as f64),
-        }));
-        track.samples.push(Sample {
-            tick: end_tick,
-            value: end,
-        });
+        track.samples.extend((1..count).map(|k| Sample { tick: start_tick + k, value: at(k as f64 / count as f64) }));
+        track.samples.push(Sample { tick: end_tick, value: end });
         let position = track.position;
         let strips = (0..3)
             .map(|axis| Strip {
@@ -445,19 +371,11 @@ impl<'a> Evaluator<'a> {
     fn animate_vector(&mut self, index: usize, count: u64, end_tick: u64, at: impl Fn(f64) -> DVec3, end: DVec3) {
         let start_tick = self.tick;
         let track = &mut self.vectors[index];
-        track.samples.extend((1..count).map(|k| Sample {
-            tick: start_tick + k,
-            value: at(k as f64 / count as f64),
-        }));
-        track.samples.push(Sample {
-            tick: end_tick,
-            value: end,
-        });
+        track.samples.extend((1..count).map(|k| Sample { tick: start_tick + k, value: at(k as f64 / count as f64) }));
+        track.samples.push(Sample { tick: end_tick, value: end });
         let origin = track.origin;
-        let strips = vec![Strip {
-            tracer: Tracer::Vector,
-            points: path_parameters(count).map(|t| origin + at(t)).collect(),
-        }];
+        let strips =
+            vec![Strip { tracer: Tracer::Vector, points: path_parameters(count).map(|t| origin + at(t)).collect() }];
         let owner = track.name.clone();
         self.push_path(owner, start_tick, strips);
         self.tick = end_tick;
@@ -465,12 +383,7 @@ impl<'a> Evaluator<'a> {
 
     fn push_path(&mut self, owner: String, tick: u64, strips: Vec<Strip>) {
         let number = 1 + self.paths.iter().filter(|p| p.owner == owner).count();
-        self.paths.push(Path {
-            owner,
-            number,
-            tick,
-            strips,
-        });
+        self.paths.push(Path { owner, number, tick, strips });
     }
 
     // --- Checks ---
@@ -498,16 +411,12 @@ impl<'a> Evaluator<'a> {
             Entity::Frame(index) => {
                 let actual = last(&self.frames[index].samples);
                 let expected = self.quat_value_raw(value)?;
-                (wxyz(actual).to_vec(), wxyz(expected).to_vec(), |c| {
-                    format!("(w, x, y, z) = {}", tuple(c))
-                })
+                (wxyz(actual).to_vec(), wxyz(expected).to_vec(), |c| format!("(w, x, y, z) = {}", tuple(c)))
             }
             Entity::Vector(index) => {
                 let actual = last(&self.vectors[index].samples);
                 let expected = self.vec_value(value)?;
-                (actual.to_array().to_vec(), expected.to_array().to_vec(), |c| {
-                    format!("(x, y, z) = {}", tuple(c))
-                })
+                (actual.to_array().to_vec(), expected.to_array().to_vec(), |c| format!("(x, y, z) = {}", tuple(c)))
             }
         };
         if self.unreliable {
@@ -540,11 +449,7 @@ impl<'a> Evaluator<'a> {
         }
         let line = self.source.position(statement.span.start).line + 1;
         let text = self.source.slice(statement.span).to_owned();
-        self.current_step().checks.push(Check {
-            text,
-            line,
-            max_difference,
-        });
+        self.current_step().checks.push(Check { text, line, max_difference });
         Ok(())
     }
 
@@ -587,14 +492,7 @@ impl<'a> Evaluator<'a> {
 
     fn numbers<const N: usize>(&self, items: &[Expr], span: Span, what: &'static str) -> Result<[f64; N]> {
         if items.len() != N {
-            return Err(Error::new(
-                span,
-                ErrorKind::TupleLength {
-                    what,
-                    expected: N,
-                    found: items.len(),
-                },
-            ));
+            return Err(Error::new(span, ErrorKind::TupleLength { what, expected: N, found: items.len() }));
         }
         let mut values = [0.0; N];
         for (value, item) in values.iter_mut().zip(items) {
@@ -615,10 +513,9 @@ impl<'a> Evaluator<'a> {
     /// An angle, in radians.
     fn angle(&self, expr: &Expr) -> Result<f64> {
         match self.quantity(expr)? {
-            Quantity::Angle(value) if value.to_degrees().abs() > MAX_ANGLE_DEG => Err(Error::new(
-                expr.span,
-                ErrorKind::AngleTooLarge { max_deg: MAX_ANGLE_DEG },
-            )),
+            Quantity::Angle(value) if value.to_degrees().abs() > MAX_ANGLE_DEG => {
+                Err(Error::new(expr.span, ErrorKind::AngleTooLarge { max_deg: MAX_ANGLE_DEG }))
+            }
             Quantity::Angle(value) => Ok(value),
             Quantity::Number(_) => Err(Error::new(expr.span, ErrorKind::AngleWithoutUnit)),
         }
@@ -635,10 +532,7 @@ impl<'a> Evaluator<'a> {
                     let suggestion = suggest(&name.text, candidates);
                     return Err(Error::new(
                         name.span,
-                        ErrorKind::UnknownConstant {
-                            name: name.text.clone(),
-                            suggestion,
-                        },
+                        ErrorKind::UnknownConstant { name: name.text.clone(), suggestion },
                     ));
                 }
             },
@@ -694,18 +588,11 @@ impl<'a> Evaluator<'a> {
             let suggestion = suggest(&function.text, FUNCTIONS.iter().map(|(f, _)| *f));
             return Err(Error::new(
                 function.span,
-                ErrorKind::UnknownFunction {
-                    name: function.text.clone(),
-                    suggestion,
-                },
+                ErrorKind::UnknownFunction { name: function.text.clone(), suggestion },
             ));
         };
         if args.len() != arity {
-            let error = ErrorKind::ArgumentCount {
-                function: name.into(),
-                expected: arity,
-                found: args.len(),
-            };
+            let error = ErrorKind::ArgumentCount { function: name.into(), expected: arity, found: args.len() };
             return Err(Error::new(function.span, error));
         }
         // Trigonometric functions take an angle, or a plain number as radians.
@@ -737,21 +624,11 @@ impl<'a> Evaluator<'a> {
 }
 
 fn wrong_kind(name: &Name, found: Entity, wanted: &'static str) -> Error {
-    Error::new(
-        name.span,
-        ErrorKind::WrongKind {
-            name: name.text.clone(),
-            found: found.noun(),
-            wanted,
-        },
-    )
+    Error::new(name.span, ErrorKind::WrongKind { name: name.text.clone(), found: found.noun(), wanted })
 }
 
 fn last<T: Copy>(samples: &[Sample<T>]) -> T {
-    samples
-        .last()
-        .expect("a track has a sample from its definition on")
-        .value
+    samples.last().expect("a track has a sample from its definition on").value
 }
 
 fn wxyz(q: DQuat) -> [f64; 4] {
@@ -772,7 +649,5 @@ fn path_parameters(count: u64) -> impl Iterator<Item = f64> {
 
 /// The title of a lesson without `lesson "…"`: its file name without the extension.
 fn default_title(file: &str) -> String {
-    std::path::Path::new(file)
-        .file_stem()
-        .map_or_else(|| file.to_owned(), |stem| stem.to_string_lossy().into_owned())
+    std::path::Path::new(file).file_stem().map_or_else(|| file.to_owned(), |stem| stem.to_string_lossy().into_owned())
 }

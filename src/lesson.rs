@@ -32,9 +32,7 @@ impl Lesson {
     /// The step that a tick belongs to.
     #[must_use]
     pub fn step_of_tick(&self, tick: u64) -> usize {
-        self.steps
-            .partition_point(|step| step.first_tick <= tick)
-            .saturating_sub(1)
+        self.steps.partition_point(|step| step.first_tick <= tick).saturating_sub(1)
     }
 
     /// The ticks of step `index`.

@@ -78,12 +78,7 @@ impl TokenKind {
 /// reported at once.
 #[must_use]
 pub fn lex(source: &Source) -> (Vec<Token>, Vec<Error>) {
-    let mut lexer = Lexer {
-        text: source.text(),
-        pos: 0,
-        tokens: Vec::new(),
-        errors: Vec::new(),
-    };
+    let mut lexer = Lexer { text: source.text(), pos: 0, tokens: Vec::new(), errors: Vec::new() };
     for &span in source.invalid_utf8() {
         lexer.errors.push(Error::new(span, ErrorKind::NotUtf8));
     }
@@ -108,10 +103,7 @@ impl Lexer<'_> {
     }
 
     fn push(&mut self, kind: TokenKind, start: usize) {
-        self.tokens.push(Token {
-            kind,
-            span: Span::new(start, self.pos),
-        });
+        self.tokens.push(Token { kind, span: Span::new(start, self.pos) });
     }
 
     fn run(&mut self) {
@@ -145,20 +137,14 @@ impl Lexer<'_> {
                 }
                 '\u{FFFD}' => TokenKind::Invalid, // reported as not UTF-8 already
                 c => {
-                    self.errors.push(Error::new(
-                        Span::new(start, self.pos),
-                        ErrorKind::UnexpectedCharacter(c),
-                    ));
+                    self.errors.push(Error::new(Span::new(start, self.pos), ErrorKind::UnexpectedCharacter(c)));
                     TokenKind::Invalid
                 }
             };
             self.push(kind, start);
         }
         let end = self.text.len();
-        self.tokens.push(Token {
-            kind: TokenKind::Eof,
-            span: Span::new(end, end),
-        });
+        self.tokens.push(Token { kind: TokenKind::Eof, span: Span::new(end, end) });
     }
 
     fn eat_while(&mut self, keep: impl Fn(char) -> bool) {
@@ -184,10 +170,7 @@ impl Lexer<'_> {
         match literal.replace('_', "").parse::<f64>() {
             Ok(value) => TokenKind::Number(value),
             Err(_) => {
-                self.errors.push(Error::new(
-                    Span::new(start, self.pos),
-                    ErrorKind::BadNumber(literal.to_owned()),
-                ));
+                self.errors.push(Error::new(Span::new(start, self.pos), ErrorKind::BadNumber(literal.to_owned())));
                 TokenKind::Invalid
             }
         }
@@ -215,16 +198,14 @@ impl Lexer<'_> {
                     Some(e) if e != '\n' => {
                         let at = self.pos - 1;
                         self.pos += e.len_utf8();
-                        self.errors
-                            .push(Error::new(Span::new(at, self.pos), ErrorKind::UnknownEscape(e)));
+                        self.errors.push(Error::new(Span::new(at, self.pos), ErrorKind::UnknownEscape(e)));
                     }
                     _ => value.push('\\'),
                 },
                 c => value.push(c),
             }
         }
-        self.errors
-            .push(Error::new(Span::new(start, start + 1), ErrorKind::UnterminatedString));
+        self.errors.push(Error::new(Span::new(start, start + 1), ErrorKind::UnterminatedString));
         TokenKind::Invalid
     }
 
@@ -233,10 +214,7 @@ impl Lexer<'_> {
     fn text_block(&mut self, start: usize) -> TokenKind {
         let Some(len) = self.rest().find("\"\"\"") else {
             self.pos = self.text.len();
-            self.errors.push(Error::new(
-                Span::new(start, start + 3),
-                ErrorKind::UnterminatedTextBlock,
-            ));
+            self.errors.push(Error::new(Span::new(start, start + 3), ErrorKind::UnterminatedTextBlock));
             return TokenKind::Invalid;
         };
         let body = &self.text[self.pos..self.pos + len];
@@ -258,10 +236,7 @@ fn dedent(body: &str) -> String {
         .map(|line| line.len() - line.trim_start_matches(' ').len())
         .min()
         .unwrap_or(0);
-    body.lines()
-        .map(|line| line.get(indent..).unwrap_or("").trim_end())
-        .collect::<Vec<_>>()
-        .join("\n")
+    body.lines().map(|line| line.get(indent..).unwrap_or("").trim_end()).collect::<Vec<_>>().join("\n")
 }
 
 #[cfg(test)]
@@ -297,10 +272,7 @@ mod tests {
 
     #[test]
     fn numbers() {
-        assert_eq!(
-            kinds("1e-12 0.5 .5 2E3")[..4],
-            [1e-12, 0.5, 0.5, 2000.0].map(TokenKind::Number)
-        );
+        assert_eq!(kinds("1e-12 0.5 .5 2E3")[..4], [1e-12, 0.5, 0.5, 2000.0].map(TokenKind::Number));
         // `1e` is a number followed by the word `e`: the parser says what is wrong with that.
         assert_eq!(kinds("1e")[..2], [TokenKind::Number(1.0), word("e")]);
     }
@@ -319,10 +291,7 @@ mod tests {
     #[test]
     fn text_blocks_keep_their_text() {
         let text = "say \"\"\"\n    # Title\n\n    body *text*\n      indented\n    \"\"\"\nstep";
-        assert_eq!(
-            kinds(text)[1],
-            TokenKind::Str("# Title\n\nbody *text*\n  indented".into())
-        );
+        assert_eq!(kinds(text)[1], TokenKind::Str("# Title\n\nbody *text*\n  indented".into()));
     }
 
     #[test]

@@ -12,6 +12,7 @@
 //! Errors are [`error::Error`]s (a span and a kind), turned into text by [`diagnostic`].
 
 pub mod ast;
+pub mod atomic;
 pub mod cli;
 pub mod diagnostic;
 pub mod error;
@@ -50,8 +51,5 @@ pub fn compile(source: &Source) -> Result<Lesson, LessonErrors> {
     }
     errors.sort_by_key(|error| error.span.start);
     errors.dedup();
-    Err(LessonErrors {
-        source: source.clone(),
-        errors,
-    })
+    Err(LessonErrors { source: source.clone(), errors })
 }

@@ -158,11 +158,7 @@ pub fn rotation_angle_between(a: DQuat, b: DQuat) -> f64 {
 /// result is `t` times the angle between `start` and `end`. Both inputs must be unit.
 #[must_use]
 pub fn slerp(start: DQuat, end: DQuat, t: f64) -> DQuat {
-    let (end, dot) = if start.dot(end) < 0.0 {
-        (-end, -start.dot(end))
-    } else {
-        (end, start.dot(end))
-    };
+    let (end, dot) = if start.dot(end) < 0.0 { (-end, -start.dot(end)) } else { (end, start.dot(end)) };
     slerp_unflipped(start, end, dot, t)
 }
 
@@ -170,11 +166,7 @@ pub fn slerp(start: DQuat, end: DQuat, t: f64) -> DQuat {
 /// farther, so the body turns through `2π` minus the short angle.
 #[must_use]
 pub fn slerp_long(start: DQuat, end: DQuat, t: f64) -> DQuat {
-    let (end, dot) = if start.dot(end) >= 0.0 {
-        (-end, -start.dot(end))
-    } else {
-        (end, start.dot(end))
-    };
+    let (end, dot) = if start.dot(end) >= 0.0 { (-end, -start.dot(end)) } else { (end, start.dot(end)) };
     slerp_unflipped(start, end, dot, t)
 }
 
@@ -219,14 +211,8 @@ mod tests {
 
     #[test]
     fn a_zero_axis_is_an_error() {
-        assert_eq!(
-            quat_from_axis_angle(DVec3::ZERO, 1.0),
-            Err(AxisError::Zero { length: 0.0 })
-        );
-        assert_eq!(
-            quat_from_axis_angle(DVec3::new(f64::NAN, 0.0, 0.0), 1.0),
-            Err(AxisError::NotFinite)
-        );
+        assert_eq!(quat_from_axis_angle(DVec3::ZERO, 1.0), Err(AxisError::Zero { length: 0.0 }));
+        assert_eq!(quat_from_axis_angle(DVec3::new(f64::NAN, 0.0, 0.0), 1.0), Err(AxisError::NotFinite));
     }
 
     #[test]

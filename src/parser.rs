@@ -10,9 +10,7 @@ use crate::source::{Source, Span};
 use crate::suggestion::suggest;
 
 /// The words a statement starts with.
-pub const STATEMENTS: [&str; 9] = [
-    "lesson", "say", "step", "frame", "vector", "rotate", "map", "slerp", "expect",
-];
+pub const STATEMENTS: [&str; 9] = ["lesson", "say", "step", "frame", "vector", "rotate", "map", "slerp", "expect"];
 
 /// How deeply expressions may nest; deeper is an error rather than a stack overflow.
 pub const MAX_DEPTH: usize = 64;
@@ -40,11 +38,7 @@ type Result<T> = std::result::Result<T, Error>;
 #[must_use]
 pub fn parse(source: &Source) -> (Script, Vec<Error>) {
     let (tokens, mut errors) = lex(source);
-    let mut parser = Parser {
-        tokens,
-        pos: 0,
-        errors: Vec::new(),
-    };
+    let mut parser = Parser { tokens, pos: 0, errors: Vec::new() };
     let script = parser.script();
     errors.append(&mut parser.errors);
     errors.sort_by_key(|error| error.span.start);
@@ -95,11 +89,7 @@ impl Parser {
         };
         Error::new(
             token.span,
-            ErrorKind::Expected {
-                expected: expected.into(),
-                found: token.kind.describe(),
-                suggestion,
-            },
+            ErrorKind::Expected { expected: expected.into(), found: token.kind.describe(), suggestion },
         )
     }
 
@@ -128,10 +118,7 @@ impl Parser {
     /// Whether the current line holds text the lexer could not read (and reported already);
     /// a grammar error on such a line would only repeat that.
     fn line_has_invalid_token(&self) -> bool {
-        let start = self.tokens[..self.pos]
-            .iter()
-            .rposition(|t| t.kind == TokenKind::Newline)
-            .map_or(0, |i| i + 1);
+        let start = self.tokens[..self.pos].iter().rposition(|t| t.kind == TokenKind::Newline).map_or(0, |i| i + 1);
         self.tokens[start..]
             .iter()
             .take_while(|t| !matches!(t.kind, TokenKind::Newline | TokenKind::Eof))
@@ -162,13 +149,7 @@ impl Parser {
             "expect" => self.expect()?,
             _ => {
                 let suggestion = suggest(&word, STATEMENTS);
-                return Err(Error::new(
-                    keyword_span,
-                    ErrorKind::UnknownStatement {
-                        found: word,
-                        suggestion,
-                    },
-                ));
+                return Err(Error::new(keyword_span, ErrorKind::UnknownStatement { found: word, suggestion }));
             }
         };
         let span = Span::new(start, self.previous_end());
@@ -190,20 +171,14 @@ impl Parser {
 
     fn text(&mut self) -> Result<Text> {
         match self.peek_kind().clone() {
-            TokenKind::Str(text) => Ok(Text {
-                text,
-                span: self.advance().span,
-            }),
+            TokenKind::Str(text) => Ok(Text { text, span: self.advance().span }),
             _ => Err(self.expected("a string in double quotes", &[])),
         }
     }
 
     fn name(&mut self, what: &str) -> Result<Name> {
         match self.peek_kind().clone() {
-            TokenKind::Word(text) => Ok(Name {
-                text,
-                span: self.advance().span,
-            }),
+            TokenKind::Word(text) => Ok(Name { text, span: self.advance().span }),
             _ => Err(self.expected(format!("the name of {what}"), &[])),
         }
     }
@@ -237,11 +212,8 @@ impl Parser {
 
     fn frame(&mut self) -> Result<StatementKind> {
         let name = self.name("the new frame")?;
-        let value = if self.eat_kind(&TokenKind::Equals) {
-            Some(self.value("a quaternion (w, x, y, z)")?)
-        } else {
-            None
-        };
+        let value =
+            if self.eat_kind(&TokenKind::Equals) { Some(self.value("a quaternion (w, x, y, z)")?) } else { None };
         let at = self.at()?;
         Ok(StatementKind::Frame { name, value, at })
     }
@@ -282,13 +254,7 @@ impl Parser {
                 break;
             }
         }
-        Ok(StatementKind::Rotate {
-            target,
-            space,
-            axis,
-            angle,
-            frames,
-        })
+        Ok(StatementKind::Rotate { target, space, axis, angle, frames })
     }
 
     fn map(&mut self) -> Result<StatementKind> {
@@ -304,11 +270,7 @@ impl Parser {
         let frame = self.name("the frame to move")?;
         self.keyword(&["to"])?;
         let target = self.name("the frame to move to")?;
-        let frames = if self.eat("frames") {
-            Some(self.expr_with_unit(0)?)
-        } else {
-            None
-        };
+        let frames = if self.eat("frames") { Some(self.expr_with_unit(0)?) } else { None };
         Ok(StatementKind::Slerp { frame, target, frames })
     }
 
@@ -331,12 +293,7 @@ impl Parser {
                 break;
             }
         }
-        Ok(StatementKind::Expect {
-            name,
-            value,
-            tolerance,
-            up_to_sign,
-        })
+        Ok(StatementKind::Expect { name, value, tolerance, up_to_sign })
     }
 
     fn value(&mut self, what: &str) -> Result<Value> {
@@ -389,10 +346,7 @@ impl Parser {
     fn expr_with_unit(&mut self, depth: usize) -> Result<Expr> {
         let expr = self.expr(depth)?;
         Ok(match self.unit() {
-            Some((unit, span)) => Expr {
-                span: expr.span.to(span),
-                kind: ExprKind::Unit(Box::new(expr), unit),
-            },
+            Some((unit, span)) => Expr { span: expr.span.to(span), kind: ExprKind::Unit(Box::new(expr), unit) },
             None => expr,
         })
     }
@@ -452,10 +406,7 @@ impl Parser {
                 self.advance();
                 let depth = self.deeper(depth)?;
                 let operand = self.unary(depth)?;
-                Ok(Expr {
-                    span: start.to(operand.span),
-                    kind: ExprKind::Negate(Box::new(operand)),
-                })
+                Ok(Expr { span: start.to(operand.span), kind: ExprKind::Negate(Box::new(operand)) })
             }
             TokenKind::Plus => {
                 self.advance();
@@ -483,16 +434,10 @@ impl Parser {
         match token.kind {
             TokenKind::Number(value) => {
                 self.advance();
-                let number = Expr {
-                    span: token.span,
-                    kind: ExprKind::Number(value),
-                };
+                let number = Expr { span: token.span, kind: ExprKind::Number(value) };
                 let touching = self.peek().span.start == token.span.end;
                 if touching && let Some((unit, span)) = self.unit() {
-                    return Ok(Expr {
-                        span: token.span.to(span),
-                        kind: ExprKind::Unit(Box::new(number), unit),
-                    });
+                    return Ok(Expr { span: token.span.to(span), kind: ExprKind::Unit(Box::new(number), unit) });
                 }
                 if touching && let TokenKind::Word(word) = self.peek_kind() {
                     let suggestion = suggest(word, ["deg", "rad"]);
@@ -509,10 +454,7 @@ impl Parser {
             }
             TokenKind::Word(word) => {
                 self.advance();
-                let name = Name {
-                    text: word,
-                    span: token.span,
-                };
+                let name = Name { text: word, span: token.span };
                 if self.eat_kind(&TokenKind::LParen) {
                     let depth = self.deeper(depth)?;
                     let mut args = vec![self.expr_with_unit(depth)?];
@@ -523,15 +465,9 @@ impl Parser {
                         return Err(self.expected("`,` or `)`", &[]));
                     }
                     let span = token.span.to(Span::new(token.span.start, self.previous_end()));
-                    return Ok(Expr {
-                        span,
-                        kind: ExprKind::Call(name, args),
-                    });
+                    return Ok(Expr { span, kind: ExprKind::Call(name, args) });
                 }
-                Ok(Expr {
-                    span: token.span,
-                    kind: ExprKind::Constant(name),
-                })
+                Ok(Expr { span: token.span, kind: ExprKind::Constant(name) })
             }
             TokenKind::LParen => {
                 self.advance();
@@ -549,10 +485,7 @@ impl Parser {
 }
 
 fn binary(op: BinaryOp, left: Expr, right: Expr) -> Expr {
-    Expr {
-        span: left.span.to(right.span),
-        kind: ExprKind::Binary(op, Box::new(left), Box::new(right)),
-    }
+    Expr { span: left.span.to(right.span), kind: ExprKind::Binary(op, Box::new(left), Box::new(right)) }
 }
 
 /// "`a`", "`a` or `b`", "one of `a`, `b` or `c`".
@@ -608,29 +541,16 @@ vector u = (cos(45deg), 0, 0)
 "#;
         let statements = parse_ok(text);
         assert_eq!(statements.len(), 20);
-        assert!(matches!(
-            &statements[9],
-            StatementKind::Rotate {
-                space: Space::LocalRight,
-                ..
-            }
-        ));
-        assert!(matches!(
-            &statements[15],
-            StatementKind::Expect { up_to_sign: true, .. }
-        ));
+        assert!(matches!(&statements[9], StatementKind::Rotate { space: Space::LocalRight, .. }));
+        assert!(matches!(&statements[15], StatementKind::Expect { up_to_sign: true, .. }));
     }
 
     #[test]
     fn units_bind_to_a_touching_number_or_to_the_whole_expression() {
         let statements = parse_ok("rotate b global x pi/2 rad\nrotate b global x 1 + 45deg");
-        let StatementKind::Rotate { angle, .. } = &statements[0] else {
-            panic!()
-        };
+        let StatementKind::Rotate { angle, .. } = &statements[0] else { panic!() };
         assert!(matches!(angle.kind, ExprKind::Unit(_, Unit::Radians)));
-        let StatementKind::Rotate { angle, .. } = &statements[1] else {
-            panic!()
-        };
+        let StatementKind::Rotate { angle, .. } = &statements[1] else { panic!() };
         assert!(matches!(angle.kind, ExprKind::Binary(BinaryOp::Add, _, _)));
     }
 
@@ -638,10 +558,7 @@ vector u = (cos(45deg), 0, 0)
     fn unknown_statements_get_a_suggestion() {
         assert_eq!(
             errors("rotat body global x 90deg"),
-            [ErrorKind::UnknownStatement {
-                found: "rotat".into(),
-                suggestion: Some("rotate".into())
-            }]
+            [ErrorKind::UnknownStatement { found: "rotat".into(), suggestion: Some("rotate".into()) }]
         );
     }
 
@@ -664,9 +581,6 @@ vector u = (cos(45deg), 0, 0)
 
     #[test]
     fn a_bad_character_is_reported_once() {
-        assert_eq!(
-            errors("rotate body global x 90deg $"),
-            [ErrorKind::UnexpectedCharacter('$')]
-        );
+        assert_eq!(errors("rotate body global x 90deg $"), [ErrorKind::UnexpectedCharacter('$')]);
     }
 }

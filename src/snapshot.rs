@@ -93,11 +93,8 @@ fn entries(text: &str) -> Vec<Entry> {
             });
             continue;
         }
-        let (name, value) = line
-            .trim()
-            .split_once(" = ")
-            .or_else(|| line.split_once(": "))
-            .unwrap_or((line.trim(), ""));
+        let (name, value) =
+            line.trim().split_once(" = ").or_else(|| line.split_once(": ")).unwrap_or((line.trim(), ""));
         out.push(Entry {
             step: step.clone(),
             step_number: step_number.clone(),
@@ -132,22 +129,13 @@ mod tests {
 
     #[test]
     fn added_removed_and_renamed() {
-        let new = OLD
-            .replace("  vector v (x, y, z) = (0, 1, 0)\n", "")
-            .replace("Turn", "Rotate")
+        let new = OLD.replace("  vector v (x, y, z) = (0, 1, 0)\n", "").replace("Turn", "Rotate")
             + "  vector w (x, y, z) = (1, 0, 0)\n";
         let changes = diff(OLD, &new);
-        let names: Vec<_> = changes
-            .iter()
-            .map(|c| (c.name.as_str(), c.old.is_some(), c.new.is_some()))
-            .collect();
+        let names: Vec<_> = changes.iter().map(|c| (c.name.as_str(), c.old.is_some(), c.new.is_some())).collect();
         assert_eq!(
             names,
-            [
-                ("title", true, true),
-                ("vector w (x, y, z)", false, true),
-                ("vector v (x, y, z)", true, false)
-            ]
+            [("title", true, true), ("vector w (x, y, z)", false, true), ("vector v (x, y, z)", true, false)]
         );
     }
 }

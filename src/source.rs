@@ -82,15 +82,8 @@ impl Source {
                 invalid_utf8.push(Span::new(start, text.len()));
             }
         }
-        let line_starts = std::iter::once(0)
-            .chain(text.match_indices('\n').map(|(i, _)| i + 1))
-            .collect();
-        Self {
-            name: name.into(),
-            text,
-            line_starts,
-            invalid_utf8,
-        }
+        let line_starts = std::iter::once(0).chain(text.match_indices('\n').map(|(i, _)| i + 1)).collect();
+        Self { name: name.into(), text, line_starts, invalid_utf8 }
     }
 
     /// The name shown in messages, usually the path as the user gave it.
@@ -123,9 +116,7 @@ impl Source {
         let line = self.line_starts.partition_point(|&start| start <= offset) - 1;
         let line_start = self.line_starts[line];
         let offset = offset.min(self.text.len());
-        let column = self.text[line_start..floor_char_boundary(&self.text, offset)]
-            .chars()
-            .count();
+        let column = self.text[line_start..floor_char_boundary(&self.text, offset)].chars().count();
         Position { line, column }
     }
 

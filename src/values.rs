@@ -100,15 +100,7 @@ impl Serialize for InOrder<'_, DQuat> {
     fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
         let mut map = serializer.serialize_map(Some(self.0.len()))?;
         for Named { name, value: q } in self.0 {
-            map.serialize_entry(
-                name,
-                &Wxyz {
-                    w: q.w,
-                    x: q.x,
-                    y: q.y,
-                    z: q.z,
-                },
-            )?;
+            map.serialize_entry(name, &Wxyz { w: q.w, x: q.x, y: q.y, z: q.z })?;
         }
         map.end()
     }
@@ -137,18 +129,10 @@ impl<'a> From<&'a Lesson> for JsonLesson<'a> {
                 checks: step
                     .checks
                     .iter()
-                    .map(|c| JsonCheck {
-                        line: c.line,
-                        text: &c.text,
-                        max_difference: c.max_difference,
-                    })
+                    .map(|c| JsonCheck { line: c.line, text: &c.text, max_difference: c.max_difference })
                     .collect(),
             })
             .collect();
-        Self {
-            lesson: &lesson.title,
-            file: &lesson.file,
-            steps,
-        }
+        Self { lesson: &lesson.title, file: &lesson.file, steps }
     }
 }

@@ -36,11 +36,7 @@ fn a_missing_file_or_a_usage_error_exits_2() {
     let dir = folder_with(&[]);
     let output = quatlesson(dir.path(), &["check", "nowhere.lesson"]);
     assert_eq!(code(&output), 2);
-    assert!(
-        stderr(&output).contains("cannot read nowhere.lesson"),
-        "{}",
-        stderr(&output)
-    );
+    assert!(stderr(&output).contains("cannot read nowhere.lesson"), "{}", stderr(&output));
     assert_eq!(code(&quatlesson(dir.path(), &["frobnicate"])), 2);
     assert_eq!(code(&quatlesson(dir.path(), &["record"])), 2);
 }
@@ -84,10 +80,7 @@ fn list_shows_titles_and_step_counts() {
     assert_eq!(code(&output), 0);
     let text = stdout(&output);
     assert!(text.contains("06-worked-example.lesson"), "{text}");
-    assert!(
-        text.contains("7 steps  Global X, then the new local Y, then the new local Z"),
-        "{text}"
-    );
+    assert!(text.contains("7 steps  Global X, then the new local Y, then the new local Z"), "{text}");
 }
 
 #[test]
@@ -107,22 +100,14 @@ fn record_writes_one_recording_per_lesson_into_the_folder() {
 #[test]
 fn a_failed_run_leaves_the_earlier_recording_untouched_and_nothing_half_written() {
     let dir = folder_with(&[("turn.lesson", GOOD)]);
-    assert_eq!(
-        code(&quatlesson(dir.path(), &["record", "turn.lesson", "-o", "turn.rrd"])),
-        0
-    );
+    assert_eq!(code(&quatlesson(dir.path(), &["record", "turn.lesson", "-o", "turn.rrd"])), 0);
     let before = std::fs::read(dir.path().join("turn.rrd")).unwrap();
 
     std::fs::write(dir.path().join("turn.lesson"), BROKEN).unwrap();
-    assert_eq!(
-        code(&quatlesson(dir.path(), &["record", "turn.lesson", "-o", "turn.rrd"])),
-        1
-    );
+    assert_eq!(code(&quatlesson(dir.path(), &["record", "turn.lesson", "-o", "turn.rrd"])), 1);
     assert_eq!(std::fs::read(dir.path().join("turn.rrd")).unwrap(), before);
-    let names: Vec<String> = std::fs::read_dir(dir.path())
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
+    let names: Vec<String> =
+        std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
     let mut names = names;
     names.sort();
     assert_eq!(names, ["turn.lesson", "turn.rrd"]);
@@ -133,9 +118,5 @@ fn an_unwritable_destination_exits_2_naming_the_path() {
     let dir = folder_with(&[("turn.lesson", GOOD)]);
     let output = quatlesson(dir.path(), &["record", "turn.lesson", "-o", "missing/folder/turn.rrd"]);
     assert_eq!(code(&output), 2);
-    assert!(
-        stderr(&output).contains("missing/folder/turn.rrd"),
-        "{}",
-        stderr(&output)
-    );
+    assert!(stderr(&output).contains("missing/folder/turn.rrd"), "{}", stderr(&output));
 }

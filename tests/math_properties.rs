@@ -26,11 +26,7 @@ fn section_6_q_x_rotates_j_to_k() {
     let q_x_v = hamilton(q_x, DQuat::from_xyzw(0.0, 1.0, 0.0, 0.0));
     assert_close!(q_x_v, DQuat::from_xyzw(0.0, a, b, 0.0), TIGHT);
     // (a j + b k)(a − b i) = (a² − b²) j + 2ab k = k.
-    assert_close!(
-        hamilton(q_x_v, q_x.conjugate()),
-        DQuat::from_xyzw(0.0, 0.0, 1.0, 0.0),
-        TIGHT
-    );
+    assert_close!(hamilton(q_x_v, q_x.conjugate()), DQuat::from_xyzw(0.0, 0.0, 1.0, 0.0), TIGHT);
     assert_close!(sandwich(q_x, DVec3::Y), DVec3::Z, TIGHT);
 }
 

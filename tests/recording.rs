@@ -51,10 +51,7 @@ fn last_value<C: rerun::Component + Clone>(chunks: &[Chunk], entity: &str, compo
 }
 
 fn record(lesson: &str, out: &Path) {
-    let output = quatlesson(
-        crate::support::project(),
-        &["record", lesson, "-o", out.to_str().unwrap()],
-    );
+    let output = quatlesson(crate::support::project(), &["record", lesson, "-o", out.to_str().unwrap()]);
     assert_eq!(code(&output), 0, "{}", stderr(&output));
 }
 
@@ -67,23 +64,13 @@ fn the_worked_example_records_the_final_state_and_z_world() {
     assert_eq!(application, "quatlesson");
     assert!(recording.starts_with("06-worked-example-"), "{recording}");
 
-    let q: rerun::components::RotationQuat = last_value(
-        &chunks,
-        "/world/frames/body",
-        Transform3D::descriptor_quaternion().component,
-    );
+    let q: rerun::components::RotationQuat =
+        last_value(&chunks, "/world/frames/body", Transform3D::descriptor_quaternion().component);
     let [x, y, z, w] = q.0.0;
-    assert_close!(
-        DQuat::from_xyzw(x.into(), y.into(), z.into(), w.into()),
-        DQuat::from_xyzw(0.5, 0.5, 0.5, 0.5),
-        1e-7
-    );
+    assert_close!(DQuat::from_xyzw(x.into(), y.into(), z.into(), w.into()), DQuat::from_xyzw(0.5, 0.5, 0.5, 0.5), 1e-7);
 
-    let v: rerun::components::Vector3D = last_value(
-        &chunks,
-        "/world/vectors/z_world",
-        Arrows3D::descriptor_vectors().component,
-    );
+    let v: rerun::components::Vector3D =
+        last_value(&chunks, "/world/vectors/z_world", Arrows3D::descriptor_vectors().component);
     let [x, y, z] = v.0.0;
     assert_close!(DVec3::new(x.into(), y.into(), z.into()), DVec3::X, 1e-7);
 }

@@ -52,20 +52,13 @@ pub fn send(rec: &RecordingStream, lesson: &Lesson, blueprint_id: &str, opening:
     };
     rec.send_blueprint(
         messages,
-        BlueprintActivationCommand {
-            blueprint_id: id,
-            make_active: true,
-            make_default: true,
-        },
+        BlueprintActivationCommand { blueprint_id: id, make_active: true, make_default: true },
     );
     Ok(())
 }
 
 fn messages(lesson: &Lesson, blueprint_id: &str, opening: Opening) -> RecordingStreamResult<Vec<LogMsg>> {
-    let (bp, storage) = RecordingStreamBuilder::new(APPLICATION_ID)
-        .recording_id(blueprint_id)
-        .blueprint()
-        .memory()?;
+    let (bp, storage) = RecordingStreamBuilder::new(APPLICATION_ID).recording_id(blueprint_id).blueprint().memory()?;
     bp.set_time_sequence("blueprint", 0);
 
     view(&bp, SCENE, "3D", "Scene", "/world")?;
@@ -82,25 +75,13 @@ fn messages(lesson: &Lesson, blueprint_id: &str, opening: Opening) -> RecordingS
         .with_row_shares([2.0, 1.0].map(|s| RowShare(Float32(s))));
     bp.log(path("container", RIGHT), &right)?;
     let root = ContainerBlueprint::new(ContainerKind::Horizontal)
-        .with_contents([
-            view_path(SCENE),
-            IncludedContent::from(path("container", RIGHT).as_str()),
-        ])
+        .with_contents([view_path(SCENE), IncludedContent::from(path("container", RIGHT).as_str())])
         .with_col_shares([3.0, 2.0].map(|s| ColumnShare(Float32(s))));
     bp.log(path("container", ROOT), &root)?;
-    bp.log(
-        "viewport",
-        &ViewportBlueprint::new().with_root_container(RootContainer(uuid(ROOT))),
-    )?;
+    bp.log("viewport", &ViewportBlueprint::new().with_root_container(RootContainer(uuid(ROOT))))?;
 
-    bp.log(
-        "blueprint_panel",
-        &PanelBlueprint::new().with_state(PanelState::Collapsed),
-    )?;
-    bp.log(
-        "selection_panel",
-        &PanelBlueprint::new().with_state(PanelState::Collapsed),
-    )?;
+    bp.log("blueprint_panel", &PanelBlueprint::new().with_state(PanelState::Collapsed))?;
+    bp.log("selection_panel", &PanelBlueprint::new().with_state(PanelState::Collapsed))?;
     let play_state = match opening {
         Opening::AtStart => PlayState::Paused,
         Opening::AtEnd => PlayState::Following,
@@ -114,14 +95,9 @@ fn messages(lesson: &Lesson, blueprint_id: &str, opening: Opening) -> RecordingS
 }
 
 fn view(bp: &RecordingStream, id: u8, class: &str, name: &str, origin: &str) -> RecordingStreamResult<()> {
-    let blueprint = ViewBlueprint::new(ViewClass(class.into()))
-        .with_display_name(name)
-        .with_space_origin(origin);
+    let blueprint = ViewBlueprint::new(ViewClass(class.into())).with_display_name(name).with_space_origin(origin);
     bp.log(path("view", id), &blueprint)?;
-    bp.log(
-        format!("{}/ViewContents", path("view", id)),
-        &ViewContents::new([QueryExpression("$origin/**".into())]),
-    )
+    bp.log(format!("{}/ViewContents", path("view", id)), &ViewContents::new([QueryExpression("$origin/**".into())]))
 }
 
 /// A camera that sees every frame and vector of the lesson: it looks at the middle of their
@@ -134,11 +110,8 @@ fn camera(lesson: &Lesson) -> ([f32; 3], [f32; 3]) {
         .chain(lesson.vectors.iter().map(|v| v.origin))
         .chain([DVec3::ZERO])
         .collect();
-    let (low, high) = positions
-        .iter()
-        .fold((DVec3::splat(f64::MAX), DVec3::splat(f64::MIN)), |(lo, hi), p| {
-            (lo.min(*p), hi.max(*p))
-        });
+    let (low, high) =
+        positions.iter().fold((DVec3::splat(f64::MAX), DVec3::splat(f64::MIN)), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
     let target = (low + high) / 2.0;
     // Every axis and vector reaches about 1.5 from where it is drawn.
     let radius = (high - low).length() / 2.0 + 1.6;
@@ -157,14 +130,7 @@ fn uuid(id: u8) -> Uuid {
 
 fn path(kind: &str, id: u8) -> String {
     let hex: String = uuid(id).bytes.iter().map(|b| format!("{b:02x}")).collect();
-    format!(
-        "{kind}/{}-{}-{}-{}-{}",
-        &hex[0..8],
-        &hex[8..12],
-        &hex[12..16],
-        &hex[16..20],
-        &hex[20..]
-    )
+    format!("{kind}/{}-{}-{}-{}-{}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..])
 }
 
 fn view_path(id: u8) -> IncludedContent {

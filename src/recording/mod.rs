@@ -58,14 +58,8 @@ const WORLD_AXES: [([u8; 3], &str); 3] = [([220, 50, 47], "X"), ([40, 170, 60], 
 /// The colours of a frame's own axes and of the paths their tips trace.
 const BODY_AXIS_COLORS: [[u8; 3]; 3] = [[255, 120, 110], [120, 220, 120], [110, 170, 255]];
 /// The colours vectors take, in the order they are defined.
-const VECTOR_COLORS: [[u8; 3]; 6] = [
-    [255, 150, 0],
-    [190, 90, 230],
-    [0, 190, 200],
-    [230, 60, 160],
-    [200, 180, 0],
-    [150, 110, 70],
-];
+const VECTOR_COLORS: [[u8; 3]; 6] =
+    [[255, 150, 0], [190, 90, 230], [0, 190, 200], [230, 60, 160], [200, 180, 0], [150, 110, 70]];
 /// The colours of a frame's plotted components w, x, y, z.
 const COMPONENT_COLORS: [[u8; 3]; 4] = [[160, 160, 160], [220, 50, 47], [40, 170, 60], [38, 110, 230]];
 
@@ -101,17 +95,13 @@ pub enum RecordError {
 /// rather than merging them).
 #[must_use]
 pub fn recording_id(lesson: &Lesson, text: &str) -> String {
-    let stem = Path::new(&lesson.file)
-        .file_stem()
-        .map_or_else(|| "lesson".into(), |s| s.to_string_lossy());
+    let stem = Path::new(&lesson.file).file_stem().map_or_else(|| "lesson".into(), |s| s.to_string_lossy());
     format!("{stem}-{:016x}", fnv1a(text.as_bytes()))
 }
 
 /// FNV-1a, 64 bits: stable across Rust versions and platforms, unlike `DefaultHasher`.
 fn fnv1a(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |hash, &b| {
-        (hash ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
-    })
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |hash, &b| (hash ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3))
 }
 
 /// Writes `lesson` to an `.rrd` file at `path`, atomically: the recording is encoded into a
@@ -122,9 +112,7 @@ fn fnv1a(bytes: &[u8]) -> u64 {
 ///
 /// [`RecordError`] if the data cannot be encoded or the file cannot be written.
 pub fn write_rrd(lesson: &Lesson, recording_id: &str, opening: Opening, path: &Path) -> Result<(), RecordError> {
-    let (rec, storage) = RecordingStreamBuilder::new(APPLICATION_ID)
-        .recording_id(recording_id)
-        .memory()?;
+    let (rec, storage) = RecordingStreamBuilder::new(APPLICATION_ID).recording_id(recording_id).memory()?;
     blueprint::send(&rec, lesson, &format!("{recording_id}-layout"), opening)?;
     send_lesson(lesson, &rec)?;
     let messages = storage.take();
@@ -135,18 +123,7 @@ pub fn write_rrd(lesson: &Lesson, recording_id: &str, opening: Opening, path: &P
         let path = path_text.clone();
         move |source| RecordError::Io { action, path, source }
     };
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let file_name = path
-        .file_name()
-        .map_or_else(|| "recording".into(), |n| n.to_string_lossy().into_owned());
-    let temp = tempfile::Builder::new()
-        .prefix(&format!(".{file_name}."))
-        .suffix(".tmp")
-        .tempfile_in(dir)
-        .map_err(io("cannot create a file in the folder of"))?;
+    let temp = crate::atomic::temp_beside(path).map_err(io("cannot create a file in the folder of"))?;
     let mut writer = std::io::BufWriter::new(temp.as_file());
     let mut encoder = Encoder::new_eager(CrateVersion::LOCAL, EncodingOptions::PROTOBUF_COMPRESSED, &mut writer)?;
     for message in &messages {
@@ -156,8 +133,7 @@ pub fn write_rrd(lesson: &Lesson, recording_id: &str, opening: Opening, path: &P
     drop(encoder);
     writer.flush().map_err(io("cannot write"))?;
     drop(writer);
-    temp.as_file().sync_all().map_err(io("cannot write"))?;
-    temp.persist(path).map_err(|e| e.error).map_err(io("cannot replace"))?;
+    crate::atomic::commit(temp, path).map_err(io("cannot write"))?;
     Ok(())
 }
 
@@ -190,9 +166,7 @@ struct Writer<'a> {
 
 impl Writer<'_> {
     fn static_row(&self, path: impl Into<EntityPath>, archetype: &dyn AsComponents) -> Result<(), RecordError> {
-        let chunk = Chunk::builder(path)
-            .with_archetype(RowId::new(), TimePoint::default(), archetype)
-            .build()?;
+        let chunk = Chunk::builder(path).with_archetype(RowId::new(), TimePoint::default(), archetype).build()?;
         self.rec.send_chunk(chunk);
         Ok(())
     }
@@ -205,9 +179,7 @@ impl Writer<'_> {
     }
 
     fn row(&self, path: impl Into<EntityPath>, tick: u64, archetype: &dyn AsComponents) -> Result<(), RecordError> {
-        let chunk = Chunk::builder(path)
-            .with_archetype(RowId::new(), self.timepoint(tick), archetype)
-            .build()?;
+        let chunk = Chunk::builder(path).with_archetype(RowId::new(), self.timepoint(tick), archetype).build()?;
         self.rec.send_chunk(chunk);
         Ok(())
     }
@@ -260,13 +232,10 @@ impl Writer<'_> {
         self.columns(&path, &ticks, &quats, |quats| {
             // The viewer reads a transform's components together, so every row repeats the
             // translation (constant, it compresses to nothing).
-            let quats = quats
-                .iter()
-                .map(|q| rerun::Quaternion::from_xyzw(q.as_quat().to_array()));
+            let quats = quats.iter().map(|q| rerun::Quaternion::from_xyzw(q.as_quat().to_array()));
             let translations = std::iter::repeat_n(position, quats.len());
-            let transforms = Transform3D::update_fields()
-                .with_many_quaternion(quats)
-                .with_many_translation(translations);
+            let transforms =
+                Transform3D::update_fields().with_many_quaternion(quats).with_many_translation(translations);
             Ok(transforms.columns_of_unit_batches()?.collect())
         })?;
 
@@ -275,9 +244,7 @@ impl Writer<'_> {
             let color = rgb(COMPONENT_COLORS[index]);
             self.static_row(
                 series.as_str(),
-                &SeriesLines::new()
-                    .with_names([format!("{name} {component}")])
-                    .with_colors([color]),
+                &SeriesLines::new().with_names([format!("{name} {component}")]).with_colors([color]),
             )?;
             self.columns(&series, &ticks, &quats, |quats| {
                 let scalars = quats.iter().map(|q| [q.w, q.x, q.y, q.z][index]);
@@ -313,10 +280,7 @@ impl Writer<'_> {
             Tracer::Axis(axis) => rgb(BODY_AXIS_COLORS[axis]),
             Tracer::Vector => rgb(VECTOR_COLORS[vector_index.unwrap_or(0) % VECTOR_COLORS.len()]),
         });
-        let strips = path
-            .strips
-            .iter()
-            .map(|strip| strip.points.iter().copied().map(to_f32).collect::<Vec<_>>());
+        let strips = path.strips.iter().map(|strip| strip.points.iter().copied().map(to_f32).collect::<Vec<_>>());
         let lines = LineStrips3D::new(strips).with_colors(colors).with_radii([0.006]);
         self.row(format!("world/paths/{}/{}", path.owner, path.number), path.tick, &lines)
     }
@@ -348,18 +312,10 @@ pub fn narration_markdown(lesson: &Lesson, index: usize) -> String {
     if !step.frames.is_empty() || !step.vectors.is_empty() {
         out.push_str("**Values at the end of this step**\n\n");
         for frame in &step.frames {
-            out.push_str(&format!(
-                "- frame `{}`: (w, x, y, z) = {}\n",
-                frame.name,
-                quat_with(frame.value, short)
-            ));
+            out.push_str(&format!("- frame `{}`: (w, x, y, z) = {}\n", frame.name, quat_with(frame.value, short)));
         }
         for vector in &step.vectors {
-            out.push_str(&format!(
-                "- vector `{}`: (x, y, z) = {}\n",
-                vector.name,
-                vec3_with(vector.value, short)
-            ));
+            out.push_str(&format!("- vector `{}`: (x, y, z) = {}\n", vector.name, vec3_with(vector.value, short)));
         }
     }
     if !step.checks.is_empty() {

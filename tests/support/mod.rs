@@ -31,11 +31,7 @@ impl Components for f64 {
 
 /// The largest component-wise difference.
 pub fn max_difference<T: Components>(a: T, b: T) -> f64 {
-    a.components()
-        .iter()
-        .zip(b.components())
-        .map(|(x, y)| (x - y).abs())
-        .fold(0.0, f64::max)
+    a.components().iter().zip(b.components()).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
 }
 
 /// Asserts `|a − b| ≤ tolerance` in every component, printing both values and the difference.
