@@ -72,6 +72,9 @@ pub enum ErrorKind {
         /// The nearest word that would fit.
         suggestion: Option<String>,
     },
+    /// `{{` in narration without `}}`.
+    #[error("this `{{{{` has no closing `}}}}`")]
+    UnclosedPlaceholder,
     /// Parentheses or operators nested past [`crate::parser::MAX_DEPTH`].
     #[error("this expression is nested more than {limit} levels deep")]
     TooDeep {
@@ -168,6 +171,34 @@ pub enum ErrorKind {
     NotFinite(f64),
 
     // --- Values ---
+    /// A value of the wrong kind.
+    #[error("expected {expected}, found {found}")]
+    Type {
+        /// What was needed: "a quaternion".
+        expected: &'static str,
+        /// What was there: "a vector".
+        found: &'static str,
+    },
+    /// `expect a < b` where a or b is not a number or an angle.
+    #[error("`<` and `>` compare numbers or angles")]
+    NotComparable,
+    /// An axis sequence that is not one of the twelve.
+    #[error("`{0}` is not an Euler axis sequence")]
+    BadSequence(String),
+    /// `multiply v by …` with v off the XY plane.
+    #[error("`{0}` is not in the XY plane, so it is not a complex number x + y i")]
+    NotInPlane(String),
+    /// `multiply v by q` with q not complex.
+    #[error("a point of the plane is multiplied by a complex number a + b i, with no j or k part")]
+    NotComplex,
+    /// `drift … steps 0`.
+    #[error("a drift composes a whole number of rotations from 1 to {max}, found {found}")]
+    DriftSteps {
+        /// The limit.
+        max: u64,
+        /// What was given.
+        found: f64,
+    },
     /// A tuple of the wrong length.
     #[error("{what} needs {expected} numbers, found {found}")]
     TupleLength {
@@ -209,6 +240,16 @@ pub enum ErrorKind {
     BadTolerance(f64),
 
     // --- Checks ---
+    /// An `expect a < b` or `expect a > b` that does not hold.
+    #[error("expectation failed: {left} {sign} {right} does not hold")]
+    InequalityFailed {
+        /// The left value, formatted.
+        left: String,
+        /// `<` or `>`.
+        sign: &'static str,
+        /// The right value, formatted.
+        right: String,
+    },
     /// An `expect` that does not hold.
     #[error("expectation failed: `{name}` differs from the expected value by {}", crate::format::magnitude(*.max_difference))]
     ExpectFailed {
@@ -243,6 +284,14 @@ impl ErrorKind {
             Self::UnknownEscape(_) => "use `\\\"`, `\\\\`, `\\n` or `\\t`".into(),
             Self::BadNumber(_) => "not a number".into(),
             Self::UnknownStatement { .. } => "not a statement".into(),
+            Self::UnclosedPlaceholder => "opened here".into(),
+            Self::Type { expected, .. } => format!("expected {expected}"),
+            Self::NotComparable => "not numbers".into(),
+            Self::BadSequence(_) => "not a sequence".into(),
+            Self::NotInPlane(_) => "has a z component".into(),
+            Self::NotComplex => "has a j or k part".into(),
+            Self::DriftSteps { .. } => "not a number of steps".into(),
+            Self::InequalityFailed { .. } => "does not hold".into(),
             Self::Expected { expected, .. } => format!("expected {expected}"),
             Self::TooDeep { .. } => "too deep".into(),
             Self::UnknownName { wanted, .. } => format!("no {wanted} has this name"),
@@ -285,6 +334,11 @@ impl ErrorKind {
             | Self::UnknownName { suggestion, .. }
             | Self::UnknownFunction { suggestion, .. }
             | Self::UnknownConstant { suggestion, .. } => did_you_mean(suggestion),
+            Self::Type { expected: "a quaternion (w, x, y, z)", found: "a vector" } => {
+                Some("three numbers make a vector (x, y, z); a quaternion has four, scalar first: (w, x, y, z)".into())
+            }
+            Self::BadSequence(_) => Some(format!("use one of {}", crate::math::euler::SEQUENCES.join(", "))),
+            Self::UnclosedPlaceholder => Some("a value in narration is written `{{ expression }}`".into()),
             Self::AngleWithoutUnit => Some("write the unit after the number: `90deg`, `-45deg` or `pi/2 rad`".into()),
             Self::NotUnit { .. } => Some("divide by the norm, or write exact values such as `sqrt(2)/2`".into()),
             Self::LocalAxisOfVector(_) => {

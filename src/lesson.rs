@@ -9,6 +9,8 @@
 
 use glam::{DQuat, DVec3};
 
+use crate::value::Value;
+
 /// A lesson, evaluated.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Lesson {
@@ -24,6 +26,8 @@ pub struct Lesson {
     pub vectors: Vec<VectorTrack>,
     /// The paths traced by moving axis tips and vector tips.
     pub paths: Vec<Path>,
+    /// Quantities plotted over time: angular speeds, norms, drift errors.
+    pub plots: Vec<PlotTrack>,
     /// How many ticks the lesson lasts: ticks are `0..ticks`.
     pub ticks: u64,
 }
@@ -56,8 +60,11 @@ pub struct Step {
     pub first_tick: u64,
     /// Every frame defined by the end of the step, with its orientation then.
     pub frames: Vec<Named<DQuat>>,
-    /// Every vector defined by the end of the step, with its value then.
+    /// Every vector defined by the end of the step, with its value then (in its frame's
+    /// coordinates, for a vector given `in` a frame).
     pub vectors: Vec<Named<DVec3>>,
+    /// Every `let` and `symbol` defined by the end of the step.
+    pub lets: Vec<Named<Value>>,
     /// The step's `expect` statements, all of which held.
     pub checks: Vec<Check>,
 }
@@ -107,10 +114,23 @@ pub struct FrameTrack {
 pub struct VectorTrack {
     /// Its name.
     pub name: String,
+    /// The frame whose coordinates its values are in, and which carries it; `None` for the world.
+    pub frame: Option<String>,
     /// Where its arrow starts.
     pub origin: DVec3,
     /// Its value over time, from its definition on; only the ticks at which it is set.
     pub samples: Vec<Sample<DVec3>>,
+}
+
+/// A quantity over time, for a plot.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlotTrack {
+    /// Where it is plotted, below `/plots`: `speed/body`, `drift/spin/quaternion norm error`.
+    pub path: String,
+    /// Its name in the plot's legend.
+    pub label: String,
+    /// Its values, at the ticks they were computed for.
+    pub samples: Vec<Sample<f64>>,
 }
 
 /// The curves traced by one motion: the tips of a frame's three axes, or of a vector.
@@ -164,6 +184,10 @@ impl Lesson {
             samples.retain(|s| s.tick < end);
         }
         self.paths.retain(|p| p.tick < end);
+        for plot in &mut self.plots {
+            plot.samples.retain(|s| s.tick < end);
+        }
+        self.plots.retain(|p| !p.samples.is_empty());
         self
     }
 }

@@ -42,6 +42,10 @@ pub enum TokenKind {
     Slash,
     /// `^`
     Caret,
+    /// `<`
+    Less,
+    /// `>`
+    Greater,
     /// The end of a line.
     Newline,
     /// Text that could not be read; an [`Error`] was reported for it already.
@@ -67,6 +71,8 @@ impl TokenKind {
             Self::Star => "`*`".into(),
             Self::Slash => "`/`".into(),
             Self::Caret => "`^`".into(),
+            Self::Less => "`<`".into(),
+            Self::Greater => "`>`".into(),
             Self::Newline | Self::Eof => "the end of the line".into(),
             Self::Invalid => "unreadable text".into(),
         }
@@ -78,15 +84,23 @@ impl TokenKind {
 /// reported at once.
 #[must_use]
 pub fn lex(source: &Source) -> (Vec<Token>, Vec<Error>) {
-    let mut lexer = Lexer { text: source.text(), pos: 0, tokens: Vec::new(), errors: Vec::new() };
-    for &span in source.invalid_utf8() {
-        lexer.errors.push(Error::new(span, ErrorKind::NotUtf8));
-    }
+    let (tokens, mut errors) = lex_range(source.text(), 0, source.text().len());
+    let mut all: Vec<Error> = source.invalid_utf8().iter().map(|&span| Error::new(span, ErrorKind::NotUtf8)).collect();
+    all.append(&mut errors);
+    (tokens, all)
+}
+
+/// Splits the bytes `start..end` of `text` into tokens, with spans into the whole `text`: for
+/// the expressions inside a narration's `{{ … }}`.
+#[must_use]
+pub fn lex_range(text: &str, start: usize, end: usize) -> (Vec<Token>, Vec<Error>) {
+    let mut lexer = Lexer { text: &text[..end], pos: start, tokens: Vec::new(), errors: Vec::new() };
     lexer.run();
     (lexer.tokens, lexer.errors)
 }
 
 struct Lexer<'a> {
+    /// The text up to the end of the range being read.
     text: &'a str,
     pos: usize,
     tokens: Vec<Token>,
@@ -126,6 +140,8 @@ impl Lexer<'_> {
                 '*' | '·' | '×' => TokenKind::Star,
                 '/' => TokenKind::Slash,
                 '^' => TokenKind::Caret,
+                '<' => TokenKind::Less,
+                '>' => TokenKind::Greater,
                 '°' => TokenKind::Word("°".into()),
                 '"' => self.string(start),
                 c if c.is_ascii_digit() || (c == '.' && self.peek().is_some_and(|d| d.is_ascii_digit())) => {

@@ -5,7 +5,8 @@
 //! 1. [`source`]: a lesson file's text, and positions in it;
 //! 2. [`lexer`] and [`parser`]: text → the syntax tree of [`ast`], every part with its span;
 //! 3. [`evaluator`]: the tree → an evaluated [`lesson::Lesson`], plain data: steps, frames,
-//!    vectors, traced paths, narration, checks; the rotation math lives in [`math`];
+//!    vectors, traced paths, plots, narration, checks; the rotation math lives in [`math`],
+//!    values and their arithmetic in [`value`], symbolic products in [`symbolic`];
 //! 4. outputs that read that data: [`recording`] (a Rerun `.rrd`), [`values`] (text and JSON),
 //!    [`snapshot`] (values kept beside each lesson, compared).
 //!
@@ -26,6 +27,8 @@ pub mod recording;
 pub mod snapshot;
 pub mod source;
 pub mod suggestion;
+pub mod symbolic;
+pub mod value;
 pub mod values;
 
 use diagnostic::LessonErrors;

@@ -3,34 +3,64 @@
 //! One statement a line. A line that cannot be parsed gets one error and is skipped, and parsing
 //! goes on with the next line, so a teacher sees every mistake of a file at once.
 
-use crate::ast::{Axis, BinaryOp, Expr, ExprKind, Name, Script, Space, Statement, StatementKind, Text, Unit, Value};
+use crate::ast::{
+    BinaryOp, EulerOrder, Expr, ExprKind, Method, Name, Narration, Plotted, Relation, Rotation, Script, Space,
+    Statement, StatementKind, Text, Unit,
+};
 use crate::error::{Error, ErrorKind};
-use crate::lexer::{Token, TokenKind, lex};
+use crate::lexer::{Token, TokenKind, lex, lex_range};
 use crate::source::{Source, Span};
 use crate::suggestion::suggest;
 
 /// The words a statement starts with.
-pub const STATEMENTS: [&str; 9] = ["lesson", "say", "step", "frame", "vector", "rotate", "map", "slerp", "expect"];
+pub const STATEMENTS: [&str; 17] = [
+    "lesson",
+    "say",
+    "step",
+    "frame",
+    "vector",
+    "let",
+    "symbol",
+    "rotate",
+    "multiply",
+    "map",
+    "euler",
+    "slerp",
+    "interpolate",
+    "plot",
+    "expand",
+    "drift",
+    "expect",
+];
+
+/// Words that end an expression: they belong to the statement around it, so `q frames 30` is not
+/// read as a product of `q` and `frames`.
+pub const KEYWORDS: [&str; 21] = [
+    "at",
+    "in",
+    "as",
+    "by",
+    "to",
+    "frames",
+    "right",
+    "within",
+    "up",
+    "long",
+    "components",
+    "every",
+    "steps",
+    "about",
+    "global",
+    "local",
+    "deg",
+    "rad",
+    "°",
+    "degrees",
+    "radians",
+];
 
 /// How deeply expressions may nest; deeper is an error rather than a stack overflow.
 pub const MAX_DEPTH: usize = 64;
-
-/// The functions an expression may call, with their number of arguments.
-pub const FUNCTIONS: [(&str, usize); 10] = [
-    ("sqrt", 1),
-    ("sin", 1),
-    ("cos", 1),
-    ("tan", 1),
-    ("asin", 1),
-    ("acos", 1),
-    ("atan", 1),
-    ("atan2", 2),
-    ("abs", 1),
-    ("exp", 1),
-];
-
-/// The named constants.
-pub const CONSTANTS: [(&str, f64); 2] = [("pi", std::f64::consts::PI), ("tau", std::f64::consts::TAU)];
 
 type Result<T> = std::result::Result<T, Error>;
 
@@ -38,20 +68,21 @@ type Result<T> = std::result::Result<T, Error>;
 #[must_use]
 pub fn parse(source: &Source) -> (Script, Vec<Error>) {
     let (tokens, mut errors) = lex(source);
-    let mut parser = Parser { tokens, pos: 0, errors: Vec::new() };
+    let mut parser = Parser { source, tokens, pos: 0, errors: Vec::new() };
     let script = parser.script();
     errors.append(&mut parser.errors);
     errors.sort_by_key(|error| error.span.start);
     (script, errors)
 }
 
-struct Parser {
+struct Parser<'a> {
+    source: &'a Source,
     tokens: Vec<Token>,
     pos: usize,
     errors: Vec<Error>,
 }
 
-impl Parser {
+impl Parser<'_> {
     fn peek(&self) -> &Token {
         &self.tokens[self.pos]
     }
@@ -79,8 +110,11 @@ impl Parser {
         }
     }
 
-    /// An error at the next token, unless it is [`TokenKind::Invalid`]: that was reported
-    /// when it was read.
+    fn at_end_of_line(&self) -> bool {
+        matches!(self.peek_kind(), TokenKind::Newline | TokenKind::Eof)
+    }
+
+    /// An error at the next token.
     fn expected(&self, expected: impl Into<String>, candidates: &[&str]) -> Error {
         let token = self.peek();
         let suggestion = match &token.kind {
@@ -104,6 +138,8 @@ impl Parser {
                 _ => match self.statement() {
                     Ok(statement) => statements.push(statement),
                     Err(error) => {
+                        // Text the lexer could not read was reported already; a grammar error
+                        // on its line would only repeat that.
                         if !self.line_has_invalid_token() {
                             self.errors.push(error);
                         }
@@ -115,8 +151,6 @@ impl Parser {
         Script { statements }
     }
 
-    /// Whether the current line holds text the lexer could not read (and reported already);
-    /// a grammar error on such a line would only repeat that.
     fn line_has_invalid_token(&self) -> bool {
         let start = self.tokens[..self.pos].iter().rposition(|t| t.kind == TokenKind::Newline).map_or(0, |i| i + 1);
         self.tokens[start..]
@@ -126,7 +160,7 @@ impl Parser {
     }
 
     fn skip_line(&mut self) {
-        while !matches!(self.peek_kind(), TokenKind::Newline | TokenKind::Eof) {
+        while !self.at_end_of_line() {
             self.advance();
         }
     }
@@ -139,13 +173,27 @@ impl Parser {
         let keyword_span = self.advance().span;
         let kind = match word.as_str() {
             "lesson" => StatementKind::Lesson(self.text()?),
-            "say" => StatementKind::Say(self.text()?),
+            "say" => StatementKind::Say(self.narration()?),
             "step" => StatementKind::Step(self.text()?),
             "frame" => self.frame()?,
             "vector" => self.vector()?,
+            "let" => {
+                let (name, value) = self.definition("the value")?;
+                StatementKind::Let { name, value }
+            }
+            "symbol" => {
+                let (name, value) = self.definition("the symbol")?;
+                StatementKind::Symbol { name, value }
+            }
             "rotate" => self.rotate()?,
+            "multiply" => self.multiply()?,
             "map" => self.map()?,
-            "slerp" => self.slerp()?,
+            "euler" => self.euler()?,
+            "slerp" => self.interpolate(Some(Method::Slerp))?,
+            "interpolate" => self.interpolate(None)?,
+            "plot" => self.plot()?,
+            "expand" => self.expand()?,
+            "drift" => self.drift()?,
             "expect" => self.expect()?,
             _ => {
                 let suggestion = suggest(&word, STATEMENTS);
@@ -153,20 +201,10 @@ impl Parser {
             }
         };
         let span = Span::new(start, self.previous_end());
-        if !matches!(self.peek_kind(), TokenKind::Newline | TokenKind::Eof) {
-            return Err(self.expected("the end of the line", &self.options_after(&kind)));
+        if !self.at_end_of_line() {
+            return Err(self.expected("the end of the line", options_after(&kind)));
         }
         Ok(Statement { span, kind })
-    }
-
-    /// The optional words that may still follow a statement, for suggestions.
-    fn options_after(&self, kind: &StatementKind) -> Vec<&'static str> {
-        match kind {
-            StatementKind::Rotate { .. } | StatementKind::Slerp { .. } => vec!["frames", "right"],
-            StatementKind::Expect { .. } => vec!["within", "up"],
-            StatementKind::Frame { .. } | StatementKind::Vector { .. } => vec!["at"],
-            _ => Vec::new(),
-        }
     }
 
     fn text(&mut self) -> Result<Text> {
@@ -174,6 +212,46 @@ impl Parser {
             TokenKind::Str(text) => Ok(Text { text, span: self.advance().span }),
             _ => Err(self.expected("a string in double quotes", &[])),
         }
+    }
+
+    /// A string whose `{{ expression }}` placeholders are parsed as expressions.
+    fn narration(&mut self) -> Result<Narration> {
+        let Text { text, span } = self.text()?;
+        let raw = self.source.slice(span);
+        let mut values = Vec::new();
+        let mut rest = 0;
+        while let Some(open) = raw[rest..].find("{{") {
+            let inner_start = rest + open + 2;
+            let Some(close) = raw[inner_start..].find("}}") else {
+                let at = span.start + rest + open;
+                return Err(Error::new(Span::new(at, at + 2), ErrorKind::UnclosedPlaceholder));
+            };
+            let inner_end = inner_start + close;
+            values.push(self.placeholder(span.start + inner_start, span.start + inner_end)?);
+            rest = inner_end + 2;
+        }
+        let pieces = split_placeholders(&text);
+        if pieces.len() != values.len() + 1 {
+            // Escapes inside a placeholder made the written and the read text disagree.
+            return Err(Error::new(span, ErrorKind::UnclosedPlaceholder));
+        }
+        Ok(Narration { pieces, values, span })
+    }
+
+    fn placeholder(&mut self, start: usize, end: usize) -> Result<Expr> {
+        let (tokens, errors) = lex_range(self.source.text(), start, end);
+        if let Some(error) = errors.into_iter().next() {
+            return Err(error);
+        }
+        let mut inner = Parser { source: self.source, tokens, pos: 0, errors: Vec::new() };
+        if inner.at_end_of_line() {
+            return Err(inner.expected("an expression", &[]));
+        }
+        let expr = inner.expr_with_unit(0)?;
+        if !inner.at_end_of_line() {
+            return Err(inner.expected("`}}`", &[]));
+        }
+        Ok(expr)
     }
 
     fn name(&mut self, what: &str) -> Result<Name> {
@@ -210,51 +288,73 @@ impl Parser {
         found
     }
 
+    fn equals(&mut self, what: &str) -> Result<()> {
+        if self.eat_kind(&TokenKind::Equals) { Ok(()) } else { Err(self.expected(format!("`=` and {what}"), &[])) }
+    }
+
+    /// `NAME = EXPR`
+    fn definition(&mut self, what: &str) -> Result<(Name, Expr)> {
+        let name = self.name(what)?;
+        self.equals("its value")?;
+        Ok((name, self.expr_with_unit(0)?))
+    }
+
     fn frame(&mut self) -> Result<StatementKind> {
         let name = self.name("the new frame")?;
-        let value =
-            if self.eat_kind(&TokenKind::Equals) { Some(self.value("a quaternion (w, x, y, z)")?) } else { None };
-        let at = self.at()?;
+        let value = if self.eat_kind(&TokenKind::Equals) { Some(self.expr_with_unit(0)?) } else { None };
+        let at = if self.eat("at") { Some(self.expr_with_unit(0)?) } else { None };
         Ok(StatementKind::Frame { name, value, at })
     }
 
     fn vector(&mut self) -> Result<StatementKind> {
         let name = self.name("the new vector")?;
-        if !self.eat_kind(&TokenKind::Equals) {
-            return Err(self.expected("`=` and the vector's value", &[]));
-        }
-        let value = self.value("a vector (x, y, z)")?;
-        let at = self.at()?;
-        Ok(StatementKind::Vector { name, value, at })
-    }
-
-    fn at(&mut self) -> Result<Option<Value>> {
-        if !self.eat("at") {
-            return Ok(None);
-        }
-        let (items, span) = self.tuple()?;
-        Ok(Some(Value::Tuple(items, span)))
-    }
-
-    fn rotate(&mut self) -> Result<StatementKind> {
-        let target = self.name("the frame or vector to rotate")?;
-        let mut space = match self.keyword(&["global", "local"])? {
-            "global" => Space::Global,
-            _ => Space::Local,
-        };
-        let axis = self.axis()?;
-        let angle = self.expr_with_unit(0)?;
-        let mut frames = None;
+        self.equals("the vector's value")?;
+        let value = self.expr_with_unit(0)?;
+        let (mut frame, mut at) = (None, None);
         loop {
-            if space == Space::Local && self.eat("right") {
-                space = Space::LocalRight;
-            } else if frames.is_none() && self.eat("frames") {
-                frames = Some(self.expr_with_unit(0)?);
+            if frame.is_none() && self.eat("in") {
+                frame = Some(self.name("the frame whose coordinates these are")?);
+            } else if at.is_none() && self.eat("at") {
+                at = Some(self.expr_with_unit(0)?);
             } else {
                 break;
             }
         }
-        Ok(StatementKind::Rotate { target, space, axis, angle, frames })
+        Ok(StatementKind::Vector { name, value, frame, at })
+    }
+
+    fn frames_option(&mut self) -> Result<Option<Expr>> {
+        Ok(if self.eat("frames") { Some(self.expr_with_unit(0)?) } else { None })
+    }
+
+    fn rotate(&mut self) -> Result<StatementKind> {
+        let target = self.name("the frame or vector to rotate")?;
+        let how = match self.keyword(&["global", "local", "by"])? {
+            "by" => {
+                let quaternion = self.expr_with_unit(0)?;
+                Rotation::By { quaternion, right: self.eat("right") }
+            }
+            space => {
+                let axis = self.axis()?;
+                let angle = self.expr_with_unit(0)?;
+                let space = match space {
+                    "global" => Space::Global,
+                    _ if self.eat("right") => Space::LocalRight,
+                    _ => Space::Local,
+                };
+                Rotation::Axis { space, axis, angle }
+            }
+        };
+        let frames = self.frames_option()?;
+        Ok(StatementKind::Rotate { target, how, frames })
+    }
+
+    fn multiply(&mut self) -> Result<StatementKind> {
+        let target = self.name("the vector to multiply")?;
+        self.keyword(&["by"])?;
+        let by = self.expr_with_unit(0)?;
+        let frames = self.frames_option()?;
+        Ok(StatementKind::Multiply { target, by, frames })
     }
 
     fn map(&mut self) -> Result<StatementKind> {
@@ -266,22 +366,94 @@ impl Parser {
         Ok(StatementKind::Map { frame, axis, name })
     }
 
-    fn slerp(&mut self) -> Result<StatementKind> {
+    fn euler(&mut self) -> Result<StatementKind> {
+        let frame = self.name("the frame to turn")?;
+        let order = match self.keyword(&["extrinsic", "intrinsic"])? {
+            "extrinsic" => EulerOrder::Extrinsic,
+            _ => EulerOrder::Intrinsic,
+        };
+        let sequence = self.name("an axis sequence such as `xyz` or `zxz`")?;
+        let angles = self.atom(0)?;
+        let frames = self.frames_option()?;
+        Ok(StatementKind::Euler { frame, order, sequence, angles, frames })
+    }
+
+    fn interpolate(&mut self, method: Option<Method>) -> Result<StatementKind> {
         let frame = self.name("the frame to move")?;
         self.keyword(&["to"])?;
         let target = self.name("the frame to move to")?;
-        let frames = if self.eat("frames") { Some(self.expr_with_unit(0)?) } else { None };
-        Ok(StatementKind::Slerp { frame, target, frames })
+        let method = match method {
+            Some(method) => method,
+            None => {
+                self.keyword(&["by"])?;
+                match self.keyword(&["slerp", "nlerp", "lerp", "euler"])? {
+                    "slerp" => Method::Slerp,
+                    "nlerp" => Method::Nlerp,
+                    "lerp" => Method::Lerp,
+                    _ => Method::Euler(self.name("an axis sequence such as `xyz`")?),
+                }
+            }
+        };
+        let (mut long, mut frames) = (false, None);
+        loop {
+            if !long && self.eat("long") {
+                long = true;
+            } else if frames.is_none() && self.eat("frames") {
+                frames = Some(self.expr_with_unit(0)?);
+            } else {
+                break;
+            }
+        }
+        Ok(StatementKind::Interpolate { frame, target, method, long, frames })
+    }
+
+    fn plot(&mut self) -> Result<StatementKind> {
+        let frame = self.name("the frame to plot")?;
+        let quantity = match self.keyword(&["speed", "norm"])? {
+            "speed" => Plotted::Speed,
+            _ => Plotted::Norm,
+        };
+        Ok(StatementKind::Plot { frame, quantity })
+    }
+
+    fn expand(&mut self) -> Result<StatementKind> {
+        let expr = self.expr_with_unit(0)?;
+        let (mut components, mut name) = (false, None);
+        loop {
+            if !components && self.eat("components") {
+                components = true;
+            } else if name.is_none() && self.eat("as") {
+                name = Some(self.name("the result")?);
+            } else {
+                break;
+            }
+        }
+        Ok(StatementKind::Expand { expr, components, name })
+    }
+
+    fn drift(&mut self) -> Result<StatementKind> {
+        let name = self.name("the frame that shows the drift")?;
+        self.keyword(&["about"])?;
+        let axis = self.axis()?;
+        self.keyword(&["by"])?;
+        let angle = self.expr_with_unit(0)?;
+        self.keyword(&["steps"])?;
+        let steps = self.expr_with_unit(0)?;
+        let every = if self.eat("every") { Some(self.expr_with_unit(0)?) } else { None };
+        Ok(StatementKind::Drift { name, axis, angle, steps, every })
     }
 
     fn expect(&mut self) -> Result<StatementKind> {
-        let name = self.name("the frame or vector to check")?;
-        if !self.eat_kind(&TokenKind::Equals) {
-            return Err(self.expected("`=` and the expected value", &[]));
-        }
-        let value = self.value("the expected value")?;
-        let mut tolerance = None;
-        let mut up_to_sign = false;
+        let left = self.expr_with_unit(0)?;
+        let relation = match self.peek_kind() {
+            TokenKind::Equals => Relation::Equal,
+            TokenKind::Less => Relation::Less,
+            TokenKind::Greater => Relation::Greater,
+            _ => return Err(self.expected("`=`, `<` or `>`", &[])),
+        };
+        self.advance();
+        let right = self.expr_with_unit(0)?;
+        let (mut tolerance, mut up_to_sign) = (None, false);
         loop {
             if tolerance.is_none() && self.eat("within") {
                 tolerance = Some(self.expr_with_unit(0)?);
@@ -293,51 +465,14 @@ impl Parser {
                 break;
             }
         }
-        Ok(StatementKind::Expect { name, value, tolerance, up_to_sign })
+        Ok(StatementKind::Expect { left, relation, right, tolerance, up_to_sign })
     }
 
-    fn value(&mut self, what: &str) -> Result<Value> {
+    /// An axis: `x`, `y`, `z`, `(ax, ay, az)`, a vector's name, or any expression in parentheses.
+    /// Only an atom, so that `rotate body global v -45deg` is not read as `v - 45deg`.
+    fn axis(&mut self) -> Result<Expr> {
         match self.peek_kind() {
-            TokenKind::LParen => {
-                let (items, span) = self.tuple()?;
-                Ok(Value::Tuple(items, span))
-            }
-            TokenKind::Word(_) => Ok(Value::Named(self.name(what)?)),
-            _ => Err(self.expected(format!("{what}, or a name"), &[])),
-        }
-    }
-
-    /// `( expr, expr, … )`
-    fn tuple(&mut self) -> Result<(Vec<Expr>, Span)> {
-        let open = self.peek().span;
-        if !self.eat_kind(&TokenKind::LParen) {
-            return Err(self.expected("`(`", &[]));
-        }
-        let mut items = vec![self.expr_with_unit(1)?];
-        while self.eat_kind(&TokenKind::Comma) {
-            items.push(self.expr_with_unit(1)?);
-        }
-        if !self.eat_kind(&TokenKind::RParen) {
-            return Err(self.expected("`,` or `)`", &[]));
-        }
-        Ok((items, open.to(Span::new(open.start, self.previous_end()))))
-    }
-
-    fn axis(&mut self) -> Result<Axis> {
-        match self.peek_kind().clone() {
-            TokenKind::Word(word) => {
-                let span = self.advance().span;
-                Ok(match word.as_str() {
-                    "x" => Axis::Basis(0, span),
-                    "y" => Axis::Basis(1, span),
-                    "z" => Axis::Basis(2, span),
-                    _ => Axis::Named(Name { text: word, span }),
-                })
-            }
-            TokenKind::LParen => {
-                let (items, span) = self.tuple()?;
-                Ok(Axis::Tuple(items, span))
-            }
+            TokenKind::Word(_) | TokenKind::LParen => self.atom(0),
             _ => Err(self.expected("an axis: `x`, `y`, `z`, `(ax, ay, az)` or a vector's name", &[])),
         }
     }
@@ -383,18 +518,32 @@ impl Parser {
         }
     }
 
-    /// `unary (('*' | '/') unary)*`
+    /// `unary (('*' | '/') unary | unary)*`: two factors side by side multiply, `b i`.
     fn term(&mut self, depth: usize) -> Result<Expr> {
         let mut left = self.unary(depth)?;
         loop {
             let op = match self.peek_kind() {
                 TokenKind::Star => BinaryOp::Mul,
                 TokenKind::Slash => BinaryOp::Div,
+                _ if self.starts_factor() && juxtaposable(&left) => {
+                    let right = self.power(depth)?;
+                    left = binary(BinaryOp::Mul, left, right);
+                    continue;
+                }
                 _ => return Ok(left),
             };
             self.advance();
             let right = self.unary(depth)?;
             left = binary(op, left, right);
+        }
+    }
+
+    /// Whether the next token starts a factor written next to the previous one.
+    fn starts_factor(&self) -> bool {
+        match self.peek_kind() {
+            TokenKind::LParen | TokenKind::Number(_) => true,
+            TokenKind::Word(word) => !KEYWORDS.contains(&word.as_str()),
+            _ => false,
         }
     }
 
@@ -428,7 +577,8 @@ impl Parser {
         Ok(base)
     }
 
-    /// A number (with a unit written against it, `90deg`), a constant, a call or `( … )`.
+    /// A number (with a unit written against it, `90deg`), a name, a call `f(…)` (the
+    /// parenthesis against the name), `( … )` or a tuple `(a, b, …)`.
     fn atom(&mut self, depth: usize) -> Result<Expr> {
         let token = self.peek().clone();
         match token.kind {
@@ -441,46 +591,90 @@ impl Parser {
                 }
                 if touching && let TokenKind::Word(word) = self.peek_kind() {
                     let suggestion = suggest(word, ["deg", "rad"]);
-                    return Err(Error::new(
-                        self.peek().span,
-                        ErrorKind::Expected {
-                            expected: "`deg` or `rad`".into(),
-                            found: format!("`{word}`"),
-                            suggestion,
-                        },
-                    ));
+                    let found = format!("`{word}`");
+                    let expected = "`deg` or `rad`".into();
+                    return Err(Error::new(self.peek().span, ErrorKind::Expected { expected, found, suggestion }));
                 }
                 Ok(number)
             }
             TokenKind::Word(word) => {
                 self.advance();
                 let name = Name { text: word, span: token.span };
-                if self.eat_kind(&TokenKind::LParen) {
+                let touching = self.peek().span.start == token.span.end;
+                if touching && self.peek_kind() == &TokenKind::LParen {
+                    self.advance();
                     let depth = self.deeper(depth)?;
-                    let mut args = vec![self.expr_with_unit(depth)?];
-                    while self.eat_kind(&TokenKind::Comma) {
-                        args.push(self.expr_with_unit(depth)?);
-                    }
-                    if !self.eat_kind(&TokenKind::RParen) {
-                        return Err(self.expected("`,` or `)`", &[]));
-                    }
+                    let args = self.list(depth)?;
                     let span = token.span.to(Span::new(token.span.start, self.previous_end()));
                     return Ok(Expr { span, kind: ExprKind::Call(name, args) });
                 }
-                Ok(Expr { span: token.span, kind: ExprKind::Constant(name) })
+                Ok(Expr { span: token.span, kind: ExprKind::Name(name) })
             }
             TokenKind::LParen => {
                 self.advance();
                 let depth = self.deeper(depth)?;
-                let inner = self.expr_with_unit(depth)?;
-                if !self.eat_kind(&TokenKind::RParen) {
-                    return Err(self.expected("`)`", &[]));
-                }
+                let mut items = self.list(depth)?;
                 let span = token.span.to(Span::new(token.span.start, self.previous_end()));
-                Ok(Expr { span, kind: inner.kind })
+                if items.len() == 1 {
+                    let inner = items.pop().expect("one item");
+                    return Ok(Expr { span, kind: inner.kind });
+                }
+                Ok(Expr { span, kind: ExprKind::Tuple(items) })
             }
-            _ => Err(self.expected("a number", &[])),
+            _ => Err(self.expected("a number, a name or `(`", &[])),
         }
+    }
+
+    /// `expr, expr, … )`, after the opening parenthesis.
+    fn list(&mut self, depth: usize) -> Result<Vec<Expr>> {
+        let mut items = vec![self.expr_with_unit(depth)?];
+        while self.eat_kind(&TokenKind::Comma) {
+            items.push(self.expr_with_unit(depth)?);
+        }
+        if !self.eat_kind(&TokenKind::RParen) {
+            return Err(self.expected("`,` or `)`", &[]));
+        }
+        Ok(items)
+    }
+}
+
+/// The optional words that may still follow a statement, for suggestions.
+fn options_after(kind: &StatementKind) -> &'static [&'static str] {
+    match kind {
+        StatementKind::Rotate { .. } => &["frames", "right"],
+        StatementKind::Multiply { .. } | StatementKind::Euler { .. } => &["frames"],
+        StatementKind::Interpolate { .. } => &["frames", "long"],
+        StatementKind::Expect { .. } => &["within", "up"],
+        StatementKind::Frame { .. } => &["at"],
+        StatementKind::Vector { .. } => &["at", "in"],
+        StatementKind::Expand { .. } => &["components", "as"],
+        StatementKind::Drift { .. } => &["every"],
+        _ => &[],
+    }
+}
+
+/// The text around the `{{ … }}` placeholders.
+fn split_placeholders(text: &str) -> Vec<String> {
+    let mut pieces = Vec::new();
+    let mut rest = text;
+    while let Some(open) = rest.find("{{") {
+        pieces.push(rest[..open].to_owned());
+        match rest[open..].find("}}") {
+            Some(close) => rest = &rest[open + close + 2..],
+            None => return pieces,
+        }
+    }
+    pieces.push(rest.to_owned());
+    pieces
+}
+
+/// Whether a factor may follow `left` with nothing between: not after a tuple or an angle with
+/// its unit, so that `90deg frame 30` and `(1, 0, 0) withn 1e-9` are the typos they look like.
+fn juxtaposable(left: &Expr) -> bool {
+    match &left.kind {
+        ExprKind::Binary(BinaryOp::Mul, _, right) => juxtaposable(right),
+        ExprKind::Tuple(_) | ExprKind::Unit(..) => false,
+        _ => true,
     }
 }
 
@@ -494,7 +688,7 @@ fn one_of(words: &[&str]) -> String {
     match quoted.as_slice() {
         [] => String::new(),
         [one] => one.clone(),
-        [init @ .., last] if init.len() == 1 => format!("{} or {last}", init[0]),
+        [first, second] => format!("{first} or {second}"),
         [init @ .., last] => format!("one of {} or {last}", init.join(", ")),
     }
 }
@@ -514,7 +708,7 @@ mod tests {
     }
 
     #[test]
-    fn every_form_of_the_issue_parses() {
+    fn every_form_of_the_worked_example_issue_parses() {
         let text = r#"
 lesson "Global X, then the new local Y, then the new local Z"
 say "Markdown narration for the current step."
@@ -541,17 +735,44 @@ vector u = (cos(45deg), 0, 0)
 "#;
         let statements = parse_ok(text);
         assert_eq!(statements.len(), 20);
-        assert!(matches!(&statements[9], StatementKind::Rotate { space: Space::LocalRight, .. }));
+        assert!(matches!(
+            &statements[9],
+            StatementKind::Rotate { how: Rotation::Axis { space: Space::LocalRight, .. }, .. }
+        ));
         assert!(matches!(&statements[15], StatementKind::Expect { up_to_sign: true, .. }));
+        // `v -45deg` is the axis v and the angle -45°, not a difference.
+        let StatementKind::Rotate { how: Rotation::Axis { axis, angle, .. }, .. } = &statements[17] else { panic!() };
+        assert!(matches!(&axis.kind, ExprKind::Name(n) if n.text == "v"));
+        assert!(matches!(angle.kind, ExprKind::Negate(_)));
     }
 
     #[test]
     fn units_bind_to_a_touching_number_or_to_the_whole_expression() {
         let statements = parse_ok("rotate b global x pi/2 rad\nrotate b global x 1 + 45deg");
-        let StatementKind::Rotate { angle, .. } = &statements[0] else { panic!() };
+        let StatementKind::Rotate { how: Rotation::Axis { angle, .. }, .. } = &statements[0] else { panic!() };
         assert!(matches!(angle.kind, ExprKind::Unit(_, Unit::Radians)));
-        let StatementKind::Rotate { angle, .. } = &statements[1] else { panic!() };
+        let StatementKind::Rotate { how: Rotation::Axis { angle, .. }, .. } = &statements[1] else { panic!() };
         assert!(matches!(angle.kind, ExprKind::Binary(BinaryOp::Add, _, _)));
+    }
+
+    #[test]
+    fn factors_side_by_side_multiply_but_keywords_end_an_expression() {
+        let statements = parse_ok("let p = (a + b i) j\nrotate v by q(x, 90deg) frames 30\nlet c = f (1)");
+        let StatementKind::Let { value, .. } = &statements[0] else { panic!() };
+        assert!(matches!(value.kind, ExprKind::Binary(BinaryOp::Mul, _, _)));
+        assert!(matches!(&statements[1], StatementKind::Rotate { how: Rotation::By { .. }, frames: Some(_), .. }));
+        // A parenthesis apart from a name multiplies; against it, it calls.
+        let StatementKind::Let { value, .. } = &statements[2] else { panic!() };
+        assert!(matches!(value.kind, ExprKind::Binary(BinaryOp::Mul, _, _)));
+    }
+
+    #[test]
+    fn narration_placeholders_are_expressions() {
+        let statements = parse_ok("say \"q is {{ q(x, 90deg) }} and {{1/2}}.\"");
+        let StatementKind::Say(narration) = &statements[0] else { panic!() };
+        assert_eq!(narration.pieces, ["q is ", " and ", "."]);
+        assert_eq!(narration.values.len(), 2);
+        assert_eq!(errors("say \"open {{ 1 \""), [ErrorKind::UnclosedPlaceholder]);
     }
 
     #[test]

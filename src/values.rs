@@ -13,6 +13,7 @@ use serde::ser::SerializeMap as _;
 
 use crate::format::{fixed, quat_with, vec3_with};
 use crate::lesson::{Lesson, Named};
+use crate::value::Value;
 
 /// The label of a quaternion in the text: components scalar first.
 pub const QUAT_LABEL: &str = "(w, x, y, z)";
@@ -29,7 +30,13 @@ pub fn text(lesson: &Lesson) -> String {
             let _ = writeln!(out, "  {}", frame_line(&frame.name, frame.value));
         }
         for vector in &step.vectors {
-            let _ = writeln!(out, "  {}", vector_line(&vector.name, vector.value));
+            let frame = lesson.vectors.iter().find(|v| v.name == vector.name).and_then(|v| v.frame.as_deref());
+            let _ = writeln!(out, "  {}", vector_line(&vector.name, frame, vector.value));
+        }
+        for named in &step.lets {
+            let (_, label) = named.value.components();
+            let label = if label.is_empty() { String::new() } else { format!(" {label}") };
+            let _ = writeln!(out, "  let {}{label} = {}", named.name, named.value.fixed());
         }
     }
     out
@@ -41,15 +48,16 @@ pub fn frame_line(name: &str, q: DQuat) -> String {
     format!("frame {name} {QUAT_LABEL} = {}", quat_with(q, fixed))
 }
 
-/// `vector v (x, y, z) = (…)`
+/// `vector v (x, y, z) = (…)`, or `vector p (x, y, z) in A = (…)` for coordinates in a frame.
 #[must_use]
-pub fn vector_line(name: &str, v: DVec3) -> String {
-    format!("vector {name} {VEC_LABEL} = {}", vec3_with(v, fixed))
+pub fn vector_line(name: &str, frame: Option<&str>, v: DVec3) -> String {
+    let frame = frame.map_or_else(String::new, |f| format!(" in {f}"));
+    format!("vector {name} {VEC_LABEL}{frame} = {}", vec3_with(v, fixed))
 }
 
 /// The values as pretty-printed JSON, full `f64` precision, keys in the lesson's order:
 /// `{"lesson": …, "file": …, "steps": [{"step": 0, "title": …, "frames": {"body": {"w": …, …}},
-/// "vectors": {"v": {"x": …, …}}, "checks": […]}]}`.
+/// "vectors": {"v": {"x": …, …}}, "values": {…}, "checks": […]}]}`.
 #[must_use]
 pub fn json(lesson: &Lesson) -> String {
     serde_json::to_string_pretty(&JsonLesson::from(lesson)).expect("the values are plain numbers and strings")
@@ -68,6 +76,7 @@ struct JsonStep<'a> {
     title: &'a str,
     frames: InOrder<'a, DQuat>,
     vectors: InOrder<'a, DVec3>,
+    values: InOrder<'a, Value>,
     checks: Vec<JsonCheck<'a>>,
 }
 
@@ -116,6 +125,26 @@ impl Serialize for InOrder<'_, DVec3> {
     }
 }
 
+impl Serialize for InOrder<'_, Value> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut map = serializer.serialize_map(Some(self.0.len()))?;
+        for Named { name, value } in self.0 {
+            match *value {
+                Value::Number(n) => map.serialize_entry(name, &n)?,
+                Value::Angle(a) => map.serialize_entry(name, &serde_json::json!({ "rad": a }))?,
+                Value::Vector(v) => map.serialize_entry(name, &Xyz { x: v.x, y: v.y, z: v.z })?,
+                Value::Quat(q) => map.serialize_entry(name, &Wxyz { w: q.w, x: q.x, y: q.y, z: q.z })?,
+                Value::Angles(a) => map.serialize_entry(name, &serde_json::json!({ "rad": a }))?,
+                Value::Matrix(m) => {
+                    let rows: Vec<[f64; 3]> = (0..3).map(|r| m.row(r).to_array()).collect();
+                    map.serialize_entry(name, &serde_json::json!({ "rows": rows }))?;
+                }
+            }
+        }
+        map.end()
+    }
+}
+
 impl<'a> From<&'a Lesson> for JsonLesson<'a> {
     fn from(lesson: &'a Lesson) -> Self {
         let steps = lesson
@@ -126,6 +155,7 @@ impl<'a> From<&'a Lesson> for JsonLesson<'a> {
                 title: &step.title,
                 frames: InOrder(&step.frames),
                 vectors: InOrder(&step.vectors),
+                values: InOrder(&step.lets),
                 checks: step
                     .checks
                     .iter()

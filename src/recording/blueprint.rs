@@ -27,6 +27,9 @@ const RIGHT: u8 = 2;
 const SCENE: u8 = 3;
 const NARRATION: u8 = 4;
 const PLOTS: u8 = 5;
+const PLOT_TABS: u8 = 6;
+/// Views of `/plots` groups take the ids from here on.
+const FIRST_PLOT_VIEW: u8 = 16;
 
 /// How the viewer should open the recording.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -69,10 +72,27 @@ fn messages(lesson: &Lesson, blueprint_id: &str, opening: Opening) -> RecordingS
     )?;
     view(&bp, NARRATION, "TextDocument", "Narration", "/narration")?;
     view(&bp, PLOTS, "TimeSeries", "Quaternion components", "/values")?;
+    let groups = plot_groups(lesson);
+    let below_narration = if groups.is_empty() {
+        view_path(PLOTS)
+    } else {
+        let mut tabs = Vec::new();
+        for (n, (group, title)) in groups.iter().enumerate() {
+            let id = FIRST_PLOT_VIEW + n as u8;
+            view(&bp, id, "TimeSeries", title, &format!("/plots/{group}"))?;
+            tabs.push(view_path(id));
+        }
+        tabs.push(view_path(PLOTS));
+        let first = path("view", FIRST_PLOT_VIEW);
+        let container =
+            ContainerBlueprint::new(ContainerKind::Tabs).with_contents(tabs).with_active_tab(first.as_str());
+        bp.log(path("container", PLOT_TABS), &container)?;
+        IncludedContent::from(path("container", PLOT_TABS).as_str())
+    };
 
     let right = ContainerBlueprint::new(ContainerKind::Vertical)
-        .with_contents([view_path(NARRATION), view_path(PLOTS)])
-        .with_row_shares([2.0, 1.0].map(|s| RowShare(Float32(s))));
+        .with_contents([view_path(NARRATION), below_narration])
+        .with_row_shares([1.3, 1.0].map(|s| RowShare(Float32(s))));
     bp.log(path("container", RIGHT), &right)?;
     let root = ContainerBlueprint::new(ContainerKind::Horizontal)
         .with_contents([view_path(SCENE), IncludedContent::from(path("container", RIGHT).as_str())])
@@ -98,6 +118,28 @@ fn view(bp: &RecordingStream, id: u8, class: &str, name: &str, origin: &str) -> 
     let blueprint = ViewBlueprint::new(ViewClass(class.into())).with_display_name(name).with_space_origin(origin);
     bp.log(path("view", id), &blueprint)?;
     bp.log(format!("{}/ViewContents", path("view", id)), &ViewContents::new([QueryExpression("$origin/**".into())]))
+}
+
+/// The groups of plotted quantities (a plot's path but for its last part), each with a title,
+/// in the order they first appear. At most as many as there are view ids for them.
+fn plot_groups(lesson: &Lesson) -> Vec<(String, String)> {
+    let mut groups: Vec<(String, String)> = Vec::new();
+    for plot in &lesson.plots {
+        let group = plot.path.rsplit_once('/').map_or(plot.path.as_str(), |(group, _)| group).to_owned();
+        if groups.iter().any(|(g, _)| *g == group) || groups.len() >= usize::from(u8::MAX - FIRST_PLOT_VIEW) {
+            continue;
+        }
+        let parts: Vec<&str> = group.split('/').collect();
+        let title = match parts.as_slice() {
+            ["speed"] => "Degrees turned per frame".to_owned(),
+            ["norm"] => "Quaternion norm |q|".to_owned(),
+            ["drift", name, "errors"] => format!("Drift of {name}: how far from a rotation"),
+            ["drift", name, "reference"] => format!("Drift of {name}: distance from the f64 result"),
+            _ => group.clone(),
+        };
+        groups.push((group, title));
+    }
+    groups
 }
 
 /// A camera that sees every frame and vector of the lesson: it looks at the middle of their

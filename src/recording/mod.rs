@@ -15,6 +15,8 @@
 //! | `/world/paths/NAME/K` | `LineStrips3D`: the curves traced by NAME's K-th motion |
 //! | `/narration` | a markdown `TextDocument` per step |
 //! | `/values/NAME/{w,x,y,z}` | `Scalars`: a frame's components over time |
+//! | `/plots/…` | `Scalars`: what `plot` and `drift` follow (speeds, norms, errors) |
+//! | `/world/frames/F/vectors/NAME` | `Arrows3D`: a vector given in frame F's coordinates |
 //!
 //! Every temporal row has the `step` and `frame` (animation frame) sequence timelines. Nothing
 //! depends on the clock, so the same lesson gives the same recording.
@@ -60,6 +62,9 @@ const BODY_AXIS_COLORS: [[u8; 3]; 3] = [[255, 120, 110], [120, 220, 120], [110, 
 /// The colours vectors take, in the order they are defined.
 const VECTOR_COLORS: [[u8; 3]; 6] =
     [[255, 150, 0], [190, 90, 230], [0, 190, 200], [230, 60, 160], [200, 180, 0], [150, 110, 70]];
+/// The colours of plotted quantities, in the order they are defined.
+const PLOT_COLORS: [[u8; 3]; 6] =
+    [[255, 150, 0], [0, 190, 200], [190, 90, 230], [120, 220, 120], [230, 60, 160], [200, 180, 0]];
 /// The colours of a frame's plotted components w, x, y, z.
 const COMPONENT_COLORS: [[u8; 3]; 4] = [[160, 160, 160], [220, 50, 47], [40, 170, 60], [38, 110, 230]];
 
@@ -155,6 +160,9 @@ pub fn send_lesson(lesson: &Lesson, rec: &RecordingStream) -> Result<(), RecordE
     for path in &lesson.paths {
         writer.path(path)?;
     }
+    for (index, plot) in lesson.plots.iter().enumerate() {
+        writer.plot(index, plot)?;
+    }
     writer.narration()?;
     Ok(())
 }
@@ -232,7 +240,8 @@ impl Writer<'_> {
         self.columns(&path, &ticks, &quats, |quats| {
             // The viewer reads a transform's components together, so every row repeats the
             // translation (constant, it compresses to nothing).
-            let quats = quats.iter().map(|q| rerun::Quaternion::from_xyzw(q.as_quat().to_array()));
+            // A quaternion off the unit sphere (plain LERP) is drawn as the rotation it stands for.
+            let quats = quats.iter().map(|q| rerun::Quaternion::from_xyzw(q.normalize().as_quat().to_array()));
             let translations = std::iter::repeat_n(position, quats.len());
             let transforms =
                 Transform3D::update_fields().with_many_quaternion(quats).with_many_translation(translations);
@@ -255,7 +264,11 @@ impl Writer<'_> {
     }
 
     fn vector(&self, index: usize, track: &crate::lesson::VectorTrack) -> Result<(), RecordError> {
-        let path = format!("world/vectors/{}", track.name);
+        // A vector given in a frame's coordinates is the frame's child: its transform carries it.
+        let path = match &track.frame {
+            Some(frame) => format!("world/frames/{frame}/vectors/{}", track.name),
+            None => format!("world/vectors/{}", track.name),
+        };
         let color = rgb(VECTOR_COLORS[index % VECTOR_COLORS.len()]);
         let first = &track.samples[0];
         let style = Arrows3D::from_vectors([to_f32(first.value)])
@@ -285,6 +298,17 @@ impl Writer<'_> {
         self.row(format!("world/paths/{}/{}", path.owner, path.number), path.tick, &lines)
     }
 
+    fn plot(&self, index: usize, plot: &crate::lesson::PlotTrack) -> Result<(), RecordError> {
+        let path = format!("plots/{}", plot.path);
+        let color = rgb(PLOT_COLORS[index % PLOT_COLORS.len()]);
+        self.static_row(path.as_str(), &SeriesLines::new().with_names([plot.label.as_str()]).with_colors([color]))?;
+        let ticks: Vec<u64> = plot.samples.iter().map(|s| s.tick).collect();
+        let values: Vec<f64> = plot.samples.iter().map(|s| s.value).collect();
+        self.columns(&path, &ticks, &values, |values| {
+            Ok(Scalars::new(values.iter().copied()).columns_of_unit_batches()?.collect())
+        })
+    }
+
     fn narration(&self) -> Result<(), RecordError> {
         for step in &self.lesson.steps {
             let document = TextDocument::from_markdown(narration_markdown(self.lesson, step.index));
@@ -309,13 +333,25 @@ pub fn narration_markdown(lesson: &Lesson, index: usize) -> String {
         out.push_str(&step.narration);
         out.push_str("\n\n");
     }
-    if !step.frames.is_empty() || !step.vectors.is_empty() {
+    // The values this step defined; earlier ones were shown with their steps.
+    let earlier = index.checked_sub(1).map_or(0, |previous| lesson.steps[previous].lets.len());
+    let new_lets = &step.lets[earlier.min(step.lets.len())..];
+    if !step.frames.is_empty() || !step.vectors.is_empty() || !new_lets.is_empty() {
         out.push_str("**Values at the end of this step**\n\n");
         for frame in &step.frames {
             out.push_str(&format!("- frame `{}`: (w, x, y, z) = {}\n", frame.name, quat_with(frame.value, short)));
         }
         for vector in &step.vectors {
-            out.push_str(&format!("- vector `{}`: (x, y, z) = {}\n", vector.name, vec3_with(vector.value, short)));
+            let frame = lesson.vectors.iter().find(|v| v.name == vector.name).and_then(|v| v.frame.as_deref());
+            let frame = frame.map_or_else(String::new, |f| format!(" in {f}"));
+            out.push_str(&format!(
+                "- vector `{}`: (x, y, z){frame} = {}\n",
+                vector.name,
+                vec3_with(vector.value, short)
+            ));
+        }
+        for named in new_lets {
+            out.push_str(&format!("- `{}` = {}\n", named.name, named.value.short()));
         }
     }
     if !step.checks.is_empty() {

@@ -15,6 +15,9 @@
 
 use glam::{DQuat, DVec3};
 
+pub mod drift;
+pub mod euler;
+
 /// Below this length a rotation axis has no direction.
 pub const MIN_AXIS_LENGTH: f64 = 1e-12;
 
@@ -88,6 +91,20 @@ pub fn hamilton(a: DQuat, b: DQuat) -> DQuat {
 pub fn sandwich(q: DQuat, v: DVec3) -> DVec3 {
     let product = q * pure(v) * q.inverse();
     DVec3::new(product.x, product.y, product.z)
+}
+
+/// The quaternion exponential, `e^(w + v) = e^w (cos|v| + v̂ sin|v|)`.
+///
+/// For a unit pure quaternion `û` and a real `θ` it is the note's Euler formula (section 4.2),
+/// `e^(ûθ) = cos θ + û sin θ`, and so `exp(û θ/2) = q(û, θ)`.
+#[must_use]
+pub fn exp(q: DQuat) -> DQuat {
+    let v = DVec3::new(q.x, q.y, q.z);
+    let angle = v.length();
+    let scale = q.w.exp();
+    let direction = if angle > 0.0 { v / angle } else { DVec3::ZERO };
+    let (sin, cos) = angle.sin_cos();
+    DQuat::from_xyzw(direction.x * sin, direction.y * sin, direction.z * sin, cos) * scale
 }
 
 /// The Rodrigues formula: `v` turned by `angle` radians about the unit vector `u`,
@@ -180,6 +197,28 @@ fn slerp_unflipped(start: DQuat, end: DQuat, dot: f64, t: f64) -> DQuat {
     let a = ((1.0 - t) * omega).sin() / sin_omega;
     let b = (t * omega).sin() / sin_omega;
     (start * a + end * b).normalize()
+}
+
+/// Whichever of `end` and `−end` is nearer to `start` (`start · end ≥ 0`): the same rotation,
+/// and the one an interpolation should head for to take the short way round.
+#[must_use]
+pub fn nearer(start: DQuat, end: DQuat) -> DQuat {
+    if start.dot(end) < 0.0 { -end } else { end }
+}
+
+/// Plain linear interpolation, `start (1 − t) + end t`, *not* normalised: between two unit
+/// quaternions it cuts inside the unit sphere (its norm dips below 1). It heads for `end` as
+/// given; pass [`nearer`]`(start, end)` for the short way.
+#[must_use]
+pub fn lerp(start: DQuat, end: DQuat, t: f64) -> DQuat {
+    start * (1.0 - t) + end * t
+}
+
+/// Linear interpolation, then normalised ("nlerp"): the same great arc as [`slerp`] towards the
+/// same `end`, but not at constant speed (fastest in the middle).
+#[must_use]
+pub fn nlerp(start: DQuat, end: DQuat, t: f64) -> DQuat {
+    lerp(start, end, t).normalize()
 }
 
 /// Do `a` and `b` describe the same rotation, within `tolerance` on every component, allowing
