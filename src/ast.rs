@@ -68,7 +68,7 @@ pub enum StatementKind {
         /// Where it is drawn; the origin if absent.
         at: Option<Expr>,
     },
-    /// `vector NAME = VECTOR [in FRAME] [at (x, y, z)]`
+    /// `vector NAME = VECTOR [in FRAME] [at (x, y, z)] [color COLOR]`
     Vector {
         /// Its name.
         name: Name,
@@ -78,6 +78,8 @@ pub enum StatementKind {
         frame: Option<Name>,
         /// Where its arrow starts; the origin (of its frame) if absent.
         at: Option<Expr>,
+        /// Its colour; one of a palette, in order, if absent.
+        color: Option<Name>,
     },
     /// `let NAME = EXPR`: a named value, not drawn.
     Let {
@@ -113,7 +115,7 @@ pub enum StatementKind {
         /// How many animation frames; a default if absent.
         frames: Option<Expr>,
     },
-    /// `map FRAME local AXIS as NAME`
+    /// `map FRAME local AXIS as NAME [color COLOR]`
     Map {
         /// The frame whose axis is mapped.
         frame: Name,
@@ -121,6 +123,8 @@ pub enum StatementKind {
         axis: Expr,
         /// The new world vector.
         name: Name,
+        /// Its colour.
+        color: Option<Name>,
     },
     /// `euler FRAME (extrinsic|intrinsic) SEQUENCE (A1, A2, A3) [frames N]`
     Euler {

@@ -79,6 +79,11 @@ pub enum Command {
         #[arg(required = true)]
         lessons: Vec<PathBuf>,
     },
+    /// Play a lesson step by step in the terminal.
+    Play {
+        /// The lesson file.
+        lesson: PathBuf,
+    },
     /// List lessons with their titles and step counts.
     List {
         /// The folder.
@@ -181,6 +186,15 @@ impl Run {
                     }
                 }
             }
+            Command::Play { lesson } => match load(&lesson) {
+                Ok((lesson, _)) => {
+                    let text: String = (0..lesson.steps.len())
+                        .map(|index| recording::narration_markdown(&lesson, index) + "\n")
+                        .collect();
+                    write_stdout(&text)?;
+                }
+                Err(failure) => self.fail(failure),
+            },
             Command::List { dir } => {
                 for file in lesson_files(&[dir])? {
                     let name = file.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());

@@ -93,6 +93,14 @@ pub enum ErrorKind {
         /// The nearest defined name.
         suggestion: Option<String>,
     },
+    /// `color teal`.
+    #[error("unknown colour `{name}`")]
+    UnknownColor {
+        /// The name.
+        name: String,
+        /// The nearest colour.
+        suggestion: Option<String>,
+    },
     /// A name of the wrong kind: a vector where a frame is needed.
     #[error("`{name}` is a {found}, not a {wanted}")]
     WrongKind {
@@ -131,7 +139,7 @@ pub enum ErrorKind {
         suggestion: Option<String>,
     },
     /// `foo` in an expression.
-    #[error("unknown constant `{name}`")]
+    #[error("unknown name `{name}`")]
     UnknownConstant {
         /// The name.
         name: String,
@@ -295,12 +303,13 @@ impl ErrorKind {
             Self::Expected { expected, .. } => format!("expected {expected}"),
             Self::TooDeep { .. } => "too deep".into(),
             Self::UnknownName { wanted, .. } => format!("no {wanted} has this name"),
+            Self::UnknownColor { .. } => "not a colour".into(),
             Self::WrongKind { wanted, .. } => format!("expected a {wanted}"),
             Self::Duplicate { .. } => "defined again here".into(),
             Self::ReservedName(_) => "reserved".into(),
             Self::SecondTitle { .. } => "second title".into(),
             Self::UnknownFunction { .. } => "unknown function".into(),
-            Self::UnknownConstant { .. } => "unknown constant".into(),
+            Self::UnknownConstant { .. } => "not defined".into(),
             Self::ArgumentCount { .. } => "wrong number of arguments".into(),
             Self::Units(_) => "units do not match".into(),
             Self::AngleWithoutUnit => "needs `deg` or `rad`".into(),
@@ -333,11 +342,15 @@ impl ErrorKind {
             Self::Expected { suggestion, .. }
             | Self::UnknownName { suggestion, .. }
             | Self::UnknownFunction { suggestion, .. }
-            | Self::UnknownConstant { suggestion, .. } => did_you_mean(suggestion),
+            | Self::UnknownColor { suggestion, .. }
+            | Self::UnknownConstant { suggestion: suggestion @ Some(_), .. } => did_you_mean(suggestion),
             Self::Type { expected: "a quaternion (w, x, y, z)", found: "a vector" } => {
                 Some("three numbers make a vector (x, y, z); a quaternion has four, scalar first: (w, x, y, z)".into())
             }
             Self::BadSequence(_) => Some(format!("use one of {}", crate::math::euler::SEQUENCES.join(", "))),
+            Self::UnknownConstant { suggestion: None, .. } => Some(
+                "define it before this line, with `let`, `symbol`, `frame` or `vector`; or write `*` between factors".into(),
+            ),
             Self::UnclosedPlaceholder => Some("a value in narration is written `{{ expression }}`".into()),
             Self::AngleWithoutUnit => Some("write the unit after the number: `90deg`, `-45deg` or `pi/2 rad`".into()),
             Self::NotUnit { .. } => Some("divide by the norm, or write exact values such as `sqrt(2)/2`".into()),

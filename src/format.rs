@@ -24,6 +24,19 @@ pub fn short(x: f64) -> String {
     fold_negative_zero(text.to_owned())
 }
 
+/// A number for a student to read: like [`short`], but a small error such as `1.4e-7` is written
+/// in scientific notation rather than rounded to `0`; below 1e-12 it is rounding noise, `0`.
+#[must_use]
+pub fn readable(x: f64) -> String {
+    if x.abs() < 1e-12 {
+        "0".into()
+    } else if x.abs() < 1e-4 {
+        format!("{x:.1e}").replace(".0e", "e").replace('-', "−")
+    } else {
+        short(x)
+    }
+}
+
 /// A size or a tolerance, readably: `0.25`, `3`, `1e-9`, `2.2e-16`.
 #[must_use]
 pub fn magnitude(x: f64) -> String {
@@ -72,6 +85,13 @@ mod tests {
         assert_eq!(short(std::f64::consts::FRAC_1_SQRT_2), "0.707107");
         assert_eq!(short(1.0), "1");
         assert_eq!(short(10.0), "10");
+    }
+
+    #[test]
+    fn readable_numbers_keep_small_errors() {
+        assert_eq!(readable(1.4e-7), "1.4e−7");
+        assert_eq!(readable(-2.0e-16), "0");
+        assert_eq!(readable(0.25), "0.25");
     }
 
     #[test]

@@ -118,9 +118,28 @@ pub struct VectorTrack {
     pub frame: Option<String>,
     /// Where its arrow starts.
     pub origin: DVec3,
+    /// Its colour as the lesson asks for it, red, green, blue; `None` to take the next of a
+    /// palette.
+    pub color: Option<[u8; 3]>,
     /// Its value over time, from its definition on; only the ticks at which it is set.
     pub samples: Vec<Sample<DVec3>>,
 }
+
+/// The colours a lesson may name, for `color`.
+pub const COLORS: [(&str, [u8; 3]); 12] = [
+    ("orange", [255, 150, 0]),
+    ("purple", [190, 90, 230]),
+    ("cyan", [0, 190, 200]),
+    ("magenta", [230, 60, 160]),
+    ("gold", [220, 190, 0]),
+    ("brown", [160, 110, 70]),
+    ("green", [90, 200, 90]),
+    ("red", [230, 70, 60]),
+    ("blue", [70, 130, 240]),
+    ("pink", [255, 150, 200]),
+    ("white", [240, 240, 240]),
+    ("gray", [150, 150, 150]),
+];
 
 /// A quantity over time, for a plot.
 #[derive(Debug, Clone, PartialEq)]

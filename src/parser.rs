@@ -35,8 +35,9 @@ pub const STATEMENTS: [&str; 17] = [
 
 /// Words that end an expression: they belong to the statement around it, so `q frames 30` is not
 /// read as a product of `q` and `frames`.
-pub const KEYWORDS: [&str; 21] = [
+pub const KEYWORDS: [&str; 22] = [
     "at",
+    "color",
     "in",
     "as",
     "by",
@@ -310,17 +311,19 @@ impl Parser<'_> {
         let name = self.name("the new vector")?;
         self.equals("the vector's value")?;
         let value = self.expr_with_unit(0)?;
-        let (mut frame, mut at) = (None, None);
+        let (mut frame, mut at, mut color) = (None, None, None);
         loop {
             if frame.is_none() && self.eat("in") {
                 frame = Some(self.name("the frame whose coordinates these are")?);
             } else if at.is_none() && self.eat("at") {
                 at = Some(self.expr_with_unit(0)?);
+            } else if color.is_none() && self.eat("color") {
+                color = Some(self.name("a colour")?);
             } else {
                 break;
             }
         }
-        Ok(StatementKind::Vector { name, value, frame, at })
+        Ok(StatementKind::Vector { name, value, frame, at, color })
     }
 
     fn frames_option(&mut self) -> Result<Option<Expr>> {
@@ -363,7 +366,8 @@ impl Parser<'_> {
         let axis = self.axis()?;
         self.keyword(&["as"])?;
         let name = self.name("the new world vector")?;
-        Ok(StatementKind::Map { frame, axis, name })
+        let color = if self.eat("color") { Some(self.name("a colour")?) } else { None };
+        Ok(StatementKind::Map { frame, axis, name, color })
     }
 
     fn euler(&mut self) -> Result<StatementKind> {
@@ -646,7 +650,8 @@ fn options_after(kind: &StatementKind) -> &'static [&'static str] {
         StatementKind::Interpolate { .. } => &["frames", "long"],
         StatementKind::Expect { .. } => &["within", "up"],
         StatementKind::Frame { .. } => &["at"],
-        StatementKind::Vector { .. } => &["at", "in"],
+        StatementKind::Vector { .. } => &["at", "in", "color"],
+        StatementKind::Map { .. } => &["color"],
         StatementKind::Expand { .. } => &["components", "as"],
         StatementKind::Drift { .. } => &["every"],
         _ => &[],

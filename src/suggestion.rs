@@ -1,9 +1,13 @@
 //! "Did you mean …?": the nearest known word by edit distance.
 
 /// The candidate nearest to `word`, if it is near enough to be a likely typo: at most a third of
-/// the word's length in edits (and at least one).
+/// the word's length in edits (and at least one). Words of one or two letters get no
+/// suggestion: every other short name is one edit away.
 #[must_use]
 pub fn suggest<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) -> Option<String> {
+    if word.chars().count() < 3 {
+        return None;
+    }
     let limit = (word.chars().count() / 3).max(1);
     candidates
         .into_iter()
@@ -57,5 +61,6 @@ mod tests {
         assert_eq!(suggest("rotat", ["rotate", "frame"]).as_deref(), Some("rotate"));
         assert_eq!(suggest("LOCAL", ["global", "local"]).as_deref(), Some("local"));
         assert_eq!(suggest("banana", ["rotate", "frame"]), None);
+        assert_eq!(suggest("b", ["x", "a"]), None);
     }
 }

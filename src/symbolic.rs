@@ -76,12 +76,13 @@ pub fn expand(
                 }
             })
             .collect();
-        let computed: Vec<String> = product
-            .0
-            .iter()
-            .filter(|poly| !poly.is_constant())
-            .map(|poly| format!("{} = {}", poly, short(poly.eval(symbols))))
-            .collect();
+        let mut computed: Vec<String> = Vec::new();
+        for poly in product.0.iter().filter(|poly| !poly.is_constant()) {
+            let line = format!("{} = {}", poly, short(poly.eval(symbols)));
+            if !computed.contains(&line) {
+                computed.push(line);
+            }
+        }
         let _ = writeln!(
             markdown,
             "With {}: {}, so the product is **{}**.",
@@ -486,7 +487,10 @@ fn component_form(p: &Quat, q: &Quat, product: &Quat) -> String {
         [(1.0, 0, 2), (-1.0, 1, 3), (1.0, 2, 0), (1.0, 3, 1)],
         [(1.0, 0, 3), (1.0, 1, 2), (-1.0, 2, 1), (1.0, 3, 0)],
     ];
-    let operand = |poly: &Poly| if poly.single_term() { poly.to_string() } else { format!("({poly})") };
+    let operand = |poly: &Poly| {
+        let text = poly.to_string();
+        if poly.single_term() && !text.starts_with('−') { text } else { format!("({text})") }
+    };
     let mut out = format!("Component by component, {} · {}:\n\n", components_tuple(p), components_tuple(q));
     for (component, products) in PRODUCTS.iter().enumerate() {
         let mut line = String::new();

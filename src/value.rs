@@ -64,15 +64,16 @@ impl Value {
         }
     }
 
-    /// Its components, in the order they are written, and how to label them.
+    /// Its components, in the order they are written (angles in radians), and how to label
+    /// them when they are written out.
     #[must_use]
     pub fn components(&self) -> (Vec<f64>, &'static str) {
         match *self {
             Self::Number(n) => (vec![n], ""),
-            Self::Angle(a) => (vec![a], "(rad)"),
+            Self::Angle(a) => (vec![a], ""),
             Self::Vector(v) => (v.to_array().to_vec(), "(x, y, z)"),
             Self::Quat(q) => (vec![q.w, q.x, q.y, q.z], "(w, x, y, z)"),
-            Self::Angles(a) => (a.to_vec(), "(rad, rad, rad)"),
+            Self::Angles(a) => (a.to_vec(), ""),
             Self::Matrix(m) => (m.transpose().to_cols_array().to_vec(), "(row by row)"),
         }
     }
@@ -83,10 +84,15 @@ impl Value {
         self.write(fixed)
     }
 
-    /// Written for narration: few decimals, angles in degrees.
+    /// Written for narration: few decimals, angles in degrees, quaternions as the note writes
+    /// them, `0.707107 + 0.707107 i`.
     #[must_use]
     pub fn short(&self) -> String {
-        self.write(short)
+        match *self {
+            Self::Quat(q) => algebraic(q),
+            Self::Number(n) => crate::format::readable(n),
+            _ => self.write(short),
+        }
     }
 
     fn write(&self, number: fn(f64) -> String) -> String {
@@ -122,6 +128,31 @@ impl Value {
             Self::Matrix(m) => Self::Matrix(-m),
         }
     }
+}
+
+/// `w + x i + y j + z k` without the zero terms: `0.707107 + 0.707107 i`, `k`, `−1`.
+#[must_use]
+pub fn algebraic(q: DQuat) -> String {
+    let mut out = String::new();
+    for (c, unit) in [(q.w, ""), (q.x, "i"), (q.y, "j"), (q.z, "k")] {
+        let magnitude = short(c.abs());
+        if magnitude == "0" {
+            continue;
+        }
+        let term = match (magnitude.as_str(), unit) {
+            ("1", u) if !u.is_empty() => u.to_owned(),
+            (m, "") => m.to_owned(),
+            (m, u) => format!("{m} {u}"),
+        };
+        let negative = c < 0.0;
+        match (out.is_empty(), negative) {
+            (true, false) => out.push_str(&term),
+            (true, true) => out.push_str(&format!("−{term}")),
+            (false, false) => out.push_str(&format!(" + {term}")),
+            (false, true) => out.push_str(&format!(" − {term}")),
+        }
+    }
+    if out.is_empty() { "0".into() } else { out }
 }
 
 /// `left op right`, or why the two cannot be combined so.
@@ -213,6 +244,15 @@ mod tests {
         assert_eq!(mul(k, i), j);
         assert_eq!(mul(mul(i, j), k), q(-1.0, 0.0, 0.0, 0.0));
         assert_eq!(binary(BinaryOp::Pow, i, Value::Number(2.0)).unwrap(), q(-1.0, 0.0, 0.0, 0.0));
+    }
+
+    #[test]
+    fn quaternions_read_as_the_note_writes_them() {
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        assert_eq!(algebraic(DQuat::from_xyzw(h, 0.0, 0.0, h)), "0.707107 + 0.707107 i");
+        assert_eq!(algebraic(DQuat::from_xyzw(0.0, 0.0, 1.0, 0.0)), "k");
+        assert_eq!(algebraic(DQuat::from_xyzw(0.0, -1.0, 0.0, -0.5)), "−0.5 − j");
+        assert_eq!(algebraic(DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0)), "0");
     }
 
     #[test]

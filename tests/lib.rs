@@ -7,3 +7,4 @@ mod errors;
 mod lesson_snapshots;
 mod math_properties;
 mod recording;
+mod symbolic_products;

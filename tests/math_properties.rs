@@ -166,3 +166,108 @@ proptest! {
         assert_same_rotation!(slerp(a, b, t), a.slerp(b, t), 1e-6);
     }
 }
+
+// --- Euler angles, interpolation, the exponential, drift ---
+
+mod more {
+    use super::*;
+    use quatlesson::math::euler::{self, Order, SEQUENCES, Sequence};
+    use quatlesson::math::{drift, exp, lerp, nearer, nlerp, same_rotation};
+
+    fn sequence() -> impl Strategy<Value = Sequence> {
+        (0..SEQUENCES.len()).prop_map(|i| Sequence::parse(SEQUENCES[i]).unwrap())
+    }
+
+    fn turn(axis: usize, angle: f64) -> DQuat {
+        quat_from_axis_angle(quatlesson::math::BODY_AXES[axis], angle).unwrap()
+    }
+
+    proptest! {
+        #[test]
+        fn euler_sequences_are_products_of_single_axis_turns(s in sequence(), a in angle(), b in angle(), c in angle()) {
+            let [i, j, k] = s.0;
+            let intrinsic = euler::to_quat(Order::Intrinsic, s, [a, b, c]);
+            let extrinsic = euler::to_quat(Order::Extrinsic, s, [a, b, c]);
+            assert_close!(intrinsic, turn(i, a) * turn(j, b) * turn(k, c), 1e-12);
+            assert_close!(extrinsic, turn(k, c) * turn(j, b) * turn(i, a), 1e-12);
+            // … and agree with the rotation matrices multiplied in the same order.
+            let v = DVec3::new(0.3, -1.2, 2.0);
+            assert_close!(sandwich(intrinsic, v), euler::to_matrix(Order::Intrinsic, s, [a, b, c]) * v, 1e-9);
+            assert_close!(sandwich(extrinsic, v), euler::to_matrix(Order::Extrinsic, s, [a, b, c]) * v, 1e-9);
+        }
+
+        #[test]
+        fn intrinsic_is_extrinsic_reversed_with_the_same_angles(s in sequence(), a in angle(), b in angle(), c in angle()) {
+            let [i, j, k] = s.0;
+            let reversed = Sequence([k, j, i]);
+            assert_close!(
+                euler::to_quat(Order::Intrinsic, s, [a, b, c]),
+                euler::to_quat(Order::Extrinsic, reversed, [c, b, a]),
+                1e-12
+            );
+        }
+
+        #[test]
+        fn intrinsic_turns_by_mapped_axes_equal_the_formula(s in sequence(), a in angle(), b in angle(), c in angle()) {
+            // The note's method: map each local axis through the current state, left-multiply.
+            let mut state = DQuat::IDENTITY;
+            for (&axis, &theta) in s.0.iter().zip(&[a, b, c]) {
+                state = rotate_local(state, quatlesson::math::BODY_AXES[axis], theta).unwrap();
+            }
+            assert_close!(state, euler::to_quat(Order::Intrinsic, s, [a, b, c]), 1e-12);
+        }
+
+        #[test]
+        fn euler_angles_round_trip(s in sequence(), q in rotation()) {
+            for order in [Order::Intrinsic, Order::Extrinsic] {
+                let angles = euler::from_quat(order, s, q);
+                assert_same_rotation!(euler::to_quat(order, s, angles), q, 1e-9);
+            }
+        }
+
+        #[test]
+        fn nlerp_stays_on_the_slerp_arc_but_not_at_its_speed(a in rotation(), b in rotation(), t in 0.05..0.45f64) {
+            let b = nearer(a, b);
+            let total = rotation_angle_between(a, b);
+            prop_assume!(total > 0.5);
+            let n = nlerp(a, b, t);
+            assert_close!(n.length(), 1.0, 1e-12);
+            // On the great arc: the angles to either end add up to the whole.
+            assert_close!(rotation_angle_between(a, n) + rotation_angle_between(n, b), total, 1e-9);
+            // Slower than SLERP in the first half.
+            prop_assert!(rotation_angle_between(a, n) < t * total);
+            // Plain LERP is inside the unit sphere.
+            prop_assert!(lerp(a, b, t).length() < 1.0);
+        }
+
+        #[test]
+        fn the_exponential_is_the_notes_euler_formula(u in unit_vector(), theta in angle()) {
+            let e = exp(quatlesson::math::pure(u * theta));
+            let expected = quatlesson::math::pure(u * theta.sin()) + DQuat::from_xyzw(0.0, 0.0, 0.0, theta.cos());
+            assert_close!(e, expected, 1e-12);
+            assert_close!(exp(quatlesson::math::pure(u * theta / 2.0)), quat_from_axis_angle(u, theta).unwrap(), 1e-12);
+        }
+    }
+
+    #[test]
+    fn drift_renormalised_stays_unit_and_the_reference_is_one_rotation() {
+        let axis = DVec3::new(1.0, 2.0, 3.0).normalize();
+        let samples = drift::simulate(axis, 0.01_f64.to_radians(), 50_000, 10_000);
+        let last = samples.last().unwrap();
+        assert!(last.quat_norm_fixed < 1e-6 && last.matrix_orthogonality_fixed < 1e-6, "{last:?}");
+        assert!(last.quat_norm > last.quat_norm_fixed);
+        assert!(last.matrix_orthogonality > last.matrix_orthogonality_fixed);
+        assert!(same_rotation(last.reference, quat_from_axis_angle(axis, 500_f64.to_radians()).unwrap(), 1e-9));
+        // The errors only grow, sample after sample, without renormalising.
+        let norms: Vec<f64> = samples.iter().map(|s| s.quat_norm).collect();
+        assert!(norms.first() < norms.last());
+    }
+
+    #[test]
+    fn tiny_rotation_angles_are_not_rounded_to_zero() {
+        let q = quat_from_axis_angle(DVec3::Z, 1e-7).unwrap();
+        assert_close!(rotation_angle_between(DQuat::IDENTITY, q), 1e-7, 1e-15);
+        // A rounding error away from unit length is no reason to lose the angle.
+        assert_close!(rotation_angle_between(DQuat::IDENTITY * (1.0 + 1e-12), q), 1e-7, 1e-12);
+    }
+}

@@ -9,35 +9,43 @@ use crate::math::{self, euler};
 use crate::suggestion::suggest;
 use crate::value::{self, Value};
 
-/// The functions an expression may call: name, number of arguments, what it gives.
-pub const FUNCTIONS: [(&str, usize, &str); 27] = [
-    ("sqrt", 1, "the square root"),
-    ("sin", 1, "the sine of an angle (or of radians)"),
-    ("cos", 1, "the cosine"),
-    ("tan", 1, "the tangent"),
-    ("asin", 1, "the arcsine, in radians"),
-    ("acos", 1, "the arccosine, in radians"),
-    ("atan", 1, "the arctangent, in radians"),
-    ("atan2", 2, "atan2(y, x), in radians"),
-    ("abs", 1, "the absolute value"),
-    ("exp", 1, "e to a number, or the quaternion exponential e^q = e^w (cos|v| + v̂ sin|v|)"),
-    ("q", 2, "q(axis, angle) = cos(θ/2) + û sin(θ/2)"),
-    ("conj", 1, "the conjugate w − x i − y j − z k"),
-    ("inv", 1, "the inverse q* / |q|²"),
-    ("norm", 1, "the length of a quaternion or vector"),
-    ("normalize", 1, "the quaternion or vector divided by its length"),
-    ("dot", 2, "the dot product of two vectors or quaternions"),
-    ("cross", 2, "the cross product of two vectors"),
-    ("angle", 2, "the angle between two vectors, or the rotation between two orientations"),
-    ("axis", 1, "the unit axis of a rotation quaternion"),
-    ("rotate", 2, "rotate(q, v): the sandwich q v q⁻¹, a vector"),
-    ("rodrigues", 3, "rodrigues(axis, angle, v): v turned by the Rodrigues formula"),
-    ("euler", 5, "euler(extrinsic|intrinsic, SEQUENCE, θ1, θ2, θ3): a quaternion"),
-    ("euler_angles", 3, "euler_angles(q, extrinsic|intrinsic, SEQUENCE): three angles"),
-    ("slerp", 3, "slerp(a, b, t) along the shortest arc"),
-    ("matrix", 1, "the rotation matrix of a quaternion"),
-    ("scalar", 1, "a quaternion's scalar part w"),
-    ("vec", 1, "a quaternion's vector part (x, y, z)"),
+/// The functions an expression may call: name, fewest and most arguments, what it gives.
+/// (`euler` takes its three angles apart or as one value: `euler(intrinsic, xyz, angles)`.)
+pub const FUNCTIONS: [(&str, usize, usize, &str); 29] = [
+    ("sqrt", 1, 1, "the square root"),
+    ("sin", 1, 1, "the sine of an angle (or of radians)"),
+    ("cos", 1, 1, "the cosine"),
+    ("tan", 1, 1, "the tangent"),
+    ("asin", 1, 1, "the arcsine, in radians"),
+    ("acos", 1, 1, "the arccosine, in radians"),
+    ("atan", 1, 1, "the arctangent, in radians"),
+    ("atan2", 2, 2, "atan2(y, x), in radians"),
+    ("abs", 1, 1, "the absolute value"),
+    ("exp", 1, 1, "e to a number, or the quaternion exponential e^q = e^w (cos|v| + v̂ sin|v|)"),
+    ("q", 2, 2, "q(axis, angle) = cos(θ/2) + û sin(θ/2)"),
+    ("conj", 1, 1, "the conjugate w − x i − y j − z k"),
+    ("inv", 1, 1, "the inverse q* / |q|²"),
+    ("norm", 1, 1, "the length of a quaternion or vector"),
+    ("normalize", 1, 1, "the quaternion or vector divided by its length"),
+    ("dot", 2, 2, "the dot product of two vectors or quaternions"),
+    ("cross", 2, 2, "the cross product of two vectors"),
+    (
+        "angle",
+        1,
+        2,
+        "angle(a, b): between two vectors, or the rotation between two orientations; angle(q): the rotation q turns by",
+    ),
+    ("axis", 1, 1, "the unit axis of a rotation quaternion"),
+    ("rotate", 2, 2, "rotate(q, v): the sandwich q v q⁻¹, a vector"),
+    ("rodrigues", 3, 3, "rodrigues(axis, angle, v): v turned by the Rodrigues formula"),
+    ("euler", 3, 5, "euler(extrinsic|intrinsic, SEQUENCE, θ1, θ2, θ3): a quaternion"),
+    ("euler_angles", 3, 3, "euler_angles(q, extrinsic|intrinsic, SEQUENCE): three angles"),
+    ("slerp", 3, 3, "slerp(a, b, t) along the shortest arc"),
+    ("nlerp", 3, 3, "nlerp(a, b, t): linear towards the nearer of ±b, normalised"),
+    ("lerp", 3, 3, "lerp(a, b, t): linear towards the nearer of ±b, not normalised"),
+    ("matrix", 1, 1, "the rotation matrix of a quaternion"),
+    ("scalar", 1, 1, "a quaternion's scalar part w"),
+    ("vec", 1, 1, "a quaternion's vector part (x, y, z)"),
 ];
 
 /// The named constants.
@@ -198,15 +206,16 @@ impl Evaluator<'_> {
     }
 
     fn call(&self, expr: &Expr, function: &Name, args: &[Expr]) -> Result<Value> {
-        let Some(&(name, arity, _)) = FUNCTIONS.iter().find(|(f, _, _)| *f == function.text) else {
-            let suggestion = suggest(&function.text, FUNCTIONS.iter().map(|(f, _, _)| *f));
+        let Some(&(name, fewest, most, _)) = FUNCTIONS.iter().find(|(f, ..)| *f == function.text) else {
+            let suggestion = suggest(&function.text, FUNCTIONS.iter().map(|(f, ..)| *f));
             return Err(Error::new(
                 function.span,
                 ErrorKind::UnknownFunction { name: function.text.clone(), suggestion },
             ));
         };
-        if args.len() != arity {
-            let error = ErrorKind::ArgumentCount { function: name.into(), expected: arity, found: args.len() };
+        let takes = (fewest..=most).contains(&args.len()) && (name != "euler" || args.len() != 4);
+        if !takes {
+            let error = ErrorKind::ArgumentCount { function: name.into(), expected: most, found: args.len() };
             return Err(Error::new(function.span, error));
         }
         // Trigonometric functions take an angle, or a plain number as radians.
@@ -275,6 +284,10 @@ impl Evaluator<'_> {
                 },
             },
             "cross" => Ok(Value::Vector(self.vector_value(&args[0])?.cross(self.vector_value(&args[1])?))),
+            "angle" if args.len() == 1 => {
+                let q = self.unit_quat(&args[0])?;
+                Ok(Value::Angle(math::rotation_angle_between(DQuat::IDENTITY, q)))
+            }
             "angle" => match (self.value(&args[0])?, self.value(&args[1])?) {
                 (Value::Vector(a), Value::Vector(b)) => Ok(Value::Angle(a.angle_between(b))),
                 (Value::Quat(a), Value::Quat(b)) => {
@@ -301,7 +314,14 @@ impl Evaluator<'_> {
             "euler" => {
                 let order = order_argument(&args[0])?;
                 let sequence = sequence_argument(&args[1])?;
-                let angles = [self.angle(&args[2])?, self.angle(&args[3])?, self.angle(&args[4])?];
+                let angles = if args.len() == 3 {
+                    match self.value(&args[2])? {
+                        Value::Angles(angles) => angles,
+                        other => return Err(type_error(&args[2], "three angles", other)),
+                    }
+                } else {
+                    [self.angle(&args[2])?, self.angle(&args[3])?, self.angle(&args[4])?]
+                };
                 Ok(Value::Quat(euler::to_quat(order, sequence, angles)))
             }
             "euler_angles" => {
@@ -313,6 +333,12 @@ impl Evaluator<'_> {
             "slerp" => {
                 let (a, b) = (self.unit_quat(&args[0])?, self.unit_quat(&args[1])?);
                 Ok(Value::Quat(math::slerp(a, b, self.number(&args[2])?)))
+            }
+            "nlerp" | "lerp" => {
+                let (a, b) = (self.unit_quat(&args[0])?, self.unit_quat(&args[1])?);
+                let t = self.number(&args[2])?;
+                let b = math::nearer(a, b);
+                Ok(Value::Quat(if name == "nlerp" { math::nlerp(a, b, t) } else { math::lerp(a, b, t) }))
             }
             "matrix" => Ok(Value::Matrix(DMat3::from_quat(self.unit_quat(&args[0])?))),
             "scalar" => number(self.quat_value(&args[0])?.w),

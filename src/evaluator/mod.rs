@@ -213,18 +213,25 @@ impl<'a> Evaluator<'a> {
                 q?;
                 position?;
             }
-            StatementKind::Vector { name, value, frame, at } => {
+            StatementKind::Vector { name, value, frame, at, color } => {
                 let v = self.vector_value(value);
                 let origin = at.as_ref().map_or(Ok(DVec3::ZERO), |at| self.vector_value(at));
                 let in_frame = frame.as_ref().map(|f| self.frame(f)).transpose();
+                let rgb = color.as_ref().map(color_of).transpose();
                 self.define(name, Entity::Vector(self.vectors.len()))?;
-                let in_frame_index = in_frame.as_ref().ok().copied().flatten();
-                self.new_vector(name, *v.as_ref().unwrap_or(&DVec3::ZERO), *origin.as_ref().unwrap_or(&DVec3::ZERO));
-                self.vectors.last_mut().expect("just pushed").frame =
-                    in_frame_index.map(|i| self.frames[i].name.clone());
+                let frame_name = in_frame.as_ref().ok().copied().flatten().map(|i| self.frames[i].name.clone());
+                let track = VectorTrack {
+                    name: name.text.clone(),
+                    frame: frame_name,
+                    origin: *origin.as_ref().unwrap_or(&DVec3::ZERO),
+                    color: rgb.as_ref().ok().copied().flatten(),
+                    samples: vec![Sample { tick: self.tick, value: *v.as_ref().unwrap_or(&DVec3::ZERO) }],
+                };
+                self.vectors.push(track);
                 v?;
                 origin?;
                 in_frame?;
+                rgb?;
             }
             StatementKind::Let { name, value } => {
                 let result = self.value(value);
@@ -240,7 +247,7 @@ impl<'a> Evaluator<'a> {
             }
             StatementKind::Rotate { target, how, frames } => self.rotate(target, how, frames.as_ref())?,
             StatementKind::Multiply { target, by, frames } => self.multiply(target, by, frames.as_ref())?,
-            StatementKind::Map { frame, axis, name } => {
+            StatementKind::Map { frame, axis, name, color } => {
                 let mapped = self.frame(frame).and_then(|index| {
                     let world_from_body = last(&self.frames[index].samples);
                     Ok((
@@ -248,10 +255,19 @@ impl<'a> Evaluator<'a> {
                         self.frames[index].position,
                     ))
                 });
+                let rgb = color.as_ref().map(color_of).transpose();
                 self.define(name, Entity::Vector(self.vectors.len()))?;
                 let (v, origin) = *mapped.as_ref().unwrap_or(&(DVec3::ZERO, DVec3::ZERO));
-                self.new_vector(name, v, origin);
+                let color = rgb.as_ref().ok().copied().flatten();
+                self.vectors.push(VectorTrack {
+                    name: name.text.clone(),
+                    frame: None,
+                    origin,
+                    color,
+                    samples: vec![Sample { tick: self.tick, value: v }],
+                });
                 mapped?;
+                rgb?;
             }
             StatementKind::Euler { frame, order, sequence, angles, frames } => {
                 self.euler(frame, *order, sequence, angles, frames.as_ref())?;
@@ -296,16 +312,6 @@ impl<'a> Evaluator<'a> {
         }
         self.names.insert(name.text.clone(), (entity, name.span));
         Ok(())
-    }
-
-    fn new_vector(&mut self, name: &Name, value: DVec3, origin: DVec3) {
-        let tick = self.tick;
-        self.vectors.push(VectorTrack {
-            name: name.text.clone(),
-            frame: None,
-            origin,
-            samples: vec![Sample { tick, value }],
-        });
     }
 
     fn lookup(&self, name: &Name, wanted: &'static str) -> Result<Entity> {
@@ -404,7 +410,7 @@ impl<'a> Evaluator<'a> {
         let difference = |sign: f64| -> Vec<f64> { a.iter().zip(&e).map(|(a, e)| a - sign * e).collect() };
         let max = |d: &[f64]| d.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
         let mut diff = difference(1.0);
-        let negative_matches = !up_to_sign && max(&difference(-1.0)) <= tolerance;
+        let negative_matches = !up_to_sign && matches!(actual, Value::Quat(_)) && max(&difference(-1.0)) <= tolerance;
         let mut expected_shown = expected;
         if up_to_sign && max(&difference(-1.0)) < max(&diff) {
             diff = difference(-1.0);
@@ -413,11 +419,16 @@ impl<'a> Evaluator<'a> {
         let max_difference = max(&diff);
         if (max_difference.is_nan() || max_difference > tolerance) && !self.unreliable {
             let write = |v: &Value| if label.is_empty() { v.fixed() } else { format!("{label} = {}", v.fixed()) };
-            let diff_text = format!(
-                "{}{}",
-                if label.is_empty() { String::new() } else { format!("{label} = ") },
-                components_text(&diff)
-            );
+            // Angles are compared in radians but written in degrees, like the values.
+            let diff_text = match actual {
+                Value::Angle(_) | Value::Angles(_) => {
+                    let degrees: Vec<String> =
+                        diff.iter().map(|d| format!("{}°", crate::format::fixed(d.to_degrees()))).collect();
+                    if degrees.len() == 1 { degrees[0].clone() } else { format!("({})", degrees.join(", ")) }
+                }
+                _ if label.is_empty() => components_text(&diff),
+                _ => format!("{label} = {}", components_text(&diff)),
+            };
             return Err(Error::new(
                 statement.span,
                 ErrorKind::ExpectFailed {
@@ -472,6 +483,16 @@ fn components_text(components: &[f64]) -> String {
     match components {
         [one] => crate::format::fixed(*one),
         many => format!("({})", many.iter().map(|&c| crate::format::fixed(c)).collect::<Vec<_>>().join(", ")),
+    }
+}
+
+fn color_of(name: &Name) -> Result<[u8; 3]> {
+    match crate::lesson::COLORS.iter().find(|(c, _)| *c == name.text) {
+        Some((_, rgb)) => Ok(*rgb),
+        None => {
+            let suggestion = suggest(&name.text, crate::lesson::COLORS.iter().map(|(c, _)| *c));
+            Err(Error::new(name.span, ErrorKind::UnknownColor { name: name.text.clone(), suggestion }))
+        }
     }
 }
 

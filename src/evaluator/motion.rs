@@ -269,10 +269,16 @@ impl Evaluator<'_> {
         let track = &mut self.vectors[index];
         track.samples.extend((1..count).map(|k| Sample { tick: start_tick + k, value: at(k as f64 / count as f64) }));
         track.samples.push(Sample { tick: end_tick, value: end });
-        let origin = track.origin;
-        let points = path_parameters(count).map(|t| origin + if t == 1.0 { end } else { at(t) }).collect();
+        // A vector given in a frame's coordinates traces its path where the frame holds it.
+        let (origin, frame, owner) = (track.origin, track.frame.clone(), track.name.clone());
+        let (frame_q, frame_position) = match frame.and_then(|f| self.frames.iter().find(|t| t.name == f)) {
+            Some(frame) => (last(&frame.samples).normalize(), frame.position),
+            None => (DQuat::IDENTITY, DVec3::ZERO),
+        };
+        let points = path_parameters(count)
+            .map(|t| frame_position + math::sandwich(frame_q, origin + if t == 1.0 { end } else { at(t) }))
+            .collect();
         let strips = vec![Strip { tracer: Tracer::Vector, points }];
-        let owner = track.name.clone();
         self.push_path(owner, start_tick, strips);
         self.tick = end_tick;
         Ok(())
@@ -316,11 +322,11 @@ impl Evaluator<'_> {
             samples: samples.iter().zip(&ticks).map(|(s, &tick)| Sample { tick, value: s.quat.normalize() }).collect(),
         });
         let series: [Series; 6] = [
-            ("f32 matrix: orthogonality error max|MᵀM − I|", |e| e.matrix_orthogonality),
+            ("f32 matrix: orthogonality error max|M^T M − I|", |e| e.matrix_orthogonality),
             ("f32 quaternion: norm error ||q| − 1|", |e| e.quat_norm),
             ("f32 matrix, re-orthonormalised each step", |e| e.matrix_orthogonality_fixed),
             ("f32 quaternion, renormalised each step", |e| e.quat_norm_fixed),
-            ("f32 matrix: max|M − R₆₄| from the f64 reference", |e| e.matrix_from_reference),
+            ("f32 matrix: max|M − R| from the f64 matrix R", |e| e.matrix_from_reference),
             ("f32 quaternion: degrees from the f64 reference", |e| e.quat_angle_from_reference_deg),
         ];
         for (k, (label, get)) in series.iter().enumerate() {

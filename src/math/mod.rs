@@ -161,10 +161,14 @@ pub fn rotate_local_right(world_from_body: DQuat, axis_in_body: DVec3, angle: f6
 
 /// The angle in radians of the rotation that takes orientation `a` to orientation `b`,
 /// in `[0, π]`: the length of the shortest arc between them. `q` and `−q` count as one.
+///
+/// Computed as `4 atan2(|a − b|, |a + b|)` (with the sign of `b` chosen so `a · b ≥ 0`), which
+/// stays accurate for tiny angles where `2 acos(a · b)` rounds to zero, and tolerates inputs a
+/// rounding error away from unit length.
 #[must_use]
 pub fn rotation_angle_between(a: DQuat, b: DQuat) -> f64 {
-    let dot = a.dot(b).abs().min(1.0);
-    2.0 * dot.acos()
+    let (a, b) = (a.normalize(), nearer(a, b).normalize());
+    4.0 * (a - b).length().atan2((a + b).length())
 }
 
 /// Spherical linear interpolation from `start` (`t = 0`) to `end` (`t = 1`) along the shortest

@@ -73,8 +73,10 @@ fn messages(lesson: &Lesson, blueprint_id: &str, opening: Opening) -> RecordingS
     view(&bp, NARRATION, "TextDocument", "Narration", "/narration")?;
     view(&bp, PLOTS, "TimeSeries", "Quaternion components", "/values")?;
     let groups = plot_groups(lesson);
-    let below_narration = if groups.is_empty() {
-        view_path(PLOTS)
+    let below_narration = if groups.is_empty() && lesson.frames.is_empty() {
+        None
+    } else if groups.is_empty() {
+        Some(view_path(PLOTS))
     } else {
         let mut tabs = Vec::new();
         for (n, (group, title)) in groups.iter().enumerate() {
@@ -87,12 +89,16 @@ fn messages(lesson: &Lesson, blueprint_id: &str, opening: Opening) -> RecordingS
         let container =
             ContainerBlueprint::new(ContainerKind::Tabs).with_contents(tabs).with_active_tab(first.as_str());
         bp.log(path("container", PLOT_TABS), &container)?;
-        IncludedContent::from(path("container", PLOT_TABS).as_str())
+        Some(IncludedContent::from(path("container", PLOT_TABS).as_str()))
     };
 
-    let right = ContainerBlueprint::new(ContainerKind::Vertical)
-        .with_contents([view_path(NARRATION), below_narration])
-        .with_row_shares([1.3, 1.0].map(|s| RowShare(Float32(s))));
+    // Without frames or plots there is nothing to plot: the narration takes the whole column.
+    let right = match below_narration {
+        Some(below) => ContainerBlueprint::new(ContainerKind::Vertical)
+            .with_contents([view_path(NARRATION), below])
+            .with_row_shares([1.3, 1.0].map(|s| RowShare(Float32(s)))),
+        None => ContainerBlueprint::new(ContainerKind::Vertical).with_contents([view_path(NARRATION)]),
+    };
     bp.log(path("container", RIGHT), &right)?;
     let root = ContainerBlueprint::new(ContainerKind::Horizontal)
         .with_contents([view_path(SCENE), IncludedContent::from(path("container", RIGHT).as_str())])
@@ -158,7 +164,7 @@ fn camera(lesson: &Lesson) -> ([f32; 3], [f32; 3]) {
     // Every axis and vector reaches about 1.5 from where it is drawn.
     let radius = (high - low).length() / 2.0 + 1.6;
     let direction = DVec3::new(1.0, -1.6, 0.9).normalize();
-    let eye = target + direction * (1.2 + 1.4 * radius);
+    let eye = target + direction * (1.0 + 1.75 * radius);
     (eye.as_vec3().to_array(), target.as_vec3().to_array())
 }
 

@@ -10,7 +10,8 @@
 //! | `/world` | `ViewCoordinates` right-handed, Z up (static) |
 //! | `/world/axes` | the world's X, Y, Z: red, green, blue arrows, labelled (static) |
 //! | `/world/frames/NAME` | `Transform3D` (the frame's quaternion) and `TransformAxes3D` |
-//! | `/world/frames/NAME/axes` | the frame's own axes as labelled arrows, turned by its transform |
+//! | `/world/frames/NAME/axes` | the frame's own axes as arrows `x`, `y`, `z`, turned by its transform |
+//! | `/world/frames/NAME/name` | a dot at the frame's origin, labelled with its name |
 //! | `/world/vectors/NAME` | `Arrows3D`, labelled with the name |
 //! | `/world/paths/NAME/K` | `LineStrips3D`: the curves traced by NAME's K-th motion |
 //! | `/narration` | a markdown `TextDocument` per step |
@@ -32,8 +33,8 @@ use rerun::external::re_build_info::CrateVersion;
 use rerun::external::re_log_encoding::{Encoder, EncodingOptions};
 use rerun::log::{Chunk, RowId};
 use rerun::{
-    Arrows3D, AsComponents, Color, EntityPath, LineStrips3D, RecordingStream, RecordingStreamBuilder, Scalars,
-    SerializedComponentColumn, SeriesLines, TextDocument, TimeColumn, TimePoint, Timeline, Transform3D,
+    Arrows3D, AsComponents, Color, EntityPath, LineStrips3D, Points3D, RecordingStream, RecordingStreamBuilder,
+    Scalars, SerializedComponentColumn, SeriesLines, TextDocument, TimeColumn, TimePoint, Timeline, Transform3D,
     TransformAxes3D, ViewCoordinates,
 };
 
@@ -59,6 +60,8 @@ const ROWS_PER_CHUNK: usize = 1 << 16;
 const WORLD_AXES: [([u8; 3], &str); 3] = [([220, 50, 47], "X"), ([40, 170, 60], "Y"), ([38, 110, 230], "Z")];
 /// The colours of a frame's own axes and of the paths their tips trace.
 const BODY_AXIS_COLORS: [[u8; 3]; 3] = [[255, 120, 110], [120, 220, 120], [110, 170, 255]];
+/// The colour of the dot and label at a frame's origin.
+const FRAME_NAME_COLOR: [u8; 3] = [235, 235, 235];
 /// The colours vectors take, in the order they are defined.
 const VECTOR_COLORS: [[u8; 3]; 6] =
     [[255, 150, 0], [190, 90, 230], [0, 190, 200], [230, 60, 160], [200, 180, 0], [150, 110, 70]];
@@ -231,10 +234,15 @@ impl Writer<'_> {
         // The frame's own axes, drawn bolder than `TransformAxes3D` draws them and labelled:
         // a child entity, so the frame's transform turns them.
         let axes = Arrows3D::from_vectors([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
-            .with_labels(["x", "y", "z"].map(|axis| format!("{name} {axis}")))
+            .with_labels(["x", "y", "z"])
             .with_colors(BODY_AXIS_COLORS.map(rgb))
             .with_radii([0.03]);
         self.row(format!("{path}/axes"), first_tick, &axes)?;
+        let label = Points3D::new([[0.0, 0.0, 0.0]])
+            .with_labels([name.as_str()])
+            .with_radii([0.05])
+            .with_colors([rgb(FRAME_NAME_COLOR)]);
+        self.row(format!("{path}/name"), first_tick, &label)?;
         let ticks: Vec<u64> = track.samples.iter().map(|s| s.tick).collect();
         let quats: Vec<DQuat> = track.samples.iter().map(|s| s.value).collect();
         self.columns(&path, &ticks, &quats, |quats| {
@@ -248,6 +256,9 @@ impl Writer<'_> {
             Ok(transforms.columns_of_unit_batches()?.collect())
         })?;
 
+        // The plots also get a point at each step's start, so a frame that stands still for a
+        // while shows as a flat line rather than nothing.
+        let (ticks, quats) = with_step_starts(self.lesson, &track.samples);
         for (index, component) in ["w", "x", "y", "z"].into_iter().enumerate() {
             let series = format!("values/{name}/{component}");
             let color = rgb(COMPONENT_COLORS[index]);
@@ -269,7 +280,7 @@ impl Writer<'_> {
             Some(frame) => format!("world/frames/{frame}/vectors/{}", track.name),
             None => format!("world/vectors/{}", track.name),
         };
-        let color = rgb(VECTOR_COLORS[index % VECTOR_COLORS.len()]);
+        let color = rgb(vector_color(index, track));
         let first = &track.samples[0];
         let style = Arrows3D::from_vectors([to_f32(first.value)])
             .with_origins([to_f32(track.origin)])
@@ -291,7 +302,10 @@ impl Writer<'_> {
         let vector_index = self.lesson.vectors.iter().position(|v| v.name == path.owner);
         let colors = path.strips.iter().map(|strip| match strip.tracer {
             Tracer::Axis(axis) => rgb(BODY_AXIS_COLORS[axis]),
-            Tracer::Vector => rgb(VECTOR_COLORS[vector_index.unwrap_or(0) % VECTOR_COLORS.len()]),
+            Tracer::Vector => {
+                let index = vector_index.unwrap_or(0);
+                rgb(vector_color(index, &self.lesson.vectors[index]))
+            }
         });
         let strips = path.strips.iter().map(|strip| strip.points.iter().copied().map(to_f32).collect::<Vec<_>>());
         let lines = LineStrips3D::new(strips).with_colors(colors).with_radii([0.006]);
@@ -336,12 +350,24 @@ pub fn narration_markdown(lesson: &Lesson, index: usize) -> String {
     // The values this step defined; earlier ones were shown with their steps.
     let earlier = index.checked_sub(1).map_or(0, |previous| lesson.steps[previous].lets.len());
     let new_lets = &step.lets[earlier.min(step.lets.len())..];
-    if !step.frames.is_empty() || !step.vectors.is_empty() || !new_lets.is_empty() {
-        out.push_str("**Values at the end of this step**\n\n");
-        for frame in &step.frames {
+    // What this step moved or made; the rest is as the earlier steps left it.
+    let ticks = lesson.ticks_of_step(index);
+    let touched = |samples: &[crate::lesson::Sample<DQuat>]| samples.iter().any(|s| ticks.contains(&s.tick));
+    let frames: Vec<_> =
+        step.frames.iter().filter(|f| lesson.frames.iter().any(|t| t.name == f.name && touched(&t.samples))).collect();
+    let vectors: Vec<_> = step
+        .vectors
+        .iter()
+        .filter(|v| {
+            lesson.vectors.iter().any(|t| t.name == v.name && t.samples.iter().any(|s| ticks.contains(&s.tick)))
+        })
+        .collect();
+    if !frames.is_empty() || !vectors.is_empty() || !new_lets.is_empty() {
+        out.push_str("**What this step changed**\n\n");
+        for frame in frames {
             out.push_str(&format!("- frame `{}`: (w, x, y, z) = {}\n", frame.name, quat_with(frame.value, short)));
         }
-        for vector in &step.vectors {
+        for vector in vectors {
             let frame = lesson.vectors.iter().find(|v| v.name == vector.name).and_then(|v| v.frame.as_deref());
             let frame = frame.map_or_else(String::new, |f| format!(" in {f}"));
             out.push_str(&format!(
@@ -361,6 +387,30 @@ pub fn narration_markdown(lesson: &Lesson, index: usize) -> String {
         }
     }
     out
+}
+
+/// A frame's samples, and its value held at the start of every later step.
+fn with_step_starts(lesson: &Lesson, samples: &[crate::lesson::Sample<DQuat>]) -> (Vec<u64>, Vec<DQuat>) {
+    let mut points: Vec<(u64, DQuat)> = samples.iter().map(|s| (s.tick, s.value)).collect();
+    let first = samples[0].tick;
+    for step in lesson.steps.iter().filter(|step| step.first_tick > first) {
+        let held = samples.partition_point(|s| s.tick <= step.first_tick);
+        if samples[held - 1].tick != step.first_tick {
+            points.push((step.first_tick, samples[held - 1].value));
+        }
+    }
+    // The last tick too, so the line reaches the end of the lesson.
+    let end = lesson.ticks - 1;
+    if points.iter().all(|(tick, _)| *tick < end) {
+        points.push((end, samples[samples.len() - 1].value));
+    }
+    points.sort_by_key(|(tick, _)| *tick);
+    points.into_iter().unzip()
+}
+
+/// The colour the lesson asked for, or the next of the palette.
+fn vector_color(index: usize, track: &crate::lesson::VectorTrack) -> [u8; 3] {
+    track.color.unwrap_or(VECTOR_COLORS[index % VECTOR_COLORS.len()])
 }
 
 fn rgb([r, g, b]: [u8; 3]) -> Color {
