@@ -13,6 +13,7 @@ use clap::{Parser, Subcommand, ValueEnum};
 use crate::diagnostic::LessonErrors;
 use crate::lesson::Lesson;
 use crate::source::Source;
+use crate::timing::{DEFAULT_SECONDS_PER_ROTATION, Pace};
 use crate::{recording, snapshot, values};
 
 /// Lessons on 3D rotations with quaternions, recorded for the Rerun viewer.
@@ -55,6 +56,9 @@ pub enum Command {
         /// Stop the recording at the end of this step; the viewer then opens it there.
         #[arg(long, value_name = "STEP")]
         until_step: Option<usize>,
+        /// How long each rotation takes on the `time` timeline.
+        #[arg(long, value_name = "SECONDS", default_value_t = DEFAULT_SECONDS_PER_ROTATION)]
+        seconds_per_rotation: f64,
     },
     /// Parse and evaluate lessons and test every `expect`; write nothing.
     Check {
@@ -146,7 +150,8 @@ impl Run {
 
     fn command(&mut self, command: Command) -> anyhow::Result<()> {
         match command {
-            Command::Record { lessons, out, out_dir, until_step } => {
+            Command::Record { lessons, out, out_dir, until_step, seconds_per_rotation } => {
+                let pace = pace(seconds_per_rotation)?;
                 let files = lesson_files(&lessons)?;
                 if out.is_some() && files.len() > 1 {
                     bail!("-o names one recording, but {} lessons were given: use --out-dir for several", files.len());
@@ -156,7 +161,7 @@ impl Run {
                 }
                 for file in files {
                     let target = out.clone().unwrap_or_else(|| out_dir.join(recording_name(&file)));
-                    if let Err(failure) = record(&file, &target, until_step) {
+                    if let Err(failure) = record(&file, &target, until_step, pace) {
                         self.fail(failure);
                     }
                 }
@@ -189,7 +194,7 @@ impl Run {
             Command::Play { lesson } => match load(&lesson) {
                 Ok((lesson, _)) => {
                     let text: String = (0..lesson.steps.len())
-                        .map(|index| recording::narration_markdown(&lesson, index) + "\n")
+                        .map(|index| crate::narration::markdown(&lesson, index) + "\n")
                         .collect();
                     write_stdout(&text)?;
                 }
@@ -264,7 +269,7 @@ fn load(file: &Path) -> Result<(Lesson, Source), Failure> {
     }
 }
 
-fn record(file: &Path, target: &Path, until_step: Option<usize>) -> Result<(), Failure> {
+fn record(file: &Path, target: &Path, until_step: Option<usize>, pace: Pace) -> Result<(), Failure> {
     let (lesson, source) = load(file)?;
     let lesson = match until_step {
         Some(step) => lesson.until_step(step),
@@ -272,7 +277,8 @@ fn record(file: &Path, target: &Path, until_step: Option<usize>) -> Result<(), F
     };
     let id = recording::recording_id(&lesson, source.text());
     let opening = if until_step.is_some() { recording::Opening::AtEnd } else { recording::Opening::AtStart };
-    recording::write_rrd(&lesson, &id, opening, target).with_context(|| format!("cannot record {}", file.display()))?;
+    let options = recording::RecordOptions { opening, pace };
+    recording::write_rrd(&lesson, &id, options, target).with_context(|| format!("cannot record {}", file.display()))?;
     println!(
         "recorded {} → {} ({} steps, {} frames)",
         file.display(),
@@ -312,6 +318,13 @@ fn lesson_files(inputs: &[PathBuf]) -> anyhow::Result<Vec<PathBuf>> {
         files.extend(found);
     }
     Ok(files)
+}
+
+fn pace(seconds_per_rotation: f64) -> anyhow::Result<Pace> {
+    if !(seconds_per_rotation.is_finite() && (0.01..=3600.0).contains(&seconds_per_rotation)) {
+        bail!("--seconds-per-rotation must be from 0.01 to 3600, not {seconds_per_rotation}");
+    }
+    Ok(Pace { seconds_per_rotation })
 }
 
 fn create_dir(dir: &Path) -> anyhow::Result<()> {

@@ -28,6 +28,9 @@ pub struct Lesson {
     pub paths: Vec<Path>,
     /// Quantities plotted over time: angular speeds, norms, drift errors.
     pub plots: Vec<PlotTrack>,
+    /// The ticks of each animated motion, first and last: a rotation, a SLERP, one turn of an
+    /// Euler sequence. Ticks outside every motion are step starts.
+    pub motions: Vec<(u64, u64)>,
     /// How many ticks the lesson lasts: ticks are `0..ticks`.
     pub ticks: u64,
 }
@@ -207,6 +210,7 @@ impl Lesson {
             plot.samples.retain(|s| s.tick < end);
         }
         self.plots.retain(|p| !p.samples.is_empty());
+        self.motions.retain(|(first, _)| *first < end);
         self
     }
 }

@@ -22,12 +22,14 @@ pub mod format;
 pub mod lesson;
 pub mod lexer;
 pub mod math;
+pub mod narration;
 pub mod parser;
 pub mod recording;
 pub mod snapshot;
 pub mod source;
 pub mod suggestion;
 pub mod symbolic;
+pub mod timing;
 pub mod value;
 pub mod values;
 

@@ -76,7 +76,7 @@ fn the_worked_example_records_the_final_state_and_z_world() {
 }
 
 #[test]
-fn every_temporal_row_has_the_step_and_frame_timelines_and_no_clock() {
+fn every_temporal_row_has_the_step_frame_and_time_timelines_and_no_wall_clock() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("worked.rrd");
     record("lessons/06-worked-example.lesson", &out);
@@ -86,7 +86,7 @@ fn every_temporal_row_has_the_step_and_frame_timelines_and_no_clock() {
     for chunk in temporal {
         let mut names: Vec<String> = chunk.timelines().keys().map(ToString::to_string).collect();
         names.sort();
-        assert_eq!(names, ["frame", "step"], "{}", chunk.entity_path());
+        assert_eq!(names, ["frame", "step", "time"], "{}", chunk.entity_path());
     }
 }
 

@@ -102,6 +102,8 @@ struct Evaluator<'a> {
     vectors: Vec<VectorTrack>,
     paths: Vec<Path>,
     plots: Vec<PlotTrack>,
+    /// The ticks of each animated motion, first and last.
+    motions: Vec<(u64, u64)>,
     /// For each frame, what `plot` asked to follow.
     plotted: HashMap<usize, Vec<Plotted>>,
     steps: Vec<Step>,
@@ -124,6 +126,7 @@ impl<'a> Evaluator<'a> {
             vectors: Vec::new(),
             paths: Vec::new(),
             plots: Vec::new(),
+            motions: Vec::new(),
             plotted: HashMap::new(),
             steps: vec![new_step(0, FIRST_STEP_TITLE.into(), 0)],
             tick: 0,
@@ -146,6 +149,7 @@ impl<'a> Evaluator<'a> {
             vectors: self.vectors,
             paths: self.paths,
             plots: self.plots,
+            motions: self.motions,
             ticks: self.tick + 1,
         })
     }

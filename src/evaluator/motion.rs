@@ -215,6 +215,7 @@ impl Evaluator<'_> {
             .collect();
         let owner = track.name.clone();
         self.push_path(owner, start_tick, strips);
+        self.motions.push((start_tick + 1, end_tick));
         self.follow(index, start, first_new);
         self.tick = end_tick;
         Ok(())
@@ -280,6 +281,7 @@ impl Evaluator<'_> {
             .collect();
         let strips = vec![Strip { tracer: Tracer::Vector, points }];
         self.push_path(owner, start_tick, strips);
+        self.motions.push((start_tick + 1, end_tick));
         self.tick = end_tick;
         Ok(())
     }
@@ -348,6 +350,9 @@ impl Evaluator<'_> {
             let let_name = Name { text: format!("{}_{suffix}", name.text), span: name.span };
             self.define(&let_name, Entity::Let(value))?;
             self.lets.push((let_name.text, format!("drift {}", name.text)));
+        }
+        if frames_needed > 0 {
+            self.motions.push((start_tick + 1, start_tick + frames_needed));
         }
         self.tick = start_tick + frames_needed;
         Ok(())

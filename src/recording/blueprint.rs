@@ -18,7 +18,7 @@ use rerun::external::re_sdk_types::blueprint::components::{
 use rerun::external::re_sdk_types::datatypes::{Float32, Uuid};
 use rerun::{RecordingStream, RecordingStreamBuilder, RecordingStreamResult};
 
-use super::{APPLICATION_ID, FRAME_TIMELINE};
+use super::{APPLICATION_ID, TIME_TIMELINE};
 use crate::lesson::Lesson;
 
 /// The ids of the layout's containers and views: fixed, so layouts compare equal run to run.
@@ -36,8 +36,10 @@ const FIRST_PLOT_VIEW: u8 = 16;
 pub enum Opening {
     /// Paused at the start, for a class to read the first step and press play.
     AtStart,
-    /// At the end, following the data: for a recording cut at a step, or a live session.
+    /// At the end: for a recording cut at a step.
     AtEnd,
+    /// Following the newest data as it arrives: for a live session.
+    Live,
 }
 
 /// Sends the layout for `lesson` to `rec` and makes it the active and default blueprint.
@@ -110,11 +112,12 @@ fn messages(lesson: &Lesson, blueprint_id: &str, opening: Opening) -> RecordingS
     bp.log("selection_panel", &PanelBlueprint::new().with_state(PanelState::Collapsed))?;
     let play_state = match opening {
         Opening::AtStart => PlayState::Paused,
-        Opening::AtEnd => PlayState::Following,
+        Opening::AtEnd | Opening::Live => PlayState::Following,
     };
+    // The `time` timeline plays at a class's pace; `step` and `frame` are a click away.
     let time_panel = TimePanelBlueprint::new()
         .with_state(PanelState::Collapsed)
-        .with_timeline(TimelineName(FRAME_TIMELINE.into()))
+        .with_timeline(TimelineName(TIME_TIMELINE.into()))
         .with_play_state(play_state);
     bp.log("time_panel", &time_panel)?;
     Ok(storage.take())

@@ -19,8 +19,9 @@
 //! | `/plots/…` | `Scalars`: what `plot` and `drift` follow (speeds, norms, errors) |
 //! | `/world/frames/F/vectors/NAME` | `Arrows3D`: a vector given in frame F's coordinates |
 //!
-//! Every temporal row has the `step` and `frame` (animation frame) sequence timelines. Nothing
-//! depends on the clock, so the same lesson gives the same recording.
+//! Every temporal row has the `step` and `frame` (animation frame) sequence timelines and the
+//! `time` duration timeline (seconds at a class's pace, see [`crate::timing`]). Nothing depends
+//! on the wall clock, so the same lesson gives the same recording.
 //!
 //! All data goes out as whole chunks (`send_columns` and `send_chunk`), never through the row
 //! batcher, so chunk boundaries and order do not depend on timing.
@@ -42,8 +43,10 @@ pub mod blueprint;
 
 pub use blueprint::Opening;
 
-use crate::format::{quat_with, short, vec3_with};
-use crate::lesson::{Lesson, Tracer};
+pub mod live;
+
+use crate::lesson::{Lesson, Sample, Tracer};
+use crate::timing::Pace;
 
 /// The application id of every recording.
 pub const APPLICATION_ID: &str = "quatlesson";
@@ -52,6 +55,8 @@ pub const APPLICATION_ID: &str = "quatlesson";
 pub const STEP_TIMELINE: &str = "step";
 /// The sequence timeline counting animation frames.
 pub const FRAME_TIMELINE: &str = "frame";
+/// The duration timeline, in seconds, that paces the lesson for a class pressing play.
+pub const TIME_TIMELINE: &str = "time";
 
 /// Rows per chunk for long animations.
 const ROWS_PER_CHUNK: usize = 1 << 16;
@@ -112,6 +117,15 @@ fn fnv1a(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325, |hash, &b| (hash ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3))
 }
 
+/// How a recording is made.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RecordOptions {
+    /// Where the viewer opens it.
+    pub opening: Opening,
+    /// How fast it plays.
+    pub pace: Pace,
+}
+
 /// Writes `lesson` to an `.rrd` file at `path`, atomically: the recording is encoded into a
 /// temporary file beside `path`, footer included, and renamed over `path` only once complete.
 /// On any error the temporary file is removed and whatever was at `path` is left untouched.
@@ -119,13 +133,21 @@ fn fnv1a(bytes: &[u8]) -> u64 {
 /// # Errors
 ///
 /// [`RecordError`] if the data cannot be encoded or the file cannot be written.
-pub fn write_rrd(lesson: &Lesson, recording_id: &str, opening: Opening, path: &Path) -> Result<(), RecordError> {
+pub fn write_rrd(lesson: &Lesson, recording_id: &str, options: RecordOptions, path: &Path) -> Result<(), RecordError> {
     let (rec, storage) = RecordingStreamBuilder::new(APPLICATION_ID).recording_id(recording_id).memory()?;
-    blueprint::send(&rec, lesson, &format!("{recording_id}-layout"), opening)?;
-    send_lesson(lesson, &rec)?;
+    blueprint::send(&rec, lesson, &format!("{recording_id}-layout"), options.opening)?;
+    send_lesson(lesson, &rec, options.pace)?;
     let messages = storage.take();
     drop(rec);
+    encode_to_file(&messages, path)
+}
 
+/// Encodes messages into an `.rrd` at `path`, atomically (see [`write_rrd`]).
+///
+/// # Errors
+///
+/// [`RecordError`] if the messages cannot be encoded or the file cannot be written.
+pub fn encode_to_file(messages: &[rerun::log::LogMsg], path: &Path) -> Result<(), RecordError> {
     let path_text = path.display().to_string();
     let io = |action: &'static str| {
         let path = path_text.clone();
@@ -134,7 +156,7 @@ pub fn write_rrd(lesson: &Lesson, recording_id: &str, opening: Opening, path: &P
     let temp = crate::atomic::temp_beside(path).map_err(io("cannot create a file in the folder of"))?;
     let mut writer = std::io::BufWriter::new(temp.as_file());
     let mut encoder = Encoder::new_eager(CrateVersion::LOCAL, EncodingOptions::PROTOBUF_COMPRESSED, &mut writer)?;
-    for message in &messages {
+    for message in messages {
         encoder.append(message)?;
     }
     encoder.finish()?;
@@ -146,53 +168,139 @@ pub fn write_rrd(lesson: &Lesson, recording_id: &str, opening: Opening, path: &P
 }
 
 /// Sends everything of `lesson` to `rec`: the static scene, then each frame, vector, path,
-/// narration and plot as whole chunks.
+/// plot and narration as whole chunks, at the times `pace` gives them.
 ///
 /// # Errors
 ///
 /// [`RecordError`] if the SDK refuses the data.
-pub fn send_lesson(lesson: &Lesson, rec: &RecordingStream) -> Result<(), RecordError> {
-    let writer = Writer { lesson, rec };
-    writer.scene()?;
-    for track in &lesson.frames {
-        writer.frame(track)?;
+pub fn send_lesson(lesson: &Lesson, rec: &RecordingStream, pace: Pace) -> Result<(), RecordError> {
+    let seconds = pace.seconds(lesson);
+    let stamp = |tick: u64| Stamp {
+        step: lesson.step_of_tick(tick) as i64,
+        frame: tick as i64,
+        seconds: seconds[tick as usize],
+    };
+    send_scene(lesson, &[rec])?;
+    Writer { lesson, recs: &[rec], stamp: &stamp, window: 0..lesson.ticks, hold: false }.send()
+}
+
+/// The static part of the scene: the recording's name, the view coordinates, the world axes.
+///
+/// # Errors
+///
+/// [`RecordError`] if the SDK refuses the data.
+pub fn send_scene(lesson: &Lesson, recs: &[&RecordingStream]) -> Result<(), RecordError> {
+    let info = rerun::RecordingInfo::update_fields().with_name(lesson.title.as_str());
+    let axes = Arrows3D::from_vectors([[1.5, 0.0, 0.0], [0.0, 1.5, 0.0], [0.0, 0.0, 1.5]])
+        .with_colors(WORLD_AXES.map(|(rgb, _)| Color::from_rgb(rgb[0], rgb[1], rgb[2])))
+        .with_labels(WORLD_AXES.map(|(_, label)| format!("world {label}")))
+        .with_radii([0.008]);
+    let rows: [(EntityPath, &dyn AsComponents); 3] = [
+        (EntityPath::properties(), &info),
+        ("world".into(), &ViewCoordinates::RIGHT_HAND_Z_UP()),
+        ("world/axes".into(), &axes),
+    ];
+    for (path, archetype) in rows {
+        let chunk = Chunk::builder(path).with_archetype(RowId::new(), TimePoint::default(), archetype).build()?;
+        send_chunk(recs, chunk);
     }
-    for (index, track) in lesson.vectors.iter().enumerate() {
-        writer.vector(index, track)?;
-    }
-    for path in &lesson.paths {
-        writer.path(path)?;
-    }
-    for (index, plot) in lesson.plots.iter().enumerate() {
-        writer.plot(index, plot)?;
-    }
-    writer.narration()?;
     Ok(())
 }
 
+fn send_chunk(recs: &[&RecordingStream], chunk: Chunk) {
+    if let Some((last, others)) = recs.split_last() {
+        for rec in others {
+            rec.send_chunk(chunk.clone());
+        }
+        last.send_chunk(chunk);
+    }
+}
+
+/// Where a tick of the lesson is shown on the timelines.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stamp {
+    /// The `step` timeline.
+    pub step: i64,
+    /// The `frame` timeline.
+    pub frame: i64,
+    /// The `time` timeline, in seconds.
+    pub seconds: f64,
+}
+
+/// Sends the part of a lesson that falls in a window of ticks, at the times `stamp` gives them.
+///
+/// A recording sends the whole lesson at once; a live session sends one tick at a time, as the
+/// presenter reaches it, and at the start of a step re-sends (`hold`) the state the lesson is in
+/// there, so that going back shows the earlier state again.
 struct Writer<'a> {
     lesson: &'a Lesson,
-    rec: &'a RecordingStream,
+    recs: &'a [&'a RecordingStream],
+    stamp: &'a dyn Fn(u64) -> Stamp,
+    window: std::ops::Range<u64>,
+    hold: bool,
 }
 
 impl Writer<'_> {
+    fn send(&self) -> Result<(), RecordError> {
+        for track in &self.lesson.frames {
+            self.frame(track)?;
+        }
+        for (index, track) in self.lesson.vectors.iter().enumerate() {
+            self.vector(index, track)?;
+        }
+        for path in &self.lesson.paths {
+            self.path(path)?;
+        }
+        for (index, plot) in self.lesson.plots.iter().enumerate() {
+            self.plot(index, plot)?;
+        }
+        self.narration()
+    }
+
     fn static_row(&self, path: impl Into<EntityPath>, archetype: &dyn AsComponents) -> Result<(), RecordError> {
+        if !self.window.contains(&0) && !self.hold {
+            return Ok(()); // sent with the window that starts the lesson
+        }
         let chunk = Chunk::builder(path).with_archetype(RowId::new(), TimePoint::default(), archetype).build()?;
-        self.rec.send_chunk(chunk);
+        send_chunk(self.recs, chunk);
         Ok(())
     }
 
     fn timepoint(&self, tick: u64) -> TimePoint {
-        let step = self.lesson.step_of_tick(tick) as i64;
+        let stamp = (self.stamp)(tick);
         TimePoint::default()
-            .with(Timeline::new_sequence(STEP_TIMELINE), step)
-            .with(Timeline::new_sequence(FRAME_TIMELINE), tick as i64)
+            .with(Timeline::new_sequence(STEP_TIMELINE), stamp.step)
+            .with(Timeline::new_sequence(FRAME_TIMELINE), stamp.frame)
+            .with(Timeline::new_duration(TIME_TIMELINE), seconds_to_nanos(stamp.seconds))
     }
 
     fn row(&self, path: impl Into<EntityPath>, tick: u64, archetype: &dyn AsComponents) -> Result<(), RecordError> {
         let chunk = Chunk::builder(path).with_archetype(RowId::new(), self.timepoint(tick), archetype).build()?;
-        self.rec.send_chunk(chunk);
+        send_chunk(self.recs, chunk);
         Ok(())
+    }
+
+    /// Where a thing that starts at `first` is shown from, in this window: its first tick, or the
+    /// window's start if it existed before and is held; `None` if it is not in the window.
+    fn appears_at(&self, first: u64) -> Option<u64> {
+        if self.window.contains(&first) {
+            Some(first)
+        } else if self.hold && first < self.window.start {
+            Some(self.window.start)
+        } else {
+            None
+        }
+    }
+
+    /// The samples in the window, and the one held at its start.
+    fn in_window<T: Copy>(&self, samples: &[Sample<T>]) -> Vec<(u64, T)> {
+        let mut out: Vec<(u64, T)> = Vec::new();
+        let before = samples.partition_point(|s| s.tick < self.window.start);
+        if self.hold && before > 0 && samples.get(before).is_none_or(|s| s.tick != self.window.start) {
+            out.push((self.window.start, samples[before - 1].value));
+        }
+        out.extend(samples[before..].iter().take_while(|s| s.tick < self.window.end).map(|s| (s.tick, s.value)));
+        out
     }
 
     /// Sends one column per component, one row per tick, in chunks of [`ROWS_PER_CHUNK`].
@@ -204,51 +312,45 @@ impl Writer<'_> {
         to_columns: impl Fn(&[T]) -> Result<Vec<SerializedComponentColumn>, RecordError>,
     ) -> Result<(), RecordError> {
         for (ticks, values) in ticks.chunks(ROWS_PER_CHUNK).zip(values.chunks(ROWS_PER_CHUNK)) {
-            let steps =
-                TimeColumn::new_sequence(STEP_TIMELINE, ticks.iter().map(|&t| self.lesson.step_of_tick(t) as i64));
-            let frames = TimeColumn::new_sequence(FRAME_TIMELINE, ticks.iter().map(|&t| t as i64));
-            self.rec.send_columns(path, [steps, frames], to_columns(values)?)?;
+            let stamps: Vec<Stamp> = ticks.iter().map(|&t| (self.stamp)(t)).collect();
+            let steps = TimeColumn::new_sequence(STEP_TIMELINE, stamps.iter().map(|s| s.step));
+            let frames = TimeColumn::new_sequence(FRAME_TIMELINE, stamps.iter().map(|s| s.frame));
+            let time = TimeColumn::new_duration_secs(TIME_TIMELINE, stamps.iter().map(|s| s.seconds));
+            let chunk = Chunk::from_auto_row_ids(
+                rerun::log::ChunkId::new(),
+                path.into(),
+                [steps, frames, time].into_iter().map(|c| (*c.timeline().name(), c)).collect(),
+                to_columns(values)?.into_iter().map(|c| (c.descriptor, c.list_array)).collect(),
+            )?;
+            send_chunk(self.recs, chunk);
         }
         Ok(())
-    }
-
-    fn scene(&self) -> Result<(), RecordError> {
-        self.static_row(
-            EntityPath::properties(),
-            &rerun::RecordingInfo::update_fields().with_name(self.lesson.title.as_str()),
-        )?;
-        self.static_row("world", &ViewCoordinates::RIGHT_HAND_Z_UP())?;
-        let axes = Arrows3D::from_vectors([[1.5, 0.0, 0.0], [0.0, 1.5, 0.0], [0.0, 0.0, 1.5]])
-            .with_colors(WORLD_AXES.map(|(rgb, _)| Color::from_rgb(rgb[0], rgb[1], rgb[2])))
-            .with_labels(WORLD_AXES.map(|(_, label)| format!("world {label}")))
-            .with_radii([0.008]);
-        self.static_row("world/axes", &axes)
     }
 
     fn frame(&self, track: &crate::lesson::FrameTrack) -> Result<(), RecordError> {
         let name = &track.name;
         let path = format!("world/frames/{name}");
-        let first_tick = track.samples[0].tick;
         let position = to_f32(track.position);
-        self.row(path.as_str(), first_tick, &TransformAxes3D::new(1.0))?;
-        // The frame's own axes, drawn bolder than `TransformAxes3D` draws them and labelled:
-        // a child entity, so the frame's transform turns them.
-        let axes = Arrows3D::from_vectors([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
-            .with_labels(["x", "y", "z"])
-            .with_colors(BODY_AXIS_COLORS.map(rgb))
-            .with_radii([0.03]);
-        self.row(format!("{path}/axes"), first_tick, &axes)?;
-        let label = Points3D::new([[0.0, 0.0, 0.0]])
-            .with_labels([name.as_str()])
-            .with_radii([0.05])
-            .with_colors([rgb(FRAME_NAME_COLOR)]);
-        self.row(format!("{path}/name"), first_tick, &label)?;
-        let ticks: Vec<u64> = track.samples.iter().map(|s| s.tick).collect();
-        let quats: Vec<DQuat> = track.samples.iter().map(|s| s.value).collect();
+        if let Some(tick) = self.appears_at(track.samples[0].tick) {
+            self.row(path.as_str(), tick, &TransformAxes3D::new(1.0))?;
+            // The frame's own axes, drawn bolder than `TransformAxes3D` draws them and labelled:
+            // a child entity, so the frame's transform turns them.
+            let axes = Arrows3D::from_vectors([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
+                .with_labels(["x", "y", "z"])
+                .with_colors(BODY_AXIS_COLORS.map(rgb))
+                .with_radii([0.03]);
+            self.row(format!("{path}/axes"), tick, &axes)?;
+            let label = Points3D::new([[0.0, 0.0, 0.0]])
+                .with_labels([name.as_str()])
+                .with_radii([0.05])
+                .with_colors([rgb(FRAME_NAME_COLOR)]);
+            self.row(format!("{path}/name"), tick, &label)?;
+        }
+        let (ticks, quats): (Vec<u64>, Vec<DQuat>) = self.in_window(&track.samples).into_iter().unzip();
         self.columns(&path, &ticks, &quats, |quats| {
             // The viewer reads a transform's components together, so every row repeats the
-            // translation (constant, it compresses to nothing).
-            // A quaternion off the unit sphere (plain LERP) is drawn as the rotation it stands for.
+            // translation (constant, it compresses to nothing). A quaternion off the unit
+            // sphere (plain LERP) is drawn as the rotation it stands for.
             let quats = quats.iter().map(|q| rerun::Quaternion::from_xyzw(q.normalize().as_quat().to_array()));
             let translations = std::iter::repeat_n(position, quats.len());
             let transforms =
@@ -258,14 +360,13 @@ impl Writer<'_> {
 
         // The plots also get a point at each step's start, so a frame that stands still for a
         // while shows as a flat line rather than nothing.
-        let (ticks, quats) = with_step_starts(self.lesson, &track.samples);
+        let (ticks, quats): (Vec<u64>, Vec<DQuat>) =
+            self.in_window(&with_step_starts(self.lesson, &track.samples)).into_iter().unzip();
         for (index, component) in ["w", "x", "y", "z"].into_iter().enumerate() {
             let series = format!("values/{name}/{component}");
             let color = rgb(COMPONENT_COLORS[index]);
-            self.static_row(
-                series.as_str(),
-                &SeriesLines::new().with_names([format!("{name} {component}")]).with_colors([color]),
-            )?;
+            let style = SeriesLines::new().with_names([format!("{name} {component}")]).with_colors([color]);
+            self.static_row(series.as_str(), &style)?;
             self.columns(&series, &ticks, &quats, |quats| {
                 let scalars = quats.iter().map(|q| [q.w, q.x, q.y, q.z][index]);
                 Ok(Scalars::new(scalars).columns_of_unit_batches()?.collect())
@@ -280,17 +381,21 @@ impl Writer<'_> {
             Some(frame) => format!("world/frames/{frame}/vectors/{}", track.name),
             None => format!("world/vectors/{}", track.name),
         };
-        let color = rgb(vector_color(index, track));
-        let first = &track.samples[0];
-        let style = Arrows3D::from_vectors([to_f32(first.value)])
-            .with_origins([to_f32(track.origin)])
-            .with_colors([color])
-            .with_labels([track.name.as_str()])
-            .with_radii([0.02]);
-        self.row(path.as_str(), first.tick, &style)?;
-        let ticks: Vec<u64> = track.samples.iter().map(|s| s.tick).collect();
-        let values: Vec<DVec3> = track.samples.iter().map(|s| s.value).collect();
-        self.columns(&path, &ticks[1..], &values[1..], |values| {
+        let samples = self.in_window(&track.samples);
+        let Some((first_tick, first_value)) = samples.first().copied() else { return Ok(()) };
+        let rest = if self.appears_at(track.samples[0].tick).is_some() {
+            let style = Arrows3D::from_vectors([to_f32(first_value)])
+                .with_origins([to_f32(track.origin)])
+                .with_colors([rgb(vector_color(index, track))])
+                .with_labels([track.name.as_str()])
+                .with_radii([0.02]);
+            self.row(path.as_str(), first_tick, &style)?;
+            &samples[1..]
+        } else {
+            &samples[..]
+        };
+        let (ticks, values): (Vec<u64>, Vec<DVec3>) = rest.iter().copied().unzip();
+        self.columns(&path, &ticks, &values, |values| {
             Ok(Arrows3D::update_fields()
                 .with_vectors(values.iter().copied().map(to_f32))
                 .columns_of_unit_batches()?
@@ -299,6 +404,7 @@ impl Writer<'_> {
     }
 
     fn path(&self, path: &crate::lesson::Path) -> Result<(), RecordError> {
+        let Some(tick) = self.appears_at(path.tick) else { return Ok(()) };
         let vector_index = self.lesson.vectors.iter().position(|v| v.name == path.owner);
         let colors = path.strips.iter().map(|strip| match strip.tracer {
             Tracer::Axis(axis) => rgb(BODY_AXIS_COLORS[axis]),
@@ -309,103 +415,49 @@ impl Writer<'_> {
         });
         let strips = path.strips.iter().map(|strip| strip.points.iter().copied().map(to_f32).collect::<Vec<_>>());
         let lines = LineStrips3D::new(strips).with_colors(colors).with_radii([0.006]);
-        self.row(format!("world/paths/{}/{}", path.owner, path.number), path.tick, &lines)
+        self.row(format!("world/paths/{}/{}", path.owner, path.number), tick, &lines)
     }
 
     fn plot(&self, index: usize, plot: &crate::lesson::PlotTrack) -> Result<(), RecordError> {
         let path = format!("plots/{}", plot.path);
         let color = rgb(PLOT_COLORS[index % PLOT_COLORS.len()]);
         self.static_row(path.as_str(), &SeriesLines::new().with_names([plot.label.as_str()]).with_colors([color]))?;
-        let ticks: Vec<u64> = plot.samples.iter().map(|s| s.tick).collect();
-        let values: Vec<f64> = plot.samples.iter().map(|s| s.value).collect();
+        let in_window = plot.samples.iter().filter(|s| self.window.contains(&s.tick));
+        let (ticks, values): (Vec<u64>, Vec<f64>) = in_window.map(|s| (s.tick, s.value)).unzip();
         self.columns(&path, &ticks, &values, |values| {
             Ok(Scalars::new(values.iter().copied()).columns_of_unit_batches()?.collect())
         })
     }
 
     fn narration(&self) -> Result<(), RecordError> {
-        for step in &self.lesson.steps {
-            let document = TextDocument::from_markdown(narration_markdown(self.lesson, step.index));
+        for step in self.lesson.steps.iter().filter(|s| self.window.contains(&s.first_tick)) {
+            let document = TextDocument::from_markdown(crate::narration::markdown(self.lesson, step.index));
             self.row("narration", step.first_tick, &document)?;
         }
         Ok(())
     }
 }
 
-/// The narration of a step as shown in the viewer: title, the teacher's text, then the values
-/// at the end of the step and the checks that held.
-#[must_use]
-pub fn narration_markdown(lesson: &Lesson, index: usize) -> String {
-    let step = &lesson.steps[index];
-    let last = lesson.steps.len() - 1;
-    let mut out = if index == 0 {
-        format!("# {}\n\n", lesson.title)
-    } else {
-        format!("## Step {index} of {last}: {}\n\n", step.title)
-    };
-    if !step.narration.is_empty() {
-        out.push_str(&step.narration);
-        out.push_str("\n\n");
-    }
-    // The values this step defined; earlier ones were shown with their steps.
-    let earlier = index.checked_sub(1).map_or(0, |previous| lesson.steps[previous].lets.len());
-    let new_lets = &step.lets[earlier.min(step.lets.len())..];
-    // What this step moved or made; the rest is as the earlier steps left it.
-    let ticks = lesson.ticks_of_step(index);
-    let touched = |samples: &[crate::lesson::Sample<DQuat>]| samples.iter().any(|s| ticks.contains(&s.tick));
-    let frames: Vec<_> =
-        step.frames.iter().filter(|f| lesson.frames.iter().any(|t| t.name == f.name && touched(&t.samples))).collect();
-    let vectors: Vec<_> = step
-        .vectors
-        .iter()
-        .filter(|v| {
-            lesson.vectors.iter().any(|t| t.name == v.name && t.samples.iter().any(|s| ticks.contains(&s.tick)))
-        })
-        .collect();
-    if !frames.is_empty() || !vectors.is_empty() || !new_lets.is_empty() {
-        out.push_str("**What this step changed**\n\n");
-        for frame in frames {
-            out.push_str(&format!("- frame `{}`: (w, x, y, z) = {}\n", frame.name, quat_with(frame.value, short)));
-        }
-        for vector in vectors {
-            let frame = lesson.vectors.iter().find(|v| v.name == vector.name).and_then(|v| v.frame.as_deref());
-            let frame = frame.map_or_else(String::new, |f| format!(" in {f}"));
-            out.push_str(&format!(
-                "- vector `{}`: (x, y, z){frame} = {}\n",
-                vector.name,
-                vec3_with(vector.value, short)
-            ));
-        }
-        for named in new_lets {
-            out.push_str(&format!("- `{}` = {}\n", named.name, named.value.short()));
+/// A frame's samples, and its value held at the start of every later step and at the end.
+fn with_step_starts(lesson: &Lesson, samples: &[Sample<DQuat>]) -> Vec<Sample<DQuat>> {
+    let mut points: Vec<Sample<DQuat>> = samples.to_vec();
+    let first = samples[0].tick;
+    let end = lesson.ticks - 1;
+    let holds = lesson.steps.iter().map(|step| step.first_tick).chain([end]).filter(|&tick| tick > first);
+    for tick in holds {
+        let held = samples.partition_point(|s| s.tick <= tick);
+        if samples[held - 1].tick != tick && points.iter().all(|p| p.tick != tick) {
+            points.push(Sample { tick, value: samples[held - 1].value });
         }
     }
-    if !step.checks.is_empty() {
-        out.push_str("\n**Checked**\n\n");
-        for check in &step.checks {
-            out.push_str(&format!("- ✔ `{}`\n", check.text));
-        }
-    }
-    out
+    points.sort_by_key(|p| p.tick);
+    points
 }
 
-/// A frame's samples, and its value held at the start of every later step.
-fn with_step_starts(lesson: &Lesson, samples: &[crate::lesson::Sample<DQuat>]) -> (Vec<u64>, Vec<DQuat>) {
-    let mut points: Vec<(u64, DQuat)> = samples.iter().map(|s| (s.tick, s.value)).collect();
-    let first = samples[0].tick;
-    for step in lesson.steps.iter().filter(|step| step.first_tick > first) {
-        let held = samples.partition_point(|s| s.tick <= step.first_tick);
-        if samples[held - 1].tick != step.first_tick {
-            points.push((step.first_tick, samples[held - 1].value));
-        }
-    }
-    // The last tick too, so the line reaches the end of the lesson.
-    let end = lesson.ticks - 1;
-    if points.iter().all(|(tick, _)| *tick < end) {
-        points.push((end, samples[samples.len() - 1].value));
-    }
-    points.sort_by_key(|(tick, _)| *tick);
-    points.into_iter().unzip()
+/// Seconds → the whole nanoseconds Rerun stores a duration as.
+#[expect(clippy::cast_possible_truncation, reason = "a lesson lasts far less than 292 years")]
+fn seconds_to_nanos(seconds: f64) -> i64 {
+    (seconds * 1e9).round() as i64
 }
 
 /// The colour the lesson asked for, or the next of the palette.

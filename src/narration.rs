@@ -1,0 +1,64 @@
+//! The text of each step, in markdown: what the viewer's narration panel shows and what `play`
+//! renders in the terminal. It is built from the lesson alone.
+
+use glam::DQuat;
+
+use crate::format::{quat_with, short, vec3_with};
+use crate::lesson::Lesson;
+
+/// The narration of a step: its title, the teacher's text, then what the step changed and the
+/// checks that held.
+#[must_use]
+pub fn markdown(lesson: &Lesson, index: usize) -> String {
+    let step = &lesson.steps[index];
+    let last = lesson.steps.len() - 1;
+    let mut out = if index == 0 {
+        format!("# {}\n\n", lesson.title)
+    } else {
+        format!("## Step {index} of {last}: {}\n\n", step.title)
+    };
+    if !step.narration.is_empty() {
+        out.push_str(&step.narration);
+        out.push_str("\n\n");
+    }
+    // The values this step defined; earlier ones were shown with their steps.
+    let earlier = index.checked_sub(1).map_or(0, |previous| lesson.steps[previous].lets.len());
+    let new_lets = &step.lets[earlier.min(step.lets.len())..];
+    // What this step moved or made; the rest is as the earlier steps left it.
+    let ticks = lesson.ticks_of_step(index);
+    let touched = |samples: &[crate::lesson::Sample<DQuat>]| samples.iter().any(|s| ticks.contains(&s.tick));
+    let frames: Vec<_> =
+        step.frames.iter().filter(|f| lesson.frames.iter().any(|t| t.name == f.name && touched(&t.samples))).collect();
+    let vectors: Vec<_> = step
+        .vectors
+        .iter()
+        .filter(|v| {
+            lesson.vectors.iter().any(|t| t.name == v.name && t.samples.iter().any(|s| ticks.contains(&s.tick)))
+        })
+        .collect();
+    if !frames.is_empty() || !vectors.is_empty() || !new_lets.is_empty() {
+        out.push_str("**What this step changed**\n\n");
+        for frame in frames {
+            out.push_str(&format!("- frame `{}`: (w, x, y, z) = {}\n", frame.name, quat_with(frame.value, short)));
+        }
+        for vector in vectors {
+            let frame = lesson.vectors.iter().find(|v| v.name == vector.name).and_then(|v| v.frame.as_deref());
+            let frame = frame.map_or_else(String::new, |f| format!(" in {f}"));
+            out.push_str(&format!(
+                "- vector `{}`: (x, y, z){frame} = {}\n",
+                vector.name,
+                vec3_with(vector.value, short)
+            ));
+        }
+        for named in new_lets {
+            out.push_str(&format!("- `{}` = {}\n", named.name, named.value.short()));
+        }
+    }
+    if !step.checks.is_empty() {
+        out.push_str("\n**Checked**\n\n");
+        for check in &step.checks {
+            out.push_str(&format!("- ✔ `{}`\n", check.text));
+        }
+    }
+    out
+}
