@@ -182,6 +182,18 @@ pub enum StatementKind {
         /// How often the errors are sampled; a default if absent.
         every: Option<Expr>,
     },
+    /// `ask "QUESTION" answer EXPR [within TOLERANCE] [hint "TEXT"]`: a question for the class,
+    /// whose answer the lesson computes and reveals at the next step.
+    Ask {
+        /// The question.
+        question: Text,
+        /// The answer.
+        answer: Expr,
+        /// How far an answer may be off and count as right; a default if absent.
+        tolerance: Option<Expr>,
+        /// What to tell a student whose answer is wrong.
+        hint: Option<Narration>,
+    },
     /// `expect LEFT = RIGHT [within TOLERANCE] [up to sign]`, or `<` or `>`.
     Expect {
         /// What is checked.

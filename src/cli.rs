@@ -1,7 +1,8 @@
-//! The command line: `record`, `check`, `values`, `snapshot`, `list`.
+//! The command line: `record`, `check`, `values`, `snapshot`, `list`, `play`, `quiz`.
 //!
 //! Exit codes: 0 success; 1 a lesson is wrong (syntax, evaluation or a failed `expect`), with
-//! every error of the file printed; 2 the command failed (usage, unreadable or unwritable path).
+//! every error of the file printed; 2 the command failed (usage, unreadable or unwritable path);
+//! 130 interrupted (Ctrl-C), after cleaning up.
 
 use std::io::{IsTerminal as _, Write as _};
 use std::path::{Path, PathBuf};
@@ -13,6 +14,10 @@ use clap::{Parser, Subcommand, ValueEnum};
 use crate::diagnostic::LessonErrors;
 use crate::lesson::Lesson;
 use crate::source::Source;
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
+
+use crate::recording::live::{DEFAULT_URL, Live, Viewer};
 use crate::timing::{DEFAULT_SECONDS_PER_ROTATION, Pace};
 use crate::{recording, snapshot, values};
 
@@ -83,8 +88,28 @@ pub enum Command {
         #[arg(required = true)]
         lessons: Vec<PathBuf>,
     },
-    /// Play a lesson step by step in the terminal.
+    /// Present a lesson step by step in the terminal, optionally live in a Rerun viewer.
+    ///
+    /// Keys: Enter or → next step, ← or b back, a number then Enter jumps, q quits. Without a
+    /// terminal on standard input it prints every step in order and exits.
     Play {
+        /// The lesson file.
+        lesson: PathBuf,
+        /// Stream each step to a running Rerun viewer as it is shown.
+        #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = DEFAULT_URL, conflicts_with = "spawn")]
+        connect: Option<String>,
+        /// Start a Rerun viewer (`rerun` must be on the PATH) and stream to it.
+        #[arg(long)]
+        spawn: bool,
+        /// Also save the session, as presented, to this recording.
+        #[arg(long, value_name = "FILE.rrd")]
+        save: Option<PathBuf>,
+        /// How long each rotation takes when it is streamed.
+        #[arg(long, value_name = "SECONDS", default_value_t = DEFAULT_SECONDS_PER_ROTATION)]
+        seconds_per_rotation: f64,
+    },
+    /// Ask a lesson's questions and check the answers typed (or piped) in.
+    Quiz {
         /// The lesson file.
         lesson: PathBuf,
     },
@@ -118,6 +143,8 @@ enum Outcome {
     Success = 0,
     LessonWrong = 1,
     CommandFailed = 2,
+    /// Stopped by Ctrl-C or a kill, after cleaning up.
+    Interrupted = 130,
 }
 
 /// Why one lesson's work did not happen.
@@ -191,12 +218,21 @@ impl Run {
                     }
                 }
             }
-            Command::Play { lesson } => match load(&lesson) {
+            Command::Play { lesson, connect, spawn, save, seconds_per_rotation } => {
+                let pace = pace(seconds_per_rotation)?;
+                let viewer = if spawn { Some(Viewer::Spawn) } else { connect.map(Viewer::Connect) };
+                match load(&lesson) {
+                    Ok((lesson, source)) => self.play(&lesson, &source, viewer.as_ref(), save.as_deref(), pace)?,
+                    Err(failure) => self.fail(failure),
+                }
+            }
+            Command::Quiz { lesson } => match load(&lesson) {
                 Ok((lesson, _)) => {
-                    let text: String = (0..lesson.steps.len())
-                        .map(|index| crate::narration::markdown(&lesson, index) + "\n")
-                        .collect();
-                    write_stdout(&text)?;
+                    let color = std::io::stdout().is_terminal() && std::env::var_os("NO_COLOR").is_none();
+                    let style = crate::quiz::Style { color, echo: !std::io::stdin().is_terminal() };
+                    let mut input = std::io::stdin().lock();
+                    let mut output = std::io::stdout().lock();
+                    crate::quiz::run(&lesson, &mut input, &mut output, style).context("cannot run the quiz")?;
                 }
                 Err(failure) => self.fail(failure),
             },
@@ -214,6 +250,41 @@ impl Run {
                     }
                 }
             }
+        }
+        Ok(())
+    }
+
+    fn play(
+        &mut self,
+        lesson: &Lesson,
+        source: &Source,
+        viewer: Option<&Viewer>,
+        save: Option<&Path>,
+        pace: Pace,
+    ) -> anyhow::Result<()> {
+        // Ctrl-C (or a kill) ends the presentation the way `q` does, so the terminal is restored
+        // and a recording being saved gets its footer; a second one ends the process at once.
+        let stop = Arc::new(AtomicBool::new(false));
+        for signal in [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM] {
+            signal_hook::flag::register_conditional_shutdown(signal, 130, Arc::clone(&stop))?;
+            signal_hook::flag::register(signal, Arc::clone(&stop))?;
+        }
+        let id = recording::recording_id(lesson, source.text());
+        let mut live = Live::start(lesson, &id, viewer, save, pace, Arc::clone(&stop))?;
+        let presented = if std::io::stdin().is_terminal() {
+            crate::present::interactive(lesson, &mut live, &stop)
+        } else {
+            let color = std::io::stdout().is_terminal() && std::env::var_os("NO_COLOR").is_none();
+            crate::present::print_all(lesson, &mut live, &mut std::io::stdout().lock(), color, &stop)
+        };
+        let finished = live.finish();
+        presented?;
+        if stop.load(std::sync::atomic::Ordering::Relaxed) {
+            self.worst = self.worst.max(Outcome::Interrupted);
+        }
+        if let Some(save) = save {
+            finished.with_context(|| format!("cannot save the session to {}", save.display()))?;
+            eprintln!("saved the session to {}", save.display());
         }
         Ok(())
     }

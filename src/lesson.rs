@@ -70,6 +70,23 @@ pub struct Step {
     pub lets: Vec<Named<Value>>,
     /// The step's `expect` statements, all of which held.
     pub checks: Vec<Check>,
+    /// The questions the step asks; the next step reveals their answers.
+    pub questions: Vec<Question>,
+}
+
+/// A question for the class, with the answer the lesson computed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Question {
+    /// The question.
+    pub text: String,
+    /// Its answer.
+    pub answer: Value,
+    /// How far an answer may be off in any component and count as right.
+    pub tolerance: f64,
+    /// What to tell a student whose answer is wrong.
+    pub hint: Option<String>,
+    /// Its 1-based line.
+    pub line: usize,
 }
 
 /// A value with the name of its frame or vector.

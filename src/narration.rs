@@ -6,17 +6,31 @@ use glam::DQuat;
 use crate::format::{quat_with, short, vec3_with};
 use crate::lesson::Lesson;
 
+/// An answer as the class reads it; a quaternion both as (w, x, y, z) and as the note writes it.
+fn answer_text(question: &crate::lesson::Question) -> String {
+    match question.answer {
+        crate::value::Value::Quat(q) => format!("(w, x, y, z) = {} = {}", quat_with(q, short), question.answer.short()),
+        answer => answer.short(),
+    }
+}
+
 /// The narration of a step: its title, the teacher's text, then what the step changed and the
 /// checks that held.
 #[must_use]
 pub fn markdown(lesson: &Lesson, index: usize) -> String {
     let step = &lesson.steps[index];
-    let last = lesson.steps.len() - 1;
+    let count = lesson.steps.len() - 1;
     let mut out = if index == 0 {
         format!("# {}\n\n", lesson.title)
     } else {
-        format!("## Step {index} of {last}: {}\n\n", step.title)
+        format!("## Step {index} of {count}: {}\n\n", step.title)
     };
+    // The answers to the questions of the step before.
+    if let Some(previous) = index.checked_sub(1).map(|p| &lesson.steps[p]) {
+        for question in &previous.questions {
+            out.push_str(&format!("> **Answer:** {}  \n> to the question: *{}*\n\n", answer_text(question), question.text));
+        }
+    }
     if !step.narration.is_empty() {
         out.push_str(&step.narration);
         out.push_str("\n\n");
@@ -52,6 +66,15 @@ pub fn markdown(lesson: &Lesson, index: usize) -> String {
         }
         for named in new_lets {
             out.push_str(&format!("- `{}` = {}\n", named.name, named.value.short()));
+        }
+    }
+    let last = index + 1 == lesson.steps.len();
+    for question in &step.questions {
+        out.push_str(&format!("\n> **Question:** {}\n", question.text));
+        if last {
+            out.push_str(&format!(">\n> **Answer:** {}\n", answer_text(question)));
+        } else {
+            out.push_str(">\n> *Think before you go on: the next step shows the answer.*\n");
         }
     }
     if !step.checks.is_empty() {

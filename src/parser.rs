@@ -13,7 +13,7 @@ use crate::source::{Source, Span};
 use crate::suggestion::suggest;
 
 /// The words a statement starts with.
-pub const STATEMENTS: [&str; 17] = [
+pub const STATEMENTS: [&str; 18] = [
     "lesson",
     "say",
     "step",
@@ -30,12 +30,15 @@ pub const STATEMENTS: [&str; 17] = [
     "plot",
     "expand",
     "drift",
+    "ask",
     "expect",
 ];
 
 /// Words that end an expression: they belong to the statement around it, so `q frames 30` is not
 /// read as a product of `q` and `frames`.
-pub const KEYWORDS: [&str; 22] = [
+pub const KEYWORDS: [&str; 24] = [
+    "answer",
+    "hint",
     "at",
     "color",
     "in",
@@ -195,6 +198,7 @@ impl Parser<'_> {
             "plot" => self.plot()?,
             "expand" => self.expand()?,
             "drift" => self.drift()?,
+            "ask" => self.ask()?,
             "expect" => self.expect()?,
             _ => {
                 let suggestion = suggest(&word, STATEMENTS);
@@ -447,6 +451,23 @@ impl Parser<'_> {
         Ok(StatementKind::Drift { name, axis, angle, steps, every })
     }
 
+    fn ask(&mut self) -> Result<StatementKind> {
+        let question = self.text()?;
+        self.keyword(&["answer"])?;
+        let answer = self.expr_with_unit(0)?;
+        let (mut tolerance, mut hint) = (None, None);
+        loop {
+            if tolerance.is_none() && self.eat("within") {
+                tolerance = Some(self.expr_with_unit(0)?);
+            } else if hint.is_none() && self.eat("hint") {
+                hint = Some(self.narration()?);
+            } else {
+                break;
+            }
+        }
+        Ok(StatementKind::Ask { question, answer, tolerance, hint })
+    }
+
     fn expect(&mut self) -> Result<StatementKind> {
         let left = self.expr_with_unit(0)?;
         let relation = match self.peek_kind() {
@@ -642,6 +663,29 @@ impl Parser<'_> {
     }
 }
 
+/// Parses a single expression, such as a student's answer to a question.
+///
+/// # Errors
+///
+/// Every error found.
+pub fn parse_expression(source: &Source) -> std::result::Result<Expr, Vec<Error>> {
+    let (tokens, errors) = lex(source);
+    if !errors.is_empty() {
+        return Err(errors);
+    }
+    let mut parser = Parser { source, tokens, pos: 0, errors: Vec::new() };
+    while parser.eat_kind(&TokenKind::Newline) {}
+    if parser.peek_kind() == &TokenKind::Eof {
+        return Err(vec![parser.expected("a value", &[])]);
+    }
+    let expr = parser.expr_with_unit(0).map_err(|e| vec![e])?;
+    while parser.eat_kind(&TokenKind::Newline) {}
+    if parser.peek_kind() != &TokenKind::Eof {
+        return Err(vec![parser.expected("the end of the answer", &[])]);
+    }
+    Ok(expr)
+}
+
 /// The optional words that may still follow a statement, for suggestions.
 fn options_after(kind: &StatementKind) -> &'static [&'static str] {
     match kind {
@@ -649,6 +693,7 @@ fn options_after(kind: &StatementKind) -> &'static [&'static str] {
         StatementKind::Multiply { .. } | StatementKind::Euler { .. } => &["frames"],
         StatementKind::Interpolate { .. } => &["frames", "long"],
         StatementKind::Expect { .. } => &["within", "up"],
+        StatementKind::Ask { .. } => &["within", "hint"],
         StatementKind::Frame { .. } => &["at"],
         StatementKind::Vector { .. } => &["at", "in", "color"],
         StatementKind::Map { .. } => &["color"],

@@ -21,6 +21,9 @@ use crate::value::Value;
 /// The tolerance of an `expect` without `within`.
 pub const DEFAULT_TOLERANCE: f64 = 1e-9;
 
+/// How far a student's answer to an `ask` may be off, without `within`: two decimals.
+pub const ANSWER_TOLERANCE: f64 = 0.01;
+
 /// How far a frame's quaternion may be from unit length before it is an error. Within this it is
 /// normalised, so `(0.7071068, 0.7071068, 0, 0)` is accepted as the note's `q_x`.
 pub const UNIT_TOLERANCE: f64 = 1e-6;
@@ -290,6 +293,17 @@ impl<'a> Evaluator<'a> {
             StatementKind::Drift { name, axis, angle, steps, every } => {
                 self.drift(name, axis, angle, steps, every.as_ref())?;
             }
+            StatementKind::Ask { question, answer, tolerance, hint } => {
+                let answer = self.value(answer)?;
+                let tolerance = match tolerance {
+                    Some(expr) => self.tolerance(expr)?,
+                    None => ANSWER_TOLERANCE,
+                };
+                let hint = hint.as_ref().map(|hint| self.narration(hint)).transpose()?;
+                let line = self.source.position(statement.span.start).line + 1;
+                let question = crate::lesson::Question { text: question.text.clone(), answer, tolerance, hint, line };
+                self.current_step().questions.push(question);
+            }
             StatementKind::Expect { left, relation, right, tolerance, up_to_sign } => {
                 self.expect(statement, left, *relation, right, tolerance.as_ref(), *up_to_sign)?;
             }
@@ -355,13 +369,7 @@ impl<'a> Evaluator<'a> {
     ) -> Result<()> {
         let tolerance = match tolerance {
             None => DEFAULT_TOLERANCE,
-            Some(expr) => {
-                let tolerance = self.number(expr)?;
-                if tolerance.is_nan() || tolerance <= 0.0 {
-                    return Err(Error::new(expr.span, ErrorKind::BadTolerance(tolerance)));
-                }
-                tolerance
-            }
+            Some(expr) => self.tolerance(expr)?,
         };
         let (actual, expected) = (self.value(left)?, self.value(right)?);
         let name = self.source.slice(left.span).to_owned();
@@ -391,6 +399,14 @@ impl<'a> Evaluator<'a> {
         let text = self.source.slice(statement.span).to_owned();
         self.current_step().checks.push(Check { text, line, max_difference });
         Ok(())
+    }
+
+    fn tolerance(&self, expr: &Expr) -> Result<f64> {
+        let tolerance = self.number(expr)?;
+        if tolerance.is_nan() || tolerance <= 0.0 {
+            return Err(Error::new(expr.span, ErrorKind::BadTolerance(tolerance)));
+        }
+        Ok(tolerance)
     }
 
     /// Tests `actual = expected`; returns the largest difference.
@@ -461,12 +477,24 @@ fn new_step(index: usize, title: String, first_tick: u64) -> Step {
         vectors: Vec::new(),
         lets: Vec::new(),
         checks: Vec::new(),
+        questions: Vec::new(),
     }
+}
+
+/// Evaluates a single expression with nothing defined but the constants, the axes and the
+/// units: a student's answer to a question.
+///
+/// # Errors
+///
+/// Every error found.
+pub fn evaluate_expression(source: &Source, expr: &Expr) -> std::result::Result<Value, Vec<Error>> {
+    Evaluator::new(source, false).value(expr).map_err(|error| vec![error])
 }
 
 /// Brings two values to the same kind for comparison: a number or a vector compares with a
 /// quaternion as the quaternion it stands for.
-fn comparable(a: Value, b: Value) -> Option<(Value, Value)> {
+#[must_use]
+pub fn comparable(a: Value, b: Value) -> Option<(Value, Value)> {
     if std::mem::discriminant(&a) == std::mem::discriminant(&b) {
         return Some((a, b));
     }
