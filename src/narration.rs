@@ -28,7 +28,11 @@ pub fn markdown(lesson: &Lesson, index: usize) -> String {
     // The answers to the questions of the step before.
     if let Some(previous) = index.checked_sub(1).map(|p| &lesson.steps[p]) {
         for question in &previous.questions {
-            out.push_str(&format!("> **Answer:** {}  \n> to the question: *{}*\n\n", answer_text(question), question.text));
+            out.push_str(&format!(
+                "> **Answer:** {}  \n> to the question: *{}*\n\n",
+                answer_text(question),
+                question.text
+            ));
         }
     }
     if !step.narration.is_empty() {

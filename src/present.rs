@@ -36,7 +36,11 @@ pub fn print_all(
 ) -> anyhow::Result<()> {
     match print_steps(lesson, live, out, color, stop) {
         // A reader that stopped reading (`quatlesson play x | head`) is not a failure.
-        Err(error) if error.downcast_ref::<std::io::Error>().is_some_and(|e| e.kind() == std::io::ErrorKind::BrokenPipe) => Ok(()),
+        Err(error)
+            if error.downcast_ref::<std::io::Error>().is_some_and(|e| e.kind() == std::io::ErrorKind::BrokenPipe) =>
+        {
+            Ok(())
+        }
         result => result,
     }
 }
@@ -169,9 +173,7 @@ fn draw(lesson: &Lesson, index: usize, typed: &str) -> std::io::Result<()> {
     }
     let last = lesson.steps.len() - 1;
     let jump = if typed.is_empty() { String::new() } else { format!("   go to step {typed}_") };
-    let footer = format!(
-        "step {index} of {last} · Enter/→ next · ←/b back · number+Enter jump · q quit{jump}"
-    );
+    let footer = format!("step {index} of {last} · Enter/→ next · ←/b back · number+Enter jump · q quit{jump}");
     execute!(out, cursor::MoveTo(0, rows.saturating_sub(1)))?;
     write!(out, "\u{1b}[7m{footer:<width$}\u{1b}[0m", width = usize::from(columns))?;
     out.flush()

@@ -88,7 +88,13 @@ pub fn run(lesson: &Lesson, input: &mut dyn BufRead, output: &mut dyn Write, sty
     let questions: Vec<(usize, &Question)> =
         lesson.steps.iter().flat_map(|step| step.questions.iter().map(move |q| (step.index, q))).collect();
     let mut score = Score::default();
-    writeln!(output, "quiz: {} ({} question{})", lesson.title, questions.len(), if questions.len() == 1 { "" } else { "s" })?;
+    writeln!(
+        output,
+        "quiz: {} ({} question{})",
+        lesson.title,
+        questions.len(),
+        if questions.len() == 1 { "" } else { "s" }
+    )?;
     writeln!(
         output,
         "Answer with a number, an angle (90deg), a vector (x, y, z) or a quaternion (w, x, y, z);\n\
@@ -139,7 +145,11 @@ pub fn run(lesson: &Lesson, input: &mut dyn BufRead, output: &mut dyn Write, sty
                 }
                 Verdict::Wrong(by) => {
                     let by = crate::format::magnitude(by);
-                    writeln!(output, "Not quite: that is off by {by} (within {} counts).", crate::format::magnitude(question.tolerance))?;
+                    writeln!(
+                        output,
+                        "Not quite: that is off by {by} (within {} counts).",
+                        crate::format::magnitude(question.tolerance)
+                    )?;
                     hint_or_answer(output, question, tries)?;
                     continue;
                 }
@@ -156,13 +166,7 @@ pub fn run(lesson: &Lesson, input: &mut dyn BufRead, output: &mut dyn Write, sty
             continue 'questions;
         }
     }
-    writeln!(
-        output,
-        "\nScore: {} of {} right ({} on the first try).",
-        score.right,
-        questions.len(),
-        score.first_try
-    )?;
+    writeln!(output, "\nScore: {} of {} right ({} on the first try).", score.right, questions.len(), score.first_try)?;
     Ok(score)
 }
 

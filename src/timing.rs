@@ -75,3 +75,42 @@ impl Pace {
         seconds
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::source::Source;
+
+    fn lesson(text: &str) -> Lesson {
+        crate::compile(&Source::new("t.lesson", text)).unwrap()
+    }
+
+    #[test]
+    fn each_motion_takes_the_same_time_and_steps_wait_to_be_read() {
+        let lesson = lesson("frame b\nstep \"one\"\nrotate b global x 90deg\nrotate b global y 30deg\nstep \"two\"\n");
+        let pace = Pace { seconds_per_rotation: 2.0 };
+        let seconds = pace.seconds(&lesson);
+        assert_eq!(seconds.len() as u64, lesson.ticks);
+        assert!(seconds.windows(2).all(|w| w[0] <= w[1]), "time only moves on: {seconds:?}");
+        // Step 1 starts after step 0 was held for reading.
+        let step1 = lesson.steps[1].first_tick as usize;
+        assert_eq!(seconds[step1], READING.0);
+        // 90° in 30 frames and 30° in 10 frames both take 2 s.
+        let (first, last) = lesson.motions[0];
+        assert_eq!((first, last), (lesson.steps[1].first_tick + 1, lesson.steps[1].first_tick + 30));
+        let started = seconds[step1] + PAUSE;
+        assert!((seconds[last as usize] - (started + 2.0)).abs() < 1e-12);
+        let (_, last2) = lesson.motions[1];
+        assert!((seconds[last2 as usize] - (started + 4.0)).abs() < 1e-12);
+        // Step 2 waits for the pause after the motions, at least.
+        assert!(seconds[lesson.steps[2].first_tick as usize] >= started + 4.0 + PAUSE);
+    }
+
+    #[test]
+    fn long_narration_is_held_longer_up_to_a_limit() {
+        let pace = Pace::default();
+        assert_eq!(pace.reading_seconds("a few words"), READING.0);
+        assert!(pace.reading_seconds(&"word ".repeat(50)) > READING.0);
+        assert_eq!(pace.reading_seconds(&"word ".repeat(5000)), READING.1);
+    }
+}

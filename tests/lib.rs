@@ -6,5 +6,6 @@ mod cli;
 mod errors;
 mod lesson_snapshots;
 mod math_properties;
+mod presenting;
 mod recording;
 mod symbolic_products;

@@ -32,6 +32,45 @@ fn read_rrd(path: &Path) -> (String, String, Vec<Chunk>) {
     (application, recording, chunks)
 }
 
+/// The data chunks of a recording that may have been cut off (no footer): as many as decode.
+pub(crate) fn read_rrd_leniently(path: &Path) -> Vec<Chunk> {
+    let file = std::io::BufReader::new(std::fs::File::open(path).expect("the recording exists"));
+    let mut chunks = Vec::new();
+    for message in DecoderApp::decode_lazy(file) {
+        match message {
+            Ok(LogMsg::ArrowMsg(store, arrow)) if store.is_recording() => {
+                chunks.push(Chunk::from_arrow_msg(&arrow).expect("a chunk"));
+            }
+            Ok(_) => {}
+            Err(_) => break,
+        }
+    }
+    chunks
+}
+
+/// The texts of an entity's `TextDocument`s, in the order of the `time` timeline.
+pub(crate) fn texts(chunks: &[Chunk], entity: &str) -> Vec<String> {
+    let mut all: Vec<(i64, String)> = Vec::new();
+    for chunk in chunks.iter().filter(|c| c.entity_path().to_string() == entity) {
+        let Some(time) = chunk.timelines().get(&rerun::TimelineName::from_static_str("time")) else { continue };
+        let component = rerun::TextDocument::descriptor_text().component;
+        for (t, batch) in time.times_raw().iter().zip(chunk.iter_component::<rerun::components::Text>(component)) {
+            if let Some(text) = batch.first() {
+                all.push((*t, text.as_str().to_owned()));
+            }
+        }
+    }
+    all.sort_by_key(|(t, _)| *t);
+    all.into_iter().map(|(_, text)| text).collect()
+}
+
+/// A frame's quaternion at the latest `frame` tick.
+pub(crate) fn last_quaternion(chunks: &[Chunk], entity: &str) -> DQuat {
+    let q: rerun::components::RotationQuat = last_value(chunks, entity, Transform3D::descriptor_quaternion().component);
+    let [x, y, z, w] = q.0.0;
+    DQuat::from_xyzw(x.into(), y.into(), z.into(), w.into())
+}
+
 /// The value of a component at the latest `frame` tick of an entity.
 fn last_value<C: rerun::Component + Clone>(chunks: &[Chunk], entity: &str, component: rerun::ComponentIdentifier) -> C {
     let mut latest: Option<(i64, C)> = None;
@@ -64,10 +103,8 @@ fn the_worked_example_records_the_final_state_and_z_world() {
     assert_eq!(application, "quatlesson");
     assert!(recording.starts_with("06-worked-example-"), "{recording}");
 
-    let q: rerun::components::RotationQuat =
-        last_value(&chunks, "/world/frames/body", Transform3D::descriptor_quaternion().component);
-    let [x, y, z, w] = q.0.0;
-    assert_close!(DQuat::from_xyzw(x.into(), y.into(), z.into(), w.into()), DQuat::from_xyzw(0.5, 0.5, 0.5, 0.5), 1e-7);
+    let q = last_quaternion(&chunks, "/world/frames/body");
+    assert_close!(q, DQuat::from_xyzw(0.5, 0.5, 0.5, 0.5), 1e-7);
 
     let v: rerun::components::Vector3D =
         last_value(&chunks, "/world/vectors/z_world", Arrows3D::descriptor_vectors().component);

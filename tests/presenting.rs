@@ -1,0 +1,206 @@
+//! `play` and `quiz`, driven through pipes as a script would drive them, and a live session
+//! streamed to the official Rerun gRPC server on loopback.
+
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+use crate::support::{code, project, project_path, quatlesson, stderr, stdout};
+
+fn with_input(args: &[&str], input: &str) -> std::process::Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_quatlesson"))
+        .args(args)
+        .current_dir(project())
+        .env("NO_COLOR", "1")
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the binary runs");
+    child.stdin.take().unwrap().write_all(input.as_bytes()).unwrap();
+    child.wait_with_output().unwrap()
+}
+
+#[test]
+fn play_without_a_terminal_prints_every_step_in_order() {
+    let output = with_input(&["play", "lessons/06-worked-example.lesson"], "");
+    assert_eq!(code(&output), 0, "{}", stderr(&output));
+    let text = stdout(&output);
+    let mut at = 0;
+    for title in [
+        "Global X, then the new local Y, then the new local Z",
+        "Step 1 of 7: Rotate v = (0, 1, 0) about X by 90°",
+        "Step 4 of 7: Rotate about the new local y by 90°",
+        "Step 7 of 7: Both turns as one: SLERP from the start to the final state",
+    ] {
+        let found = text[at..].find(title).unwrap_or_else(|| panic!("{title:?} missing or out of order in\n{text}"));
+        at += found;
+    }
+    // Values, checks, questions and their answers are all there, as plain text.
+    assert!(text.contains("• frame body: (w, x, y, z) = (0.5, 0.5, 0.5, 0.5)"), "{text}");
+    assert!(text.contains("• ✔ expect z_world = (1, 0, 0) within 1e-12"), "{text}");
+    assert!(text.contains("Question: Predict: where does the body's new local z axis point"), "{text}");
+    assert!(text.contains("Answer: (1, 0, 0)"), "{text}");
+    assert!(!text.contains("**") && !text.contains('\u{1b}'), "rendered, not raw markdown");
+}
+
+#[test]
+fn quiz_checks_piped_answers_gives_hints_and_scores() {
+    let answers = "(0, 0, 1)\n(0.5, 0.5, 0.5, 0.6)\n(-0.5, -0.5, -0.5, -0.5)\n(0, 0\n(1, 0, 0)\n";
+    let output = with_input(&["quiz", "lessons/06-worked-example.lesson"], answers);
+    assert_eq!(code(&output), 0, "{}", stderr(&output));
+    let text = stdout(&output);
+    for expected in [
+        "Question 1 of 3",
+        "> (0, 0, 1)\nRight.",
+        "Not quite: that is off by 0.1 (within 0.01 counts).",
+        "Hint: Turn about the world axis the local y points along, (0, 0, 1)",
+        "Right. You gave −q: it is the same rotation",
+        "expected `,` or `)`",
+        "That is not a value I can read; try again.",
+        "Score: 3 of 3 right (2 on the first try).",
+    ] {
+        assert!(text.contains(expected), "missing {expected:?} in\n{text}");
+    }
+}
+
+#[test]
+fn quiz_reveals_the_answer_after_three_wrong_tries_and_stops_at_the_end_of_input() {
+    let output = with_input(&["quiz", "lessons/06-worked-example.lesson"], "(1, 0, 0)\n(1, 1, 0)\n90deg\n");
+    assert_eq!(code(&output), 0);
+    let text = stdout(&output);
+    assert!(text.contains("That is an angle, but the answer is a vector."), "{text}");
+    assert!(text.contains("The answer is (0, 0, 1)."), "{text}");
+    assert!(text.contains("(no more answers)"), "{text}");
+    assert!(text.contains("Score: 0 of 3 right (0 on the first try)."), "{text}");
+}
+
+#[test]
+fn spawn_without_a_viewer_says_how_to_install_one() {
+    let output = Command::new(env!("CARGO_BIN_EXE_quatlesson"))
+        .args(["play", "lessons/05-state-local-to-global.lesson", "--spawn"])
+        .current_dir(project())
+        .env("PATH", "")
+        .stdin(Stdio::null())
+        .output()
+        .unwrap();
+    assert_eq!(code(&output), 2);
+    assert!(stderr(&output).contains("pip install rerun-sdk==0.36.3"), "{}", stderr(&output));
+}
+
+#[test]
+fn connecting_to_nothing_says_so() {
+    let port = free_port();
+    let url = format!("rerun+http://127.0.0.1:{port}/proxy");
+    let output = quatlesson(project(), &["play", "lessons/05-state-local-to-global.lesson", "--connect", &url]);
+    assert_eq!(code(&output), 2);
+    assert!(stderr(&output).contains(&format!("no Rerun viewer is listening at {url}")), "{}", stderr(&output));
+}
+
+/// The official Rerun CLI, serving gRPC on loopback and saving what it receives.
+struct Server {
+    child: Child,
+    saved: PathBuf,
+}
+
+impl Server {
+    fn start(dir: &Path) -> (Self, u16) {
+        let port = free_port();
+        let saved = dir.join("received.rrd");
+        let child = Command::new(project_path("../shared/tools/rerun-cli"))
+            .args(["--bind", "127.0.0.1", "--port", &port.to_string(), "--save"])
+            .arg(&saved)
+            .stdout(Stdio::null())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("the Rerun CLI starts");
+        let deadline = Instant::now() + Duration::from_secs(60);
+        while std::net::TcpStream::connect(("127.0.0.1", port)).is_err() {
+            assert!(Instant::now() < deadline, "the gRPC server did not start listening");
+            std::thread::sleep(Duration::from_millis(100));
+        }
+        (Self { child, saved }, port)
+    }
+
+    /// Stops the server, the way Ctrl-C would, and returns what it saved.
+    fn stop(mut self) -> PathBuf {
+        interrupt(&self.child);
+        let deadline = Instant::now() + Duration::from_secs(20);
+        while self.child.try_wait().unwrap().is_none() {
+            if Instant::now() > deadline {
+                self.child.kill().ok();
+                break;
+            }
+            std::thread::sleep(Duration::from_millis(50));
+        }
+        self.saved.clone()
+    }
+}
+
+impl Drop for Server {
+    fn drop(&mut self) {
+        self.child.kill().ok();
+    }
+}
+
+fn free_port() -> u16 {
+    std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port()
+}
+
+fn interrupt(child: &Child) {
+    let status = Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
+    assert!(status.success());
+}
+
+#[test]
+fn a_lesson_streams_live_to_a_grpc_server_on_loopback() {
+    let dir = tempfile::tempdir().unwrap();
+    let (server, port) = Server::start(dir.path());
+    let url = format!("rerun+http://127.0.0.1:{port}/proxy");
+    let args = ["play", "lessons/05-state-local-to-global.lesson", "--connect", &url, "--seconds-per-rotation", "0.1"];
+    let output = with_input(&args, "");
+    assert_eq!(code(&output), 0, "{}", stderr(&output));
+    std::thread::sleep(Duration::from_millis(500));
+    let saved = server.stop();
+
+    // What the server received: a narration for each step, in order, and the body turned.
+    let chunks = crate::recording::read_rrd_leniently(&saved);
+    let narrations: Vec<String> = crate::recording::texts(&chunks, "/narration");
+    assert_eq!(narrations.len(), 4, "{narrations:#?}");
+    assert!(narrations[1].contains("Step 1 of 3: Rotate the body about X by 90°"), "{}", narrations[1]);
+    let q = crate::recording::last_quaternion(&chunks, "/world/frames/body");
+    crate::assert_same_rotation!(
+        q,
+        glam::DQuat::from_xyzw(std::f64::consts::FRAC_1_SQRT_2, 0.0, 0.0, std::f64::consts::FRAC_1_SQRT_2),
+        1e-6
+    );
+}
+
+#[test]
+fn interrupting_play_save_still_leaves_a_recording_the_viewer_accepts() {
+    let dir = tempfile::tempdir().unwrap();
+    let saved = dir.path().join("session.rrd");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_quatlesson"))
+        .args(["play", "lessons/06-worked-example.lesson", "--seconds-per-rotation", "3", "--save"])
+        .arg(&saved)
+        .current_dir(project())
+        .stdin(Stdio::piped())
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // In the middle of the first step's animation.
+    std::thread::sleep(Duration::from_millis(2500));
+    assert!(child.try_wait().unwrap().is_none(), "still playing");
+    interrupt(&child);
+    let output = child.wait_with_output().unwrap();
+    assert_eq!(code(&output), 130, "{}", stderr(&output));
+    assert!(saved.is_file(), "{}", stderr(&output));
+    let verify =
+        Command::new(project_path("../shared/tools/rerun-cli")).args(["rrd", "verify"]).arg(&saved).output().unwrap();
+    assert!(verify.status.success(), "{}", String::from_utf8_lossy(&verify.stderr));
+    // No temporary file is left beside it.
+    let names: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert_eq!(names, ["session.rrd"]);
+}
