@@ -186,11 +186,18 @@ impl Run {
                 if out.is_none() {
                     create_dir(&out_dir)?;
                 }
+                let cancel = on_interrupt()?;
                 for file in files {
+                    if cancel.load(std::sync::atomic::Ordering::Relaxed) {
+                        break;
+                    }
                     let target = out.clone().unwrap_or_else(|| out_dir.join(recording_name(&file)));
-                    if let Err(failure) = record(&file, &target, until_step, pace) {
+                    if let Err(failure) = record(&file, &target, until_step, pace, &cancel) {
                         self.fail(failure);
                     }
+                }
+                if cancel.load(std::sync::atomic::Ordering::Relaxed) {
+                    self.worst = Outcome::Interrupted;
                 }
             }
             Command::Check { lessons } => {
@@ -263,12 +270,8 @@ impl Run {
         pace: Pace,
     ) -> anyhow::Result<()> {
         // Ctrl-C (or a kill) ends the presentation the way `q` does, so the terminal is restored
-        // and a recording being saved gets its footer; a second one ends the process at once.
-        let stop = Arc::new(AtomicBool::new(false));
-        for signal in [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM] {
-            signal_hook::flag::register_conditional_shutdown(signal, 130, Arc::clone(&stop))?;
-            signal_hook::flag::register(signal, Arc::clone(&stop))?;
-        }
+        // and a recording being saved gets its footer.
+        let stop = on_interrupt()?;
         let id = recording::recording_id(lesson, source.text());
         let mut live = Live::start(lesson, &id, viewer, save, pace, Arc::clone(&stop))?;
         let presented = if std::io::stdin().is_terminal() {
@@ -330,8 +333,28 @@ impl Run {
     }
 }
 
+/// A flag that Ctrl-C (or a kill) sets, so that work in progress can stop cleanly; a second
+/// Ctrl-C ends the process at once.
+fn on_interrupt() -> anyhow::Result<Arc<AtomicBool>> {
+    let flag = Arc::new(AtomicBool::new(false));
+    for signal in [signal_hook::consts::SIGINT, signal_hook::consts::SIGTERM] {
+        signal_hook::flag::register_conditional_shutdown(signal, 130, Arc::clone(&flag))?;
+        signal_hook::flag::register(signal, Arc::clone(&flag))?;
+    }
+    Ok(flag)
+}
+
+/// The most bytes a lesson file may have.
+pub const MAX_LESSON_BYTES: u64 = 16 << 20;
+
 /// Reads and compiles a lesson.
 fn load(file: &Path) -> Result<(Lesson, Source), Failure> {
+    let size = std::fs::metadata(file).with_context(|| format!("cannot read {}", file.display()))?.len();
+    if size > MAX_LESSON_BYTES {
+        let message =
+            format!("{} has {size} bytes; a lesson may have at most {MAX_LESSON_BYTES} (16 MiB)", file.display());
+        return Err(Failure::Command(anyhow::anyhow!(message)));
+    }
     let bytes = std::fs::read(file).with_context(|| format!("cannot read {}", file.display()))?;
     let source = Source::from_bytes(file.display().to_string(), &bytes);
     match crate::compile(&source) {
@@ -340,7 +363,13 @@ fn load(file: &Path) -> Result<(Lesson, Source), Failure> {
     }
 }
 
-fn record(file: &Path, target: &Path, until_step: Option<usize>, pace: Pace) -> Result<(), Failure> {
+fn record(
+    file: &Path,
+    target: &Path,
+    until_step: Option<usize>,
+    pace: Pace,
+    cancel: &AtomicBool,
+) -> Result<(), Failure> {
     let (lesson, source) = load(file)?;
     let lesson = match until_step {
         Some(step) => lesson.until_step(step),
@@ -348,7 +377,7 @@ fn record(file: &Path, target: &Path, until_step: Option<usize>, pace: Pace) -> 
     };
     let id = recording::recording_id(&lesson, source.text());
     let opening = if until_step.is_some() { recording::Opening::AtEnd } else { recording::Opening::AtStart };
-    let options = recording::RecordOptions { opening, pace };
+    let options = recording::RecordOptions { opening, pace, cancel };
     recording::write_rrd(&lesson, &id, options, target).with_context(|| format!("cannot record {}", file.display()))?;
     println!(
         "recorded {} → {} ({} steps, {} frames)",
@@ -363,7 +392,9 @@ fn record(file: &Path, target: &Path, until_step: Option<usize>, pace: Pace) -> 
 /// `<stem>.rrd`: only the lesson's file name is used, so a recording lands in the chosen folder
 /// whatever the lesson is called.
 fn recording_name(lesson: &Path) -> PathBuf {
-    let stem = lesson.file_stem().map_or_else(|| "lesson".into(), |s| s.to_string_lossy().into_owned());
+    let stem = lesson.file_stem().map_or_else(String::new, |s| s.to_string_lossy().into_owned());
+    // `..lesson` has the stem `.`: never a name that means a folder.
+    let stem = if stem.is_empty() || stem.chars().all(|c| c == '.') { "lesson".to_owned() } else { stem };
     PathBuf::from(format!("{stem}.rrd"))
 }
 

@@ -21,12 +21,17 @@ impl LessonErrors {
     pub fn render(&self, color: bool) -> String {
         let renderer = if color { Renderer::styled() } else { Renderer::plain() };
         let mut out = String::new();
-        for error in &self.errors {
+        for error in self.errors.iter().take(crate::evaluator::MAX_ERRORS) {
             out.push_str(&renderer.render(&self.report(error)));
             out.push_str("\n\n");
         }
         let count = self.errors.len();
-        out.push_str(&format!("{}: {count} error{}\n", self.source.name(), if count == 1 { "" } else { "s" }));
+        let plural = if count == 1 { "" } else { "s" };
+        if count >= crate::evaluator::MAX_ERRORS {
+            out.push_str(&format!("{}: {count} errors; stopped reading there\n", self.source.name()));
+        } else {
+            out.push_str(&format!("{}: {count} error{plural}\n", self.source.name()));
+        }
         out
     }
 

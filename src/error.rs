@@ -243,6 +243,20 @@ pub enum ErrorKind {
         /// The limit.
         max: u64,
     },
+    /// More steps or names than a lesson may have.
+    #[error("a lesson may have at most {max} {what}")]
+    TooMany {
+        /// What there are too many of.
+        what: &'static str,
+        /// The limit.
+        max: usize,
+    },
+    /// An `expand` that would write more than a narration can hold.
+    #[error("this expansion has more than {max} terms")]
+    ExpansionTooLarge {
+        /// The limit.
+        max: usize,
+    },
     /// `within -1`.
     #[error("a tolerance must be a positive number, found {0}")]
     BadTolerance(f64),
@@ -322,7 +336,9 @@ impl ErrorKind {
             Self::Axis(_) => "no direction".into(),
             Self::LocalAxisOfVector(_) => "a vector has no local axes".into(),
             Self::FrameCount { .. } => "not a number of frames".into(),
-            Self::TooManyFrames { .. } => "past the limit".into(),
+            Self::TooManyFrames { .. } | Self::TooMany { .. } | Self::ExpansionTooLarge { .. } => {
+                "past the limit".into()
+            }
             Self::BadTolerance(_) => "not a positive number".into(),
             Self::ExpectFailed { tolerance, .. } => format!("not within {}", crate::format::magnitude(*tolerance)),
         }

@@ -153,6 +153,8 @@ impl Lexer<'_> {
                 }
                 '\u{FFFD}' => TokenKind::Invalid, // reported as not UTF-8 already
                 c => {
+                    // A run of characters the language does not know is one error, not many.
+                    self.eat_while(|c| !c.is_whitespace() && is_unexpected(c));
                     self.errors.push(Error::new(Span::new(start, self.pos), ErrorKind::UnexpectedCharacter(c)));
                     TokenKind::Invalid
                 }
@@ -239,6 +241,11 @@ impl Lexer<'_> {
     }
 }
 
+/// Whether no token starts with `c`.
+fn is_unexpected(c: char) -> bool {
+    !(c.is_ascii_alphanumeric() || "_#()=,+-−*·×/^<>°\".\u{FFFD}".contains(c))
+}
+
 fn dedent(body: &str) -> String {
     let body = body.strip_prefix('\n').unwrap_or(body);
     // The closing quotes on a line of their own leave that line's indentation behind.
@@ -319,8 +326,9 @@ mod tests {
 
     #[test]
     fn unexpected_characters_are_errors_and_lexing_goes_on() {
-        let (tokens, errors) = lex(&Source::new("t", "a $ b \0 c"));
+        let (tokens, errors) = lex(&Source::new("t", "a $$$ b \0 c"));
         assert_eq!(errors.len(), 2);
+        assert_eq!(errors[0].span, Span::new(2, 5), "a run of them is one error");
         assert_eq!(tokens.len(), 6);
     }
 }

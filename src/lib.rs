@@ -59,5 +59,6 @@ pub fn compile(source: &Source) -> Result<Lesson, LessonErrors> {
     }
     errors.sort_by_key(|error| error.span.start);
     errors.dedup();
+    errors.truncate(evaluator::MAX_ERRORS);
     Err(LessonErrors { source: source.clone(), errors })
 }

@@ -1,10 +1,14 @@
 //! The text of each step, in markdown: what the viewer's narration panel shows and what `play`
 //! renders in the terminal. It is built from the lesson alone.
 
-use glam::DQuat;
-
 use crate::format::{quat_with, short, vec3_with};
 use crate::lesson::Lesson;
+
+/// Whether a track has a sample in a range of ticks.
+fn touched<T>(samples: &[crate::lesson::Sample<T>], ticks: &std::ops::Range<u64>) -> bool {
+    let first = samples.partition_point(|s| s.tick < ticks.start);
+    samples.get(first).is_some_and(|s| s.tick < ticks.end)
+}
 
 /// An answer as the class reads it; a quaternion both as (w, x, y, z) and as the note writes it.
 fn answer_text(question: &crate::lesson::Question) -> String {
@@ -44,16 +48,11 @@ pub fn markdown(lesson: &Lesson, index: usize) -> String {
     let new_lets = &step.lets[earlier.min(step.lets.len())..];
     // What this step moved or made; the rest is as the earlier steps left it.
     let ticks = lesson.ticks_of_step(index);
-    let touched = |samples: &[crate::lesson::Sample<DQuat>]| samples.iter().any(|s| ticks.contains(&s.tick));
+    // Tracks are in the order of definition, as are a step's values, and samples in tick order.
     let frames: Vec<_> =
-        step.frames.iter().filter(|f| lesson.frames.iter().any(|t| t.name == f.name && touched(&t.samples))).collect();
-    let vectors: Vec<_> = step
-        .vectors
-        .iter()
-        .filter(|v| {
-            lesson.vectors.iter().any(|t| t.name == v.name && t.samples.iter().any(|s| ticks.contains(&s.tick)))
-        })
-        .collect();
+        step.frames.iter().zip(&lesson.frames).filter(|(_, t)| touched(&t.samples, &ticks)).map(|(f, _)| f).collect();
+    let vectors: Vec<_> =
+        step.vectors.iter().zip(&lesson.vectors).filter(|(_, t)| touched(&t.samples, &ticks)).map(|(v, _)| v).collect();
     if !frames.is_empty() || !vectors.is_empty() || !new_lets.is_empty() {
         out.push_str("**What this step changed**\n\n");
         for frame in frames {

@@ -147,6 +147,9 @@ impl Parser<'_> {
                         if !self.line_has_invalid_token() {
                             self.errors.push(error);
                         }
+                        if self.errors.len() >= crate::evaluator::MAX_ERRORS {
+                            break;
+                        }
                         self.skip_line();
                     }
                 },

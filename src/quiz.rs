@@ -51,9 +51,16 @@ pub fn judge(question: &Question, given: Value) -> Verdict {
         (Value::Angle(_), Value::Number(degrees)) => Value::Angle(degrees.to_radians()),
         _ => given,
     };
-    let Some((answer, given)) = crate::evaluator::comparable(question.answer, given) else {
-        return Verdict::WrongKind { given: given.kind(), expected: question.answer.kind() };
+    // A number may stand for a quaternion (`-1` for i²); a vector for a quaternion is a mistake
+    // worth naming rather than a pure quaternion.
+    let given = match (question.answer, given) {
+        (Value::Quat(_), Value::Number(n)) => Value::Quat(glam::DQuat::from_xyzw(0.0, 0.0, 0.0, n)),
+        _ => given,
     };
+    if std::mem::discriminant(&question.answer) != std::mem::discriminant(&given) {
+        return Verdict::WrongKind { given: given.kind(), expected: question.answer.kind() };
+    }
+    let answer = question.answer;
     let difference = |sign: f64| {
         let (a, _) = answer.components();
         let (g, _) = given.components();

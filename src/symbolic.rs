@@ -30,6 +30,9 @@ pub type Symbol = (String, f64, String);
 /// The most factors a power may multiply out.
 const MAX_POWER: f64 = 8.0;
 
+/// The most terms a product may have, and so the most partial products listed for one factor.
+pub const MAX_TERMS: usize = 400;
+
 /// Expands `expr`, a product of quaternions whose coefficients are numbers or `symbols`.
 /// Parts that are neither (calls, angles, other names) are computed by `numeric` and enter as
 /// numbers.
@@ -52,6 +55,10 @@ pub fn expand(
     }
     for factor in &factors[1..] {
         let right = converter.quat(factor)?;
+        let partial_products = product.terms().len() * right.terms().len();
+        if partial_products > MAX_TERMS {
+            return Err(Error::new(factor.span, ErrorKind::ExpansionTooLarge { max: MAX_TERMS }));
+        }
         let _ = writeln!(markdown, "**{} · {}**\n", product.factor(), right.factor());
         for (l, r) in product.terms().iter().flat_map(|l| right.terms().into_iter().map(move |r| (l.clone(), r))) {
             let _ = writeln!(markdown, "- {}", partial_product(&l, &r));
@@ -143,7 +150,7 @@ impl Converter<'_> {
                 let sign = if *op == BinaryOp::Add { 1.0 } else { -1.0 };
                 self.quat(left)?.add(&self.quat(right)?.scale(sign))
             }
-            ExprKind::Binary(BinaryOp::Mul, left, right) => self.quat(left)?.mul(&self.quat(right)?),
+            ExprKind::Binary(BinaryOp::Mul, left, right) => checked_mul(&self.quat(left)?, &self.quat(right)?, expr)?,
             ExprKind::Binary(BinaryOp::Div, left, right) => match (self.numeric)(right)? {
                 Value::Number(d) if d != 0.0 => self.quat(left)?.scale(1.0 / d),
                 _ => {
@@ -155,8 +162,12 @@ impl Converter<'_> {
             },
             ExprKind::Binary(BinaryOp::Pow, base, exponent) => match (self.numeric)(exponent)? {
                 Value::Number(n) if n.fract() == 0.0 && (0.0..=MAX_POWER).contains(&n) => {
-                    let base = self.quat(base)?;
-                    (0..n as u32).fold(Quat::scalar(Poly::constant(1.0)), |product, _| product.mul(&base))
+                    let base_value = self.quat(base)?;
+                    let mut product = Quat::scalar(Poly::constant(1.0));
+                    for _ in 0..n as u32 {
+                        product = checked_mul(&product, &base_value, expr)?;
+                    }
+                    product
                 }
                 _ => {
                     let message = format!("`expand` raises only to a whole power from 0 to {MAX_POWER}");
@@ -173,6 +184,19 @@ impl Converter<'_> {
             value => value.as_quat().map(Quat::constant).ok_or_else(|| not_coefficient(expr)),
         }
     }
+}
+
+/// `a b`, unless it would have too many terms to write out.
+fn checked_mul(a: &Quat, b: &Quat, expr: &Expr) -> Result<Quat, Error> {
+    let product = a.terms().len().saturating_mul(b.terms().len());
+    if product > MAX_TERMS * MAX_TERMS {
+        return Err(Error::new(expr.span, ErrorKind::ExpansionTooLarge { max: MAX_TERMS }));
+    }
+    let result = a.mul(b);
+    if result.terms().len() > MAX_TERMS {
+        return Err(Error::new(expr.span, ErrorKind::ExpansionTooLarge { max: MAX_TERMS }));
+    }
+    Ok(result)
 }
 
 fn not_coefficient(expr: &Expr) -> Error {

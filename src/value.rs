@@ -209,7 +209,7 @@ pub fn binary(op: BinaryOp, left: Value, right: Value) -> Result<Value, String> 
         (BinaryOp::Div, Angle(_), _) | (BinaryOp::Div, _, Angle(_)) => return cannot("divide"),
         (BinaryOp::Div, _, Number(s)) if left.as_quat().is_some() => Quat(left.as_quat().expect("checked") / s),
         (BinaryOp::Div, _, _) => match (left.as_quat(), right.as_quat()) {
-            (Some(a), Some(b)) if b.length_squared() > 0.0 => Quat(a * b.inverse()),
+            (Some(a), Some(b)) if b.length_squared() > 0.0 => Quat(a * crate::math::inverse(b)),
             (Some(_), Some(_)) => Number(f64::NAN),
             _ => return cannot("divide"),
         },
@@ -219,7 +219,7 @@ pub fn binary(op: BinaryOp, left: Value, right: Value) -> Result<Value, String> 
                 return Err("a quaternion's power must be a whole number from −64 to 64".into());
             }
             let base = left.as_quat().expect("checked");
-            let base = if n < 0.0 { base.inverse() } else { base };
+            let base = if n < 0.0 { crate::math::inverse(base) } else { base };
             Quat((0..n.abs() as u32).fold(DQuat::IDENTITY, |product, _| product * base))
         }
         (BinaryOp::Pow, _, _) => return Err(format!("cannot raise {} to the power of {}", left.kind(), right.kind())),

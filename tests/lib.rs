@@ -4,8 +4,10 @@ mod support;
 
 mod cli;
 mod errors;
+mod hostile;
 mod lesson_snapshots;
 mod math_properties;
+mod mutations;
 mod presenting;
 mod recording;
 mod symbolic_products;

@@ -138,6 +138,13 @@ proptest! {
     }
 
     #[test]
+    fn any_nonzero_quaternion_rotates_by_its_direction(q in rotation(), scale in 0.01..100.0f64, v in vector()) {
+        // The sandwich uses q⁻¹ = q*/|q|², so the length of q cancels.
+        assert_close!(sandwich(q * scale, v), sandwich(q, v), 1e-9);
+        assert_close!(q * scale * quatlesson::math::inverse(q * scale), DQuat::IDENTITY, 1e-12);
+    }
+
+    #[test]
     fn q_and_minus_q_are_the_same_rotation(q in rotation(), v in vector()) {
         assert_close!(sandwich(q, v), sandwich(-q, v), 1e-12);
         assert_close!(rotation_angle_between(q, -q), 0.0, 1e-6);
@@ -261,6 +268,15 @@ mod more {
         // The errors only grow, sample after sample, without renormalising.
         let norms: Vec<f64> = samples.iter().map(|s| s.quat_norm).collect();
         assert!(norms.first() < norms.last());
+    }
+
+    #[test]
+    fn the_long_way_from_an_orientation_to_itself_is_a_full_turn() {
+        let q = quat_from_axis_angle(DVec3::new(1.0, 2.0, 3.0), 0.4).unwrap();
+        let halfway = slerp_long(q, q, 0.5);
+        assert_close!(halfway.length(), 1.0, 1e-12);
+        assert_close!(rotation_angle_between(q, halfway), std::f64::consts::PI, 1e-9);
+        assert_close!(slerp_long(q, q, 1.0), -q, 1e-12);
     }
 
     #[test]

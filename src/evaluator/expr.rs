@@ -259,7 +259,7 @@ impl Evaluator<'_> {
                 if q.length_squared() == 0.0 {
                     return Err(Error::new(args[0].span, ErrorKind::NotFinite(f64::INFINITY)));
                 }
-                Ok(Value::Quat(q.inverse()))
+                Ok(Value::Quat(math::inverse(q)))
             }
             "norm" => match self.value(&args[0])? {
                 Value::Vector(v) => number(v.length()),
@@ -268,10 +268,11 @@ impl Evaluator<'_> {
                 ),
             },
             "normalize" => match self.value(&args[0])? {
-                Value::Vector(v) => Ok(Value::Vector(v.normalize())),
-                other => Ok(Value::Quat(
-                    other.as_quat().ok_or_else(|| type_error(&args[0], "a quaternion or vector", other))?.normalize(),
-                )),
+                // A zero length gives NaN, which `value` reports as not finite.
+                Value::Vector(v) => Ok(Value::Vector(v / v.length())),
+                other => Ok(Value::Quat(math::normalized(
+                    other.as_quat().ok_or_else(|| type_error(&args[0], "a quaternion or vector", other))?,
+                ))),
             },
             "dot" => match (self.value(&args[0])?, self.value(&args[1])?) {
                 (Value::Vector(a), Value::Vector(b)) => number(a.dot(b)),
@@ -290,9 +291,7 @@ impl Evaluator<'_> {
             }
             "angle" => match (self.value(&args[0])?, self.value(&args[1])?) {
                 (Value::Vector(a), Value::Vector(b)) => Ok(Value::Angle(a.angle_between(b))),
-                (Value::Quat(a), Value::Quat(b)) => {
-                    Ok(Value::Angle(math::rotation_angle_between(a.normalize(), b.normalize())))
-                }
+                (Value::Quat(a), Value::Quat(b)) => Ok(Value::Angle(math::rotation_angle_between(a, b))),
                 (a, b) => Err(Error::new(
                     expr.span,
                     ErrorKind::Units(format!(

@@ -34,6 +34,16 @@ pub const MAX_TICKS: u64 = 2_000_000;
 /// The most small rotations one `drift` may compose.
 pub const MAX_DRIFT_STEPS: u64 = 10_000_000;
 
+/// The most steps one lesson may have.
+pub const MAX_STEPS: usize = 2_000;
+
+/// The most frames, vectors, `let`s and `symbol`s one lesson may define.
+pub const MAX_NAMES: usize = 1_000;
+
+/// After this many errors a lesson is not read further: the first ones are what a teacher
+/// fixes first, and a file of garbage must not take minutes to reject.
+pub const MAX_ERRORS: usize = 100;
+
 /// The largest angle a rotation may have: a thousand turns.
 pub const MAX_ANGLE_DEG: f64 = 360_000.0;
 
@@ -62,6 +72,9 @@ pub const RESERVED: [&str; 8] = ["x", "y", "z", "i", "j", "k", "pi", "tau"];
 pub fn evaluate(source: &Source, script: &Script, parse_failed: bool) -> std::result::Result<Lesson, Vec<Error>> {
     let mut evaluator = Evaluator::new(source, parse_failed);
     for statement in &script.statements {
+        if evaluator.errors.len() >= MAX_ERRORS {
+            break;
+        }
         if let Err(error) = evaluator.statement(statement) {
             // A failed check changes nothing; any other error leaves the state unlike the
             // teacher meant it.
@@ -104,6 +117,8 @@ struct Evaluator<'a> {
     frames: Vec<FrameTrack>,
     vectors: Vec<VectorTrack>,
     paths: Vec<Path>,
+    /// How many paths each frame or vector has traced.
+    path_counts: HashMap<String, usize>,
     plots: Vec<PlotTrack>,
     /// The ticks of each animated motion, first and last.
     motions: Vec<(u64, u64)>,
@@ -128,6 +143,7 @@ impl<'a> Evaluator<'a> {
             frames: Vec::new(),
             vectors: Vec::new(),
             paths: Vec::new(),
+            path_counts: HashMap::new(),
             plots: Vec::new(),
             motions: Vec::new(),
             plotted: HashMap::new(),
@@ -201,6 +217,9 @@ impl<'a> Evaluator<'a> {
                 self.say(&text);
             }
             StatementKind::Step(text) => {
+                if self.steps.len() > MAX_STEPS {
+                    return Err(Error::new(text.span, ErrorKind::TooMany { what: "steps", max: MAX_STEPS }));
+                }
                 self.close_step();
                 self.tick = self.next_ticks(text.span, 1)?;
                 let index = self.steps.len();
@@ -327,6 +346,10 @@ impl<'a> Evaluator<'a> {
         }
         if let Some((_, first)) = self.names.get(&name.text) {
             return Err(Error::new(name.span, ErrorKind::Duplicate { name: name.text.clone(), first: *first }));
+        }
+        if self.names.len() >= MAX_NAMES {
+            let what = "frames, vectors, values and symbols";
+            return Err(Error::new(name.span, ErrorKind::TooMany { what, max: MAX_NAMES }));
         }
         self.names.insert(name.text.clone(), (entity, name.span));
         Ok(())

@@ -208,7 +208,7 @@ impl Evaluator<'_> {
                 points: path_parameters(count)
                     .map(|t| {
                         let q = if t == 1.0 { end } else { at(t) };
-                        position + math::local_to_world(q.normalize(), math::BODY_AXES[axis])
+                        position + math::local_to_world(math::normalized_or_identity(q), math::BODY_AXES[axis])
                     })
                     .collect(),
             })
@@ -237,9 +237,7 @@ impl Evaluator<'_> {
                 .iter()
                 .map(|sample| {
                     let value = match quantity {
-                        Plotted::Speed => {
-                            math::rotation_angle_between(previous.normalize(), sample.value.normalize()).to_degrees()
-                        }
+                        Plotted::Speed => math::rotation_angle_between(previous, sample.value).to_degrees(),
                         Plotted::Norm => sample.value.length(),
                     };
                     previous = sample.value;
@@ -273,7 +271,7 @@ impl Evaluator<'_> {
         // A vector given in a frame's coordinates traces its path where the frame holds it.
         let (origin, frame, owner) = (track.origin, track.frame.clone(), track.name.clone());
         let (frame_q, frame_position) = match frame.and_then(|f| self.frames.iter().find(|t| t.name == f)) {
-            Some(frame) => (last(&frame.samples).normalize(), frame.position),
+            Some(frame) => (math::normalized_or_identity(last(&frame.samples)), frame.position),
             None => (DQuat::IDENTITY, DVec3::ZERO),
         };
         let points = path_parameters(count)
@@ -287,7 +285,9 @@ impl Evaluator<'_> {
     }
 
     fn push_path(&mut self, owner: String, tick: u64, strips: Vec<Strip>) {
-        let number = 1 + self.paths.iter().filter(|p| p.owner == owner).count();
+        let count = self.path_counts.entry(owner.clone()).or_insert(0);
+        *count += 1;
+        let number = *count;
         self.paths.push(crate::lesson::Path { owner, number, tick, strips });
     }
 
@@ -321,7 +321,11 @@ impl Evaluator<'_> {
         self.frames.push(FrameTrack {
             name: name.text.clone(),
             position: DVec3::ZERO,
-            samples: samples.iter().zip(&ticks).map(|(s, &tick)| Sample { tick, value: s.quat.normalize() }).collect(),
+            samples: samples
+                .iter()
+                .zip(&ticks)
+                .map(|(s, &tick)| Sample { tick, value: math::normalized_or_identity(s.quat) })
+                .collect(),
         });
         let series: [Series; 6] = [
             ("f32 matrix: orthogonality error max|M^T M − I|", |e| e.matrix_orthogonality),

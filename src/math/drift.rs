@@ -64,8 +64,7 @@ pub fn simulate(axis: DVec3, angle: f64, steps: u64, every: u64) -> Vec<Errors> 
                     .to_cols_array()
                     .iter()
                     .fold(0.0, |worst, e| e.abs().max(worst)),
-                quat_angle_from_reference_deg: super::rotation_angle_between(q.as_dquat().normalize(), reference)
-                    .to_degrees(),
+                quat_angle_from_reference_deg: super::rotation_angle_between(q.as_dquat(), reference).to_degrees(),
                 reference,
                 quat: q.as_dquat(),
             });

@@ -89,9 +89,10 @@ pub fn to_matrix(order: Order, sequence: Sequence, angles: [f64; 3]) -> DMat3 {
 #[must_use]
 pub fn from_quat(order: Order, sequence: Sequence, q: DQuat) -> [f64; 3] {
     match order {
-        Order::Intrinsic => intrinsic_from_matrix(sequence, DMat3::from_quat(q.normalize())),
+        Order::Intrinsic => intrinsic_from_matrix(sequence, DMat3::from_quat(super::normalized_or_identity(q))),
         Order::Extrinsic => {
-            let [a, b, c] = intrinsic_from_matrix(sequence.reversed(), DMat3::from_quat(q.normalize()));
+            let [a, b, c] =
+                intrinsic_from_matrix(sequence.reversed(), DMat3::from_quat(super::normalized_or_identity(q)));
             [c, b, a]
         }
     }

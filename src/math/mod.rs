@@ -80,6 +80,27 @@ pub fn hamilton(a: DQuat, b: DQuat) -> DQuat {
     a * b
 }
 
+/// The inverse `q⁻¹ = q* / |q|²` (for a unit quaternion, its conjugate). Infinite for `q = 0`.
+///
+/// (glam's `DQuat::inverse` is the conjugate, correct only for unit quaternions.)
+#[must_use]
+pub fn inverse(q: DQuat) -> DQuat {
+    q.conjugate() * (1.0 / q.length_squared())
+}
+
+/// `q / |q|`, without glam's debug assertion: NaN for `q = 0`, which callers check for.
+#[must_use]
+pub fn normalized(q: DQuat) -> DQuat {
+    q * (1.0 / q.length())
+}
+
+/// `q / |q|`, or the identity when `q` has no length to divide by: for drawing only.
+#[must_use]
+pub fn normalized_or_identity(q: DQuat) -> DQuat {
+    let n = normalized(q);
+    if n.is_finite() { n } else { DQuat::IDENTITY }
+}
+
 /// The sandwich `q (0, v) q⁻¹`, returning the vector part.
 ///
 /// For a unit `q = cos α + û sin α` this is `v` turned by `2α` about `û`: the Rodrigues formula
@@ -89,7 +110,7 @@ pub fn hamilton(a: DQuat, b: DQuat) -> DQuat {
 /// `q` need not be unit: the inverse `q* / |q|²` is used, so any nonzero `q` rotates.
 #[must_use]
 pub fn sandwich(q: DQuat, v: DVec3) -> DVec3 {
-    let product = q * pure(v) * q.inverse();
+    let product = q * pure(v) * inverse(q);
     DVec3::new(product.x, product.y, product.z)
 }
 
@@ -167,7 +188,7 @@ pub fn rotate_local_right(world_from_body: DQuat, axis_in_body: DVec3, angle: f6
 /// rounding error away from unit length.
 #[must_use]
 pub fn rotation_angle_between(a: DQuat, b: DQuat) -> f64 {
-    let (a, b) = (a.normalize(), nearer(a, b).normalize());
+    let (a, b) = (normalized(a), normalized(nearer(a, b)));
     4.0 * (a - b).length().atan2((a + b).length())
 }
 
@@ -194,13 +215,21 @@ pub fn slerp_long(start: DQuat, end: DQuat, t: f64) -> DQuat {
 fn slerp_unflipped(start: DQuat, end: DQuat, dot: f64, t: f64) -> DQuat {
     let omega = dot.clamp(-1.0, 1.0).acos();
     let sin_omega = omega.sin();
+    if sin_omega < 1e-9 && dot > 0.0 {
+        // The two quaternions coincide (up to rounding): there is no arc to follow.
+        return normalized_or_identity(start * (1.0 - t) + end * t);
+    }
     if sin_omega < 1e-9 {
-        // The two orientations coincide (up to rounding): there is no arc to follow.
-        return (start * (1.0 - t) + end * t).normalize();
+        // `end` is `−start`: every great circle through both is as short, and the turn is a full
+        // one about an axis of our choosing. Head off at right angles to `start`, towards
+        // `start · i` (4D-orthogonal to it), round to `−start`.
+        let across = start * DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0);
+        let (sin, cos) = (t * std::f64::consts::PI).sin_cos();
+        return normalized_or_identity(start * cos + across * sin);
     }
     let a = ((1.0 - t) * omega).sin() / sin_omega;
     let b = (t * omega).sin() / sin_omega;
-    (start * a + end * b).normalize()
+    normalized_or_identity(start * a + end * b)
 }
 
 /// Whichever of `end` and `−end` is nearer to `start` (`start · end ≥ 0`): the same rotation,
@@ -222,7 +251,8 @@ pub fn lerp(start: DQuat, end: DQuat, t: f64) -> DQuat {
 /// same `end`, but not at constant speed (fastest in the middle).
 #[must_use]
 pub fn nlerp(start: DQuat, end: DQuat, t: f64) -> DQuat {
-    lerp(start, end, t).normalize()
+    // Between q and −q the chord passes through 0, which has no direction.
+    normalized_or_identity(lerp(start, end, t))
 }
 
 /// Do `a` and `b` describe the same rotation, within `tolerance` on every component, allowing

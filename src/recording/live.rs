@@ -185,7 +185,8 @@ impl<'a> Live<'a> {
         if let Some((rec, storage, path)) = self.save.take() {
             let messages = storage.take();
             drop(rec);
-            super::encode_to_file(&messages, &path)?;
+            // Written however the session ended: a stop asked for by Ctrl-C is why we are here.
+            super::encode_to_file(&messages, &path, &AtomicBool::new(false))?;
         }
         Ok(())
     }

@@ -28,6 +28,7 @@
 
 use std::io::Write as _;
 use std::path::Path;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use glam::{DQuat, DVec3};
 use rerun::external::re_build_info::CrateVersion;
@@ -90,15 +91,19 @@ pub enum RecordError {
     Serialization(#[from] rerun::SerializationError),
     /// Encoding the `.rrd` failed.
     #[error("encoding the recording failed: {0}")]
-    Encode(#[from] rerun::external::re_log_encoding::EncodeError),
+    Encode(rerun::external::re_log_encoding::EncodeError),
+    /// Ctrl-C: nothing was written.
+    #[error("interrupted; nothing was written")]
+    Cancelled,
     /// The file system said no.
-    #[error("{action} {path}: {source}")]
+    #[error("{action} {path}")]
     Io {
         /// What was being done.
         action: &'static str,
         /// To which path.
         path: String,
         /// Why it failed.
+        #[source]
         source: std::io::Error,
     },
 }
@@ -118,12 +123,14 @@ fn fnv1a(bytes: &[u8]) -> u64 {
 }
 
 /// How a recording is made.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct RecordOptions {
+#[derive(Debug, Clone, Copy)]
+pub struct RecordOptions<'a> {
     /// Where the viewer opens it.
     pub opening: Opening,
     /// How fast it plays.
     pub pace: Pace,
+    /// Once set (by Ctrl-C), the recording is abandoned and nothing is written.
+    pub cancel: &'a AtomicBool,
 }
 
 /// Writes `lesson` to an `.rrd` file at `path`, atomically: the recording is encoded into a
@@ -133,21 +140,28 @@ pub struct RecordOptions {
 /// # Errors
 ///
 /// [`RecordError`] if the data cannot be encoded or the file cannot be written.
-pub fn write_rrd(lesson: &Lesson, recording_id: &str, options: RecordOptions, path: &Path) -> Result<(), RecordError> {
+pub fn write_rrd(
+    lesson: &Lesson,
+    recording_id: &str,
+    options: RecordOptions<'_>,
+    path: &Path,
+) -> Result<(), RecordError> {
     let (rec, storage) = RecordingStreamBuilder::new(APPLICATION_ID).recording_id(recording_id).memory()?;
     blueprint::send(&rec, lesson, &format!("{recording_id}-layout"), options.opening)?;
     send_lesson(lesson, &rec, options.pace)?;
     let messages = storage.take();
     drop(rec);
-    encode_to_file(&messages, path)
+    encode_to_file(&messages, path, options.cancel)
 }
 
-/// Encodes messages into an `.rrd` at `path`, atomically (see [`write_rrd`]).
+/// Encodes messages into an `.rrd` at `path`, atomically (see [`write_rrd`]). If `cancel` is set
+/// before the file is complete, the temporary file is removed and nothing is written.
 ///
 /// # Errors
 ///
-/// [`RecordError`] if the messages cannot be encoded or the file cannot be written.
-pub fn encode_to_file(messages: &[rerun::log::LogMsg], path: &Path) -> Result<(), RecordError> {
+/// [`RecordError`] if the messages cannot be encoded or the file cannot be written, or
+/// [`RecordError::Cancelled`].
+pub fn encode_to_file(messages: &[rerun::log::LogMsg], path: &Path, cancel: &AtomicBool) -> Result<(), RecordError> {
     let path_text = path.display().to_string();
     let io = |action: &'static str| {
         let path = path_text.clone();
@@ -155,14 +169,26 @@ pub fn encode_to_file(messages: &[rerun::log::LogMsg], path: &Path) -> Result<()
     };
     let temp = crate::atomic::temp_beside(path).map_err(io("cannot create a file in the folder of"))?;
     let mut writer = std::io::BufWriter::new(temp.as_file());
-    let mut encoder = Encoder::new_eager(CrateVersion::LOCAL, EncodingOptions::PROTOBUF_COMPRESSED, &mut writer)?;
+    // A write that fails (a full disk) is the file system's error, about this path.
+    let encoding = |error: rerun::external::re_log_encoding::EncodeError| match error {
+        rerun::external::re_log_encoding::EncodeError::Write(source) => io("cannot write")(source),
+        other => RecordError::Encode(other),
+    };
+    let mut encoder =
+        Encoder::new_eager(CrateVersion::LOCAL, EncodingOptions::PROTOBUF_COMPRESSED, &mut writer).map_err(encoding)?;
     for message in messages {
-        encoder.append(message)?;
+        if cancel.load(Ordering::Relaxed) {
+            return Err(RecordError::Cancelled);
+        }
+        encoder.append(message).map_err(encoding)?;
     }
-    encoder.finish()?;
+    encoder.finish().map_err(encoding)?;
     drop(encoder);
     writer.flush().map_err(io("cannot write"))?;
     drop(writer);
+    if cancel.load(Ordering::Relaxed) {
+        return Err(RecordError::Cancelled);
+    }
     crate::atomic::commit(temp, path).map_err(io("cannot write"))?;
     Ok(())
 }
@@ -351,7 +377,9 @@ impl Writer<'_> {
             // The viewer reads a transform's components together, so every row repeats the
             // translation (constant, it compresses to nothing). A quaternion off the unit
             // sphere (plain LERP) is drawn as the rotation it stands for.
-            let quats = quats.iter().map(|q| rerun::Quaternion::from_xyzw(q.normalize().as_quat().to_array()));
+            let quats = quats
+                .iter()
+                .map(|q| rerun::Quaternion::from_xyzw(crate::math::normalized_or_identity(*q).as_quat().to_array()));
             let translations = std::iter::repeat_n(position, quats.len());
             let transforms =
                 Transform3D::update_fields().with_many_quaternion(quats).with_many_translation(translations);

@@ -1,0 +1,262 @@
+//! Broken and hostile lessons, and hostile output paths: a clear error and the right exit code,
+//! never a panic (101), a hang or a stack overflow; nothing lost, nothing half-written.
+
+use std::path::Path;
+use std::process::{Command, Stdio};
+use std::time::Duration;
+
+use crate::support::{code, folder_with, quatlesson, stderr, stdout};
+
+/// Checks `text` as a lesson file and returns the run's output.
+fn check(text: &[u8]) -> std::process::Output {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("hostile.lesson"), text).unwrap();
+    quatlesson(dir.path(), &["check", "hostile.lesson"])
+}
+
+/// Asserts a clean rejection: exit 1, the file's location in the message, and `expected` in it.
+fn rejected(text: &[u8], location: &str, expected: &str) {
+    let output = check(text);
+    let message = stderr(&output);
+    assert_eq!(code(&output), 1, "{message}");
+    assert!(message.contains(&format!("--> hostile.lesson:{location}")), "no {location} in\n{message}");
+    assert!(message.contains(expected), "no {expected:?} in\n{message}");
+}
+
+#[test]
+fn deeply_nested_expressions() {
+    let deep = format!("frame body\nvector v = ({}1{}, 0, 0)\n", "(".repeat(100_000), ")".repeat(100_000));
+    rejected(deep.as_bytes(), "2:", "nested more than 64 levels deep");
+    let minus = format!("vector v = ({}1, 0, 0)\n", "-".repeat(100_000));
+    rejected(minus.as_bytes(), "1:", "nested more than 64 levels deep");
+}
+
+#[test]
+fn a_line_of_a_megabyte() {
+    let line = format!("frame body\nrotate body global x 90deg {}\n", "$".repeat(1 << 20));
+    rejected(line.as_bytes(), "2:28", "unexpected character `$`");
+    // One error for the run of them, and the message is not a megabyte long.
+    assert!(stderr(&check(line.as_bytes())).len() < 2_000);
+    let say = format!("say \"{}\"\n", "word ".repeat(200_000));
+    assert_eq!(code(&check(say.as_bytes())), 0);
+}
+
+#[test]
+fn a_file_of_a_hundred_thousand_lines() {
+    // Good lines: a long lesson, quickly evaluated.
+    let good: String = "frame body\nstep \"many\"\n".to_owned() + &"rotate body global x 1deg\n".repeat(100_000);
+    let output = check(good.as_bytes());
+    assert_eq!(code(&output), 0, "{}", stderr(&output));
+    // Bad lines: the first hundred errors, then a stop.
+    let bad = "rotat body global x 1deg\n".repeat(100_000);
+    let output = check(bad.as_bytes());
+    assert_eq!(code(&output), 1);
+    let message = stderr(&output);
+    assert!(message.contains("--> hostile.lesson:1:1") && message.contains("--> hostile.lesson:100:1"), "{message}");
+    assert!(!message.contains("--> hostile.lesson:101:1"), "at most 100 errors are shown");
+    assert!(message.contains("hostile.lesson: 100 errors; stopped reading there"), "{message}");
+}
+
+#[test]
+fn bytes_that_are_not_text() {
+    rejected(b"frame body\nvector v = (0, 1, \xff)\n", "2:19", "this byte is not UTF-8 text");
+    rejected(b"frame body\0\n", "1:11", "NUL byte (U+0000)");
+}
+
+#[test]
+fn axes_without_a_direction_and_angles_out_of_range() {
+    rejected(b"frame body\nrotate body global (0, 0, 0) 90deg\n", "2:20", "has no direction");
+    rejected(b"frame body\nrotate body global (0/0, 0, 0) 90deg\n", "2:21", "NaN, not a finite number");
+    rejected(b"frame body\nrotate body global x 1e308deg\n", "2:22", "an angle may be at most 360000°");
+    rejected(b"frame body\nrotate body global x 1e999deg\n", "2:22", "inf, not a finite number");
+}
+
+#[test]
+fn names_unknown_or_twice() {
+    rejected(b"frame body\nrotate boyd global x 90deg\n", "2:8", "did you mean `body`?");
+    rejected(b"frame body\nvector body = (1, 0, 0)\n", "2:8", "`body` is already defined");
+}
+
+#[test]
+fn motions_of_no_frames_or_too_many() {
+    rejected(b"frame a\nframe b\nslerp a to b frames 0\n", "3:21", "a whole number from 1 to 1999999, found 0");
+    rejected(b"frame a\nrotate a global x 90deg frames 1e12\n", "2:32", "found 1000000000000");
+    let many = "frame a\n".to_owned() + &"rotate a global x 1deg frames 900000\n".repeat(3);
+    rejected(many.as_bytes(), "4:", "more than 2000000 animation frames");
+}
+
+#[test]
+fn too_many_steps_or_names() {
+    let steps = "step \"s\"\n".repeat(2_001);
+    rejected(steps.as_bytes(), "2001:6", "a lesson may have at most 2000 steps");
+    let names: String = (0..1_001).map(|i| format!("let v{i} = 1\n")).collect();
+    rejected(names.as_bytes(), "1001:5", "a lesson may have at most 1000 frames, vectors, values and symbols");
+}
+
+#[test]
+fn an_expansion_too_large_to_write() {
+    let symbols: String = (0..12).map(|i| format!("symbol s{i} = 1\n")).collect();
+    let factors: String = (0..12).map(|i| format!("(1 + s{i} i + s{i} j + s{i} k)")).collect();
+    rejected(format!("{symbols}expand {factors}\n").as_bytes(), "13:", "this expansion has more than 400 terms");
+}
+
+#[test]
+fn a_lesson_file_too_large_to_read() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = std::fs::File::create(dir.path().join("huge.lesson")).unwrap();
+    file.set_len(17 << 20).unwrap();
+    let output = quatlesson(dir.path(), &["check", "huge.lesson"]);
+    assert_eq!(code(&output), 2);
+    assert!(stderr(&output).contains("a lesson may have at most 16777216 (16 MiB)"), "{}", stderr(&output));
+}
+
+#[test]
+fn windows_line_endings_and_a_byte_order_mark_read_as_meant() {
+    let unix = "lesson \"Turn\"\nframe body\nstep \"Turn\"\nrotate body global x 90deg\nexpect body = q(x, 90deg)\n";
+    let windows = format!("\u{feff}{}", unix.replace('\n', "\r\n"));
+    let dir = folder_with(&[("unix.lesson", unix), ("windows.lesson", &windows)]);
+    let a = quatlesson(dir.path(), &["values", "unix.lesson"]);
+    let b = quatlesson(dir.path(), &["values", "windows.lesson"]);
+    assert_eq!(code(&b), 0, "{}", stderr(&b));
+    assert_eq!(a.stdout, b.stdout);
+    // And an error in such a file is at the column the teacher sees.
+    let broken = "\u{feff}frame body\r\nrotate body globl x 90deg\r\n";
+    let output = check(broken.as_bytes());
+    assert!(stderr(&output).contains("--> hostile.lesson:2:13"), "{}", stderr(&output));
+}
+
+// --- Output paths ---
+
+const GOOD: &str = "lesson \"Turn\"\nframe body\nstep \"Turn\"\nrotate body global x 90deg\n";
+
+#[test]
+fn a_recording_lands_in_the_chosen_folder_whatever_the_lesson_is_called() {
+    let dir = tempfile::tempdir().unwrap();
+    let lessons = dir.path().join("in");
+    std::fs::create_dir(&lessons).unwrap();
+    for name in ["..lesson", "...lesson", "a b.lesson"] {
+        std::fs::write(lessons.join(name), GOOD).unwrap();
+    }
+    std::fs::create_dir(dir.path().join("out")).unwrap();
+    for name in ["..lesson", "...lesson", "a b.lesson"] {
+        let output = quatlesson(dir.path(), &["record", &format!("in/{name}"), "--out-dir", "out"]);
+        assert_eq!(code(&output), 0, "{name}: {}", stderr(&output));
+    }
+    let mut written: Vec<String> = std::fs::read_dir(dir.path().join("out"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    written.sort();
+    assert_eq!(written, ["a b.rrd", "lesson.rrd"]);
+    let outside: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert_eq!(outside.len(), 2, "nothing beside `in` and `out`: {outside:?}");
+}
+
+/// A small file system of our own, mounted for the test: the way to make a folder full or
+/// read-only even for root, who may write anywhere else.
+struct Mount {
+    dir: tempfile::TempDir,
+}
+
+impl Mount {
+    fn tmpfs(options: &str) -> Self {
+        let dir = tempfile::tempdir().unwrap();
+        let status = Command::new("mount").args(["-t", "tmpfs", "-o", options, "tmpfs"]).arg(dir.path()).status();
+        assert!(
+            status.is_ok_and(|s| s.success()),
+            "this test mounts a tmpfs (as CI does, as root); mounting at {} failed",
+            dir.path().display()
+        );
+        Self { dir }
+    }
+
+    fn path(&self) -> &Path {
+        self.dir.path()
+    }
+}
+
+impl Drop for Mount {
+    fn drop(&mut self) {
+        let _ = Command::new("umount").arg(self.dir.path()).status();
+    }
+}
+
+#[test]
+fn an_unwritable_folder_exits_2_naming_the_path() {
+    let mount = Mount::tmpfs("ro,size=1m");
+    let dir = folder_with(&[("turn.lesson", GOOD)]);
+    let target = mount.path().join("turn.rrd");
+    let output = quatlesson(dir.path(), &["record", "turn.lesson", "-o", target.to_str().unwrap()]);
+    assert_eq!(code(&output), 2);
+    assert!(stderr(&output).contains(target.to_str().unwrap()), "{}", stderr(&output));
+    // A file where the folder should be, likewise.
+    std::fs::write(dir.path().join("blocked"), "").unwrap();
+    let output = quatlesson(dir.path(), &["record", "turn.lesson", "--out-dir", "blocked/out"]);
+    assert_eq!(code(&output), 2);
+    assert!(stderr(&output).contains("blocked/out"), "{}", stderr(&output));
+}
+
+#[test]
+fn a_full_disk_exits_2_and_leaves_the_earlier_recording_untouched() {
+    let mount = Mount::tmpfs("size=512k");
+    let small = folder_with(&[("turn.lesson", GOOD), ("long.lesson", &GOOD.replace("90deg", "3600deg frames 40000"))]);
+    let target = mount.path().join("turn.rrd");
+    let output = quatlesson(small.path(), &["record", "turn.lesson", "-o", target.to_str().unwrap()]);
+    assert_eq!(code(&output), 0, "a small recording fits: {}", stderr(&output));
+    let before = std::fs::read(&target).unwrap();
+    let output = quatlesson(small.path(), &["record", "long.lesson", "-o", target.to_str().unwrap()]);
+    assert_eq!(code(&output), 2, "{}", stdout(&output));
+    assert!(stderr(&output).contains(target.to_str().unwrap()), "{}", stderr(&output));
+    assert_eq!(std::fs::read(&target).unwrap(), before);
+    let names: Vec<_> = std::fs::read_dir(mount.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert_eq!(names, ["turn.rrd"], "no temporary file is left");
+}
+
+#[test]
+fn ctrl_c_during_record_leaves_no_partial_file_and_the_earlier_recording_untouched() {
+    let frames =
+        "frame body\nvector v = (1, 0, 0)\nstep \"long\"\nrotate body global (1, 2, 3) 3600deg frames 1999000\n";
+    let dir = folder_with(&[("long.lesson", frames), ("turn.lesson", GOOD)]);
+    assert_eq!(code(&quatlesson(dir.path(), &["record", "turn.lesson", "-o", "out.rrd"])), 0);
+    let before = std::fs::read(dir.path().join("out.rrd")).unwrap();
+    let child = Command::new(env!("CARGO_BIN_EXE_quatlesson"))
+        .args(["record", "long.lesson", "-o", "out.rrd"])
+        .current_dir(dir.path())
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_millis(400));
+    let status = Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
+    assert!(status.success());
+    let output = child.wait_with_output().unwrap();
+    assert_eq!(code(&output), 130, "{}", stderr(&output));
+    assert_eq!(std::fs::read(dir.path().join("out.rrd")).unwrap(), before);
+    let mut names: Vec<String> =
+        std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+    names.sort();
+    assert_eq!(names, ["long.lesson", "out.rrd", "turn.lesson"]);
+}
+
+// --- Reproducible ---
+
+#[test]
+fn two_runs_give_byte_identical_values_and_recordings_rerun_finds_equal() {
+    let project = crate::support::project();
+    let dir = tempfile::tempdir().unwrap();
+    let (a, b) = (dir.path().join("a.rrd"), dir.path().join("b.rrd"));
+    for (path, expected_code) in [(&a, 0), (&b, 0)] {
+        let output =
+            quatlesson(project, &["record", "lessons/11-slerp-and-what-it-beats.lesson", "-o", path.to_str().unwrap()]);
+        assert_eq!(code(&output), expected_code, "{}", stderr(&output));
+    }
+    let compare = Command::new(crate::support::project_path("../shared/tools/rerun-cli"))
+        .args(["rrd", "compare"])
+        .args([&a, &b])
+        .output()
+        .unwrap();
+    assert!(compare.status.success(), "{}", String::from_utf8_lossy(&compare.stderr));
+    let first = quatlesson(project, &["values", "--json", "lessons/11-slerp-and-what-it-beats.lesson"]);
+    let second = quatlesson(project, &["values", "--json", "lessons/11-slerp-and-what-it-beats.lesson"]);
+    assert_eq!(first.stdout, second.stdout);
+}
