@@ -57,7 +57,9 @@ fn compose_1e6_small_rotations(bencher: divan::Bencher) {
 #[divan::bench]
 fn drift_1e6_steps_in_f32(bencher: divan::Bencher) {
     let axis = DVec3::new(1.0, 2.0, 3.0).normalize();
-    bencher.counter(divan::counter::ItemsCount::new(N)).bench(|| math::drift::simulate(axis, 1e-4, N as u64, 10_000));
+    bencher
+        .counter(divan::counter::ItemsCount::new(N))
+        .bench(|| math::drift::simulate(axis, 1e-4, N as u64, 10_000).unwrap());
 }
 
 /// The note's section 6 expanded symbolically, term by term, parse and narration included.

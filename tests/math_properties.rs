@@ -259,7 +259,7 @@ mod more {
     #[test]
     fn drift_renormalised_stays_unit_and_the_reference_is_one_rotation() {
         let axis = DVec3::new(1.0, 2.0, 3.0).normalize();
-        let samples = drift::simulate(axis, 0.01_f64.to_radians(), 50_000, 10_000);
+        let samples = drift::simulate(axis, 0.01_f64.to_radians(), 50_000, 10_000).unwrap();
         let last = samples.last().unwrap();
         assert!(last.quat_norm_fixed < 1e-6 && last.matrix_orthogonality_fixed < 1e-6, "{last:?}");
         assert!(last.quat_norm > last.quat_norm_fixed);

@@ -199,8 +199,7 @@ impl Evaluator<'_> {
         let first_new = self.frames[index].samples.len();
         let track = &mut self.frames[index];
         let start = last(&track.samples);
-        track.samples.extend((1..count).map(|k| Sample { tick: start_tick + k, value: at(k as f64 / count as f64) }));
-        track.samples.push(Sample { tick: end_tick, value: end });
+        sample_motion(&mut track.samples, start_tick, end_tick, &at, end);
         let position = track.position;
         let strips = (0..3)
             .map(|axis| Strip {
@@ -266,8 +265,7 @@ impl Evaluator<'_> {
         let end_tick = self.next_ticks(span, count)?;
         let start_tick = self.tick;
         let track = &mut self.vectors[index];
-        track.samples.extend((1..count).map(|k| Sample { tick: start_tick + k, value: at(k as f64 / count as f64) }));
-        track.samples.push(Sample { tick: end_tick, value: end });
+        sample_motion(&mut track.samples, start_tick, end_tick, &at, end);
         // A vector given in a frame's coordinates traces its path where the frame holds it.
         let (origin, frame, owner) = (track.origin, track.frame.clone(), track.name.clone());
         let (frame_q, frame_position) = match frame.and_then(|f| self.frames.iter().find(|t| t.name == f)) {
@@ -312,7 +310,8 @@ impl Evaluator<'_> {
             Some(expr) => self.frame_count(Some(expr), 1.0)?,
             None => (steps_count / 100).max(1),
         };
-        let samples = drift::simulate(axis_value, angle_rad, steps_count, every_count);
+        let samples = drift::simulate(axis_value, angle_rad, steps_count, every_count)
+            .map_err(|e| Error::new(axis.span, e.into()))?;
         let frames_needed = samples.len() as u64 - 1;
         self.next_ticks(name.span, frames_needed)?;
         self.define(name, Entity::Frame(self.frames.len()))?;
@@ -380,6 +379,14 @@ impl Evaluator<'_> {
         }
         Ok(())
     }
+}
+
+/// Appends a motion's samples: `at(t)` at each tick after `start_tick`, with `t` running up to 1,
+/// and exactly `end` at `end_tick`, so that rounding in `at` never shows in the final state.
+fn sample_motion<T>(samples: &mut Vec<Sample<T>>, start_tick: u64, end_tick: u64, at: &impl Fn(f64) -> T, end: T) {
+    let count = end_tick - start_tick;
+    samples.extend((1..count).map(|k| Sample { tick: start_tick + k, value: at(k as f64 / count as f64) }));
+    samples.push(Sample { tick: end_tick, value: end });
 }
 
 /// A drift quantity to plot: its label and how to read it off the errors.

@@ -34,10 +34,13 @@ pub struct Errors {
 }
 
 /// Composes `steps` rotations by `angle` about `axis` and samples the errors every `every`
-/// steps (and at the last). The axis must be a unit vector.
-#[must_use]
-pub fn simulate(axis: DVec3, angle: f64, steps: u64, every: u64) -> Vec<Errors> {
-    let g64 = super::quat_from_axis_angle(axis, angle).expect("the caller checked the axis");
+/// steps (and at the last).
+///
+/// # Errors
+///
+/// [`super::AxisError`] if the axis has no direction.
+pub fn simulate(axis: DVec3, angle: f64, steps: u64, every: u64) -> Result<Vec<Errors>, super::AxisError> {
+    let g64 = super::quat_from_axis_angle(axis, angle)?;
     let g32 = g64.as_quat();
     let m_step = Mat3::from_quat(g32);
     let (mut reference, mut q, mut q_fixed) = (DQuat::IDENTITY, Quat::IDENTITY, Quat::IDENTITY);
@@ -70,7 +73,7 @@ pub fn simulate(axis: DVec3, angle: f64, steps: u64, every: u64) -> Vec<Errors> 
             });
         }
     }
-    samples
+    Ok(samples)
 }
 
 /// `max |MᵀM − I|`: zero for a rotation matrix.
@@ -94,7 +97,7 @@ mod tests {
 
     #[test]
     fn renormalising_keeps_the_errors_small_and_the_reference_turns_as_asked() {
-        let samples = simulate(DVec3::Z, 0.001, 10_000, 1_000);
+        let samples = simulate(DVec3::Z, 0.001, 10_000, 1_000).unwrap();
         assert_eq!(samples.len(), 11);
         let last = samples.last().unwrap();
         assert_eq!(last.step, 10_000);

@@ -48,7 +48,10 @@ pub fn unit_axis(axis: DVec3) -> Result<DVec3, AxisError> {
     if length < MIN_AXIS_LENGTH {
         return Err(AxisError::Zero { length });
     }
-    Ok(axis / length)
+    // Scaled by the largest component first, so that (1, 2, 1e308) has a direction too, rather
+    // than a length that overflows to infinity.
+    let scaled = axis / axis.abs().max_element();
+    Ok(scaled / scaled.length())
 }
 
 /// The quaternion that turns vectors by `angle` radians about `axis`, right-handed:
@@ -286,6 +289,14 @@ mod tests {
     fn a_zero_axis_is_an_error() {
         assert_eq!(quat_from_axis_angle(DVec3::ZERO, 1.0), Err(AxisError::Zero { length: 0.0 }));
         assert_eq!(quat_from_axis_angle(DVec3::new(f64::NAN, 0.0, 0.0), 1.0), Err(AxisError::NotFinite));
+    }
+
+    #[test]
+    fn huge_axes_have_a_direction() {
+        let u = unit_axis(DVec3::new(1.0, 2.0, -1e308)).unwrap();
+        assert!((u - DVec3::NEG_Z).length() < 1e-12, "{u}");
+        let tiny = unit_axis(DVec3::new(3e-11, 4e-11, 0.0)).unwrap();
+        assert!((tiny - DVec3::new(0.6, 0.8, 0.0)).length() < 1e-12, "{tiny}");
     }
 
     #[test]
