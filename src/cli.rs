@@ -248,10 +248,10 @@ impl Run {
                     let name = file.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
                     match load(&file) {
                         Ok((lesson, _)) => println!("{name:<36} {:>3} steps  {}", lesson.steps.len() - 1, lesson.title),
-                        Err(Failure::Lesson(errors)) => {
+                        // The listing names a broken lesson; `check` shows why.
+                        Err(Failure::Lesson(_)) => {
                             println!("{name:<36}   ? steps  (has errors: run `quatlesson check {}`)", file.display());
                             self.worst = self.worst.max(Outcome::LessonWrong);
-                            drop(errors);
                         }
                         Err(failure) => self.fail(failure),
                     }

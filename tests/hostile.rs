@@ -83,6 +83,9 @@ fn motions_of_no_frames_or_too_many() {
     rejected(b"frame a\nrotate a global x 90deg frames 1e12\n", "2:32", "found 1000000000000");
     let many = "frame a\n".to_owned() + &"rotate a global x 1deg frames 900000\n".repeat(3);
     rejected(many.as_bytes(), "4:", "more than 2000000 animation frames");
+    // A drift sampled at every one of ten million steps asks for too many frames: refused
+    // before the ten million steps are computed.
+    rejected(b"drift d about x by 1deg steps 10000000 every 1\n", "1:7", "more than 2000000 animation frames");
 }
 
 #[test]

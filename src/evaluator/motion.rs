@@ -310,10 +310,12 @@ impl Evaluator<'_> {
             Some(expr) => self.frame_count(Some(expr), 1.0)?,
             None => (steps_count / 100).max(1),
         };
+        // One animation frame per sample after the first: checked before the work is done.
+        let frames_needed = steps_count.div_ceil(every_count);
+        self.next_ticks(name.span, frames_needed)?;
         let samples = drift::simulate(axis_value, angle_rad, steps_count, every_count)
             .map_err(|e| Error::new(axis.span, e.into()))?;
-        let frames_needed = samples.len() as u64 - 1;
-        self.next_ticks(name.span, frames_needed)?;
+        debug_assert_eq!(samples.len() as u64, frames_needed + 1);
         self.define(name, Entity::Frame(self.frames.len()))?;
         let start_tick = self.tick;
         let ticks: Vec<u64> = (0..samples.len() as u64).map(|k| start_tick + k).collect();
