@@ -31,6 +31,9 @@ pub struct Lesson {
     /// The ticks of each animated motion, first and last: a rotation, a SLERP, one turn of an
     /// Euler sequence. Ticks outside every motion are step starts.
     pub motions: Vec<(u64, u64)>,
+    /// Whether later steps were cut off ([`Lesson::until_step`]): then the last step's
+    /// questions are still answered "at the next step", not given away.
+    pub cut: bool,
     /// How many ticks the lesson lasts: ticks are `0..ticks`.
     pub ticks: u64,
 }
@@ -213,6 +216,7 @@ impl Lesson {
         }
         let end = self.steps[last + 1].first_tick;
         self.steps.truncate(last + 1);
+        self.cut = true;
         self.ticks = end;
         self.frames.retain(|f| f.samples[0].tick < end);
         self.vectors.retain(|v| v.samples[0].tick < end);

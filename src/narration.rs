@@ -71,7 +71,7 @@ pub fn markdown(lesson: &Lesson, index: usize) -> String {
             out.push_str(&format!("- `{}` = {}\n", named.name, named.value.short()));
         }
     }
-    let last = index + 1 == lesson.steps.len();
+    let last = index + 1 == lesson.steps.len() && !lesson.cut;
     for question in &step.questions {
         out.push_str(&format!("\n> **Question:** {}\n", question.text));
         if last {
@@ -87,4 +87,27 @@ pub fn markdown(lesson: &Lesson, index: usize) -> String {
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::source::Source;
+
+    const LESSON: &str = "frame b\nstep \"one\"\nask \"Where?\" answer (1, 0, 0)\nstep \"two\"\n";
+
+    #[test]
+    fn a_question_is_answered_at_the_next_step() {
+        let lesson = crate::compile(&Source::new("q.lesson", LESSON)).unwrap();
+        assert!(markdown(&lesson, 1).contains("**Question:** Where?"));
+        assert!(markdown(&lesson, 1).contains("the next step shows the answer"));
+        assert!(markdown(&lesson, 2).contains("> **Answer:** (1, 0, 0)"));
+    }
+
+    #[test]
+    fn a_lesson_cut_short_does_not_give_the_answer_away() {
+        let lesson = crate::compile(&Source::new("q.lesson", LESSON)).unwrap().until_step(1);
+        let text = markdown(&lesson, 1);
+        assert!(text.contains("the next step shows the answer") && !text.contains("Answer:"), "{text}");
+    }
 }

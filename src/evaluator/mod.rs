@@ -169,6 +169,7 @@ impl<'a> Evaluator<'a> {
             paths: self.paths,
             plots: self.plots,
             motions: self.motions,
+            cut: false,
             ticks: self.tick + 1,
         })
     }
