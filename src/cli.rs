@@ -167,6 +167,15 @@ struct Run {
 impl Run {
     /// Reports a failure, once, and remembers the worst.
     fn fail(&mut self, failure: Failure) {
+        // A reader that stopped reading (`quatlesson values x | head`) is not a failure of any
+        // command.
+        if let Failure::Command(error) = &failure
+            && error.chain().any(|cause| {
+                cause.downcast_ref::<std::io::Error>().is_some_and(|e| e.kind() == std::io::ErrorKind::BrokenPipe)
+            })
+        {
+            return;
+        }
         let (outcome, text) = match failure {
             Failure::Lesson(errors) => (Outcome::LessonWrong, errors.render(self.color)),
             Failure::Command(error) => (Outcome::CommandFailed, format!("error: {error:#}\n")),
@@ -439,9 +448,5 @@ fn create_dir(dir: &Path) -> anyhow::Result<()> {
 
 fn write_stdout(text: &str) -> anyhow::Result<()> {
     let mut stdout = std::io::stdout().lock();
-    match stdout.write_all(text.as_bytes()).and_then(|()| stdout.flush()) {
-        // A closed pipe (`quatlesson values x | head`) is not a failure.
-        Err(error) if error.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
-        result => result.context("cannot write to standard output"),
-    }
+    stdout.write_all(text.as_bytes()).and_then(|()| stdout.flush()).context("cannot write to standard output")
 }

@@ -34,24 +34,6 @@ pub fn print_all(
     color: bool,
     stop: &AtomicBool,
 ) -> anyhow::Result<()> {
-    match print_steps(lesson, live, out, color, stop) {
-        // A reader that stopped reading (`quatlesson play x | head`) is not a failure.
-        Err(error)
-            if error.downcast_ref::<std::io::Error>().is_some_and(|e| e.kind() == std::io::ErrorKind::BrokenPipe) =>
-        {
-            Ok(())
-        }
-        result => result,
-    }
-}
-
-fn print_steps(
-    lesson: &Lesson,
-    live: &mut Live<'_>,
-    out: &mut dyn Write,
-    color: bool,
-    stop: &AtomicBool,
-) -> anyhow::Result<()> {
     let width = terminal::size().map_or(80, |(columns, _)| usize::from(columns).min(100));
     for index in 0..lesson.steps.len() {
         if stop.load(Ordering::Relaxed) {
