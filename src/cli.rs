@@ -11,15 +11,17 @@ use std::process::ExitCode;
 use anyhow::{Context as _, bail};
 use clap::{Parser, Subcommand, ValueEnum};
 
-use crate::diagnostic::LessonErrors;
-use crate::lesson::Lesson;
-use crate::source::Source;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 
-use crate::recording::live::{DEFAULT_URL, Live, Viewer};
-use crate::timing::{DEFAULT_SECONDS_PER_ROTATION, Pace};
-use crate::{recording, snapshot, values};
+use crate::error::diagnostic::LessonErrors;
+use crate::interactive::live::{DEFAULT_URL, Live, Viewer};
+use crate::interactive::terminal::ColorChoice;
+use crate::limits::MAX_LESSON_BYTES;
+use crate::model::Lesson;
+use crate::output::timing::{DEFAULT_SECONDS_PER_ROTATION, Pace};
+use crate::output::{recording, snapshot, values};
+use crate::source::Source;
 
 /// Lessons on 3D rotations with quaternions, recorded for the Rerun viewer.
 #[derive(Debug, Parser)]
@@ -125,12 +127,12 @@ pub enum Command {
 #[must_use]
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
-    let color = match cli.color {
-        Color::Always => true,
-        Color::Never => false,
-        Color::Auto => std::io::stderr().is_terminal() && std::env::var_os("NO_COLOR").is_none(),
+    let choice = match cli.color {
+        Color::Auto => ColorChoice::Auto,
+        Color::Always => ColorChoice::Always,
+        Color::Never => ColorChoice::Never,
     };
-    let mut run = Run { color, worst: Outcome::Success };
+    let mut run = Run { color: choice, worst: Outcome::Success };
     if let Err(error) = run.command(cli.command) {
         run.fail(Failure::Command(error));
     }
@@ -160,7 +162,7 @@ impl From<anyhow::Error> for Failure {
 }
 
 struct Run {
-    color: bool,
+    color: ColorChoice,
     worst: Outcome,
 }
 
@@ -177,7 +179,9 @@ impl Run {
             return;
         }
         let (outcome, text) = match failure {
-            Failure::Lesson(errors) => (Outcome::LessonWrong, errors.render(self.color)),
+            Failure::Lesson(errors) => {
+                (Outcome::LessonWrong, errors.render(self.color.enabled(std::io::stderr().is_terminal())))
+            }
             Failure::Command(error) => (Outcome::CommandFailed, format!("error: {error:#}\n")),
         };
         eprint!("{text}");
@@ -213,8 +217,8 @@ impl Run {
                 for file in lesson_files(&lessons)? {
                     match load(&file) {
                         Ok((lesson, _)) => {
-                            let checks: usize = lesson.steps.iter().map(|s| s.checks.len()).sum();
-                            println!("ok {}: {} steps, {checks} checks hold", file.display(), lesson.steps.len() - 1);
+                            let checks = lesson.check_count();
+                            println!("ok {}: {} steps, {checks} checks hold", file.display(), lesson.last_step());
                         }
                         Err(failure) => self.fail(failure),
                     }
@@ -244,11 +248,12 @@ impl Run {
             }
             Command::Quiz { lesson } => match load(&lesson) {
                 Ok((lesson, _)) => {
-                    let color = std::io::stdout().is_terminal() && std::env::var_os("NO_COLOR").is_none();
-                    let style = crate::quiz::Style { color, echo: !std::io::stdin().is_terminal() };
+                    let color = self.color.enabled(std::io::stdout().is_terminal());
+                    let style = crate::interactive::quiz::Style { color, echo: !std::io::stdin().is_terminal() };
                     let mut input = std::io::stdin().lock();
                     let mut output = std::io::stdout().lock();
-                    crate::quiz::run(&lesson, &mut input, &mut output, style).context("cannot run the quiz")?;
+                    crate::interactive::quiz::run(&lesson, &mut input, &mut output, style)
+                        .context("cannot run the quiz")?;
                 }
                 Err(failure) => self.fail(failure),
             },
@@ -256,7 +261,7 @@ impl Run {
                 for file in lesson_files(&[dir])? {
                     let name = file.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
                     match load(&file) {
-                        Ok((lesson, _)) => println!("{name:<36} {:>3} steps  {}", lesson.steps.len() - 1, lesson.title),
+                        Ok((lesson, _)) => println!("{name:<36} {:>3} steps  {}", lesson.last_step(), lesson.title),
                         // The listing names a broken lesson; `check` shows why.
                         Err(Failure::Lesson(_)) => {
                             println!("{name:<36}   ? steps  (has errors: run `quatlesson check {}`)", file.display());
@@ -283,11 +288,11 @@ impl Run {
         let stop = on_interrupt()?;
         let id = recording::recording_id(lesson, source.text());
         let mut live = Live::start(lesson, &id, viewer, save, pace, Arc::clone(&stop))?;
+        let color = self.color.enabled(std::io::stdout().is_terminal());
         let presented = if std::io::stdin().is_terminal() {
-            crate::present::interactive(lesson, &mut live, &stop)
+            crate::interactive::present::interactive(lesson, &mut live, &stop, color)
         } else {
-            let color = std::io::stdout().is_terminal() && std::env::var_os("NO_COLOR").is_none();
-            crate::present::print_all(lesson, &mut live, &mut std::io::stdout().lock(), color, &stop)
+            crate::interactive::present::print_all(lesson, &mut live, &mut std::io::stdout().lock(), color, &stop)
         };
         let finished = live.finish();
         presented?;
@@ -303,10 +308,10 @@ impl Run {
 
     fn snapshot(&mut self, file: &Path, update: bool) -> Result<(), Failure> {
         let (lesson, _) = load(file)?;
-        let now = values::text(&lesson);
+        let now = values::Values::of(&lesson);
         let kept_path = snapshot::path_for(file);
         if update {
-            crate::atomic::write(&kept_path, now.as_bytes())
+            crate::output::atomic::write(&kept_path, now.text().as_bytes())
                 .with_context(|| format!("cannot write {}", kept_path.display()))?;
             println!("wrote {}", kept_path.display());
             return Ok(());
@@ -327,7 +332,7 @@ impl Run {
                 return Err(anyhow::Error::new(error).context(format!("cannot read {}", kept_path.display())).into());
             }
         };
-        let changes = snapshot::diff(&kept, &now);
+        let changes = snapshot::diff(&values::read(&kept), &now);
         if changes.is_empty() {
             println!("ok {}: values match {}", file.display(), kept_path.display());
         } else {
@@ -352,9 +357,6 @@ fn on_interrupt() -> anyhow::Result<Arc<AtomicBool>> {
     }
     Ok(flag)
 }
-
-/// The most bytes a lesson file may have.
-pub const MAX_LESSON_BYTES: u64 = 16 << 20;
 
 /// Reads and compiles a lesson.
 fn load(file: &Path) -> Result<(Lesson, Source), Failure> {
@@ -392,7 +394,7 @@ fn record(
         "recorded {} → {} ({} steps, {} frames)",
         file.display(),
         target.display(),
-        lesson.steps.len() - 1,
+        lesson.last_step(),
         lesson.ticks
     );
     Ok(())

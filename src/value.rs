@@ -1,11 +1,11 @@
-//! The values an expression can have, and the arithmetic between them.
+//! The values an expression can have, and how they are written for people.
 //!
-//! Quaternions follow the note: `i² = j² = k² = ijk = −1`, and a vector used as a quaternion is
-//! the pure quaternion `(0, v)`. A complex number `a + b i` is the quaternion `a + b i + 0 j + 0 k`.
+//! Quaternions follow the note: a vector used as a quaternion is the pure quaternion `(0, v)`,
+//! a number the scalar `w`, and a complex number `a + b i` the quaternion `a + b i + 0 j + 0 k`.
+//! The arithmetic between values is [`crate::eval::arith`].
 
 use glam::{DMat3, DQuat, DVec3};
 
-use crate::ast::BinaryOp;
 use crate::format::{fixed, short};
 
 /// A value.
@@ -25,30 +25,90 @@ pub enum Value {
     Matrix(DMat3),
 }
 
-impl Value {
-    /// What kind of value it is, for messages: "a number", "a quaternion", …
+/// The kinds of value, for messages.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    /// A plain number.
+    Number,
+    /// An angle.
+    Angle,
+    /// A vector.
+    Vector,
+    /// A quaternion.
+    Quat,
+    /// Three Euler angles.
+    Angles,
+    /// A matrix.
+    Matrix,
+}
+
+impl Kind {
+    /// "a number", "a quaternion", …
     #[must_use]
-    pub fn kind(&self) -> &'static str {
+    pub fn article(self) -> &'static str {
         match self {
-            Self::Number(_) => "a number",
-            Self::Angle(_) => "an angle",
-            Self::Vector(_) => "a vector",
-            Self::Quat(_) => "a quaternion",
-            Self::Angles(_) => "three angles",
-            Self::Matrix(_) => "a matrix",
+            Self::Number => "a number",
+            Self::Angle => "an angle",
+            Self::Vector => "a vector",
+            Self::Quat => "a quaternion",
+            Self::Angles => "three angles",
+            Self::Matrix => "a matrix",
         }
     }
 
-    /// The plural of [`Value::kind`]: "numbers", "quaternions", …
+    /// "numbers", "quaternions", …
     #[must_use]
-    pub fn kinds(&self) -> &'static str {
+    pub fn plural(self) -> &'static str {
         match self {
-            Self::Number(_) => "numbers",
-            Self::Angle(_) => "angles",
-            Self::Vector(_) => "vectors",
-            Self::Quat(_) => "quaternions",
-            Self::Angles(_) => "sets of three angles",
-            Self::Matrix(_) => "matrices",
+            Self::Number => "numbers",
+            Self::Angle => "angles",
+            Self::Vector => "vectors",
+            Self::Quat => "quaternions",
+            Self::Angles => "sets of three angles",
+            Self::Matrix => "matrices",
+        }
+    }
+}
+
+/// The operators between values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Operator {
+    /// `+`
+    Add,
+    /// `-`
+    Sub,
+    /// `*`, or two factors side by side
+    Mul,
+    /// `/`
+    Div,
+    /// `^`
+    Pow,
+}
+
+impl Operator {
+    /// The verb for messages: "add or subtract", "multiply", …
+    #[must_use]
+    pub fn verb(self) -> &'static str {
+        match self {
+            Self::Add | Self::Sub => "add or subtract",
+            Self::Mul => "multiply",
+            Self::Div => "divide",
+            Self::Pow => "raise to a power",
+        }
+    }
+}
+
+impl Value {
+    /// What kind of value it is.
+    #[must_use]
+    pub fn kind(&self) -> Kind {
+        match self {
+            Self::Number(_) => Kind::Number,
+            Self::Angle(_) => Kind::Angle,
+            Self::Vector(_) => Kind::Vector,
+            Self::Quat(_) => Kind::Quat,
+            Self::Angles(_) => Kind::Angles,
+            Self::Matrix(_) => Kind::Matrix,
         }
     }
 
@@ -64,17 +124,50 @@ impl Value {
         }
     }
 
-    /// Its components, in the order they are written (angles in radians), and how to label
-    /// them when they are written out.
+    /// Its components, in the order they are written (angles in radians; a matrix row by row).
     #[must_use]
-    pub fn components(&self) -> (Vec<f64>, &'static str) {
+    pub fn components(&self) -> Vec<f64> {
         match *self {
-            Self::Number(n) => (vec![n], ""),
-            Self::Angle(a) => (vec![a], ""),
-            Self::Vector(v) => (v.to_array().to_vec(), "(x, y, z)"),
-            Self::Quat(q) => (vec![q.w, q.x, q.y, q.z], "(w, x, y, z)"),
-            Self::Angles(a) => (a.to_vec(), ""),
-            Self::Matrix(m) => (m.transpose().to_cols_array().to_vec(), "(row by row)"),
+            Self::Number(n) | Self::Angle(n) => vec![n],
+            Self::Vector(v) => v.to_array().to_vec(),
+            Self::Quat(q) => vec![q.w, q.x, q.y, q.z],
+            Self::Angles(a) => a.to_vec(),
+            Self::Matrix(m) => m.transpose().to_cols_array().to_vec(),
+        }
+    }
+
+    /// How its components are labelled when they are written out: `(w, x, y, z)`.
+    #[must_use]
+    pub fn label(&self) -> &'static str {
+        match self {
+            Self::Vector(_) => "(x, y, z)",
+            Self::Quat(_) => "(w, x, y, z)",
+            Self::Matrix(_) => "(row by row)",
+            Self::Number(_) | Self::Angle(_) | Self::Angles(_) => "",
+        }
+    }
+
+    /// The largest difference between a component of `self` and of `sign × other`, which must
+    /// be of the same kind. NaN if any component is.
+    #[must_use]
+    pub fn max_difference(&self, other: &Value, sign: f64) -> f64 {
+        self.components().iter().zip(other.components()).fold(0.0_f64, |worst, (a, b)| {
+            let difference = (a - sign * b).abs();
+            if difference.is_nan() || worst.is_nan() { f64::NAN } else { worst.max(difference) }
+        })
+    }
+
+    /// `self − other`, component by component, as a value of the same kind.
+    #[must_use]
+    pub fn minus(&self, other: &Value) -> Value {
+        match (*self, *other) {
+            (Self::Number(a), Self::Number(b)) => Self::Number(a - b),
+            (Self::Angle(a), Self::Angle(b)) => Self::Angle(a - b),
+            (Self::Vector(a), Self::Vector(b)) => Self::Vector(a - b),
+            (Self::Quat(a), Self::Quat(b)) => Self::Quat(a - b),
+            (Self::Angles(a), Self::Angles(b)) => Self::Angles([0, 1, 2].map(|i| a[i] - b[i])),
+            (Self::Matrix(a), Self::Matrix(b)) => Self::Matrix(a - b),
+            (a, _) => a,
         }
     }
 
@@ -82,6 +175,15 @@ impl Value {
     #[must_use]
     pub fn fixed(&self) -> String {
         self.write(fixed)
+    }
+
+    /// Written with fixed precision after its label: `(w, x, y, z) = (…)`.
+    #[must_use]
+    pub fn labelled(&self) -> String {
+        match self.label() {
+            "" => self.fixed(),
+            label => format!("{label} = {}", self.fixed()),
+        }
     }
 
     /// Written for narration: few decimals, angles in degrees, quaternions as the note writes
@@ -113,7 +215,13 @@ impl Value {
     /// Whether every component is finite.
     #[must_use]
     pub fn is_finite(&self) -> bool {
-        self.components().0.iter().all(|c| c.is_finite())
+        self.components().iter().all(|c| c.is_finite())
+    }
+
+    /// The first component that is not finite.
+    #[must_use]
+    pub fn first_not_finite(&self) -> Option<f64> {
+        self.components().into_iter().find(|c| !c.is_finite())
     }
 
     /// The negative.
@@ -127,6 +235,19 @@ impl Value {
             Self::Angles(a) => Self::Angles(a.map(|x| -x)),
             Self::Matrix(m) => Self::Matrix(-m),
         }
+    }
+}
+
+/// Brings two values to the same kind for comparison: a number or a vector compares with a
+/// quaternion as the quaternion it stands for.
+#[must_use]
+pub fn comparable(a: Value, b: Value) -> Option<(Value, Value)> {
+    if a.kind() == b.kind() {
+        return Some((a, b));
+    }
+    match (a, b) {
+        (Value::Quat(_), _) | (_, Value::Quat(_)) => Some((Value::Quat(a.as_quat()?), Value::Quat(b.as_quat()?))),
+        _ => None,
     }
 }
 
@@ -155,96 +276,9 @@ pub fn algebraic(q: DQuat) -> String {
     if out.is_empty() { "0".into() } else { out }
 }
 
-/// `left op right`, or why the two cannot be combined so.
-///
-/// # Errors
-///
-/// A sentence saying which kinds do not combine.
-pub fn binary(op: BinaryOp, left: Value, right: Value) -> Result<Value, String> {
-    use Value::{Angle, Angles, Matrix, Number, Quat, Vector};
-    let cannot = |verb: &str| {
-        if std::mem::discriminant(&left) == std::mem::discriminant(&right) {
-            Err(format!("cannot {verb} two {}", left.kinds()))
-        } else {
-            Err(format!("cannot {verb} {} and {}", left.kind(), right.kind()))
-        }
-    };
-    Ok(match (op, left, right) {
-        (BinaryOp::Add | BinaryOp::Sub, _, _) => {
-            let sign = if op == BinaryOp::Add { 1.0 } else { -1.0 };
-            match (left, right) {
-                (Number(a), Number(b)) => Number(a + sign * b),
-                (Angle(a), Angle(b)) => Angle(a + sign * b),
-                (Vector(a), Vector(b)) => Vector(a + sign * b),
-                (Angles(a), Angles(b)) => Angles([0, 1, 2].map(|i| a[i] + sign * b[i])),
-                (Matrix(a), Matrix(b)) => Matrix(a + b * sign),
-                (Angle(_), _) | (_, Angle(_)) => return cannot("add or subtract"),
-                _ => match (left.as_quat(), right.as_quat()) {
-                    (Some(a), Some(b)) => Quat(a + b * sign),
-                    _ => return cannot("add or subtract"),
-                },
-            }
-        }
-        (BinaryOp::Mul, Number(a), Number(b)) => Number(a * b),
-        (BinaryOp::Mul, Angle(a), Number(b)) | (BinaryOp::Mul, Number(b), Angle(a)) => Angle(a * b),
-        (BinaryOp::Mul, Angle(_), Angle(_)) => return cannot("multiply"),
-        (BinaryOp::Mul, Number(s) | Angle(s), Vector(v)) | (BinaryOp::Mul, Vector(v), Number(s) | Angle(s)) => {
-            Vector(v * s)
-        }
-        (BinaryOp::Mul, Number(s) | Angle(s), Quat(q)) | (BinaryOp::Mul, Quat(q), Number(s) | Angle(s)) => Quat(q * s),
-        (BinaryOp::Mul, Number(s), Angles(a)) | (BinaryOp::Mul, Angles(a), Number(s)) => Angles(a.map(|x| x * s)),
-        (BinaryOp::Mul, Number(s), Matrix(m)) | (BinaryOp::Mul, Matrix(m), Number(s)) => Matrix(m * s),
-        (BinaryOp::Mul, Matrix(a), Matrix(b)) => Matrix(a * b),
-        (BinaryOp::Mul, Matrix(m), Vector(v)) => Vector(m * v),
-        (BinaryOp::Mul, _, _) => match (left.as_quat(), right.as_quat()) {
-            (Some(a), Some(b)) => Quat(a * b),
-            _ => return cannot("multiply"),
-        },
-        (BinaryOp::Div, Number(a), Number(b)) => Number(a / b),
-        (BinaryOp::Div, Angle(a), Number(b)) => Angle(a / b),
-        (BinaryOp::Div, Angle(a), Angle(b)) => Number(a / b),
-        (BinaryOp::Div, Vector(v), Number(s)) => Vector(v / s),
-        (BinaryOp::Div, Angles(a), Number(s)) => Angles(a.map(|x| x / s)),
-        (BinaryOp::Div, Matrix(m), Number(s)) => Matrix(m * (1.0 / s)),
-        (BinaryOp::Div, Angle(_), _) | (BinaryOp::Div, _, Angle(_)) => return cannot("divide"),
-        (BinaryOp::Div, _, Number(s)) if left.as_quat().is_some() => Quat(left.as_quat().expect("checked") / s),
-        (BinaryOp::Div, _, _) => match (left.as_quat(), right.as_quat()) {
-            (Some(a), Some(b)) if b.length_squared() > 0.0 => Quat(a * crate::math::inverse(b)),
-            (Some(_), Some(_)) => Number(f64::NAN),
-            _ => return cannot("divide"),
-        },
-        (BinaryOp::Pow, Number(a), Number(b)) => Number(a.powf(b)),
-        (BinaryOp::Pow, _, Number(n)) if left.as_quat().is_some() => {
-            if n.fract() != 0.0 || n.abs() > 64.0 {
-                return Err("a quaternion's power must be a whole number from −64 to 64".into());
-            }
-            let base = left.as_quat().expect("checked");
-            let base = if n < 0.0 { crate::math::inverse(base) } else { base };
-            Quat((0..n.abs() as u32).fold(DQuat::IDENTITY, |product, _| product * base))
-        }
-        (BinaryOp::Pow, _, _) => return Err(format!("cannot raise {} to the power of {}", left.kind(), right.kind())),
-    })
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn q(w: f64, x: f64, y: f64, z: f64) -> Value {
-        Value::Quat(DQuat::from_xyzw(x, y, z, w))
-    }
-
-    #[test]
-    fn the_multiplication_table() {
-        let (i, j, k) = (q(0.0, 1.0, 0.0, 0.0), q(0.0, 0.0, 1.0, 0.0), q(0.0, 0.0, 0.0, 1.0));
-        let mul = |a, b| binary(BinaryOp::Mul, a, b).unwrap();
-        assert_eq!(mul(i, j), k);
-        assert_eq!(mul(j, i), k.negate());
-        assert_eq!(mul(j, k), i);
-        assert_eq!(mul(k, i), j);
-        assert_eq!(mul(mul(i, j), k), q(-1.0, 0.0, 0.0, 0.0));
-        assert_eq!(binary(BinaryOp::Pow, i, Value::Number(2.0)).unwrap(), q(-1.0, 0.0, 0.0, 0.0));
-    }
 
     #[test]
     fn quaternions_read_as_the_note_writes_them() {
@@ -256,17 +290,18 @@ mod tests {
     }
 
     #[test]
-    fn numbers_and_vectors_join_quaternions() {
-        let sum = binary(BinaryOp::Add, Value::Number(1.0), Value::Vector(DVec3::X)).unwrap();
-        assert_eq!(sum, q(1.0, 1.0, 0.0, 0.0));
-        let square = binary(BinaryOp::Mul, Value::Vector(DVec3::Z), Value::Vector(DVec3::Z)).unwrap();
-        assert_eq!(square, q(-1.0, 0.0, 0.0, 0.0));
+    fn differences_are_component_wise_and_nan_aware() {
+        let a = Value::Vector(DVec3::new(1.0, 2.0, 3.0));
+        let b = Value::Vector(DVec3::new(1.0, 2.5, 2.0));
+        assert_eq!(a.max_difference(&b, 1.0), 1.0);
+        assert_eq!(a.minus(&b), Value::Vector(DVec3::new(0.0, -0.5, 1.0)));
+        assert!(Value::Number(f64::NAN).max_difference(&Value::Number(0.0), 1.0).is_nan());
     }
 
     #[test]
-    fn angles_do_not_mix_with_plain_numbers() {
-        assert!(binary(BinaryOp::Add, Value::Angle(1.0), Value::Number(1.0)).is_err());
-        assert!(binary(BinaryOp::Mul, Value::Angle(1.0), Value::Angle(1.0)).is_err());
-        assert_eq!(binary(BinaryOp::Div, Value::Angle(1.0), Value::Angle(2.0)).unwrap(), Value::Number(0.5));
+    fn numbers_and_vectors_compare_with_quaternions() {
+        let (a, b) = comparable(Value::Number(-1.0), Value::Quat(DQuat::from_xyzw(0.0, 0.0, 0.0, -1.0))).unwrap();
+        assert_eq!(a, b);
+        assert!(comparable(Value::Angle(1.0), Value::Number(1.0)).is_none());
     }
 }

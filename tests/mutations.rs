@@ -150,14 +150,19 @@ fn exercise(bytes: &[u8], record: bool) {
     let source = Source::from_bytes("fuzz.lesson", bytes);
     match quatlesson::compile(&source) {
         Ok(lesson) => {
-            let _ = quatlesson::values::text(&lesson);
-            let _ = quatlesson::values::json(&lesson);
+            let _ = quatlesson::output::values::text(&lesson);
+            let _ = quatlesson::output::values::json(&lesson);
             for index in 0..lesson.steps.len() {
-                let _ = quatlesson::terminal::render(&quatlesson::narration::markdown(&lesson, index), 80, false);
+                let _ = quatlesson::interactive::terminal::render(
+                    &quatlesson::output::narration::markdown(&lesson, index),
+                    80,
+                    false,
+                );
             }
             if record && lesson.ticks <= 20_000 {
                 let (rec, _storage) = rerun::RecordingStreamBuilder::new("fuzz").memory().unwrap();
-                quatlesson::recording::send_lesson(&lesson, &rec, quatlesson::timing::Pace::default()).unwrap();
+                quatlesson::output::recording::send_lesson(&lesson, &rec, quatlesson::output::timing::Pace::default())
+                    .unwrap();
             }
         }
         Err(errors) => {

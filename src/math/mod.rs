@@ -17,6 +17,7 @@ use glam::{DQuat, DVec3};
 
 pub mod drift;
 pub mod euler;
+pub mod symbolic;
 
 /// Below this length a rotation axis has no direction.
 pub const MIN_AXIS_LENGTH: f64 = 1e-12;

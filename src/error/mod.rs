@@ -1,0 +1,573 @@
+//! What can be wrong with a lesson: every error is a [`Span`] and an [`ErrorKind`].
+//!
+//! The kinds carry typed payloads (values as [`Value`]s, kinds as [`Kind`]s); each kind's
+//! message, label, hint and notes are written in one place, [`ErrorKind::describe`].
+//! [`diagnostic`] turns a list of errors into the text a teacher reads.
+
+pub mod diagnostic;
+
+use crate::format::{fixed, magnitude, short};
+use crate::math::AxisError;
+use crate::source::Span;
+use crate::value::{Kind, Operator, Value};
+
+/// One thing wrong with a lesson, at a place in its text.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Error {
+    /// Where.
+    pub span: Span,
+    /// What (boxed, so that results stay small on the happy path).
+    pub kind: Box<ErrorKind>,
+}
+
+impl Error {
+    /// An error of `kind` at `span`.
+    #[must_use]
+    pub fn new(span: Span, kind: ErrorKind) -> Self {
+        Self { span, kind: Box::new(kind) }
+    }
+}
+
+/// A second place to point at, for "first defined here" notes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Earlier {
+    /// The first definition.
+    pub span: Span,
+    /// What to say there.
+    pub label: &'static str,
+}
+
+/// Everything a teacher is told about an error.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Description {
+    /// The headline: what is wrong.
+    pub message: String,
+    /// The short text under the caret.
+    pub label: String,
+    /// How to fix it.
+    pub help: Option<String>,
+    /// Further lines: the values of a failed check.
+    pub notes: Vec<String>,
+    /// A second place to point at.
+    pub earlier: Option<Earlier>,
+}
+
+/// What is wrong.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ErrorKind {
+    // --- Reading the text ---
+    /// Bytes that are not UTF-8.
+    NotUtf8,
+    /// A character no token starts with.
+    UnexpectedCharacter(char),
+    /// `"…` without the closing quote on the same line.
+    UnterminatedString,
+    /// `"""…` without the closing `"""`.
+    UnterminatedTextBlock,
+    /// `\q` in a string.
+    UnknownEscape(char),
+    /// `1e`, `1.2.3`.
+    BadNumber(String),
+
+    // --- Grammar ---
+    /// A line that starts with a word that is no statement.
+    UnknownStatement {
+        /// The word.
+        found: String,
+        /// The nearest statement.
+        suggestion: Option<String>,
+        /// Every statement there is.
+        statements: Vec<&'static str>,
+    },
+    /// Something else than the grammar allows here.
+    Expected {
+        /// What would fit, as prose: "`global` or `local`".
+        expected: String,
+        /// What is there, as prose.
+        found: String,
+        /// The nearest word that would fit.
+        suggestion: Option<String>,
+    },
+    /// `{{` in narration without `}}`.
+    UnclosedPlaceholder,
+    /// Parentheses or operators nested past [`crate::limits::MAX_DEPTH`].
+    TooDeep {
+        /// The limit.
+        limit: usize,
+    },
+
+    // --- Names ---
+    /// A name that was never defined.
+    UnknownName {
+        /// The name.
+        name: String,
+        /// What kind of thing was wanted: "frame", "vector", "frame or vector".
+        wanted: &'static str,
+        /// The nearest defined name.
+        suggestion: Option<String>,
+    },
+    /// `color teal`.
+    UnknownColor {
+        /// The name.
+        name: String,
+        /// The nearest colour.
+        suggestion: Option<String>,
+    },
+    /// A name of the wrong kind: a vector where a frame is needed.
+    WrongKind {
+        /// The name.
+        name: String,
+        /// What it is.
+        found: &'static str,
+        /// What was wanted.
+        wanted: &'static str,
+    },
+    /// A name defined twice.
+    Duplicate {
+        /// The name.
+        name: String,
+        /// Where it was first defined.
+        first: Span,
+    },
+    /// A name the language already gives a meaning: an axis, a unit, a constant.
+    ReservedName {
+        /// The name.
+        name: String,
+        /// What it names: "an axis", "a constant".
+        meaning: &'static str,
+    },
+    /// A second `lesson` title.
+    SecondTitle {
+        /// Where the first title is.
+        first: Span,
+    },
+
+    // --- Numbers and expressions ---
+    /// `foo(1)`.
+    UnknownFunction {
+        /// The name.
+        name: String,
+        /// The nearest function.
+        suggestion: Option<String>,
+    },
+    /// `foo` in an expression.
+    UnknownConstant {
+        /// The name.
+        name: String,
+        /// The nearest constant or function.
+        suggestion: Option<String>,
+    },
+    /// `sqrt(1, 2)`.
+    ArgumentCount {
+        /// The function.
+        function: &'static str,
+        /// How many it takes, at most.
+        expected: usize,
+        /// How many it was given.
+        found: usize,
+    },
+    /// Two values an operator does not combine: an angle added to a plain number, say.
+    Incompatible {
+        /// The operator.
+        op: Operator,
+        /// The left operand's kind.
+        left: Kind,
+        /// The right operand's kind.
+        right: Kind,
+    },
+    /// `q^2.5`, `q^100`.
+    QuatPower {
+        /// The largest power, either sign.
+        max: u32,
+    },
+    /// `dot(1, (1, 0, 0))`.
+    DotOf {
+        /// The left argument's kind.
+        left: Kind,
+        /// The right argument's kind.
+        right: Kind,
+    },
+    /// `angle(1, (1, 0, 0))`.
+    AngleOf {
+        /// The left argument's kind.
+        left: Kind,
+        /// The right argument's kind.
+        right: Kind,
+    },
+    /// A plain number where an angle is needed.
+    AngleWithoutUnit,
+    /// `90deg deg`.
+    UnitTwice,
+    /// An angle where a plain number is needed.
+    UnexpectedAngle,
+    /// An angle past [`crate::limits::MAX_ANGLE_DEG`].
+    AngleTooLarge {
+        /// The limit, in degrees.
+        max_deg: f64,
+    },
+    /// `1/0`, `sqrt(-1)`, `1e308 * 10`.
+    NotFinite(f64),
+
+    // --- Values ---
+    /// A value of the wrong kind.
+    Type {
+        /// What was needed: "a quaternion (w, x, y, z)".
+        expected: &'static str,
+        /// What was there.
+        found: Kind,
+    },
+    /// `expect a < b` where a or b is not a number or an angle.
+    NotComparable,
+    /// An axis sequence that is not one of the twelve.
+    BadSequence(String),
+    /// `multiply v by …` with v off the XY plane.
+    NotInPlane(String),
+    /// `multiply v by q` with q not complex.
+    NotComplex,
+    /// `drift … steps 0`.
+    DriftSteps {
+        /// The limit.
+        max: u64,
+        /// What was given.
+        found: f64,
+    },
+    /// A tuple of the wrong length.
+    TupleLength {
+        /// "a tuple".
+        what: &'static str,
+        /// How many numbers.
+        expected: usize,
+        /// How many were given.
+        found: usize,
+    },
+    /// A frame's quaternion is not unit.
+    NotUnit {
+        /// Its norm.
+        norm: f64,
+    },
+    /// A rotation about an axis with no direction.
+    Axis(AxisError),
+    /// A vector rotated about a local axis.
+    LocalAxisOfVector(String),
+    /// `frames 0`, `frames 2.5`, `frames 1e9`.
+    FrameCount {
+        /// The largest allowed.
+        max: u64,
+        /// What was given.
+        found: f64,
+    },
+    /// The whole lesson asks for too many animation frames.
+    TooManyFrames {
+        /// The limit.
+        max: u64,
+    },
+    /// More steps or names than a lesson may have.
+    TooMany {
+        /// What there are too many of.
+        what: &'static str,
+        /// The limit.
+        max: usize,
+    },
+    /// An `expand` that would write more than a narration can hold.
+    ExpansionTooLarge {
+        /// The limit.
+        max: usize,
+    },
+    /// An `expand` of more factors than a narration can hold.
+    TooManyFactors {
+        /// The limit.
+        max: usize,
+    },
+    /// `expand a / b` with b not a nonzero number.
+    ExpandDivisor,
+    /// `expand q^n` with n not a small whole number.
+    ExpandPower {
+        /// The largest power.
+        max: u32,
+    },
+    /// `expand` of something that is not a quaternion with number or symbol coefficients.
+    ExpandCoefficient,
+    /// `within -1`.
+    BadTolerance(f64),
+
+    // --- Checks ---
+    /// An `expect a < b` or `expect a > b` that does not hold.
+    InequalityFailed {
+        /// The left value.
+        left: Value,
+        /// `<` or `>`.
+        sign: &'static str,
+        /// The right value.
+        right: Value,
+    },
+    /// An `expect` that does not hold.
+    ExpectFailed {
+        /// What was checked, as written.
+        name: String,
+        /// The expected value (its negative, when `up to sign` found that nearer).
+        expected: Value,
+        /// The actual value.
+        actual: Value,
+        /// The largest component of the difference.
+        max_difference: f64,
+        /// The tolerance it had to be within.
+        tolerance: f64,
+        /// Whether −expected was accepted too.
+        up_to_sign: bool,
+        /// Whether −expected would have passed, had `up to sign` been written.
+        negative_matches: bool,
+    },
+}
+
+impl From<AxisError> for ErrorKind {
+    fn from(error: AxisError) -> Self {
+        Self::Axis(error)
+    }
+}
+
+impl ErrorKind {
+    /// The message, the label under the caret, the hint and the notes: each kind's words, in
+    /// one place.
+    #[must_use]
+    #[expect(clippy::too_many_lines, reason = "one arm per kind, each the whole of its text")]
+    pub fn describe(&self) -> Description {
+        let did_you_mean = |s: &Option<String>| s.as_ref().map(|s| format!("did you mean `{s}`?"));
+        let text =
+            |message: String, label: &str| Description { message, label: label.into(), ..Description::default() };
+        match self {
+            Self::NotUtf8 => text("this byte is not UTF-8 text".into(), "not UTF-8"),
+            Self::UnexpectedCharacter(c) => Description {
+                help: (*c == '\t').then(|| "use spaces, not tabs, inside a statement".into()),
+                ..text(format!("unexpected character {}", describe_char(*c)), "not part of the lesson language")
+            },
+            Self::UnterminatedString => text("this string has no closing `\"` on its line".into(), "string starts here"),
+            Self::UnterminatedTextBlock => {
+                text("this text block has no closing `\"\"\"`".into(), "text block starts here")
+            }
+            Self::UnknownEscape(c) => text(format!("unknown escape `\\{c}` in a string"), "use `\\\"`, `\\\\`, `\\n` or `\\t`"),
+            Self::BadNumber(literal) => text(format!("`{literal}` is not a number"), "not a number"),
+            Self::UnknownStatement { found, suggestion, statements } => Description {
+                help: did_you_mean(suggestion).or_else(|| {
+                    let all: Vec<String> = statements.iter().map(|s| format!("`{s}`")).collect();
+                    Some(format!("a line starts with one of {}", all.join(", ")))
+                }),
+                ..text(format!("unknown statement `{found}`"), "not a statement")
+            },
+            Self::Expected { expected, found, suggestion } => Description {
+                help: did_you_mean(suggestion),
+                ..text(format!("expected {expected}, found {found}"), &format!("expected {expected}"))
+            },
+            Self::UnclosedPlaceholder => Description {
+                help: Some("a value in narration is written `{{ expression }}`".into()),
+                ..text("this `{{` has no closing `}}`".into(), "opened here")
+            },
+            Self::TooDeep { limit } => text(format!("this expression is nested more than {limit} levels deep"), "too deep"),
+            Self::UnknownName { name, wanted, suggestion } => Description {
+                help: did_you_mean(suggestion),
+                ..text(format!("unknown {wanted} `{name}`"), &format!("no {wanted} has this name"))
+            },
+            Self::UnknownColor { name, suggestion } => {
+                Description { help: did_you_mean(suggestion), ..text(format!("unknown colour `{name}`"), "not a colour") }
+            }
+            Self::WrongKind { name, found, wanted } => {
+                text(format!("`{name}` is a {found}, not a {wanted}"), &format!("expected a {wanted}"))
+            }
+            Self::Duplicate { name, first } => Description {
+                earlier: Some(Earlier { span: *first, label: "first defined here" }),
+                ..text(format!("`{name}` is already defined"), "defined again here")
+            },
+            Self::ReservedName { name, meaning } => Description {
+                help: Some("choose another name, such as `v` or `body`".into()),
+                ..text(format!("`{name}` is the name of {meaning} and cannot name a frame or vector"), "reserved")
+            },
+            Self::SecondTitle { first } => Description {
+                earlier: Some(Earlier { span: *first, label: "first title here" }),
+                ..text("the lesson already has a title".into(), "second title")
+            },
+            Self::UnknownFunction { name, suggestion } => Description {
+                help: did_you_mean(suggestion),
+                ..text(format!("unknown function `{name}`"), "unknown function")
+            },
+            Self::UnknownConstant { name, suggestion } => Description {
+                help: did_you_mean(suggestion).or_else(|| {
+                    Some(
+                        "define it before this line, with `let`, `symbol`, `frame` or `vector`; or write `*` between factors"
+                            .into(),
+                    )
+                }),
+                ..text(format!("unknown name `{name}`"), "not defined")
+            },
+            Self::ArgumentCount { function, expected, found } => text(
+                format!("`{function}` takes {expected} argument{}, found {found}", plural(*expected)),
+                "wrong number of arguments",
+            ),
+            Self::Incompatible { op, left, right } => {
+                let message = match op {
+                    Operator::Pow => format!("cannot raise {} to the power of {}", left.article(), right.article()),
+                    _ if left == right => format!("cannot {} two {}", op.verb(), left.plural()),
+                    _ => format!("cannot {} {} and {}", op.verb(), left.article(), right.article()),
+                };
+                text(message, "units do not match")
+            }
+            Self::QuatPower { max } => {
+                text(format!("a quaternion's power must be a whole number from −{max} to {max}"), "units do not match")
+            }
+            Self::DotOf { left, right } => text(
+                format!("cannot take the dot product of {} and {}", left.article(), right.article()),
+                "units do not match",
+            ),
+            Self::AngleOf { left, right } => text(
+                format!(
+                    "the angle is between two vectors or two orientations, not {} and {}",
+                    left.article(),
+                    right.article()
+                ),
+                "units do not match",
+            ),
+            Self::AngleWithoutUnit => Description {
+                help: Some("write the unit after the number: `90deg`, `-45deg` or `pi/2 rad`".into()),
+                ..text("this angle has no unit".into(), "needs `deg` or `rad`")
+            },
+            Self::UnitTwice => text("this angle already has a unit".into(), "second unit"),
+            Self::UnexpectedAngle => text("expected a plain number, found an angle".into(), "remove the unit"),
+            Self::AngleTooLarge { max_deg } => {
+                text(format!("an angle may be at most {max_deg}° (a thousand turns)"), "too large")
+            }
+            Self::NotFinite(x) => text(format!("this evaluates to {x}, not a finite number"), "not finite"),
+            Self::Type { expected, found } => Description {
+                help: (*expected == QUATERNION && *found == Kind::Vector).then(|| {
+                    "three numbers make a vector (x, y, z); a quaternion has four, scalar first: (w, x, y, z)".into()
+                }),
+                ..text(format!("expected {expected}, found {}", found.article()), &format!("expected {expected}"))
+            },
+            Self::NotComparable => text("`<` and `>` compare numbers or angles".into(), "not numbers"),
+            Self::BadSequence(found) => Description {
+                help: Some(format!("use one of {}", crate::math::euler::SEQUENCES.join(", "))),
+                ..text(format!("`{found}` is not an Euler axis sequence"), "not a sequence")
+            },
+            Self::NotInPlane(name) => {
+                text(format!("`{name}` is not in the XY plane, so it is not a complex number x + y i"), "has a z component")
+            }
+            Self::NotComplex => text(
+                "a point of the plane is multiplied by a complex number a + b i, with no j or k part".into(),
+                "has a j or k part",
+            ),
+            Self::DriftSteps { max, found } => text(
+                format!("a drift composes a whole number of rotations from 1 to {max}, found {found}"),
+                "not a number of steps",
+            ),
+            Self::TupleLength { what, expected, found } => {
+                text(format!("{what} needs {expected} numbers, found {found}"), &format!("expected {expected} numbers"))
+            }
+            Self::NotUnit { norm } => Description {
+                help: Some("divide by the norm, or write exact values such as `sqrt(2)/2`".into()),
+                ..text(format!("a frame's quaternion must be unit, but this one has norm {}", short(*norm)), "not unit")
+            },
+            Self::Axis(error) => text(error.to_string(), "no direction"),
+            Self::LocalAxisOfVector(name) => Description {
+                help: Some(
+                    "rotate the vector about a global axis, or `map` a frame's local axis into a vector first".into(),
+                ),
+                ..text(format!("`{name}` is a vector: it has no local axes"), "a vector has no local axes")
+            },
+            Self::FrameCount { max, found } => text(
+                format!("the number of frames must be a whole number from 1 to {max}, found {found}"),
+                "not a number of frames",
+            ),
+            Self::TooManyFrames { max } => {
+                text(format!("the lesson asks for more than {max} animation frames in all"), "past the limit")
+            }
+            Self::TooMany { what, max } => text(format!("a lesson may have at most {max} {what}"), "past the limit"),
+            Self::ExpansionTooLarge { max } => text(format!("this expansion has more than {max} terms"), "past the limit"),
+            Self::TooManyFactors { max } => {
+                text(format!("an `expand` writes out at most {max} factors"), "past the limit")
+            }
+            Self::ExpandDivisor => text("`expand` divides only by a nonzero number".into(), "units do not match"),
+            Self::ExpandPower { max } => {
+                text(format!("`expand` raises only to a whole power from 0 to {max}"), "units do not match")
+            }
+            Self::ExpandCoefficient => text(
+                "`expand` multiplies quaternions with number or symbol coefficients".into(),
+                "units do not match",
+            ),
+            Self::BadTolerance(found) => {
+                text(format!("a tolerance must be a positive number, found {found}"), "not a positive number")
+            }
+            Self::InequalityFailed { left, sign, right } => text(
+                format!("expectation failed: {} {sign} {} does not hold", left.fixed(), right.fixed()),
+                "does not hold",
+            ),
+            Self::ExpectFailed { name, expected, actual, max_difference, tolerance, up_to_sign, negative_matches } => {
+                let mut notes = vec![
+                    format!("expected   {}", expected.labelled()),
+                    format!("actual     {}", actual.labelled()),
+                    format!("difference {}", difference_text(&actual.minus(expected))),
+                ];
+                if *up_to_sign {
+                    notes.push("the sign was free: this is the nearer of the two".into());
+                }
+                Description {
+                    help: negative_matches.then(|| {
+                        "the negative of the expected value matches: −q is the same rotation as q, so add `up to sign` if either will do"
+                            .into()
+                    }),
+                    notes,
+                    ..text(
+                        format!(
+                            "expectation failed: `{name}` differs from the expected value by {}",
+                            magnitude(*max_difference)
+                        ),
+                        &format!("not within {}", magnitude(*tolerance)),
+                    )
+                }
+            }
+        }
+    }
+
+    /// Whether this error may only echo a line that could not be parsed: an unknown (or
+    /// wrongly kinded) name that such a line mentions, and so may have defined.
+    #[must_use]
+    pub fn may_be_defined_on(&self, broken_lines: &[&str]) -> bool {
+        let name = match self {
+            Self::UnknownName { name, .. } | Self::WrongKind { name, .. } => name,
+            _ => return false,
+        };
+        broken_lines
+            .iter()
+            .any(|line| line.split(|c: char| !(c.is_ascii_alphanumeric() || c == '_')).any(|word| word == name))
+    }
+}
+
+impl std::fmt::Display for ErrorKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.describe().message)
+    }
+}
+
+/// What a quaternion argument is called in messages.
+pub const QUATERNION: &str = "a quaternion (w, x, y, z)";
+
+/// A difference written as a value of its kind: angles in degrees, a matrix as its nine
+/// components row by row.
+fn difference_text(difference: &Value) -> String {
+    match difference {
+        Value::Matrix(_) => {
+            let components: Vec<String> = difference.components().into_iter().map(fixed).collect();
+            format!("{} = ({})", difference.label(), components.join(", "))
+        }
+        other => other.labelled(),
+    }
+}
+
+fn describe_char(c: char) -> String {
+    match c {
+        '\0' => "NUL byte (U+0000)".into(),
+        '\t' => "tab".into(),
+        c if c.is_control() || c.is_whitespace() => format!("U+{:04X}", u32::from(c)),
+        c => format!("`{c}`"),
+    }
+}
+
+fn plural(n: usize) -> &'static str {
+    if n == 1 { "" } else { "s" }
+}

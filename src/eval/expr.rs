@@ -1,0 +1,205 @@
+//! Expressions → [`Value`]s, and the kinds of value statements ask for.
+
+use glam::{DQuat, DVec3};
+
+use super::functions::{not_a_quaternion, type_error};
+use super::{Entity, Evaluator, Result, UNIT_TOLERANCE, arith, builtins};
+use crate::error::{Error, ErrorKind};
+use crate::limits::MAX_ANGLE_DEG;
+use crate::math;
+use crate::model::last;
+use crate::syntax::ast::{Expr, ExprKind, Name, Unit};
+use crate::syntax::suggestion::suggest;
+use crate::value::Value;
+
+impl Evaluator<'_> {
+    /// The value of an expression, which must be finite.
+    ///
+    /// # Errors
+    ///
+    /// If it cannot be computed, or is not finite.
+    pub fn value(&self, expr: &Expr) -> Result<Value> {
+        let value = self.value_unchecked(expr)?;
+        if let Some(bad) = value.first_not_finite() {
+            return Err(Error::new(expr.span, ErrorKind::NotFinite(bad)));
+        }
+        Ok(value)
+    }
+
+    /// A plain number.
+    ///
+    /// # Errors
+    ///
+    /// If the value is not one.
+    pub fn number(&self, expr: &Expr) -> Result<f64> {
+        match self.value(expr)? {
+            Value::Number(x) => Ok(x),
+            Value::Angle(_) => Err(Error::new(expr.span, ErrorKind::UnexpectedAngle)),
+            other => Err(type_error(expr, "a number", other)),
+        }
+    }
+
+    /// An angle, in radians.
+    ///
+    /// # Errors
+    ///
+    /// If the value is not an angle, or past [`MAX_ANGLE_DEG`].
+    pub fn angle(&self, expr: &Expr) -> Result<f64> {
+        match self.value(expr)? {
+            Value::Angle(a) if a.to_degrees().abs() > MAX_ANGLE_DEG => {
+                Err(Error::new(expr.span, ErrorKind::AngleTooLarge { max_deg: MAX_ANGLE_DEG }))
+            }
+            Value::Angle(a) => Ok(a),
+            Value::Number(_) => Err(Error::new(expr.span, ErrorKind::AngleWithoutUnit)),
+            other => Err(type_error(expr, "an angle", other)),
+        }
+    }
+
+    /// A vector.
+    ///
+    /// # Errors
+    ///
+    /// If the value is not one.
+    pub fn vector_value(&self, expr: &Expr) -> Result<DVec3> {
+        match self.value(expr)? {
+            Value::Vector(v) => Ok(v),
+            other => Err(type_error(expr, "a vector (x, y, z)", other)),
+        }
+    }
+
+    /// Any quaternion (a number or a vector counts as one).
+    ///
+    /// # Errors
+    ///
+    /// If the value is none of these.
+    pub fn quat_value(&self, expr: &Expr) -> Result<DQuat> {
+        let value = self.value(expr)?;
+        value.as_quat().ok_or_else(|| not_a_quaternion(expr, value))
+    }
+
+    /// A unit quaternion; within [`UNIT_TOLERANCE`] of unit length it is normalised. It must be
+    /// written as a quaternion: a vector `(x, y, z)` here is a mistake, not the pure quaternion.
+    ///
+    /// # Errors
+    ///
+    /// If the value is not a quaternion, or not unit.
+    pub fn unit_quat(&self, expr: &Expr) -> Result<DQuat> {
+        let q = match self.value(expr)? {
+            Value::Quat(q) => q,
+            other => return Err(not_a_quaternion(expr, other)),
+        };
+        let norm = q.length();
+        if (norm - 1.0).abs() > UNIT_TOLERANCE {
+            return Err(Error::new(expr.span, ErrorKind::NotUnit { norm }));
+        }
+        Ok(q / norm)
+    }
+
+    /// A rotation axis, with a direction.
+    ///
+    /// # Errors
+    ///
+    /// If the value is not a vector, or has no direction.
+    pub fn axis_value(&self, expr: &Expr) -> Result<DVec3> {
+        let axis = self.vector_value(expr)?;
+        math::unit_axis(axis).map_err(|e| Error::new(expr.span, e.into()))
+    }
+
+    /// A tolerance: a positive number.
+    ///
+    /// # Errors
+    ///
+    /// If the value is not one.
+    pub fn tolerance(&self, expr: &Expr) -> Result<f64> {
+        let tolerance = self.number(expr)?;
+        if tolerance.is_nan() || tolerance <= 0.0 {
+            return Err(Error::new(expr.span, ErrorKind::BadTolerance(tolerance)));
+        }
+        Ok(tolerance)
+    }
+
+    fn value_unchecked(&self, expr: &Expr) -> Result<Value> {
+        Ok(match &expr.kind {
+            ExprKind::Number(x) => Value::Number(*x),
+            ExprKind::Name(name) => self.name_value(name)?,
+            ExprKind::Tuple(items) => self.tuple(expr, items)?,
+            ExprKind::Negate(inner) => self.value_unchecked(inner)?.negate(),
+            ExprKind::Unit(inner, unit) => self.with_unit(expr, inner, *unit)?,
+            ExprKind::Chain(first, rest) => {
+                let mut value = self.value_unchecked(first)?;
+                for (op, term) in rest {
+                    // An error points at the chain up to the term that could not be combined.
+                    let span = first.span.to(term.span);
+                    value =
+                        arith::binary(*op, value, self.value_unchecked(term)?).map_err(|kind| Error { span, kind })?;
+                }
+                value
+            }
+            ExprKind::Power(base, exponent) => {
+                let (b, e) = (self.value_unchecked(base)?, self.value_unchecked(exponent)?);
+                arith::binary(crate::value::Operator::Pow, b, e).map_err(|kind| Error { span: expr.span, kind })?
+            }
+            ExprKind::Call(function, args) => self.call(expr, function, args)?,
+        })
+    }
+
+    fn with_unit(&self, expr: &Expr, inner: &Expr, unit: Unit) -> Result<Value> {
+        match self.value_unchecked(inner)? {
+            Value::Number(x) => Ok(Value::Angle(x * unit.radians())),
+            Value::Angle(_) => Err(Error::new(expr.span, ErrorKind::UnitTwice)),
+            other => Err(type_error(inner, "a number", other)),
+        }
+    }
+
+    fn name_value(&self, name: &Name) -> Result<Value> {
+        if let Some(builtin) = builtins::get(&name.text) {
+            return Ok(builtin.value);
+        }
+        match self.names.entities.get(&name.text) {
+            Some((Entity::Frame(index), _)) => Ok(Value::Quat(last(&self.scene.frames[*index].samples))),
+            Some((Entity::Vector(index), _)) => Ok(Value::Vector(last(&self.scene.vectors[*index].samples))),
+            Some((Entity::Let(value), _)) => Ok(*value),
+            Some((Entity::Symbol(value), _)) => Ok(Value::Number(*value)),
+            None => {
+                let builtin = builtins::BUILTINS.iter().map(|b| b.name);
+                let units = ["deg", "rad"].into_iter();
+                let keywords = self.keywords.iter().copied().chain(Unit::WORDS.iter().map(|(w, _)| *w));
+                let names = self.names.entities.keys().map(String::as_str);
+                let suggestion = suggest(&name.text, builtin.chain(units).chain(keywords).chain(names));
+                Err(Error::new(name.span, ErrorKind::UnknownConstant { name: name.text.clone(), suggestion }))
+            }
+        }
+    }
+
+    /// `(x, y, z)` is a vector, `(w, x, y, z)` a quaternion, `(a, b)` the complex number
+    /// `a + b i`, and three angles are Euler angles.
+    fn tuple(&self, expr: &Expr, items: &[Expr]) -> Result<Value> {
+        let values = items.iter().map(|item| self.value(item)).collect::<Result<Vec<_>>>()?;
+        let numbers: Option<Vec<f64>> =
+            values.iter().map(|v| if let Value::Number(x) = v { Some(*x) } else { None }).collect();
+        let angles: Option<Vec<f64>> =
+            values.iter().map(|v| if let Value::Angle(x) = v { Some(*x) } else { None }).collect();
+        match (numbers.as_deref(), angles.as_deref()) {
+            (Some(&[a, b]), _) => Ok(Value::Quat(DQuat::from_xyzw(b, 0.0, 0.0, a))),
+            (Some(&[x, y, z]), _) => Ok(Value::Vector(DVec3::new(x, y, z))),
+            (Some(&[w, x, y, z]), _) => Ok(Value::Quat(DQuat::from_xyzw(x, y, z, w))),
+            (_, Some(&[a, b, c])) => Ok(Value::Angles([a, b, c])),
+            (Some(_), _) => Err(Error::new(
+                expr.span,
+                ErrorKind::TupleLength {
+                    what: "a tuple",
+                    expected: if items.len() < 3 { 3 } else { 4 },
+                    found: items.len(),
+                },
+            )),
+            _ => {
+                let (item, value) =
+                    items.iter().zip(&values).find(|(_, v)| !matches!(v, Value::Number(_))).expect("not all numbers");
+                match value {
+                    Value::Angle(_) => Err(Error::new(item.span, ErrorKind::UnexpectedAngle)),
+                    other => Err(type_error(item, "a number", *other)),
+                }
+            }
+        }
+    }
+}

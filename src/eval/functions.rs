@@ -1,0 +1,434 @@
+//! The functions an expression may call, in one table: each with its name, how it is written,
+//! how many arguments it takes and what it computes. Calls, argument-count errors, help and
+//! "did you mean" all read this table; a new function is one entry and its `fn`.
+
+use glam::{DMat3, DQuat, DVec3};
+
+use super::{Evaluator, Result};
+use crate::error::{Error, ErrorKind, QUATERNION};
+use crate::math::{self, euler};
+use crate::syntax::ast::{Expr, Name};
+use crate::value::Value;
+
+/// A function of the language.
+#[derive(Debug, Clone, Copy)]
+pub struct Function {
+    /// Its name.
+    pub name: &'static str,
+    /// How a call is written, one form per way to call it.
+    pub forms: &'static [&'static str],
+    /// What it gives.
+    pub summary: &'static str,
+    /// The numbers of arguments it takes.
+    pub arity: &'static [usize],
+    /// Computes it.
+    eval: fn(&Call<'_>) -> Result<Value>,
+}
+
+/// A call being evaluated: its arguments, read as the function needs them.
+pub struct Call<'a> {
+    ev: &'a Evaluator<'a>,
+    /// The whole call.
+    expr: &'a Expr,
+    args: &'a [Expr],
+}
+
+impl Call<'_> {
+    fn value(&self, n: usize) -> Result<Value> {
+        self.ev.value(&self.args[n])
+    }
+
+    fn number(&self, n: usize) -> Result<f64> {
+        self.ev.number(&self.args[n])
+    }
+
+    /// An angle, or a plain number of radians: what trigonometric functions take.
+    fn radians(&self, n: usize) -> Result<f64> {
+        match self.value(n)? {
+            Value::Number(x) | Value::Angle(x) => Ok(x),
+            other => Err(type_error(&self.args[n], "an angle", other)),
+        }
+    }
+
+    fn angle(&self, n: usize) -> Result<f64> {
+        self.ev.angle(&self.args[n])
+    }
+
+    fn vector(&self, n: usize) -> Result<DVec3> {
+        self.ev.vector_value(&self.args[n])
+    }
+
+    fn quat(&self, n: usize) -> Result<DQuat> {
+        self.ev.quat_value(&self.args[n])
+    }
+
+    fn unit_quat(&self, n: usize) -> Result<DQuat> {
+        self.ev.unit_quat(&self.args[n])
+    }
+
+    fn axis(&self, n: usize) -> Result<DVec3> {
+        self.ev.axis_value(&self.args[n])
+    }
+
+    fn order(&self, n: usize) -> Result<euler::Order> {
+        order_argument(&self.args[n])
+    }
+
+    fn sequence(&self, n: usize) -> Result<euler::Sequence> {
+        let expr = &self.args[n];
+        expr.word()
+            .and_then(euler::Sequence::parse)
+            .ok_or_else(|| Error::new(expr.span, ErrorKind::BadSequence(expr.word().unwrap_or("").into())))
+    }
+}
+
+/// Every function, in the order the docs list them.
+pub static FUNCTIONS: &[Function] = &[
+    Function {
+        name: "sqrt",
+        forms: &["sqrt(x)"],
+        summary: "the square root",
+        arity: &[1],
+        eval: |c| number(c.number(0)?.sqrt()),
+    },
+    Function {
+        name: "sin",
+        forms: &["sin(angle)"],
+        summary: "the sine of an angle (or of radians)",
+        arity: &[1],
+        eval: |c| number(c.radians(0)?.sin()),
+    },
+    Function {
+        name: "cos",
+        forms: &["cos(angle)"],
+        summary: "the cosine",
+        arity: &[1],
+        eval: |c| number(c.radians(0)?.cos()),
+    },
+    Function {
+        name: "tan",
+        forms: &["tan(angle)"],
+        summary: "the tangent",
+        arity: &[1],
+        eval: |c| number(c.radians(0)?.tan()),
+    },
+    Function {
+        name: "asin",
+        forms: &["asin(x)"],
+        summary: "the arcsine, in radians",
+        arity: &[1],
+        eval: |c| number(c.number(0)?.asin()),
+    },
+    Function {
+        name: "acos",
+        forms: &["acos(x)"],
+        summary: "the arccosine, in radians",
+        arity: &[1],
+        eval: |c| number(c.number(0)?.acos()),
+    },
+    Function {
+        name: "atan",
+        forms: &["atan(x)"],
+        summary: "the arctangent, in radians",
+        arity: &[1],
+        eval: |c| number(c.number(0)?.atan()),
+    },
+    Function {
+        name: "atan2",
+        forms: &["atan2(y, x)"],
+        summary: "atan2(y, x), in radians",
+        arity: &[2],
+        eval: |c| number(c.number(0)?.atan2(c.number(1)?)),
+    },
+    Function { name: "abs", forms: &["abs(x)"], summary: "the absolute value", arity: &[1], eval: abs },
+    Function {
+        name: "exp",
+        forms: &["exp(x)", "exp(q)"],
+        summary: "e to a number, or the quaternion exponential e^q = e^w (cos|v| + v̂ sin|v|)",
+        arity: &[1],
+        eval: exp,
+    },
+    Function { name: "q", forms: &["q(axis, angle)"], summary: "cos(θ/2) + û sin(θ/2)", arity: &[2], eval: q },
+    Function {
+        name: "conj",
+        forms: &["conj(q)"],
+        summary: "the conjugate w − x i − y j − z k",
+        arity: &[1],
+        eval: |c| Ok(Value::Quat(c.quat(0)?.conjugate())),
+    },
+    Function { name: "inv", forms: &["inv(q)"], summary: "the inverse q* / |q|²", arity: &[1], eval: inv },
+    Function {
+        name: "norm",
+        forms: &["norm(q)", "norm(v)"],
+        summary: "the length of a quaternion or vector",
+        arity: &[1],
+        eval: norm,
+    },
+    Function {
+        name: "normalize",
+        forms: &["normalize(q)", "normalize(v)"],
+        summary: "the quaternion or vector divided by its length",
+        arity: &[1],
+        eval: normalize,
+    },
+    Function {
+        name: "dot",
+        forms: &["dot(a, b)"],
+        summary: "the dot product of two vectors or quaternions",
+        arity: &[2],
+        eval: dot,
+    },
+    Function {
+        name: "cross",
+        forms: &["cross(a, b)"],
+        summary: "the cross product of two vectors",
+        arity: &[2],
+        eval: |c| Ok(Value::Vector(c.vector(0)?.cross(c.vector(1)?))),
+    },
+    Function {
+        name: "angle",
+        forms: &["angle(a, b)", "angle(q)"],
+        summary: "between two vectors, or the rotation between two orientations; the rotation q turns by",
+        arity: &[1, 2],
+        eval: angle,
+    },
+    Function {
+        name: "axis",
+        forms: &["axis(q)"],
+        summary: "the unit axis of a rotation quaternion",
+        arity: &[1],
+        eval: axis,
+    },
+    Function {
+        name: "rotate",
+        forms: &["rotate(q, v)"],
+        summary: "the sandwich q v q⁻¹, a vector",
+        arity: &[2],
+        eval: |c| Ok(Value::Vector(math::sandwich(c.quat(0)?, c.vector(1)?))),
+    },
+    Function {
+        name: "rodrigues",
+        forms: &["rodrigues(axis, angle, v)"],
+        summary: "v turned by the Rodrigues formula",
+        arity: &[3],
+        eval: |c| Ok(Value::Vector(math::rodrigues(c.axis(0)?, c.angle(1)?, c.vector(2)?))),
+    },
+    Function {
+        name: "euler",
+        forms: &["euler(extrinsic|intrinsic, SEQUENCE, angles)", "euler(extrinsic|intrinsic, SEQUENCE, θ1, θ2, θ3)"],
+        summary: "the quaternion of three turns",
+        arity: &[3, 5],
+        eval: euler_quat,
+    },
+    Function {
+        name: "euler_angles",
+        forms: &["euler_angles(q, extrinsic|intrinsic, SEQUENCE)"],
+        summary: "three angles that give q",
+        arity: &[3],
+        eval: |c| {
+            let q = c.unit_quat(0)?;
+            Ok(Value::Angles(euler::from_quat(c.order(1)?, c.sequence(2)?, q)))
+        },
+    },
+    Function {
+        name: "slerp",
+        forms: &["slerp(a, b, t)"],
+        summary: "along the shortest arc",
+        arity: &[3],
+        eval: |c| Ok(Value::Quat(math::slerp(c.unit_quat(0)?, c.unit_quat(1)?, c.number(2)?))),
+    },
+    Function {
+        name: "nlerp",
+        forms: &["nlerp(a, b, t)"],
+        summary: "linear towards the nearer of ±b, normalised",
+        arity: &[3],
+        eval: |c| lerp(c, true),
+    },
+    Function {
+        name: "lerp",
+        forms: &["lerp(a, b, t)"],
+        summary: "linear towards the nearer of ±b, not normalised",
+        arity: &[3],
+        eval: |c| lerp(c, false),
+    },
+    Function {
+        name: "matrix",
+        forms: &["matrix(q)"],
+        summary: "the rotation matrix of a quaternion",
+        arity: &[1],
+        eval: |c| Ok(Value::Matrix(DMat3::from_quat(c.unit_quat(0)?))),
+    },
+    Function {
+        name: "scalar",
+        forms: &["scalar(q)"],
+        summary: "a quaternion's scalar part w",
+        arity: &[1],
+        eval: |c| number(c.quat(0)?.w),
+    },
+    Function {
+        name: "vec",
+        forms: &["vec(q)"],
+        summary: "a quaternion's vector part (x, y, z)",
+        arity: &[1],
+        eval: |c| {
+            let q = c.quat(0)?;
+            Ok(Value::Vector(DVec3::new(q.x, q.y, q.z)))
+        },
+    },
+];
+
+/// The function called `name`.
+#[must_use]
+pub fn get(name: &str) -> Option<&'static Function> {
+    FUNCTIONS.iter().find(|f| f.name == name)
+}
+
+impl Evaluator<'_> {
+    /// The value of a call.
+    pub(super) fn call(&self, expr: &Expr, function: &Name, args: &[Expr]) -> Result<Value> {
+        let Some(definition) = get(&function.text) else {
+            let suggestion = crate::syntax::suggestion::suggest(&function.text, FUNCTIONS.iter().map(|f| f.name));
+            return Err(Error::new(
+                function.span,
+                ErrorKind::UnknownFunction { name: function.text.clone(), suggestion },
+            ));
+        };
+        if !definition.arity.contains(&args.len()) {
+            let most = definition.arity.iter().copied().max().unwrap_or(0);
+            let error = ErrorKind::ArgumentCount { function: definition.name, expected: most, found: args.len() };
+            return Err(Error::new(function.span, error));
+        }
+        (definition.eval)(&Call { ev: self, expr, args })
+    }
+}
+
+#[expect(clippy::unnecessary_wraps, reason = "the shape every function's result has")]
+fn number(x: f64) -> Result<Value> {
+    Ok(Value::Number(x))
+}
+
+fn abs(c: &Call<'_>) -> Result<Value> {
+    match c.value(0)? {
+        Value::Number(x) => number(x.abs()),
+        Value::Angle(x) => Ok(Value::Angle(x.abs())),
+        other => Err(type_error(&c.args[0], "a number", other)),
+    }
+}
+
+fn exp(c: &Call<'_>) -> Result<Value> {
+    match c.value(0)? {
+        Value::Number(x) => number(x.exp()),
+        other => match other.as_quat() {
+            Some(q) => Ok(Value::Quat(math::exp(q))),
+            None => Err(type_error(&c.args[0], "a number or a quaternion", other)),
+        },
+    }
+}
+
+fn q(c: &Call<'_>) -> Result<Value> {
+    let axis = c.vector(0)?;
+    let angle = c.angle(1)?;
+    let q = math::quat_from_axis_angle(axis, angle).map_err(|e| Error::new(c.args[0].span, e.into()))?;
+    Ok(Value::Quat(q))
+}
+
+fn inv(c: &Call<'_>) -> Result<Value> {
+    let q = c.quat(0)?;
+    if q.length_squared() == 0.0 {
+        return Err(Error::new(c.args[0].span, ErrorKind::NotFinite(f64::INFINITY)));
+    }
+    Ok(Value::Quat(math::inverse(q)))
+}
+
+fn norm(c: &Call<'_>) -> Result<Value> {
+    match c.value(0)? {
+        Value::Vector(v) => number(v.length()),
+        other => {
+            number(other.as_quat().ok_or_else(|| type_error(&c.args[0], "a quaternion or vector", other))?.length())
+        }
+    }
+}
+
+fn normalize(c: &Call<'_>) -> Result<Value> {
+    match c.value(0)? {
+        // A zero length gives NaN, which `value` reports as not finite.
+        Value::Vector(v) => Ok(Value::Vector(v / v.length())),
+        other => Ok(Value::Quat(math::normalized(
+            other.as_quat().ok_or_else(|| type_error(&c.args[0], "a quaternion or vector", other))?,
+        ))),
+    }
+}
+
+fn dot(c: &Call<'_>) -> Result<Value> {
+    match (c.value(0)?, c.value(1)?) {
+        (Value::Vector(a), Value::Vector(b)) => number(a.dot(b)),
+        (a, b) => match (a.as_quat(), b.as_quat()) {
+            (Some(a), Some(b)) => number(a.dot(b)),
+            _ => Err(Error::new(c.expr.span, ErrorKind::DotOf { left: a.kind(), right: b.kind() })),
+        },
+    }
+}
+
+fn angle(c: &Call<'_>) -> Result<Value> {
+    if c.args.len() == 1 {
+        let q = c.unit_quat(0)?;
+        return Ok(Value::Angle(math::rotation_angle_between(DQuat::IDENTITY, q)));
+    }
+    match (c.value(0)?, c.value(1)?) {
+        (Value::Vector(a), Value::Vector(b)) => Ok(Value::Angle(a.angle_between(b))),
+        (Value::Quat(a), Value::Quat(b)) => Ok(Value::Angle(math::rotation_angle_between(a, b))),
+        (a, b) => Err(Error::new(c.expr.span, ErrorKind::AngleOf { left: a.kind(), right: b.kind() })),
+    }
+}
+
+fn axis(c: &Call<'_>) -> Result<Value> {
+    let (axis, _) = c.unit_quat(0)?.to_axis_angle();
+    Ok(Value::Vector(axis))
+}
+
+fn euler_quat(c: &Call<'_>) -> Result<Value> {
+    let order = c.order(0)?;
+    let sequence = c.sequence(1)?;
+    let angles = if c.args.len() == 3 {
+        match c.value(2)? {
+            Value::Angles(angles) => angles,
+            other => return Err(type_error(&c.args[2], "three angles", other)),
+        }
+    } else {
+        [c.angle(2)?, c.angle(3)?, c.angle(4)?]
+    };
+    Ok(Value::Quat(euler::to_quat(order, sequence, angles)))
+}
+
+fn lerp(c: &Call<'_>, normalise: bool) -> Result<Value> {
+    let (a, b) = (c.unit_quat(0)?, c.unit_quat(1)?);
+    let t = c.number(2)?;
+    let b = math::nearer(a, b);
+    Ok(Value::Quat(if normalise { math::nlerp(a, b, t) } else { math::lerp(a, b, t) }))
+}
+
+/// `extrinsic` or `intrinsic`, written as a word in a call.
+fn order_argument(expr: &Expr) -> Result<euler::Order> {
+    match expr.word() {
+        Some("extrinsic") => Ok(euler::Order::Extrinsic),
+        Some("intrinsic") => Ok(euler::Order::Intrinsic),
+        _ => Err(Error::new(
+            expr.span,
+            ErrorKind::Expected {
+                expected: "`extrinsic` or `intrinsic`".into(),
+                found: "something else".into(),
+                suggestion: None,
+            },
+        )),
+    }
+}
+
+/// An error for a value of the wrong kind.
+pub(crate) fn type_error(expr: &Expr, expected: &'static str, found: Value) -> Error {
+    Error::new(expr.span, ErrorKind::Type { expected, found: found.kind() })
+}
+
+/// The error for a vector where a quaternion is needed.
+pub(crate) fn not_a_quaternion(expr: &Expr, found: Value) -> Error {
+    type_error(expr, QUATERNION, found)
+}

@@ -1,0 +1,430 @@
+//! The second stage: the statements' syntax → an evaluated [`Lesson`]: every number computed,
+//! every motion sampled, every `expect` tested.
+//!
+//! The [`Evaluator`] holds the state a lesson builds up, in three parts: its [`Names`], its
+//! [`Scene`] (frames, vectors, what they traced and what is plotted) and its [`Timeline`]
+//! (steps and ticks). Each statement, in [`crate::statements`], is carried out with the
+//! primitives below; [`expr`] evaluates expressions, with the functions of [`functions`] and
+//! the built-in names of [`builtins`]; [`motion`] samples motions over animation frames.
+
+pub mod arith;
+pub mod builtins;
+mod expr;
+pub mod functions;
+mod motion;
+
+use std::collections::HashMap;
+
+use glam::{DQuat, DVec3};
+
+use crate::error::{Error, ErrorKind};
+use crate::limits::{MAX_NAMES, MAX_STEPS, MAX_TICKS};
+use crate::model::{Check, FrameTrack, Lesson, Named, Path, PlotTrack, Question, Step, VectorTrack, last};
+use crate::source::{Source, Span};
+use crate::syntax::ast::{Name, Narration};
+use crate::syntax::suggestion::suggest;
+use crate::value::Value;
+
+pub use motion::Quantity;
+
+/// The tolerance of an `expect` without `within`.
+pub const DEFAULT_TOLERANCE: f64 = 1e-9;
+
+/// How far a student's answer to an `ask` may be off, without `within`: two decimals.
+pub const ANSWER_TOLERANCE: f64 = 0.01;
+
+/// How far a frame's quaternion may be from unit length before it is an error. Within this it is
+/// normalised, so `(0.7071068, 0.7071068, 0, 0)` is accepted as the note's `q_x`.
+pub const UNIT_TOLERANCE: f64 = 1e-6;
+
+/// A rotation without `frames` takes one animation frame per this many degrees.
+pub const DEGREES_PER_FRAME: f64 = 3.0;
+
+/// The name step 0 goes by.
+pub const FIRST_STEP_TITLE: &str = "Start";
+
+/// The result of evaluating one part.
+pub type Result<T> = std::result::Result<T, Error>;
+
+/// What a name stands for.
+#[derive(Debug, Clone, Copy)]
+pub enum Entity {
+    /// The frame with this index.
+    Frame(usize),
+    /// The vector with this index.
+    Vector(usize),
+    /// A `let`.
+    Let(Value),
+    /// A `symbol`: a number that `expand` keeps as a letter.
+    Symbol(f64),
+}
+
+impl Entity {
+    /// What it is, for messages.
+    #[must_use]
+    pub fn noun(self) -> &'static str {
+        match self {
+            Self::Frame(_) => "frame",
+            Self::Vector(_) => "vector",
+            Self::Let(_) => "value",
+            Self::Symbol(_) => "symbol",
+        }
+    }
+}
+
+/// Every name a lesson has defined.
+#[derive(Debug, Default)]
+pub struct Names {
+    entities: HashMap<String, (Entity, Span)>,
+    /// `let`s and `symbol`s in the order defined, with the text of their definitions.
+    values: Vec<(String, String)>,
+}
+
+/// What the lesson draws: frames, vectors, the paths they traced and the plots that follow them.
+#[derive(Debug, Default)]
+pub struct Scene {
+    frames: Vec<FrameTrack>,
+    vectors: Vec<VectorTrack>,
+    paths: Vec<Path>,
+    /// How many paths each frame or vector has traced.
+    path_counts: HashMap<String, usize>,
+    plots: Vec<PlotTrack>,
+    /// For each frame, what `plot` asked to follow.
+    plotted: HashMap<usize, Vec<Quantity>>,
+}
+
+/// The lesson's steps and ticks.
+#[derive(Debug)]
+pub struct Timeline {
+    steps: Vec<Step>,
+    /// The tick of the latest sample.
+    tick: u64,
+    /// The ticks of each animated motion, first and last.
+    motions: Vec<(u64, u64)>,
+}
+
+/// The state of a lesson being evaluated.
+pub struct Evaluator<'a> {
+    source: &'a Source,
+    /// The words that end an expression, for suggestions.
+    keywords: &'a [&'static str],
+    /// Set once anything went wrong: from then on the state may not be what the teacher meant,
+    /// so `expect`s are no longer tested (their failures would only echo the first error).
+    unreliable: bool,
+    title: Option<(String, Span)>,
+    names: Names,
+    scene: Scene,
+    timeline: Timeline,
+}
+
+impl<'a> Evaluator<'a> {
+    /// A new lesson of `source`. `unreliable` says that some of its lines could not be read,
+    /// so its `expect`s are not to be tested.
+    #[must_use]
+    pub fn new(source: &'a Source, keywords: &'a [&'static str], unreliable: bool) -> Self {
+        Self {
+            source,
+            keywords,
+            unreliable,
+            title: None,
+            names: Names::default(),
+            scene: Scene::default(),
+            timeline: Timeline { steps: vec![Step::new(0, FIRST_STEP_TITLE.into(), 0)], tick: 0, motions: Vec::new() },
+        }
+    }
+
+    /// The lesson's text.
+    #[must_use]
+    pub fn source(&self) -> &'a Source {
+        self.source
+    }
+
+    /// Whether anything went wrong, so that checks are no longer tested.
+    #[must_use]
+    pub fn unreliable(&self) -> bool {
+        self.unreliable
+    }
+
+    /// Notes that something went wrong.
+    pub fn mark_unreliable(&mut self) {
+        self.unreliable = true;
+    }
+
+    /// The 1-based line of a statement.
+    #[must_use]
+    pub fn line_of(&self, span: Span) -> usize {
+        self.source.position(span.start).line + 1
+    }
+
+    /// The lesson as it stands, with the state at the end of the last step recorded.
+    #[must_use]
+    pub fn finish(mut self) -> Lesson {
+        self.close_step();
+        let title = self.title.map_or_else(|| default_title(self.source.name()), |(title, _)| title);
+        Lesson {
+            title,
+            file: self.source.name().to_owned(),
+            steps: self.timeline.steps,
+            frames: self.scene.frames,
+            vectors: self.scene.vectors,
+            paths: self.scene.paths,
+            plots: self.scene.plots,
+            motions: self.timeline.motions,
+            cut: false,
+            ticks: self.timeline.tick + 1,
+        }
+    }
+
+    // --- Title, steps and narration ---
+
+    /// Sets the lesson's title.
+    ///
+    /// # Errors
+    ///
+    /// If it has one already.
+    pub fn set_title(&mut self, title: &str, span: Span) -> Result<()> {
+        if let Some((_, first)) = &self.title {
+            return Err(Error::new(span, ErrorKind::SecondTitle { first: *first }));
+        }
+        self.title = Some((title.to_owned(), span));
+        Ok(())
+    }
+
+    /// Starts a new step.
+    ///
+    /// # Errors
+    ///
+    /// Past the limits on steps or animation frames.
+    pub fn start_step(&mut self, title: &str, span: Span) -> Result<()> {
+        if self.timeline.steps.len() > MAX_STEPS {
+            return Err(Error::new(span, ErrorKind::TooMany { what: "steps", max: MAX_STEPS }));
+        }
+        self.close_step();
+        self.timeline.tick = self.next_ticks(span, 1)?;
+        let index = self.timeline.steps.len();
+        self.timeline.steps.push(Step::new(index, title.to_owned(), self.timeline.tick));
+        Ok(())
+    }
+
+    fn current_step(&mut self) -> &mut Step {
+        self.timeline.steps.last_mut().expect("there is always step 0")
+    }
+
+    /// Records the state at the end of the current step.
+    fn close_step(&mut self) {
+        let frames =
+            self.scene.frames.iter().map(|f| Named { name: f.name.clone(), value: last(&f.samples) }).collect();
+        let vectors =
+            self.scene.vectors.iter().map(|v| Named { name: v.name.clone(), value: last(&v.samples) }).collect();
+        let lets = self
+            .names
+            .values
+            .iter()
+            .filter_map(|(name, _)| match self.names.entities.get(name) {
+                Some((Entity::Let(value), _)) => Some(Named { name: name.clone(), value: *value }),
+                Some((Entity::Symbol(value), _)) => Some(Named { name: name.clone(), value: Value::Number(*value) }),
+                _ => None,
+            })
+            .collect();
+        let step = self.current_step();
+        step.frames = frames;
+        step.vectors = vectors;
+        step.lets = lets;
+    }
+
+    /// Adds a paragraph to the current step's narration.
+    pub fn say(&mut self, text: &str) {
+        let narration = &mut self.current_step().narration;
+        if !narration.is_empty() {
+            narration.push_str("\n\n");
+        }
+        narration.push_str(text);
+    }
+
+    /// A narration with its placeholders filled in.
+    ///
+    /// # Errors
+    ///
+    /// If a placeholder's expression fails.
+    pub fn narration(&self, narration: &Narration) -> Result<String> {
+        let mut text = narration.pieces[0].clone();
+        for (value, piece) in narration.values.iter().zip(&narration.pieces[1..]) {
+            text.push_str(&self.value(value)?.short());
+            text.push_str(piece);
+        }
+        Ok(text)
+    }
+
+    /// Adds a check that held to the current step, unless checks are no longer tested.
+    pub fn push_check(&mut self, span: Span, max_difference: f64) {
+        if self.unreliable {
+            return;
+        }
+        let line = self.line_of(span);
+        let text = self.source.slice(span).to_owned();
+        self.current_step().checks.push(Check { text, line, max_difference });
+    }
+
+    /// Adds a question to the current step.
+    pub fn push_question(&mut self, question: Question) {
+        self.current_step().questions.push(question);
+    }
+
+    // --- Names ---
+
+    /// Defines a name.
+    ///
+    /// # Errors
+    ///
+    /// If the name is built in, already defined, or one too many.
+    pub fn define(&mut self, name: &Name, entity: Entity) -> Result<()> {
+        if let Some(builtin) = builtins::get(&name.text) {
+            let kind = ErrorKind::ReservedName { name: name.text.clone(), meaning: builtin.meaning };
+            return Err(Error::new(name.span, kind));
+        }
+        if let Some((_, first)) = self.names.entities.get(&name.text) {
+            return Err(Error::new(name.span, ErrorKind::Duplicate { name: name.text.clone(), first: *first }));
+        }
+        if self.names.entities.len() >= MAX_NAMES {
+            let what = "frames, vectors, values and symbols";
+            return Err(Error::new(name.span, ErrorKind::TooMany { what, max: MAX_NAMES }));
+        }
+        self.names.entities.insert(name.text.clone(), (entity, name.span));
+        Ok(())
+    }
+
+    /// Defines a `let` or `symbol`, which the narration lists with its definition.
+    ///
+    /// # Errors
+    ///
+    /// As [`Evaluator::define`].
+    pub fn define_value(&mut self, name: &Name, entity: Entity, definition: &str) -> Result<()> {
+        self.define(name, entity)?;
+        self.names.values.push((name.text.clone(), definition.to_owned()));
+        Ok(())
+    }
+
+    /// The `symbol`s defined so far, with their values and definitions, in order.
+    #[must_use]
+    pub fn symbols(&self) -> Vec<(String, f64, String)> {
+        self.names
+            .values
+            .iter()
+            .filter_map(|(symbol, definition)| match self.names.entities.get(symbol) {
+                Some((Entity::Symbol(value), _)) => Some((symbol.clone(), *value, definition.clone())),
+                _ => None,
+            })
+            .collect()
+    }
+
+    /// What a name stands for.
+    ///
+    /// # Errors
+    ///
+    /// If it is not defined; the nearest defined name is suggested.
+    pub fn lookup(&self, name: &Name, wanted: &'static str) -> Result<Entity> {
+        match self.names.entities.get(&name.text) {
+            Some((entity, _)) => Ok(*entity),
+            None => {
+                let suggestion = suggest(&name.text, self.names.entities.keys().map(String::as_str));
+                Err(Error::new(name.span, ErrorKind::UnknownName { name: name.text.clone(), wanted, suggestion }))
+            }
+        }
+    }
+
+    /// The index of the frame a name stands for.
+    ///
+    /// # Errors
+    ///
+    /// If it is not defined, or not a frame.
+    pub fn frame(&self, name: &Name) -> Result<usize> {
+        match self.lookup(name, "frame")? {
+            Entity::Frame(index) => Ok(index),
+            other => Err(wrong_kind(name, other, "frame")),
+        }
+    }
+
+    /// The index of the vector a name stands for.
+    ///
+    /// # Errors
+    ///
+    /// If it is not defined, or not a vector.
+    pub fn vector(&self, name: &Name) -> Result<usize> {
+        match self.lookup(name, "vector")? {
+            Entity::Vector(index) => Ok(index),
+            other => Err(wrong_kind(name, other, "vector")),
+        }
+    }
+
+    // --- The scene ---
+
+    /// The frames defined so far.
+    #[must_use]
+    pub fn frames(&self) -> &[FrameTrack] {
+        &self.scene.frames
+    }
+
+    /// The vectors defined so far.
+    #[must_use]
+    pub fn vectors(&self) -> &[VectorTrack] {
+        &self.scene.vectors
+    }
+
+    /// A frame's orientation now.
+    #[must_use]
+    pub fn orientation(&self, frame: usize) -> DQuat {
+        last(&self.scene.frames[frame].samples)
+    }
+
+    /// A vector's value now.
+    #[must_use]
+    pub fn vector_now(&self, vector: usize) -> DVec3 {
+        last(&self.scene.vectors[vector].samples)
+    }
+
+    /// The tick of the latest sample.
+    #[must_use]
+    pub fn tick(&self) -> u64 {
+        self.timeline.tick
+    }
+
+    /// Adds a frame; its index is the next.
+    pub fn push_frame(&mut self, frame: FrameTrack) {
+        self.scene.frames.push(frame);
+    }
+
+    /// Adds a vector; its index is the next.
+    pub fn push_vector(&mut self, vector: VectorTrack) {
+        self.scene.vectors.push(vector);
+    }
+
+    /// Follows a quantity of a frame in a plot, from its next motion on.
+    pub fn follow(&mut self, frame: usize, quantity: Quantity) {
+        let wanted = self.scene.plotted.entry(frame).or_default();
+        if !wanted.contains(&quantity) {
+            wanted.push(quantity);
+        }
+    }
+
+    /// Reserves `count` more ticks, returning the last.
+    ///
+    /// # Errors
+    ///
+    /// Past [`MAX_TICKS`] in all.
+    pub fn next_ticks(&self, span: Span, count: u64) -> Result<u64> {
+        let last = self.timeline.tick.saturating_add(count);
+        if last >= MAX_TICKS {
+            return Err(Error::new(span, ErrorKind::TooManyFrames { max: MAX_TICKS }));
+        }
+        Ok(last)
+    }
+}
+
+pub(crate) fn wrong_kind(name: &Name, found: Entity, wanted: &'static str) -> Error {
+    Error::new(name.span, ErrorKind::WrongKind { name: name.text.clone(), found: found.noun(), wanted })
+}
+
+/// The title of a lesson without `lesson "…"`: its file name without the extension.
+fn default_title(file: &str) -> String {
+    std::path::Path::new(file).file_stem().map_or_else(|| file.to_owned(), |stem| stem.to_string_lossy().into_owned())
+}

@@ -1,0 +1,215 @@
+//! A lesson presented live: each step streams to a Rerun viewer when the presenter reaches it,
+//! its animation paced in real time, so the class watches the body turn as the teacher speaks.
+//!
+//! A live session has its own `time` timeline, the seconds since it began. Showing a step clears
+//! what the scene holds and sends the state the lesson is in at that step's start, then the
+//! step's animation frame by frame: so going back shows the earlier state again, and the
+//! viewer, following the newest data, always shows the step being presented.
+//!
+//! The same session can be saved as it goes: it is kept in memory and written, footer
+//! included, when the session finishes, however it finishes.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+
+use rerun::log::{Chunk, RowId};
+use rerun::sink::MemorySinkStorage;
+use rerun::{Clear, RecordingStream, RecordingStreamBuilder, TimePoint, Timeline};
+
+use crate::model::Lesson;
+use crate::output::recording::style::SCENE_ROOTS;
+use crate::output::recording::{
+    self, APPLICATION_ID, Opening, RecordError, STEP_TIMELINE, Stamp, TIME_TIMELINE, Writer, send_chunk,
+};
+use crate::output::timing::Pace;
+
+/// The address a viewer started with `rerun` listens at.
+pub const DEFAULT_URL: &str = "rerun+http://127.0.0.1:9876/proxy";
+
+/// Where a live session goes.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Viewer {
+    /// A running viewer at this gRPC URL.
+    Connect(String),
+    /// A new viewer, started from the `rerun` on the `PATH`.
+    Spawn,
+}
+
+/// Why a live session could not start.
+#[derive(Debug, thiserror::Error)]
+pub enum LiveError {
+    /// `--spawn` without a viewer installed.
+    #[error("cannot start a viewer: `rerun` is not on the PATH; install it with `pip install rerun-sdk==0.36.3`")]
+    NoViewer,
+    /// Nothing listens at the address.
+    #[error("no Rerun viewer is listening at {url} ({reason}); start one with `rerun`, or pass --spawn")]
+    NotListening {
+        /// The address.
+        url: String,
+        /// What the connection said.
+        reason: String,
+    },
+    /// The SDK refused.
+    #[error(transparent)]
+    Record(#[from] RecordError),
+}
+
+impl From<rerun::RecordingStreamError> for LiveError {
+    fn from(error: rerun::RecordingStreamError) -> Self {
+        Self::Record(error.into())
+    }
+}
+
+/// How showing a step ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Shown {
+    /// The step's whole animation was sent.
+    Complete,
+    /// The session was asked to stop part way.
+    Interrupted,
+}
+
+/// A lesson being presented live, to a viewer, a file, or both.
+pub struct Live<'a> {
+    lesson: &'a Lesson,
+    viewer: Option<RecordingStream>,
+    save: Option<(RecordingStream, MemorySinkStorage, PathBuf)>,
+    seconds: Vec<f64>,
+    started: Instant,
+    stop: Arc<AtomicBool>,
+}
+
+impl<'a> Live<'a> {
+    /// Starts a session. `stop`, once set (by Ctrl-C, say), ends the animation being sent.
+    ///
+    /// # Errors
+    ///
+    /// [`LiveError`] if no viewer can be reached or started.
+    pub fn start(
+        lesson: &'a Lesson,
+        recording_id: &str,
+        viewer: Option<&Viewer>,
+        save: Option<&Path>,
+        pace: Pace,
+        stop: Arc<AtomicBool>,
+    ) -> Result<Self, LiveError> {
+        let id = format!("{recording_id}-live");
+        let builder = || RecordingStreamBuilder::new(APPLICATION_ID).recording_id(id.as_str());
+        let viewer = match viewer {
+            None => None,
+            Some(Viewer::Connect(url)) => {
+                check_listening(url)?;
+                Some(builder().connect_grpc_opts(url.clone())?)
+            }
+            Some(Viewer::Spawn) => {
+                if !on_path("rerun") {
+                    return Err(LiveError::NoViewer);
+                }
+                Some(builder().spawn()?)
+            }
+        };
+        let save = match save {
+            None => None,
+            Some(path) => {
+                let (rec, storage) = builder().memory()?;
+                Some((rec, storage, path.to_owned()))
+            }
+        };
+        let live = Self { lesson, viewer, save, seconds: pace.seconds(lesson), started: Instant::now(), stop };
+        let recs = live.recs();
+        for rec in &recs {
+            recording::blueprint::send(rec, lesson, &format!("{id}-layout"), Opening::Live)
+                .map_err(RecordError::from)?;
+        }
+        recording::send_scene(lesson, &recs)?;
+        Ok(live)
+    }
+
+    fn recs(&self) -> Vec<&RecordingStream> {
+        self.viewer.iter().chain(self.save.iter().map(|(rec, _, _)| rec)).collect()
+    }
+
+    /// Shows step `index`: the state at its start, its narration, then its animation in real
+    /// time. Returns early, [`Shown::Interrupted`], if the session is asked to stop.
+    ///
+    /// # Errors
+    ///
+    /// [`RecordError`] if the SDK refuses the data.
+    pub fn show_step(&mut self, index: usize) -> Result<Shown, RecordError> {
+        let recs = self.recs();
+        if recs.is_empty() {
+            return Ok(Shown::Complete);
+        }
+        let ticks = self.lesson.ticks_of_step(index);
+        let now = self.started.elapsed().as_secs_f64();
+        let clear_point = TimePoint::default()
+            .with(Timeline::new_sequence(STEP_TIMELINE), index as i64)
+            .with(Timeline::new_duration(TIME_TIMELINE), recording::seconds_to_nanos(now));
+        for root in SCENE_ROOTS {
+            let chunk =
+                Chunk::builder(root).with_archetype(RowId::new(), clear_point.clone(), &Clear::recursive()).build()?;
+            send_chunk(&recs, chunk);
+        }
+        // A millisecond after the clear, so the new state is the newer.
+        let base = self.seconds[ticks.start as usize] - now - 0.001;
+        let seconds = &self.seconds;
+        let stamp =
+            |tick: u64| Stamp { step: index as i64, frame: tick as i64, seconds: seconds[tick as usize] - base };
+        let first = ticks.start;
+        Writer { lesson: self.lesson, recs: &recs, stamp: &stamp, window: first..first + 1, hold: true }.send()?;
+        for tick in first + 1..ticks.end {
+            let due = Duration::from_secs_f64(stamp(tick).seconds.max(0.0));
+            while let Some(wait) = due.checked_sub(self.started.elapsed()) {
+                if self.stop.load(Ordering::Relaxed) {
+                    return Ok(Shown::Interrupted);
+                }
+                std::thread::sleep(wait.min(Duration::from_millis(20)));
+            }
+            Writer { lesson: self.lesson, recs: &recs, stamp: &stamp, window: tick..tick + 1, hold: false }.send()?;
+        }
+        Ok(if self.stop.load(Ordering::Relaxed) { Shown::Interrupted } else { Shown::Complete })
+    }
+
+    /// Ends the session: flushes what the viewer has not received yet, and writes the saved
+    /// recording, if any, complete with its footer.
+    ///
+    /// # Errors
+    ///
+    /// [`RecordError`] if the saved recording cannot be written.
+    pub fn finish(mut self) -> Result<(), RecordError> {
+        if let Some(viewer) = self.viewer.take() {
+            // A viewer that went away must not hold the presenter up.
+            viewer.flush_with_timeout(Duration::from_secs(2)).ok();
+        }
+        if let Some((rec, storage, path)) = self.save.take() {
+            let messages = storage.take();
+            drop(rec);
+            // Written however the session ended: a stop asked for by Ctrl-C is why we are here.
+            recording::encode_to_file(&messages, &path, &AtomicBool::new(false))?;
+        }
+        Ok(())
+    }
+}
+
+/// Whether something answers at the URL's host and port, for a clear message when nothing does.
+fn check_listening(url: &str) -> Result<(), LiveError> {
+    let not_listening = |reason: String| LiveError::NotListening { url: url.to_owned(), reason };
+    let authority = url.split_once("://").map_or(url, |(_, rest)| rest);
+    let authority = authority.split('/').next().unwrap_or(authority);
+    let addresses = std::net::ToSocketAddrs::to_socket_addrs(authority).map_err(|e| not_listening(e.to_string()))?;
+    let mut last = String::from("no address");
+    for address in addresses {
+        match std::net::TcpStream::connect_timeout(&address, Duration::from_secs(2)) {
+            Ok(_) => return Ok(()),
+            Err(error) => last = error.to_string(),
+        }
+    }
+    Err(not_listening(last))
+}
+
+/// Whether an executable of this name is on the `PATH`.
+fn on_path(program: &str) -> bool {
+    std::env::var_os("PATH").is_some_and(|paths| std::env::split_paths(&paths).any(|dir| dir.join(program).is_file()))
+}

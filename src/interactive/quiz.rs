@@ -1,0 +1,223 @@
+//! `quatlesson quiz`: a lesson's questions, asked in the terminal, each answer checked against the
+//! one the lesson computed.
+//!
+//! Input is read a line at a time, so piped answers work as typed ones do. A student answers in
+//! the lesson language: `(0, 0, 1)`, `(1/2, 1/2, 1/2, 1/2)`, `sqrt(2)/2`, `90deg` (a plain
+//! number, where an angle is asked for, is read as degrees).
+
+use std::io::{BufRead, Write};
+
+use crate::model::{Lesson, Question};
+use crate::value::Value;
+
+/// How many tries a question gets.
+pub const TRIES: usize = 3;
+
+/// How a quiz went.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Score {
+    /// Questions asked.
+    pub asked: usize,
+    /// Answered right, on any try.
+    pub right: usize,
+    /// Answered right on the first try.
+    pub first_try: usize,
+}
+
+/// What an answer was.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Verdict {
+    /// Right.
+    Right,
+    /// Right, as `−q`: the same rotation.
+    OtherSign,
+    /// Wrong, by this much in the worst component.
+    Wrong(f64),
+    /// Not even the right kind of value: a vector for a quaternion, say.
+    WrongKind {
+        /// What was given.
+        given: &'static str,
+        /// What the answer is.
+        expected: &'static str,
+    },
+}
+
+/// Judges `given` against the question's answer.
+#[must_use]
+pub fn judge(question: &Question, given: Value) -> Verdict {
+    // A plain number where an angle is asked for is read as degrees.
+    let given = match (question.answer, given) {
+        (Value::Angle(_), Value::Number(degrees)) => Value::Angle(degrees.to_radians()),
+        _ => given,
+    };
+    // A number may stand for a quaternion (`-1` for i²); a vector for a quaternion is a mistake
+    // worth naming rather than a pure quaternion.
+    let given = match (question.answer, given) {
+        (Value::Quat(_), Value::Number(n)) => Value::Quat(glam::DQuat::from_xyzw(0.0, 0.0, 0.0, n)),
+        _ => given,
+    };
+    if question.answer.kind() != given.kind() {
+        return Verdict::WrongKind { given: given.kind().article(), expected: question.answer.kind().article() };
+    }
+    let answer = question.answer;
+    let difference = |sign: f64| answer.max_difference(&given, sign);
+    if difference(1.0) <= question.tolerance {
+        Verdict::Right
+    } else if matches!(answer, Value::Quat(_)) && difference(-1.0) <= question.tolerance {
+        Verdict::OtherSign
+    } else {
+        Verdict::Wrong(difference(1.0))
+    }
+}
+
+/// How a quiz talks.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Style {
+    /// Colour the verdicts.
+    pub color: bool,
+    /// Repeat each answer after the prompt: for answers piped in, which the terminal did not show.
+    pub echo: bool,
+}
+
+/// Asks every question of `lesson` in order, reading answers from `input` and writing to
+/// `output`. Stops early, with the score so far, if the input ends.
+///
+/// # Errors
+///
+/// If reading or writing fails.
+pub fn run(lesson: &Lesson, input: &mut dyn BufRead, output: &mut dyn Write, style: Style) -> std::io::Result<Score> {
+    let color = style.color;
+    let questions: Vec<(usize, &Question)> = lesson.questions().collect();
+    let mut score = Score::default();
+    writeln!(
+        output,
+        "quiz: {} ({} question{})",
+        lesson.title,
+        questions.len(),
+        if questions.len() == 1 { "" } else { "s" }
+    )?;
+    writeln!(
+        output,
+        "Answer with a number, an angle (90deg), a vector (x, y, z) or a quaternion (w, x, y, z);\n\
+         expressions such as sqrt(2)/2 work too."
+    )?;
+    'questions: for (number, (step, question)) in questions.iter().enumerate() {
+        let title = &lesson.steps[*step].title;
+        writeln!(output, "\nQuestion {} of {} (step {step}: {title})", number + 1, questions.len())?;
+        writeln!(output, "{}", question.text)?;
+        score.asked += 1;
+        let mut tries = 0;
+        while tries < TRIES {
+            write!(output, "> ")?;
+            output.flush()?;
+            let mut line = String::new();
+            if input.read_line(&mut line)? == 0 {
+                writeln!(output, "\n(no more answers)")?;
+                break 'questions;
+            }
+            let text = line.trim();
+            if style.echo {
+                writeln!(output, "{text}")?;
+            }
+            if text.is_empty() {
+                continue;
+            }
+            let given = match read_answer(text) {
+                Ok(value) => value,
+                Err(message) => {
+                    write!(output, "{message}")?;
+                    writeln!(output, "That is not a value I can read; try again.")?;
+                    continue;
+                }
+            };
+            tries += 1;
+            match judge(question, given) {
+                Verdict::Right => {
+                    writeln!(output, "{}", mark("Right.", color))?;
+                }
+                Verdict::OtherSign => {
+                    writeln!(
+                        output,
+                        "{} You gave −q: it is the same rotation, because the sandwich (−q) v (−q)⁻¹ \
+                         equals q v q⁻¹, so q and −q turn every vector alike. The lesson's answer is {}.",
+                        mark("Right.", color),
+                        question.answer.short()
+                    )?;
+                }
+                Verdict::Wrong(by) => {
+                    let by = crate::format::magnitude(by);
+                    writeln!(
+                        output,
+                        "Not quite: that is off by {by} (within {} counts).",
+                        crate::format::magnitude(question.tolerance)
+                    )?;
+                    hint_or_answer(output, question, tries)?;
+                    continue;
+                }
+                Verdict::WrongKind { given, expected } => {
+                    writeln!(output, "That is {given}, but the answer is {expected}.")?;
+                    hint_or_answer(output, question, tries)?;
+                    continue;
+                }
+            }
+            score.right += 1;
+            if tries == 1 {
+                score.first_try += 1;
+            }
+            continue 'questions;
+        }
+    }
+    writeln!(output, "\nScore: {} of {} right ({} on the first try).", score.right, questions.len(), score.first_try)?;
+    Ok(score)
+}
+
+fn hint_or_answer(output: &mut dyn Write, question: &Question, tries: usize) -> std::io::Result<()> {
+    if tries >= TRIES {
+        return writeln!(output, "The answer is {}.", question.answer.short());
+    }
+    match &question.hint {
+        Some(hint) => writeln!(output, "Hint: {hint}\nTry again."),
+        None => writeln!(output, "Try again."),
+    }
+}
+
+fn mark(text: &str, color: bool) -> String {
+    if color { format!("\u{1b}[1;32m{text}\u{1b}[0m") } else { text.to_owned() }
+}
+
+/// A student's answer, read as an expression of the lesson language (constants, axes, units and
+/// functions, but none of the lesson's names), or the messages saying why it cannot be read.
+fn read_answer(text: &str) -> Result<Value, String> {
+    crate::evaluate_answer(text).map_err(|errors| errors.render_messages(false))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::{DQuat, DVec3};
+
+    fn question(answer: Value) -> Question {
+        Question { text: "?".into(), answer, tolerance: 0.01, hint: None, line: 1 }
+    }
+
+    #[test]
+    fn answers_are_judged_with_a_tolerance_and_up_to_sign() {
+        let q = question(Value::Quat(DQuat::from_xyzw(0.5, 0.5, 0.5, 0.5)));
+        assert_eq!(judge(&q, Value::Quat(DQuat::from_xyzw(0.5, 0.5, 0.5, 0.501))), Verdict::Right);
+        assert_eq!(judge(&q, Value::Quat(DQuat::from_xyzw(-0.5, -0.5, -0.5, -0.5))), Verdict::OtherSign);
+        assert!(matches!(judge(&q, Value::Quat(DQuat::IDENTITY)), Verdict::Wrong(_)));
+        assert!(matches!(judge(&q, Value::Vector(DVec3::X)), Verdict::WrongKind { .. }));
+    }
+
+    #[test]
+    fn a_plain_number_for_an_angle_is_degrees() {
+        let q = question(Value::Angle(std::f64::consts::FRAC_PI_2));
+        assert_eq!(judge(&q, Value::Number(90.0)), Verdict::Right);
+    }
+
+    #[test]
+    fn answers_are_read_in_the_lesson_language() {
+        assert_eq!(read_answer("(sqrt(2)/2, 0, 0, sqrt(2)/2)").map(|v| v.kind().article()), Ok("a quaternion"));
+        assert!(read_answer("(1, 0").unwrap_err().contains("expected"));
+    }
+}

@@ -1,0 +1,46 @@
+//! Every limit a lesson is held to, in one place.
+//!
+//! Each guards against a lesson that would take minutes, gigabytes or the whole stack, and each
+//! is reported as an error that names it, before the work is done.
+
+/// The most bytes a lesson file may have.
+pub const MAX_LESSON_BYTES: u64 = 16 << 20;
+
+/// After this many errors a lesson is not read further: the first ones are what a teacher
+/// fixes first, and a file of garbage must not take minutes to reject.
+pub const MAX_ERRORS: usize = 100;
+
+/// How deeply expressions may nest (brackets, signs, powers, calls). A chain of terms
+/// (`1 + 1 + …`, `2 2 2 …`) is a list, not a nesting, so it may be as long as the file.
+pub const MAX_DEPTH: usize = 64;
+
+/// The most animation frames one lesson may ask for.
+pub const MAX_TICKS: u64 = 2_000_000;
+
+/// The most small rotations one `drift` may compose.
+pub const MAX_DRIFT_STEPS: u64 = 10_000_000;
+
+/// The most steps one lesson may have.
+pub const MAX_STEPS: usize = 2_000;
+
+/// The most frames, vectors, `let`s and `symbol`s one lesson may define.
+pub const MAX_NAMES: usize = 1_000;
+
+/// The largest angle a rotation may have: a thousand turns.
+pub const MAX_ANGLE_DEG: f64 = 360_000.0;
+
+/// The most points a traced path keeps, whatever the number of frames.
+pub const MAX_PATH_POINTS: u64 = 181;
+
+/// The most terms a product in an `expand` may have, and so the most partial products listed
+/// for one factor.
+pub const MAX_EXPAND_TERMS: usize = 400;
+
+/// The most factors a power in an `expand` may multiply out.
+pub const MAX_EXPAND_POWER: u32 = 8;
+
+/// The most factors one `expand` writes out, one paragraph each.
+pub const MAX_EXPAND_FACTORS: usize = 64;
+
+/// The largest whole power of a quaternion, `q^n`, either sign.
+pub const MAX_QUAT_POWER: u32 = 64;

@@ -1,0 +1,351 @@
+//! An evaluated lesson: plain data that every output reads.
+//!
+//! The Rerun writer, the text and JSON printers, the narration and the snapshot checker all
+//! consume a [`Lesson`]; none of them computes anything the course teaches. What to draw is said
+//! in typed terms (a frame, a vector, a [`Plot`] of a quantity of a frame, a [`Color`]); how it is
+//! drawn (entity paths, titles, colours on screen) is for each renderer to decide.
+//!
+//! Time is counted in *ticks*, one per animation frame, from 0. Every step starts with a tick of
+//! its own, at which its narration appears and nothing moves; a rotation or SLERP of `n` frames
+//! then takes the `n` ticks that follow.
+
+use glam::{DQuat, DVec3};
+
+use crate::value::Value;
+
+mod color;
+
+pub use color::Color;
+
+/// A lesson, evaluated.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Lesson {
+    /// Its title, from `lesson "…"`.
+    pub title: String,
+    /// The file it came from, as the user named it.
+    pub file: String,
+    /// Step 0 is what comes before the first `step` statement.
+    pub steps: Vec<Step>,
+    /// Every frame (orientation state) and how it moved.
+    pub frames: Vec<FrameTrack>,
+    /// Every vector and how it moved.
+    pub vectors: Vec<VectorTrack>,
+    /// The paths traced by moving axis tips and vector tips.
+    pub paths: Vec<Path>,
+    /// Quantities plotted over time: angular speeds, norms, drift errors.
+    pub plots: Vec<PlotTrack>,
+    /// The ticks of each animated motion, first and last: a rotation, a SLERP, one turn of an
+    /// Euler sequence. Ticks outside every motion are step starts.
+    pub motions: Vec<(u64, u64)>,
+    /// Whether later steps were cut off ([`Lesson::until_step`]): then the last step's
+    /// questions are still answered "at the next step", not given away.
+    pub cut: bool,
+    /// How many ticks the lesson lasts: ticks are `0..ticks`.
+    pub ticks: u64,
+}
+
+impl Lesson {
+    /// The number of the last step; step 0 is the start, so this is also how many `step`s the
+    /// lesson has.
+    #[must_use]
+    pub fn last_step(&self) -> usize {
+        self.steps.len() - 1
+    }
+
+    /// The step that a tick belongs to.
+    #[must_use]
+    pub fn step_of_tick(&self, tick: u64) -> usize {
+        self.steps.partition_point(|step| step.first_tick <= tick).saturating_sub(1)
+    }
+
+    /// The ticks of step `index`.
+    #[must_use]
+    pub fn ticks_of_step(&self, index: usize) -> std::ops::Range<u64> {
+        let end = self.steps.get(index + 1).map_or(self.ticks, |next| next.first_tick);
+        self.steps[index].first_tick..end
+    }
+
+    /// The frame of a vector given in a frame's coordinates.
+    #[must_use]
+    pub fn frame_of_vector(&self, name: &str) -> Option<&str> {
+        self.vectors.iter().find(|v| v.name == name).and_then(|v| v.frame.as_deref())
+    }
+
+    /// How many checks hold in all.
+    #[must_use]
+    pub fn check_count(&self) -> usize {
+        self.steps.iter().map(|s| s.checks.len()).sum()
+    }
+
+    /// Every question, with the step that asks it.
+    pub fn questions(&self) -> impl Iterator<Item = (usize, &Question)> {
+        self.steps.iter().flat_map(|step| step.questions.iter().map(move |q| (step.index, q)))
+    }
+
+    /// The lesson up to the end of step `last`: later steps, samples and paths are dropped.
+    /// A recording of it opens at that step, which is how a class is shown a lesson part way.
+    #[must_use]
+    pub fn until_step(mut self, last: usize) -> Self {
+        if last + 1 >= self.steps.len() {
+            return self;
+        }
+        let end = self.steps[last + 1].first_tick;
+        self.steps.truncate(last + 1);
+        self.cut = true;
+        self.ticks = end;
+        self.frames.retain(|f| f.samples[0].tick < end);
+        self.vectors.retain(|v| v.samples[0].tick < end);
+        for samples in self.frames.iter_mut().map(|f| &mut f.samples) {
+            samples.retain(|s| s.tick < end);
+        }
+        for samples in self.vectors.iter_mut().map(|v| &mut v.samples) {
+            samples.retain(|s| s.tick < end);
+        }
+        self.paths.retain(|p| p.tick < end);
+        for plot in &mut self.plots {
+            plot.samples.retain(|s| s.tick < end);
+        }
+        self.plots.retain(|p| !p.samples.is_empty());
+        self.motions.retain(|(first, _)| *first < end);
+        self
+    }
+}
+
+/// One step of a lesson, and the state at its end.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Step {
+    /// 0 for what precedes the first `step`, then 1, 2, …
+    pub index: usize,
+    /// Its title, from `step "…"`.
+    pub title: String,
+    /// Its narration, markdown, from its `say` statements.
+    pub narration: String,
+    /// The tick at which it starts.
+    pub first_tick: u64,
+    /// Every frame defined by the end of the step, with its orientation then.
+    pub frames: Vec<Named<DQuat>>,
+    /// Every vector defined by the end of the step, with its value then (in its frame's
+    /// coordinates, for a vector given `in` a frame).
+    pub vectors: Vec<Named<DVec3>>,
+    /// Every `let` and `symbol` defined by the end of the step.
+    pub lets: Vec<Named<Value>>,
+    /// The step's `expect` statements, all of which held.
+    pub checks: Vec<Check>,
+    /// The questions the step asks; the next step reveals their answers.
+    pub questions: Vec<Question>,
+}
+
+impl Step {
+    /// A step with nothing in it yet.
+    #[must_use]
+    pub fn new(index: usize, title: String, first_tick: u64) -> Self {
+        Self {
+            index,
+            title,
+            narration: String::new(),
+            first_tick,
+            frames: Vec::new(),
+            vectors: Vec::new(),
+            lets: Vec::new(),
+            checks: Vec::new(),
+            questions: Vec::new(),
+        }
+    }
+}
+
+/// A question for the class, with the answer the lesson computed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Question {
+    /// The question.
+    pub text: String,
+    /// Its answer.
+    pub answer: Value,
+    /// How far an answer may be off in any component and count as right.
+    pub tolerance: f64,
+    /// What to tell a student whose answer is wrong.
+    pub hint: Option<String>,
+    /// Its 1-based line.
+    pub line: usize,
+}
+
+/// A value with the name of its frame or vector.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Named<T> {
+    /// The name.
+    pub name: String,
+    /// The value.
+    pub value: T,
+}
+
+/// An `expect` that held.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Check {
+    /// The statement, as written.
+    pub text: String,
+    /// Its 1-based line.
+    pub line: usize,
+    /// The largest component-wise difference found.
+    pub max_difference: f64,
+}
+
+/// A value at a tick.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sample<T> {
+    /// When.
+    pub tick: u64,
+    /// What.
+    pub value: T,
+}
+
+/// The value of the last sample of a track, which always has one from its definition on.
+#[must_use]
+pub fn last<T: Copy>(samples: &[Sample<T>]) -> T {
+    samples.last().expect("a track has a sample from its definition on").value
+}
+
+/// A frame: an orientation `world_from_body`, drawn as the body's axes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrameTrack {
+    /// Its name.
+    pub name: String,
+    /// Where its axes are drawn.
+    pub position: DVec3,
+    /// Its orientation over time, from its definition on; only the ticks at which it is set.
+    pub samples: Vec<Sample<DQuat>>,
+}
+
+/// A vector, drawn as an arrow.
+#[derive(Debug, Clone, PartialEq)]
+pub struct VectorTrack {
+    /// Its name.
+    pub name: String,
+    /// The frame whose coordinates its values are in, and which carries it; `None` for the world.
+    pub frame: Option<String>,
+    /// Where its arrow starts.
+    pub origin: DVec3,
+    /// Its colour.
+    pub color: Color,
+    /// Its value over time, from its definition on; only the ticks at which it is set.
+    pub samples: Vec<Sample<DVec3>>,
+}
+
+/// What a plot follows.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Plot {
+    /// A frame's angular speed: degrees turned per animation frame.
+    Speed {
+        /// The frame.
+        frame: String,
+    },
+    /// A frame's norm `|q|`.
+    Norm {
+        /// The frame.
+        frame: String,
+    },
+    /// One error measured by a `drift`.
+    Drift {
+        /// The frame the drift defines.
+        frame: String,
+        /// Which error.
+        series: DriftSeries,
+    },
+}
+
+/// The errors a `drift` measures.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DriftSeries {
+    /// `max |MᵀM − I|` of the `f32` matrix.
+    MatrixOrthogonality,
+    /// `| |q| − 1 |` of the `f32` quaternion.
+    QuatNorm,
+    /// The matrix's orthogonality error, re-orthonormalised every step.
+    MatrixOrthogonalityFixed,
+    /// The quaternion's norm error, renormalised every step.
+    QuatNormFixed,
+    /// `max |M − R|` from the `f64` reference matrix.
+    MatrixFromReference,
+    /// Degrees from the `f64` reference orientation.
+    QuatAngleFromReference,
+}
+
+impl DriftSeries {
+    /// Every series, in the order they are plotted.
+    pub const ALL: [DriftSeries; 6] = [
+        Self::MatrixOrthogonality,
+        Self::QuatNorm,
+        Self::MatrixOrthogonalityFixed,
+        Self::QuatNormFixed,
+        Self::MatrixFromReference,
+        Self::QuatAngleFromReference,
+    ];
+
+    /// The series' value in a sample of the errors.
+    #[must_use]
+    pub fn of(self, errors: &crate::math::drift::Errors) -> f64 {
+        match self {
+            Self::MatrixOrthogonality => errors.matrix_orthogonality,
+            Self::QuatNorm => errors.quat_norm,
+            Self::MatrixOrthogonalityFixed => errors.matrix_orthogonality_fixed,
+            Self::QuatNormFixed => errors.quat_norm_fixed,
+            Self::MatrixFromReference => errors.matrix_from_reference,
+            Self::QuatAngleFromReference => errors.quat_angle_from_reference_deg,
+        }
+    }
+
+    /// Whether the series measures how far from a rotation the result is, rather than how far
+    /// from the `f64` result.
+    #[must_use]
+    pub fn is_rotation_error(self) -> bool {
+        !matches!(self, Self::MatrixFromReference | Self::QuatAngleFromReference)
+    }
+}
+
+impl Plot {
+    /// The frame whose quantity is plotted.
+    #[must_use]
+    pub fn frame(&self) -> &str {
+        match self {
+            Self::Speed { frame } | Self::Norm { frame } | Self::Drift { frame, .. } => frame,
+        }
+    }
+}
+
+/// A quantity over time, for a plot.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlotTrack {
+    /// What it follows.
+    pub plot: Plot,
+    /// Its values, at the ticks they were computed for.
+    pub samples: Vec<Sample<f64>>,
+}
+
+/// The curves traced by one motion: the tips of a frame's three axes, or of a vector.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Path {
+    /// The frame or vector that moved.
+    pub owner: String,
+    /// Counts the owner's motions, from 1.
+    pub number: usize,
+    /// The tick at which the motion starts; the path is shown from then on.
+    pub tick: u64,
+    /// The curves, in world coordinates.
+    pub strips: Vec<Strip>,
+}
+
+/// One curve of a [`Path`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Strip {
+    /// What traced it.
+    pub tracer: Tracer,
+    /// Its points, in world coordinates.
+    pub points: Vec<DVec3>,
+}
+
+/// What traced a [`Strip`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Tracer {
+    /// The tip of a frame's local axis: 0, 1 or 2 for x, y or z.
+    Axis(usize),
+    /// The tip of a vector, drawn in its colour.
+    Vector(Color),
+}

@@ -1,0 +1,10 @@
+//! The outputs: everything that reads an evaluated [`crate::model::Lesson`] and writes it for
+//! someone: a Rerun [`recording`], the [`values`] as text and JSON, [`snapshot`]s of them, each
+//! step's [`narration`], and the [`timing`] a class plays it at.
+
+pub mod atomic;
+pub mod narration;
+pub mod recording;
+pub mod snapshot;
+pub mod timing;
+pub mod values;

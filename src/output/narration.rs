@@ -1,0 +1,113 @@
+//! The text of each step, in markdown: what the viewer's narration panel shows and what `play`
+//! renders in the terminal. It is built from the lesson alone.
+
+use crate::format::{quat_with, short, vec3_with};
+use crate::model::{Lesson, Question, Sample};
+use crate::value::Value;
+
+/// Whether a track has a sample in a range of ticks.
+fn touched<T>(samples: &[Sample<T>], ticks: &std::ops::Range<u64>) -> bool {
+    let first = samples.partition_point(|s| s.tick < ticks.start);
+    samples.get(first).is_some_and(|s| s.tick < ticks.end)
+}
+
+/// An answer as the class reads it; a quaternion both as (w, x, y, z) and as the note writes it.
+fn answer_text(question: &Question) -> String {
+    match question.answer {
+        Value::Quat(q) => format!("(w, x, y, z) = {} = {}", quat_with(q, short), question.answer.short()),
+        answer => answer.short(),
+    }
+}
+
+/// The narration of a step: its title, the teacher's text, then what the step changed and the
+/// checks that held.
+#[must_use]
+pub fn markdown(lesson: &Lesson, index: usize) -> String {
+    let step = &lesson.steps[index];
+    let count = lesson.last_step();
+    let mut out = if index == 0 {
+        format!("# {}\n\n", lesson.title)
+    } else {
+        format!("## Step {index} of {count}: {}\n\n", step.title)
+    };
+    // The answers to the questions of the step before.
+    if let Some(previous) = index.checked_sub(1).map(|p| &lesson.steps[p]) {
+        for question in &previous.questions {
+            out.push_str(&format!(
+                "> **Answer:** {}  \n> to the question: *{}*\n\n",
+                answer_text(question),
+                question.text
+            ));
+        }
+    }
+    if !step.narration.is_empty() {
+        out.push_str(&step.narration);
+        out.push_str("\n\n");
+    }
+    // The values this step defined; earlier ones were shown with their steps.
+    let earlier = index.checked_sub(1).map_or(0, |previous| lesson.steps[previous].lets.len());
+    let new_lets = &step.lets[earlier.min(step.lets.len())..];
+    // What this step moved or made; the rest is as the earlier steps left it.
+    let ticks = lesson.ticks_of_step(index);
+    // Tracks are in the order of definition, as are a step's values, and samples in tick order.
+    let frames: Vec<_> =
+        step.frames.iter().zip(&lesson.frames).filter(|(_, t)| touched(&t.samples, &ticks)).map(|(f, _)| f).collect();
+    let vectors: Vec<_> =
+        step.vectors.iter().zip(&lesson.vectors).filter(|(_, t)| touched(&t.samples, &ticks)).map(|(v, _)| v).collect();
+    if !frames.is_empty() || !vectors.is_empty() || !new_lets.is_empty() {
+        out.push_str("**What this step changed**\n\n");
+        for frame in frames {
+            out.push_str(&format!("- frame `{}`: (w, x, y, z) = {}\n", frame.name, quat_with(frame.value, short)));
+        }
+        for vector in vectors {
+            let frame = lesson.frame_of_vector(&vector.name).map_or_else(String::new, |f| format!(" in {f}"));
+            out.push_str(&format!(
+                "- vector `{}`: (x, y, z){frame} = {}\n",
+                vector.name,
+                vec3_with(vector.value, short)
+            ));
+        }
+        for named in new_lets {
+            out.push_str(&format!("- `{}` = {}\n", named.name, named.value.short()));
+        }
+    }
+    let last = index + 1 == lesson.steps.len() && !lesson.cut;
+    for question in &step.questions {
+        out.push_str(&format!("\n> **Question:** {}\n", question.text));
+        if last {
+            out.push_str(&format!(">\n> **Answer:** {}\n", answer_text(question)));
+        } else {
+            out.push_str(">\n> *Think before you go on: the next step shows the answer.*\n");
+        }
+    }
+    if !step.checks.is_empty() {
+        out.push_str("\n**Checked**\n\n");
+        for check in &step.checks {
+            out.push_str(&format!("- ✔ `{}`\n", check.text));
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::source::Source;
+
+    const LESSON: &str = "frame b\nstep \"one\"\nask \"Where?\" answer (1, 0, 0)\nstep \"two\"\n";
+
+    #[test]
+    fn a_question_is_answered_at_the_next_step() {
+        let lesson = crate::compile(&Source::new("q.lesson", LESSON)).unwrap();
+        assert!(markdown(&lesson, 1).contains("**Question:** Where?"));
+        assert!(markdown(&lesson, 1).contains("the next step shows the answer"));
+        assert!(markdown(&lesson, 2).contains("> **Answer:** (1, 0, 0)"));
+    }
+
+    #[test]
+    fn a_lesson_cut_short_does_not_give_the_answer_away() {
+        let lesson = crate::compile(&Source::new("q.lesson", LESSON)).unwrap().until_step(1);
+        let text = markdown(&lesson, 1);
+        assert!(text.contains("the next step shows the answer") && !text.contains("Answer:"), "{text}");
+    }
+}

@@ -1,0 +1,484 @@
+//! An evaluated [`Lesson`] → a Rerun recording.
+//!
+//! A thin, mechanical mapping: every number comes from the lesson; this module only chooses
+//! entity paths, colours and labels, and converts `f64` to the `f32` Rerun stores.
+//!
+//! Layout (see the README):
+//!
+//! | entity | what |
+//! |---|---|
+//! | `/world` | `ViewCoordinates` right-handed, Z up (static) |
+//! | `/world/axes` | the world's X, Y, Z: red, green, blue arrows, labelled (static) |
+//! | `/world/frames/NAME` | `Transform3D` (the frame's quaternion) and `TransformAxes3D` |
+//! | `/world/frames/NAME/axes` | the frame's own axes as arrows `x`, `y`, `z`, turned by its transform |
+//! | `/world/frames/NAME/name` | a dot at the frame's origin, labelled with its name |
+//! | `/world/vectors/NAME` | `Arrows3D`, labelled with the name |
+//! | `/world/paths/NAME/K` | `LineStrips3D`: the curves traced by NAME's K-th motion |
+//! | `/narration` | a markdown `TextDocument` per step |
+//! | `/values/NAME/{w,x,y,z}` | `Scalars`: a frame's components over time |
+//! | `/plots/…` | `Scalars`: what `plot` and `drift` follow (speeds, norms, errors) |
+//! | `/world/frames/F/vectors/NAME` | `Arrows3D`: a vector given in frame F's coordinates |
+//!
+//! Every temporal row has the `step` and `frame` (animation frame) sequence timelines and the
+//! `time` duration timeline (seconds at a class's pace, see [`crate::output::timing`]). Nothing depends
+//! on the wall clock, so the same lesson gives the same recording.
+//!
+//! All data goes out as whole chunks (`send_columns` and `send_chunk`), never through the row
+//! batcher, so chunk boundaries and order do not depend on timing.
+
+use std::io::Write as _;
+use std::path::Path;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+use glam::{DQuat, DVec3};
+use rerun::external::re_build_info::CrateVersion;
+use rerun::external::re_log_encoding::{Encoder, EncodingOptions};
+use rerun::log::{Chunk, RowId};
+use rerun::{
+    Arrows3D, AsComponents, Color, EntityPath, LineStrips3D, Points3D, RecordingStream, RecordingStreamBuilder,
+    Scalars, SerializedComponentColumn, SeriesLines, TextDocument, TimeColumn, TimePoint, Timeline, Transform3D,
+    TransformAxes3D, ViewCoordinates,
+};
+
+pub mod blueprint;
+pub mod style;
+
+pub use blueprint::Opening;
+
+use self::style::{BODY_AXIS_COLORS, COMPONENT_COLORS, COMPONENTS, FRAME_NAME_COLOR, PLOT_COLORS, WORLD_AXES};
+use crate::model::{FrameTrack, Lesson, PlotTrack, Sample, Tracer, VectorTrack};
+use crate::output::timing::Pace;
+
+/// The application id of every recording.
+pub const APPLICATION_ID: &str = "quatlesson";
+
+/// The sequence timeline counting steps.
+pub const STEP_TIMELINE: &str = "step";
+/// The sequence timeline counting animation frames.
+pub const FRAME_TIMELINE: &str = "frame";
+/// The duration timeline, in seconds, that paces the lesson for a class pressing play.
+pub const TIME_TIMELINE: &str = "time";
+
+/// Rows per chunk for long animations.
+const ROWS_PER_CHUNK: usize = 1 << 16;
+
+/// Why a recording could not be written.
+#[derive(Debug, thiserror::Error)]
+pub enum RecordError {
+    /// The Rerun SDK refused the data.
+    #[error("the Rerun SDK failed: {0}")]
+    Sdk(#[from] rerun::RecordingStreamError),
+    /// Building a chunk failed.
+    #[error("building a chunk failed: {0}")]
+    Chunk(#[from] rerun::log::ChunkError),
+    /// Serialising a component failed.
+    #[error("serialising a component failed: {0}")]
+    Serialization(#[from] rerun::SerializationError),
+    /// Encoding the `.rrd` failed.
+    #[error("encoding the recording failed: {0}")]
+    Encode(rerun::external::re_log_encoding::EncodeError),
+    /// Ctrl-C: nothing was written.
+    #[error("interrupted; nothing was written")]
+    Cancelled,
+    /// The file system said no.
+    #[error("{action} {path}")]
+    Io {
+        /// What was being done.
+        action: &'static str,
+        /// To which path.
+        path: String,
+        /// Why it failed.
+        #[source]
+        source: std::io::Error,
+    },
+}
+
+/// The recording id of a lesson: its file's stem and a hash of its text, so the same lesson
+/// always gives the same id, and an edited one a new id (the viewer then shows the two apart
+/// rather than merging them).
+#[must_use]
+pub fn recording_id(lesson: &Lesson, text: &str) -> String {
+    let stem = Path::new(&lesson.file).file_stem().map_or_else(|| "lesson".into(), |s| s.to_string_lossy());
+    format!("{stem}-{:016x}", fnv1a(text.as_bytes()))
+}
+
+/// FNV-1a, 64 bits: stable across Rust versions and platforms, unlike `DefaultHasher`.
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |hash, &b| (hash ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3))
+}
+
+/// How a recording is made.
+#[derive(Debug, Clone, Copy)]
+pub struct RecordOptions<'a> {
+    /// Where the viewer opens it.
+    pub opening: Opening,
+    /// How fast it plays.
+    pub pace: Pace,
+    /// Once set (by Ctrl-C), the recording is abandoned and nothing is written.
+    pub cancel: &'a AtomicBool,
+}
+
+/// Writes `lesson` to an `.rrd` file at `path`, atomically: the recording is encoded into a
+/// temporary file beside `path`, footer included, and renamed over `path` only once complete.
+/// On any error the temporary file is removed and whatever was at `path` is left untouched.
+///
+/// # Errors
+///
+/// [`RecordError`] if the data cannot be encoded or the file cannot be written.
+pub fn write_rrd(
+    lesson: &Lesson,
+    recording_id: &str,
+    options: RecordOptions<'_>,
+    path: &Path,
+) -> Result<(), RecordError> {
+    let (rec, storage) = RecordingStreamBuilder::new(APPLICATION_ID).recording_id(recording_id).memory()?;
+    blueprint::send(&rec, lesson, &format!("{recording_id}-layout"), options.opening)?;
+    send_lesson(lesson, &rec, options.pace)?;
+    let messages = storage.take();
+    drop(rec);
+    encode_to_file(&messages, path, options.cancel)
+}
+
+/// Encodes messages into an `.rrd` at `path`, atomically (see [`write_rrd`]). If `cancel` is set
+/// before the file is complete, the temporary file is removed and nothing is written.
+///
+/// # Errors
+///
+/// [`RecordError`] if the messages cannot be encoded or the file cannot be written, or
+/// [`RecordError::Cancelled`].
+pub fn encode_to_file(messages: &[rerun::log::LogMsg], path: &Path, cancel: &AtomicBool) -> Result<(), RecordError> {
+    let path_text = path.display().to_string();
+    let io = |action: &'static str| {
+        let path = path_text.clone();
+        move |source| RecordError::Io { action, path, source }
+    };
+    let temp = crate::output::atomic::temp_beside(path).map_err(io("cannot create a file in the folder of"))?;
+    let mut writer = std::io::BufWriter::new(temp.as_file());
+    // A write that fails (a full disk) is the file system's error, about this path.
+    let encoding = |error: rerun::external::re_log_encoding::EncodeError| match error {
+        rerun::external::re_log_encoding::EncodeError::Write(source) => io("cannot write")(source),
+        other => RecordError::Encode(other),
+    };
+    let mut encoder =
+        Encoder::new_eager(CrateVersion::LOCAL, EncodingOptions::PROTOBUF_COMPRESSED, &mut writer).map_err(encoding)?;
+    for message in messages {
+        if cancel.load(Ordering::Relaxed) {
+            return Err(RecordError::Cancelled);
+        }
+        encoder.append(message).map_err(encoding)?;
+    }
+    encoder.finish().map_err(encoding)?;
+    drop(encoder);
+    writer.flush().map_err(io("cannot write"))?;
+    drop(writer);
+    if cancel.load(Ordering::Relaxed) {
+        return Err(RecordError::Cancelled);
+    }
+    crate::output::atomic::commit(temp, path).map_err(io("cannot write"))?;
+    Ok(())
+}
+
+/// Sends everything of `lesson` to `rec`: the static scene, then each frame, vector, path,
+/// plot and narration as whole chunks, at the times `pace` gives them.
+///
+/// # Errors
+///
+/// [`RecordError`] if the SDK refuses the data.
+pub fn send_lesson(lesson: &Lesson, rec: &RecordingStream, pace: Pace) -> Result<(), RecordError> {
+    let seconds = pace.seconds(lesson);
+    let stamp = |tick: u64| Stamp {
+        step: lesson.step_of_tick(tick) as i64,
+        frame: tick as i64,
+        seconds: seconds[tick as usize],
+    };
+    send_scene(lesson, &[rec])?;
+    Writer { lesson, recs: &[rec], stamp: &stamp, window: 0..lesson.ticks, hold: false }.send()
+}
+
+/// The static part of the scene: the recording's name, the view coordinates, the world axes.
+///
+/// # Errors
+///
+/// [`RecordError`] if the SDK refuses the data.
+pub fn send_scene(lesson: &Lesson, recs: &[&RecordingStream]) -> Result<(), RecordError> {
+    let info = rerun::RecordingInfo::update_fields().with_name(lesson.title.as_str());
+    let axes = Arrows3D::from_vectors([[1.5, 0.0, 0.0], [0.0, 1.5, 0.0], [0.0, 0.0, 1.5]])
+        .with_colors(WORLD_AXES.map(|(rgb, _)| Color::from_rgb(rgb[0], rgb[1], rgb[2])))
+        .with_labels(WORLD_AXES.map(|(_, label)| format!("world {label}")))
+        .with_radii([0.008]);
+    let rows: [(EntityPath, &dyn AsComponents); 3] = [
+        (EntityPath::properties(), &info),
+        ("world".into(), &ViewCoordinates::RIGHT_HAND_Z_UP()),
+        ("world/axes".into(), &axes),
+    ];
+    for (path, archetype) in rows {
+        let chunk = Chunk::builder(path).with_archetype(RowId::new(), TimePoint::default(), archetype).build()?;
+        send_chunk(recs, chunk);
+    }
+    Ok(())
+}
+
+pub(crate) fn send_chunk(recs: &[&RecordingStream], chunk: Chunk) {
+    if let Some((last, others)) = recs.split_last() {
+        for rec in others {
+            rec.send_chunk(chunk.clone());
+        }
+        last.send_chunk(chunk);
+    }
+}
+
+/// Where a tick of the lesson is shown on the timelines.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stamp {
+    /// The `step` timeline.
+    pub step: i64,
+    /// The `frame` timeline.
+    pub frame: i64,
+    /// The `time` timeline, in seconds.
+    pub seconds: f64,
+}
+
+/// Sends the part of a lesson that falls in a window of ticks, at the times `stamp` gives them.
+///
+/// A recording sends the whole lesson at once; a live session sends one tick at a time, as the
+/// presenter reaches it, and at the start of a step re-sends (`hold`) the state the lesson is in
+/// there, so that going back shows the earlier state again.
+pub(crate) struct Writer<'a> {
+    /// The lesson.
+    pub lesson: &'a Lesson,
+    /// Where to send.
+    pub recs: &'a [&'a RecordingStream],
+    /// Where each tick is shown on the timelines.
+    pub stamp: &'a dyn Fn(u64) -> Stamp,
+    /// The ticks to send.
+    pub window: std::ops::Range<u64>,
+    /// Whether to re-send the state held at the window's start.
+    pub hold: bool,
+}
+
+impl Writer<'_> {
+    /// Sends the window.
+    pub(crate) fn send(&self) -> Result<(), RecordError> {
+        for track in &self.lesson.frames {
+            self.frame(track)?;
+        }
+        for track in &self.lesson.vectors {
+            self.vector(track)?;
+        }
+        for path in &self.lesson.paths {
+            self.path(path)?;
+        }
+        for (index, plot) in self.lesson.plots.iter().enumerate() {
+            self.plot(index, plot)?;
+        }
+        self.narration()
+    }
+
+    fn static_row(&self, path: impl Into<EntityPath>, archetype: &dyn AsComponents) -> Result<(), RecordError> {
+        if !self.window.contains(&0) && !self.hold {
+            return Ok(()); // sent with the window that starts the lesson
+        }
+        let chunk = Chunk::builder(path).with_archetype(RowId::new(), TimePoint::default(), archetype).build()?;
+        send_chunk(self.recs, chunk);
+        Ok(())
+    }
+
+    fn timepoint(&self, tick: u64) -> TimePoint {
+        let stamp = (self.stamp)(tick);
+        TimePoint::default()
+            .with(Timeline::new_sequence(STEP_TIMELINE), stamp.step)
+            .with(Timeline::new_sequence(FRAME_TIMELINE), stamp.frame)
+            .with(Timeline::new_duration(TIME_TIMELINE), seconds_to_nanos(stamp.seconds))
+    }
+
+    fn row(&self, path: impl Into<EntityPath>, tick: u64, archetype: &dyn AsComponents) -> Result<(), RecordError> {
+        let chunk = Chunk::builder(path).with_archetype(RowId::new(), self.timepoint(tick), archetype).build()?;
+        send_chunk(self.recs, chunk);
+        Ok(())
+    }
+
+    /// Where a thing that starts at `first` is shown from, in this window: its first tick, or the
+    /// window's start if it existed before and is held; `None` if it is not in the window.
+    fn appears_at(&self, first: u64) -> Option<u64> {
+        if self.window.contains(&first) {
+            Some(first)
+        } else if self.hold && first < self.window.start {
+            Some(self.window.start)
+        } else {
+            None
+        }
+    }
+
+    /// The samples in the window, and the one held at its start.
+    fn in_window<T: Copy>(&self, samples: &[Sample<T>]) -> Vec<(u64, T)> {
+        let mut out: Vec<(u64, T)> = Vec::new();
+        let before = samples.partition_point(|s| s.tick < self.window.start);
+        if self.hold && before > 0 && samples.get(before).is_none_or(|s| s.tick != self.window.start) {
+            out.push((self.window.start, samples[before - 1].value));
+        }
+        out.extend(samples[before..].iter().take_while(|s| s.tick < self.window.end).map(|s| (s.tick, s.value)));
+        out
+    }
+
+    /// Sends one column per component, one row per tick, in chunks of [`ROWS_PER_CHUNK`].
+    fn columns<T>(
+        &self,
+        path: &str,
+        ticks: &[u64],
+        values: &[T],
+        to_columns: impl Fn(&[T]) -> Result<Vec<SerializedComponentColumn>, RecordError>,
+    ) -> Result<(), RecordError> {
+        for (ticks, values) in ticks.chunks(ROWS_PER_CHUNK).zip(values.chunks(ROWS_PER_CHUNK)) {
+            let stamps: Vec<Stamp> = ticks.iter().map(|&t| (self.stamp)(t)).collect();
+            let steps = TimeColumn::new_sequence(STEP_TIMELINE, stamps.iter().map(|s| s.step));
+            let frames = TimeColumn::new_sequence(FRAME_TIMELINE, stamps.iter().map(|s| s.frame));
+            let time = TimeColumn::new_duration_secs(TIME_TIMELINE, stamps.iter().map(|s| s.seconds));
+            let chunk = Chunk::from_auto_row_ids(
+                rerun::log::ChunkId::new(),
+                path.into(),
+                [steps, frames, time].into_iter().map(|c| (*c.timeline().name(), c)).collect(),
+                to_columns(values)?.into_iter().map(|c| (c.descriptor, c.list_array)).collect(),
+            )?;
+            send_chunk(self.recs, chunk);
+        }
+        Ok(())
+    }
+
+    fn frame(&self, track: &FrameTrack) -> Result<(), RecordError> {
+        let name = &track.name;
+        let path = style::frame(name);
+        let position = to_f32(track.position);
+        if let Some(tick) = self.appears_at(track.samples[0].tick) {
+            self.row(path.as_str(), tick, &TransformAxes3D::new(1.0))?;
+            // The frame's own axes, drawn bolder than `TransformAxes3D` draws them and labelled:
+            // a child entity, so the frame's transform turns them.
+            let axes = Arrows3D::from_vectors([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
+                .with_labels(["x", "y", "z"])
+                .with_colors(BODY_AXIS_COLORS.map(rgb))
+                .with_radii([0.03]);
+            self.row(format!("{path}/axes"), tick, &axes)?;
+            let label = Points3D::new([[0.0, 0.0, 0.0]])
+                .with_labels([name.as_str()])
+                .with_radii([0.05])
+                .with_colors([rgb(FRAME_NAME_COLOR)]);
+            self.row(format!("{path}/name"), tick, &label)?;
+        }
+        let (ticks, quats): (Vec<u64>, Vec<DQuat>) = self.in_window(&track.samples).into_iter().unzip();
+        self.columns(&path, &ticks, &quats, |quats| {
+            // The viewer reads a transform's components together, so every row repeats the
+            // translation (constant, it compresses to nothing). A quaternion off the unit
+            // sphere (plain LERP) is drawn as the rotation it stands for.
+            let quats = quats
+                .iter()
+                .map(|q| rerun::Quaternion::from_xyzw(crate::math::normalized_or_identity(*q).as_quat().to_array()));
+            let translations = std::iter::repeat_n(position, quats.len());
+            let transforms =
+                Transform3D::update_fields().with_many_quaternion(quats).with_many_translation(translations);
+            Ok(transforms.columns_of_unit_batches()?.collect())
+        })?;
+
+        // The plots also get a point at each step's start, so a frame that stands still for a
+        // while shows as a flat line rather than nothing.
+        let (ticks, quats): (Vec<u64>, Vec<DQuat>) =
+            self.in_window(&with_step_starts(self.lesson, &track.samples)).into_iter().unzip();
+        for (index, component) in COMPONENTS.into_iter().enumerate() {
+            let series = style::component(name, component);
+            let color = rgb(COMPONENT_COLORS[index]);
+            let style = SeriesLines::new().with_names([format!("{name} {component}")]).with_colors([color]);
+            self.static_row(series.as_str(), &style)?;
+            self.columns(&series, &ticks, &quats, |quats| {
+                let scalars = quats.iter().map(|q| [q.w, q.x, q.y, q.z][index]);
+                Ok(Scalars::new(scalars).columns_of_unit_batches()?.collect())
+            })?;
+        }
+        Ok(())
+    }
+
+    fn vector(&self, track: &VectorTrack) -> Result<(), RecordError> {
+        // A vector given in a frame's coordinates is the frame's child: its transform carries it.
+        let path = style::vector(track);
+        let samples = self.in_window(&track.samples);
+        let Some((first_tick, first_value)) = samples.first().copied() else { return Ok(()) };
+        let rest = if self.appears_at(track.samples[0].tick).is_some() {
+            let style = Arrows3D::from_vectors([to_f32(first_value)])
+                .with_origins([to_f32(track.origin)])
+                .with_colors([rgb(style::rgb(track.color))])
+                .with_labels([track.name.as_str()])
+                .with_radii([0.02]);
+            self.row(path.as_str(), first_tick, &style)?;
+            &samples[1..]
+        } else {
+            &samples[..]
+        };
+        let (ticks, values): (Vec<u64>, Vec<DVec3>) = rest.iter().copied().unzip();
+        self.columns(&path, &ticks, &values, |values| {
+            Ok(Arrows3D::update_fields()
+                .with_vectors(values.iter().copied().map(to_f32))
+                .columns_of_unit_batches()?
+                .collect())
+        })
+    }
+
+    fn path(&self, path: &crate::model::Path) -> Result<(), RecordError> {
+        let Some(tick) = self.appears_at(path.tick) else { return Ok(()) };
+        let colors = path.strips.iter().map(|strip| match strip.tracer {
+            Tracer::Axis(axis) => rgb(BODY_AXIS_COLORS[axis]),
+            Tracer::Vector(color) => rgb(style::rgb(color)),
+        });
+        let strips = path.strips.iter().map(|strip| strip.points.iter().copied().map(to_f32).collect::<Vec<_>>());
+        let lines = LineStrips3D::new(strips).with_colors(colors).with_radii([0.006]);
+        self.row(style::path(&path.owner, path.number), tick, &lines)
+    }
+
+    fn plot(&self, index: usize, plot: &PlotTrack) -> Result<(), RecordError> {
+        let style = style::plot(&plot.plot);
+        let path = style.path;
+        let color = rgb(PLOT_COLORS[index % PLOT_COLORS.len()]);
+        self.static_row(path.as_str(), &SeriesLines::new().with_names([style.label.as_str()]).with_colors([color]))?;
+        let in_window = plot.samples.iter().filter(|s| self.window.contains(&s.tick));
+        let (ticks, values): (Vec<u64>, Vec<f64>) = in_window.map(|s| (s.tick, s.value)).unzip();
+        self.columns(&path, &ticks, &values, |values| {
+            Ok(Scalars::new(values.iter().copied()).columns_of_unit_batches()?.collect())
+        })
+    }
+
+    fn narration(&self) -> Result<(), RecordError> {
+        for step in self.lesson.steps.iter().filter(|s| self.window.contains(&s.first_tick)) {
+            let document = TextDocument::from_markdown(crate::output::narration::markdown(self.lesson, step.index));
+            self.row("narration", step.first_tick, &document)?;
+        }
+        Ok(())
+    }
+}
+
+/// A frame's samples, and its value held at the start of every later step and at the end.
+fn with_step_starts(lesson: &Lesson, samples: &[Sample<DQuat>]) -> Vec<Sample<DQuat>> {
+    let mut points: Vec<Sample<DQuat>> = samples.to_vec();
+    let first = samples[0].tick;
+    let end = lesson.ticks - 1;
+    let holds = lesson.steps.iter().map(|step| step.first_tick).chain([end]).filter(|&tick| tick > first);
+    for tick in holds {
+        let held = samples.partition_point(|s| s.tick <= tick);
+        if samples[held - 1].tick != tick && points.iter().all(|p| p.tick != tick) {
+            points.push(Sample { tick, value: samples[held - 1].value });
+        }
+    }
+    points.sort_by_key(|p| p.tick);
+    points
+}
+
+/// Seconds → the whole nanoseconds Rerun stores a duration as.
+#[expect(clippy::cast_possible_truncation, reason = "a lesson lasts far less than 292 years")]
+pub(crate) fn seconds_to_nanos(seconds: f64) -> i64 {
+    (seconds * 1e9).round() as i64
+}
+
+fn rgb([r, g, b]: [u8; 3]) -> Color {
+    Color::from_rgb(r, g, b)
+}
+
+/// `f64` → the `f32` Rerun stores.
+#[expect(clippy::cast_possible_truncation, reason = "Rerun stores positions as f32")]
+fn to_f32(v: DVec3) -> [f32; 3] {
+    [v.x as f32, v.y as f32, v.z as f32]
+}

@@ -1,0 +1,119 @@
+//! How a lesson looks in the viewer: the entity path of everything drawn, the colours, the
+//! labels and the titles of the plots. The only place that decides them.
+
+use crate::model::{Color, DriftSeries, Plot, VectorTrack};
+
+/// The world axes' colours and labels.
+pub const WORLD_AXES: [([u8; 3], &str); 3] = [([220, 50, 47], "X"), ([40, 170, 60], "Y"), ([38, 110, 230], "Z")];
+/// The colours of a frame's own axes and of the paths their tips trace.
+pub const BODY_AXIS_COLORS: [[u8; 3]; 3] = [[255, 120, 110], [120, 220, 120], [110, 170, 255]];
+/// The colour of the dot and label at a frame's origin.
+pub const FRAME_NAME_COLOR: [u8; 3] = [235, 235, 235];
+/// The colours of plotted quantities, in the order they are defined.
+pub const PLOT_COLORS: [[u8; 3]; 6] =
+    [[255, 150, 0], [0, 190, 200], [190, 90, 230], [120, 220, 120], [230, 60, 160], [200, 180, 0]];
+/// The colours of a frame's plotted components w, x, y, z.
+pub const COMPONENT_COLORS: [[u8; 3]; 4] = [[160, 160, 160], [220, 50, 47], [40, 170, 60], [38, 110, 230]];
+/// The components of a quaternion, in the order they are plotted.
+pub const COMPONENTS: [&str; 4] = ["w", "x", "y", "z"];
+
+/// How a named colour looks.
+#[must_use]
+pub fn rgb(color: Color) -> [u8; 3] {
+    match color {
+        Color::Orange => [255, 150, 0],
+        Color::Purple => [190, 90, 230],
+        Color::Cyan => [0, 190, 200],
+        Color::Magenta => [230, 60, 160],
+        Color::Gold => [220, 190, 0],
+        Color::Brown => [160, 110, 70],
+        Color::Green => [90, 200, 90],
+        Color::Red => [230, 70, 60],
+        Color::Blue => [70, 130, 240],
+        Color::Pink => [255, 150, 200],
+        Color::White => [240, 240, 240],
+        Color::Gray => [150, 150, 150],
+    }
+}
+
+/// Where a frame's transform is.
+#[must_use]
+pub fn frame(name: &str) -> String {
+    format!("world/frames/{name}")
+}
+
+/// Where a vector's arrow is: under its frame, whose transform carries it, or in the world.
+#[must_use]
+pub fn vector(track: &VectorTrack) -> String {
+    match &track.frame {
+        Some(frame) => format!("world/frames/{frame}/vectors/{}", track.name),
+        None => format!("world/vectors/{}", track.name),
+    }
+}
+
+/// Where the curves of `owner`'s `number`-th motion are.
+#[must_use]
+pub fn path(owner: &str, number: usize) -> String {
+    format!("world/paths/{owner}/{number}")
+}
+
+/// Where a frame's quaternion component is plotted.
+#[must_use]
+pub fn component(frame: &str, component: &str) -> String {
+    format!("values/{frame}/{component}")
+}
+
+/// The entity roots a live session clears when it shows a step.
+pub const SCENE_ROOTS: [&str; 5] = ["world/frames", "world/vectors", "world/paths", "values", "plots"];
+
+/// Where a plot is, its group (one view for each) and the group's title, and its legend.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct PlotStyle {
+    /// The entity path.
+    pub path: String,
+    /// The group it is shown in: the path of its view's origin below `/plots`.
+    pub group: String,
+    /// The title of its group's view.
+    pub title: String,
+    /// Its name in the legend.
+    pub label: String,
+}
+
+/// How a plot is shown.
+#[must_use]
+pub fn plot(plot: &Plot) -> PlotStyle {
+    match plot {
+        Plot::Speed { frame } => PlotStyle {
+            path: format!("plots/speed/{frame}"),
+            group: "speed".into(),
+            title: "Degrees turned per frame".into(),
+            label: format!("{frame}: degrees turned per frame"),
+        },
+        Plot::Norm { frame } => PlotStyle {
+            path: format!("plots/norm/{frame}"),
+            group: "norm".into(),
+            title: "Quaternion norm |q|".into(),
+            label: format!("{frame}: norm |q|"),
+        },
+        Plot::Drift { frame, series } => {
+            let index = DriftSeries::ALL.iter().position(|s| s == series).unwrap_or(0);
+            let (group, title) = if series.is_rotation_error() {
+                (format!("drift/{frame}/errors"), format!("Drift of {frame}: how far from a rotation"))
+            } else {
+                (format!("drift/{frame}/reference"), format!("Drift of {frame}: distance from the f64 result"))
+            };
+            PlotStyle { path: format!("plots/{group}/{index}"), group, title, label: drift_label(*series).into() }
+        }
+    }
+}
+
+fn drift_label(series: DriftSeries) -> &'static str {
+    match series {
+        DriftSeries::MatrixOrthogonality => "f32 matrix: orthogonality error max|M^T M − I|",
+        DriftSeries::QuatNorm => "f32 quaternion: norm error ||q| − 1|",
+        DriftSeries::MatrixOrthogonalityFixed => "f32 matrix, re-orthonormalised each step",
+        DriftSeries::QuatNormFixed => "f32 quaternion, renormalised each step",
+        DriftSeries::MatrixFromReference => "f32 matrix: max|M − R| from the f64 matrix R",
+        DriftSeries::QuatAngleFromReference => "f32 quaternion: degrees from the f64 reference",
+    }
+}

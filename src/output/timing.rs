@@ -1,0 +1,116 @@
+//! When each tick happens, in seconds: the pace a class sees when it presses play.
+//!
+//! Every motion (a rotation, a SLERP, one turn of an Euler sequence) takes the same time,
+//! [`Pace::seconds_per_rotation`], however many animation frames it has; a very long one takes
+//! longer in proportion. A step's narration shows for a moment before its first motion starts,
+//! and the next step waits until the narration could have been read.
+
+use crate::model::Lesson;
+
+/// How fast a lesson plays.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pace {
+    /// How long one motion takes.
+    pub seconds_per_rotation: f64,
+}
+
+impl Default for Pace {
+    fn default() -> Self {
+        Self { seconds_per_rotation: DEFAULT_SECONDS_PER_ROTATION }
+    }
+}
+
+/// The default time of one motion.
+pub const DEFAULT_SECONDS_PER_ROTATION: f64 = 1.5;
+
+/// Motions of more animation frames than this take proportionally longer.
+const FRAMES_AT_BASE_PACE: f64 = 60.0;
+/// The pause between a step's narration appearing and its first motion, and after its last.
+const PAUSE: f64 = 1.0;
+/// How fast a class reads narration.
+const WORDS_PER_SECOND: f64 = 3.3;
+/// The least and most time a step is held for reading.
+const READING: (f64, f64) = (3.0, 30.0);
+
+impl Pace {
+    /// How long a motion of `frames` animation frames takes.
+    #[must_use]
+    pub fn motion_seconds(&self, frames: u64) -> f64 {
+        self.seconds_per_rotation * (frames as f64 / FRAMES_AT_BASE_PACE).max(1.0)
+    }
+
+    /// How long a step's narration needs on screen.
+    #[must_use]
+    pub fn reading_seconds(&self, narration: &str) -> f64 {
+        (narration.split_whitespace().count() as f64 / WORDS_PER_SECOND).clamp(READING.0, READING.1)
+    }
+
+    /// The time of every tick of `lesson`, in seconds from its start.
+    #[must_use]
+    pub fn seconds(&self, lesson: &Lesson) -> Vec<f64> {
+        let mut seconds = vec![0.0; lesson.ticks as usize];
+        let mut now = 0.0;
+        for (index, step) in lesson.steps.iter().enumerate() {
+            let ticks = lesson.ticks_of_step(index);
+            let start = now;
+            seconds[step.first_tick as usize] = start;
+            let mut moved = false;
+            for &(first, last) in lesson.motions.iter().filter(|(first, _)| ticks.contains(first)) {
+                if !moved {
+                    now += PAUSE;
+                    moved = true;
+                }
+                let frames = last - first + 1;
+                let per_frame = self.motion_seconds(frames) / frames as f64;
+                for (k, tick) in (first..=last).enumerate() {
+                    seconds[tick as usize] = now + per_frame * (k + 1) as f64;
+                }
+                now += self.motion_seconds(frames);
+            }
+            if moved {
+                now += PAUSE;
+            }
+            now = now.max(start + self.reading_seconds(&step.narration));
+        }
+        seconds
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::source::Source;
+
+    fn lesson(text: &str) -> Lesson {
+        crate::compile(&Source::new("t.lesson", text)).unwrap()
+    }
+
+    #[test]
+    fn each_motion_takes_the_same_time_and_steps_wait_to_be_read() {
+        let lesson = lesson("frame b\nstep \"one\"\nrotate b global x 90deg\nrotate b global y 30deg\nstep \"two\"\n");
+        let pace = Pace { seconds_per_rotation: 2.0 };
+        let seconds = pace.seconds(&lesson);
+        assert_eq!(seconds.len() as u64, lesson.ticks);
+        assert!(seconds.windows(2).all(|w| w[0] <= w[1]), "time only moves on: {seconds:?}");
+        // Step 1 starts after step 0 was held for reading.
+        let step1 = lesson.steps[1].first_tick as usize;
+        assert_eq!(seconds[step1], READING.0);
+        // 90° in 30 frames and 30° in 10 frames both take 2 s.
+        let (first, last) = lesson.motions[0];
+        assert_eq!((first, last), (lesson.steps[1].first_tick + 1, lesson.steps[1].first_tick + 30));
+        let started = seconds[step1] + PAUSE;
+        assert!((seconds[last as usize] - (started + 2.0)).abs() < 1e-12);
+        let (_, last2) = lesson.motions[1];
+        assert!((seconds[last2 as usize] - (started + 4.0)).abs() < 1e-12);
+        // Step 2 waits for the pause after the motions, at least.
+        assert!(seconds[lesson.steps[2].first_tick as usize] >= started + 4.0 + PAUSE);
+    }
+
+    #[test]
+    fn long_narration_is_held_longer_up_to_a_limit() {
+        let pace = Pace::default();
+        assert_eq!(pace.reading_seconds("a few words"), READING.0);
+        assert!(pace.reading_seconds(&"word ".repeat(50)) > READING.0);
+        assert_eq!(pace.reading_seconds(&"word ".repeat(5000)), READING.1);
+    }
+}

@@ -1,0 +1,281 @@
+//! The state at the end of each step, as text (for people and snapshots) and as JSON (for
+//! programs).
+//!
+//! The text is stable run to run: fixed precision, `-0` written `0`, names in the order the
+//! lesson defines them. It leaves out the file's path, so a snapshot does not depend on the
+//! folder it is checked from. [`read`] reads the text back, for comparing snapshots.
+
+use glam::{DQuat, DVec3};
+use serde::Serialize;
+use serde::ser::SerializeMap as _;
+
+use crate::format::{fixed, quat_with, vec3_with};
+use crate::model::{Lesson, Named};
+use crate::value::Value;
+
+/// The label of a quaternion in the text: components scalar first.
+pub const QUAT_LABEL: &str = "(w, x, y, z)";
+/// The label of a vector in the text.
+pub const VEC_LABEL: &str = "(x, y, z)";
+
+/// A lesson's values, as the text holds them.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Values {
+    /// The lesson's title.
+    pub title: String,
+    /// Each step's values.
+    pub steps: Vec<StepValues>,
+}
+
+/// One step's values.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct StepValues {
+    /// The step's number, as written.
+    pub number: String,
+    /// Its title.
+    pub title: String,
+    /// Its lines: what (`frame body (w, x, y, z)`) and the value written.
+    pub lines: Vec<(String, String)>,
+}
+
+/// One value of [`Values`], placed in its step.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Entry {
+    /// The step's header as written, `step 2: Rotate`, or `header` before the first step.
+    pub step: String,
+    /// The step's number, by which steps are matched; empty for the header.
+    pub step_number: String,
+    /// What it is: `title`, `frame body (w, x, y, z)`, …
+    pub name: String,
+    /// The value, as written.
+    pub value: String,
+}
+
+impl Values {
+    /// A lesson's values.
+    #[must_use]
+    pub fn of(lesson: &Lesson) -> Self {
+        let steps = lesson
+            .steps
+            .iter()
+            .map(|step| {
+                let mut lines = Vec::new();
+                for frame in &step.frames {
+                    lines.push((format!("frame {} {QUAT_LABEL}", frame.name), quat_with(frame.value, fixed)));
+                }
+                for vector in &step.vectors {
+                    let frame = lesson.frame_of_vector(&vector.name).map_or_else(String::new, |f| format!(" in {f}"));
+                    lines.push((format!("vector {} {VEC_LABEL}{frame}", vector.name), vec3_with(vector.value, fixed)));
+                }
+                for named in &step.lets {
+                    let label = match named.value.label() {
+                        "" => String::new(),
+                        label => format!(" {label}"),
+                    };
+                    lines.push((format!("let {}{label}", named.name), named.value.fixed()));
+                }
+                StepValues { number: step.index.to_string(), title: step.title.clone(), lines }
+            })
+            .collect();
+        Self { title: lesson.title.clone(), steps }
+    }
+
+    /// The text: one block per step.
+    #[must_use]
+    pub fn text(&self) -> String {
+        let mut out = format!("lesson: {}\n", self.title);
+        for step in &self.steps {
+            out.push_str(&format!("\n{}\n", step_header(step)));
+            for (name, value) in &step.lines {
+                out.push_str(&format!("  {name} = {value}\n"));
+            }
+        }
+        out
+    }
+
+    /// Every value in order, each placed in its step, the titles included.
+    #[must_use]
+    pub fn entries(&self) -> Vec<Entry> {
+        let mut out = vec![Entry {
+            step: "header".into(),
+            step_number: String::new(),
+            name: "lesson".into(),
+            value: self.title.clone(),
+        }];
+        for step in &self.steps {
+            let header = step_header(step);
+            let entry = |name: &str, value: &str| Entry {
+                step: header.clone(),
+                step_number: step.number.clone(),
+                name: name.to_owned(),
+                value: value.to_owned(),
+            };
+            out.push(entry("title", &step.title));
+            out.extend(step.lines.iter().map(|(name, value)| entry(name, value)));
+        }
+        out
+    }
+}
+
+fn step_header(step: &StepValues) -> String {
+    format!("step {}: {}", step.number, step.title)
+}
+
+/// The values as text, one block per step.
+#[must_use]
+pub fn text(lesson: &Lesson) -> String {
+    Values::of(lesson).text()
+}
+
+/// Reads a values text back. Steps are matched by number, so a renamed step shows as a changed
+/// title; lines it does not know are kept whole, with an empty value.
+#[must_use]
+pub fn read(text: &str) -> Values {
+    let mut values = Values { title: String::new(), steps: Vec::new() };
+    for line in text.lines().filter(|line| !line.trim().is_empty()) {
+        if let Some(rest) = line.strip_prefix("step ") {
+            let (number, title) = rest.split_once(": ").unwrap_or((rest, ""));
+            values.steps.push(StepValues { number: number.into(), title: title.into(), lines: Vec::new() });
+            continue;
+        }
+        if values.steps.is_empty()
+            && let Some(title) = line.strip_prefix("lesson: ")
+        {
+            values.title = title.to_owned();
+            continue;
+        }
+        let (name, value) =
+            line.trim().split_once(" = ").or_else(|| line.split_once(": ")).unwrap_or((line.trim(), ""));
+        if let Some(step) = values.steps.last_mut() {
+            step.lines.push((name.into(), value.into()));
+        }
+    }
+    values
+}
+
+/// The values as pretty-printed JSON, full `f64` precision, keys in the lesson's order:
+/// `{"lesson": …, "file": …, "steps": [{"step": 0, "title": …, "frames": {"body": {"w": …, …}},
+/// "vectors": {"v": {"x": …, …}}, "values": {…}, "checks": […]}]}`.
+#[must_use]
+pub fn json(lesson: &Lesson) -> String {
+    serde_json::to_string_pretty(&JsonLesson::from(lesson)).expect("the values are plain numbers and strings")
+}
+
+#[derive(Serialize)]
+struct JsonLesson<'a> {
+    lesson: &'a str,
+    file: &'a str,
+    steps: Vec<JsonStep<'a>>,
+}
+
+#[derive(Serialize)]
+struct JsonStep<'a> {
+    step: usize,
+    title: &'a str,
+    frames: InOrder<'a, DQuat>,
+    vectors: InOrder<'a, DVec3>,
+    values: InOrder<'a, Value>,
+    checks: Vec<JsonCheck<'a>>,
+}
+
+#[derive(Serialize)]
+struct JsonCheck<'a> {
+    line: usize,
+    text: &'a str,
+    max_difference: f64,
+}
+
+#[derive(Serialize)]
+struct Wxyz {
+    w: f64,
+    x: f64,
+    y: f64,
+    z: f64,
+}
+
+#[derive(Serialize)]
+struct Xyz {
+    x: f64,
+    y: f64,
+    z: f64,
+}
+
+/// Named values as a JSON object whose keys keep the lesson's order.
+struct InOrder<'a, T>(&'a [Named<T>]);
+
+impl Serialize for InOrder<'_, DQuat> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut map = serializer.serialize_map(Some(self.0.len()))?;
+        for Named { name, value: q } in self.0 {
+            map.serialize_entry(name, &Wxyz { w: q.w, x: q.x, y: q.y, z: q.z })?;
+        }
+        map.end()
+    }
+}
+
+impl Serialize for InOrder<'_, DVec3> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut map = serializer.serialize_map(Some(self.0.len()))?;
+        for Named { name, value: v } in self.0 {
+            map.serialize_entry(name, &Xyz { x: v.x, y: v.y, z: v.z })?;
+        }
+        map.end()
+    }
+}
+
+impl Serialize for InOrder<'_, Value> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut map = serializer.serialize_map(Some(self.0.len()))?;
+        for Named { name, value } in self.0 {
+            match *value {
+                Value::Number(n) => map.serialize_entry(name, &n)?,
+                Value::Angle(a) => map.serialize_entry(name, &serde_json::json!({ "rad": a }))?,
+                Value::Vector(v) => map.serialize_entry(name, &Xyz { x: v.x, y: v.y, z: v.z })?,
+                Value::Quat(q) => map.serialize_entry(name, &Wxyz { w: q.w, x: q.x, y: q.y, z: q.z })?,
+                Value::Angles(a) => map.serialize_entry(name, &serde_json::json!({ "rad": a }))?,
+                Value::Matrix(m) => {
+                    let rows: Vec<[f64; 3]> = (0..3).map(|r| m.row(r).to_array()).collect();
+                    map.serialize_entry(name, &serde_json::json!({ "rows": rows }))?;
+                }
+            }
+        }
+        map.end()
+    }
+}
+
+impl<'a> From<&'a Lesson> for JsonLesson<'a> {
+    fn from(lesson: &'a Lesson) -> Self {
+        let steps = lesson
+            .steps
+            .iter()
+            .map(|step| JsonStep {
+                step: step.index,
+                title: &step.title,
+                frames: InOrder(&step.frames),
+                vectors: InOrder(&step.vectors),
+                values: InOrder(&step.lets),
+                checks: step
+                    .checks
+                    .iter()
+                    .map(|c| JsonCheck { line: c.line, text: &c.text, max_difference: c.max_difference })
+                    .collect(),
+            })
+            .collect();
+        Self { lesson: &lesson.title, file: &lesson.file, steps }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const TEXT: &str = "lesson: L\n\nstep 0: Start\n  frame body (w, x, y, z) = (1, 0, 0, 0)\n\nstep 1: Turn\n  vector v (x, y, z) = (0, 1, 0)\n";
+
+    #[test]
+    fn the_text_reads_back_as_written() {
+        let values = read(TEXT);
+        assert_eq!(values.title, "L");
+        assert_eq!(values.steps[1].lines, [("vector v (x, y, z)".to_owned(), "(0, 1, 0)".to_owned())]);
+        assert_eq!(values.text(), TEXT);
+    }
+}

@@ -1,0 +1,103 @@
+//! `drift NAME about AXIS by ANGLE steps N`: many small rotations composed in single precision.
+
+use glam::DVec3;
+
+use super::{Statement, Syntax};
+use crate::error::{Error, ErrorKind};
+use crate::eval::{Entity, Evaluator};
+use crate::limits::MAX_DRIFT_STEPS;
+use crate::math::{self, drift};
+use crate::model::{DriftSeries, FrameTrack, Plot, Sample};
+use crate::syntax::ast::{Expr, Name};
+use crate::syntax::parser::Parser;
+use crate::source::Span;
+use crate::value::Value;
+
+/// `drift NAME about AXIS by ANGLE steps N [every K]`
+#[derive(Debug, Clone, PartialEq)]
+pub struct Drift {
+    /// The frame that shows the composed rotation.
+    pub name: Name,
+    /// The axis of each small rotation.
+    pub axis: Expr,
+    /// The angle of each small rotation.
+    pub angle: Expr,
+    /// How many rotations are composed.
+    pub steps: Expr,
+    /// How often the errors are sampled; a default if absent.
+    pub every: Option<Expr>,
+}
+
+impl Statement for Drift {
+    const SYNTAX: Syntax = Syntax {
+        keyword: "drift",
+        forms: &["drift NAME about AXIS by ANGLE steps N [every K]"],
+        summary: "composes one small rotation N times in f32, as matrices and quaternions, and plots how far each drifts",
+    };
+
+    fn parse(p: &mut Parser<'_>) -> Result<Self, Error> {
+        let name = p.name("the frame that shows the drift")?;
+        p.keyword(&["about"])?;
+        let axis = p.axis()?;
+        p.keyword(&["by"])?;
+        let angle = p.expr()?;
+        p.keyword(&["steps"])?;
+        let steps = p.expr()?;
+        let every = p.option("every")?;
+        Ok(Self { name, axis, angle, steps, every })
+    }
+
+    /// The frame `name` turns with the `f32` quaternion, one animation frame per sample.
+    fn evaluate(&self, ev: &mut Evaluator<'_>, _: Span) -> Result<(), Error> {
+        let axis = ev.axis_value(&self.axis)?;
+        let angle = ev.angle(&self.angle)?;
+        let steps = ev.number(&self.steps)?;
+        if steps.fract() != 0.0 || !(1.0..=MAX_DRIFT_STEPS as f64).contains(&steps) {
+            return Err(Error::new(self.steps.span, ErrorKind::DriftSteps { max: MAX_DRIFT_STEPS, found: steps }));
+        }
+        let steps = steps as u64;
+        let every = match &self.every {
+            Some(expr) => ev.frame_count(Some(expr), 1.0)?,
+            None => (steps / 100).max(1),
+        };
+        // One animation frame per sample after the first: checked before the work is done.
+        let frames_needed = steps.div_ceil(every);
+        ev.next_ticks(self.name.span, frames_needed)?;
+        let samples =
+            drift::simulate(axis, angle, steps, every).map_err(|e| Error::new(self.axis.span, e.into()))?;
+        debug_assert_eq!(samples.len() as u64, frames_needed + 1);
+        let frame = ev.frames().len();
+        ev.define(&self.name, Entity::Frame(frame))?;
+        let start_tick = ev.tick();
+        let ticks: Vec<u64> = (0..samples.len() as u64).map(|k| start_tick + k).collect();
+        ev.push_computed_frame(FrameTrack {
+            name: self.name.text.clone(),
+            position: DVec3::ZERO,
+            samples: samples
+                .iter()
+                .zip(&ticks)
+                .map(|(s, &tick)| Sample { tick, value: math::normalized_or_identity(s.quat) })
+                .collect(),
+        });
+        for series in DriftSeries::ALL {
+            let values = samples.iter().zip(&ticks).map(|(s, &tick)| Sample { tick, value: series.of(s) }).collect();
+            ev.plot_samples(Plot::Drift { frame: self.name.text.clone(), series }, values);
+        }
+        let last = samples.last().expect("at least the start");
+        let results = [
+            ("matrix_error", Value::Number(last.matrix_orthogonality)),
+            ("quat_norm_error", Value::Number(last.quat_norm)),
+            ("matrix_fixed_error", Value::Number(last.matrix_orthogonality_fixed)),
+            ("quat_fixed_error", Value::Number(last.quat_norm_fixed)),
+            ("matrix_reference_error", Value::Number(last.matrix_from_reference)),
+            ("quat_reference_angle", Value::Angle(last.quat_angle_from_reference_deg.to_radians())),
+            ("reference", Value::Quat(last.reference)),
+        ];
+        let definition = format!("drift {}", self.name.text);
+        for (suffix, value) in results {
+            let name = Name { text: format!("{}_{suffix}", self.name.text), span: self.name.span };
+            ev.define_value(&name, Entity::Let(value), &definition)?;
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,52 @@
+//! `frame NAME [= QUATERNION] [at POINT]`: an orientation state, drawn as the body's axes.
+
+use glam::{DQuat, DVec3};
+
+use super::{Statement, Syntax};
+use crate::error::Error;
+use crate::eval::{Entity, Evaluator};
+use crate::model::{FrameTrack, Sample};
+use crate::syntax::TokenKind;
+use crate::syntax::ast::{Expr, Name};
+use crate::syntax::parser::Parser;
+use crate::source::Span;
+
+/// `frame NAME [= QUATERNION] [at POINT]`
+#[derive(Debug, Clone, PartialEq)]
+pub struct Frame {
+    /// Its name.
+    pub name: Name,
+    /// Its starting orientation; the identity if absent.
+    pub value: Option<Expr>,
+    /// Where it is drawn; the origin if absent.
+    pub at: Option<Expr>,
+}
+
+impl Statement for Frame {
+    const SYNTAX: Syntax = Syntax {
+        keyword: "frame",
+        forms: &["frame NAME [= QUATERNION] [at POINT]"],
+        summary: "an orientation state, drawn as the body's own axes",
+    };
+
+    fn parse(p: &mut Parser<'_>) -> Result<Self, Error> {
+        let name = p.name("the new frame")?;
+        let value = if p.eat_kind(&TokenKind::Equals) { Some(p.expr()?) } else { None };
+        let at = p.option("at")?;
+        Ok(Self { name, value, at })
+    }
+
+    fn evaluate(&self, ev: &mut Evaluator<'_>, _: Span) -> Result<(), Error> {
+        let q = self.value.as_ref().map_or(Ok(DQuat::IDENTITY), |value| ev.unit_quat(value));
+        let position = self.at.as_ref().map_or(Ok(DVec3::ZERO), |at| ev.vector_value(at));
+        // The name is defined even if its value is wrong, so that later lines using it are not
+        // reported too.
+        ev.define(&self.name, Entity::Frame(ev.frames().len()))?;
+        let samples = vec![Sample { tick: ev.tick(), value: *q.as_ref().unwrap_or(&DQuat::IDENTITY) }];
+        let position_value = *position.as_ref().unwrap_or(&DVec3::ZERO);
+        ev.push_frame(FrameTrack { name: self.name.text.clone(), position: position_value, samples });
+        q?;
+        position?;
+        Ok(())
+    }
+}

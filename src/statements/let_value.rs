@@ -1,0 +1,42 @@
+//! `let NAME = VALUE`: a named value, not drawn.
+
+use super::{Statement, Syntax};
+use crate::error::Error;
+use crate::eval::{Entity, Evaluator};
+use crate::syntax::ast::{Expr, Name};
+use crate::syntax::parser::Parser;
+use crate::source::Span;
+use crate::value::Value;
+
+/// `let NAME = VALUE`
+#[derive(Debug, Clone, PartialEq)]
+pub struct Let {
+    /// Its name.
+    pub name: Name,
+    /// Its value.
+    pub value: Expr,
+}
+
+impl Statement for Let {
+    const SYNTAX: Syntax = Syntax {
+        keyword: "let",
+        forms: &["let NAME = VALUE"],
+        summary: "a named value of any kind, for later lines; not drawn",
+    };
+
+    fn parse(p: &mut Parser<'_>) -> Result<Self, Error> {
+        let name = p.name("the value")?;
+        p.equals("its value")?;
+        Ok(Self { name, value: p.expr()? })
+    }
+
+    fn evaluate(&self, ev: &mut Evaluator<'_>, _: Span) -> Result<(), Error> {
+        let result = ev.value(&self.value);
+        // The name is defined even if its value is wrong, so that later lines using it are not
+        // reported too.
+        let value = *result.as_ref().unwrap_or(&Value::Number(0.0));
+        let definition = ev.source().slice(self.value.span).to_owned();
+        ev.define_value(&self.name, Entity::Let(value), &definition)?;
+        result.map(|_| ())
+    }
+}

@@ -1,0 +1,256 @@
+//! The statements of the language, each defined in one place: its module holds its syntax as
+//! help shows it, its parser, and what it does to the lesson. Everything else about statements
+//! (the keywords a line may start with, the words that end an expression, the options
+//! suggested at the end of a line, the forms the grammar fuzzer writes) is derived from those
+//! definitions by the [`statements!`] list below, so a statement left out is a compile error.
+
+use std::sync::LazyLock;
+
+use crate::error::{Error, ErrorKind};
+use crate::eval::Evaluator;
+use crate::limits::MAX_ERRORS;
+use crate::model::Lesson;
+use crate::source::{Source, Span};
+use crate::syntax::form;
+use crate::syntax::parser::Parser;
+use crate::syntax::suggestion::suggest;
+
+/// How a statement is written: what help shows, and what the grammar is derived from.
+#[derive(Debug, Clone, Copy)]
+pub struct Syntax {
+    /// The word it starts with.
+    pub keyword: &'static str,
+    /// Its forms, in the notation of [`crate::syntax::form`].
+    pub forms: &'static [&'static str],
+    /// What it does, in a line.
+    pub summary: &'static str,
+}
+
+/// A statement of the language.
+pub trait Statement: Sized {
+    /// How it is written.
+    const SYNTAX: Syntax;
+
+    /// Reads the rest of its line, after the keyword.
+    ///
+    /// # Errors
+    ///
+    /// If the line is not one of its forms.
+    fn parse(p: &mut Parser<'_>) -> Result<Self, Error>;
+
+    /// Carries it out; `span` is the whole statement's.
+    ///
+    /// # Errors
+    ///
+    /// If a value cannot be computed, a name is wrong, a limit is passed or a check fails.
+    fn evaluate(&self, ev: &mut Evaluator<'_>, span: Span) -> Result<(), Error>;
+}
+
+/// Declares the statements: each `module::Type` implements [`Statement`].
+macro_rules! statements {
+    ($($module:ident :: $kind:ident),* $(,)?) => {
+        $(pub mod $module;)*
+
+        /// What a statement says.
+        #[derive(Debug, Clone, PartialEq)]
+        pub enum StatementKind {
+            $(
+                #[doc = concat!("`", stringify!($module), "`")]
+                $kind($module::$kind),
+            )*
+        }
+
+        /// The syntax of every statement, in the order the docs list them.
+        pub const SYNTAXES: &[Syntax] = &[$(<$module::$kind as Statement>::SYNTAX,)*];
+
+        impl StatementKind {
+            /// Parses the statement that starts with `keyword`, if there is one.
+            fn parse(keyword: &str, p: &mut Parser<'_>) -> Option<Result<Self, Error>> {
+                $(
+                    if keyword == <$module::$kind as Statement>::SYNTAX.keyword {
+                        return Some(<$module::$kind as Statement>::parse(p).map(Self::$kind));
+                    }
+                )*
+                None
+            }
+
+            /// How it is written.
+            #[must_use]
+            pub fn syntax(&self) -> &'static Syntax {
+                match self {
+                    $(Self::$kind(_) => &<$module::$kind as Statement>::SYNTAX,)*
+                }
+            }
+
+            fn evaluate(&self, ev: &mut Evaluator<'_>, span: Span) -> Result<(), Error> {
+                match self {
+                    $(Self::$kind(statement) => statement.evaluate(ev, span),)*
+                }
+            }
+        }
+    };
+}
+
+statements! {
+    lesson::Lesson,
+    say::Say,
+    step::Step,
+    frame::Frame,
+    vector::Vector,
+    let_value::Let,
+    symbol::Symbol,
+    rotate::Rotate,
+    multiply::Multiply,
+    map::Map,
+    euler::Euler,
+    slerp::Slerp,
+    interpolate::Interpolate,
+    plot::Plot,
+    expand::Expand,
+    drift::Drift,
+    ask::Ask,
+    expect::Expect,
+}
+
+/// A whole lesson file, as written.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Script {
+    /// The statements, in order.
+    pub statements: Vec<StatementLine>,
+}
+
+/// One statement, with its place.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StatementLine {
+    /// The whole statement.
+    pub span: Span,
+    /// What it says.
+    pub kind: StatementKind,
+}
+
+/// The words a line may start with.
+#[must_use]
+pub fn keywords() -> Vec<&'static str> {
+    SYNTAXES.iter().map(|s| s.keyword).collect()
+}
+
+/// The words that end an expression, because a statement's form goes on with them: derived
+/// from every form there is.
+pub fn stop_words() -> &'static [&'static str] {
+    static WORDS: LazyLock<Vec<&'static str>> = LazyLock::new(|| {
+        let mut words = Vec::new();
+        for form in SYNTAXES.iter().flat_map(|s| s.forms) {
+            for word in form::words_after_values(&form::read(form)) {
+                if !words.contains(&word) {
+                    words.push(word);
+                }
+            }
+        }
+        words
+    });
+    &WORDS
+}
+
+/// The optional words that may still follow a statement, for suggestions at the end of a line.
+fn options_after(syntax: &Syntax) -> Vec<&'static str> {
+    let mut words = Vec::new();
+    for form in syntax.forms {
+        for word in form::option_words(&form::read(form)) {
+            if !words.contains(&word) {
+                words.push(word);
+            }
+        }
+    }
+    words
+}
+
+/// Parses a lesson's text. Returns the statements that could be read and every error found.
+///
+/// One statement a line. A line that cannot be parsed gets one error and is skipped, and parsing
+/// goes on with the next line, so a teacher sees every mistake of a file at once.
+#[must_use]
+pub fn parse(source: &Source) -> (Script, Vec<Error>) {
+    let (mut p, mut errors) = Parser::new(source, stop_words());
+    let mut statements = Vec::new();
+    let mut grammar_errors = 0;
+    loop {
+        p.skip_newlines();
+        if p.at_end() {
+            break;
+        }
+        match statement(&mut p) {
+            Ok(statement) => statements.push(statement),
+            Err(error) => {
+                // Text the lexer could not read was reported already; a grammar error on its
+                // line would only repeat that.
+                if !p.line_has_invalid_token() {
+                    errors.push(error);
+                    grammar_errors += 1;
+                }
+                if grammar_errors >= MAX_ERRORS {
+                    break;
+                }
+                p.skip_line();
+            }
+        }
+    }
+    errors.sort_by_key(|error| error.span.start);
+    (Script { statements }, errors)
+}
+
+fn statement(p: &mut Parser<'_>) -> Result<StatementLine, Error> {
+    let start = p.peek().span.start;
+    let Some(word) = p.peek_word().map(str::to_owned) else {
+        return Err(p.expected("a statement", &[]));
+    };
+    let keyword_span = p.advance().span;
+    let Some(parsed) = StatementKind::parse(&word, p) else {
+        let statements = keywords();
+        let suggestion = suggest(&word, statements.iter().copied());
+        return Err(Error::new(keyword_span, ErrorKind::UnknownStatement { found: word, suggestion, statements }));
+    };
+    let kind = parsed?;
+    let span = Span::new(start, p.previous_end());
+    if !p.at_end_of_line() {
+        return Err(p.expected("the end of the line", &options_after(kind.syntax())));
+    }
+    Ok(StatementLine { span, kind })
+}
+
+/// Evaluates a parsed lesson.
+///
+/// `parse_failed` says that some lines could not be parsed: the statements that were are still
+/// evaluated, for the errors each has on its own, but no `expect` is tested, since the state is
+/// incomplete (see also [`ErrorKind::may_be_defined_on`]). Likewise, after a statement fails,
+/// no later `expect` is tested; a failed `expect` itself changes nothing.
+///
+/// # Errors
+///
+/// Every error found, in the order of the text.
+pub fn evaluate(source: &Source, script: &Script, parse_failed: bool) -> Result<Lesson, Vec<Error>> {
+    let mut ev = Evaluator::new(source, stop_words(), parse_failed);
+    let mut errors: Vec<Error> = Vec::new();
+    for statement in &script.statements {
+        if errors.len() >= MAX_ERRORS {
+            break;
+        }
+        if let Err(error) = statement.kind.evaluate(&mut ev, statement.span) {
+            // A failed check changes nothing; any other error leaves the state unlike the
+            // teacher meant it.
+            if !matches!(*error.kind, ErrorKind::ExpectFailed { .. }) {
+                ev.mark_unreliable();
+            }
+            errors.push(error);
+        }
+    }
+    let lesson = ev.finish();
+    if errors.is_empty() {
+        Ok(lesson)
+    } else {
+        errors.sort_by_key(|error| error.span.start);
+        Err(errors)
+    }
+}
+
+#[cfg(test)]
+mod tests;
