@@ -48,6 +48,12 @@ pub fn magnitude(x: f64) -> String {
     }
 }
 
+/// `1 step`, `2 steps`: a count with its noun, singular or plural as it needs.
+#[must_use]
+pub fn count(n: usize, singular: &str, plural: &str) -> String {
+    format!("{n} {}", if n == 1 { singular } else { plural })
+}
+
 fn fold_negative_zero(text: String) -> String {
     match text.strip_prefix('-') {
         Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => rest.to_owned(),
@@ -100,6 +106,13 @@ mod tests {
         assert_eq!(magnitude(0.25), "0.25");
         assert_eq!(magnitude(1e-9), "1e-9");
         assert_eq!(magnitude(2.2e-16), "2.2e-16");
+    }
+
+    #[test]
+    fn counts_take_the_right_noun() {
+        assert_eq!(count(1, "step", "steps"), "1 step");
+        assert_eq!(count(0, "step", "steps"), "0 steps");
+        assert_eq!(count(2, "check holds", "checks hold"), "2 checks hold");
     }
 
     #[test]

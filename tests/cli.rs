@@ -120,3 +120,58 @@ fn an_unwritable_destination_exits_2_naming_the_path() {
     assert_eq!(code(&output), 2);
     assert!(stderr(&output).contains("missing/folder/turn.rrd"), "{}", stderr(&output));
 }
+
+/// Runs the binary with its standard output a pipe whose reader has gone, as
+/// `quatlesson … | head -n 1` leaves it.
+fn with_closed_stdout(dir: &std::path::Path, args: &[&str], input: &str) -> std::process::Output {
+    use std::io::Write as _;
+    let (reader, writer) = std::io::pipe().unwrap();
+    drop(reader);
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_quatlesson"))
+        .args(args)
+        .current_dir(dir)
+        .env("NO_COLOR", "1")
+        .stdin(std::process::Stdio::piped())
+        .stdout(writer)
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let _ = child.stdin.take().unwrap().write_all(input.as_bytes());
+    child.wait_with_output().unwrap()
+}
+
+#[test]
+fn a_closed_stdout_ends_every_command_quietly() {
+    let dir = folder_with(&[("turn.lesson", GOOD)]);
+    let lessons = project().join("lessons");
+    let lessons = lessons.to_str().unwrap();
+    let worked = format!("{lessons}/06-worked-example.lesson");
+    let commands: [(&[&str], &str); 10] = [
+        (&["list", lessons], ""),
+        (&["check", lessons], ""),
+        (&["values", &worked], ""),
+        (&["values", "--json", &worked], ""),
+        (&["snapshot", lessons], ""),
+        (&["snapshot", "--update", "turn.lesson"], ""),
+        (&["record", "turn.lesson", "-o", "turn.rrd"], ""),
+        (&["play", &worked], ""),
+        (&["quiz", &worked], "(0, 0, 1)\n(0.5, 0.5, 0.5, 0.5)\n(1, 0, 0)\n"),
+        (&["--help"], ""),
+    ];
+    for (args, input) in commands {
+        let output = with_closed_stdout(dir.path(), args, input);
+        assert_eq!(code(&output), 0, "{args:?}: {}", stderr(&output));
+        assert_eq!(stderr(&output), "", "{args:?}");
+    }
+    assert!(dir.path().join("turn.rrd").is_file(), "the recording is written before its line is printed");
+}
+
+#[test]
+fn counts_are_singular_or_plural_as_they_need() {
+    let one = "frame body\nstep \"Turn\"\nrotate body global x 90deg\nexpect body = q(x, 90deg)\n";
+    let dir = folder_with(&[("one.lesson", one)]);
+    let output = quatlesson(dir.path(), &["check", "one.lesson"]);
+    assert_eq!(stdout(&output), "ok one.lesson: 1 step, 1 check holds\n");
+    let output = quatlesson(dir.path(), &["list", "."]);
+    assert_eq!(stdout(&output), format!("{:<36}   1 step   one\n", "one.lesson"));
+}

@@ -155,22 +155,27 @@ fn a_recording_lands_in_the_chosen_folder_whatever_the_lesson_is_called() {
     assert_eq!(outside.len(), 2, "nothing beside `in` and `out`: {outside:?}");
 }
 
-/// A small file system of our own, mounted for the test: the way to make a folder full or
-/// read-only even for root, who may write anywhere else.
-struct Mount {
+/// A folder the tests cannot write in: one without write permission, or, for root (whom
+/// permissions do not stop), a read-only tmpfs mounted for the test.
+struct ReadOnly {
     dir: tempfile::TempDir,
+    mounted: bool,
 }
 
-impl Mount {
-    fn tmpfs(options: &str) -> Self {
+impl ReadOnly {
+    fn new() -> Self {
         let dir = tempfile::tempdir().unwrap();
-        let status = Command::new("mount").args(["-t", "tmpfs", "-o", options, "tmpfs"]).arg(dir.path()).status();
+        if !crate::support::is_root() {
+            std::fs::set_permissions(dir.path(), std::os::unix::fs::PermissionsExt::from_mode(0o555)).unwrap();
+            return Self { dir, mounted: false };
+        }
+        let status = Command::new("mount").args(["-t", "tmpfs", "-o", "ro,size=1m", "tmpfs"]).arg(dir.path()).status();
         assert!(
             status.is_ok_and(|s| s.success()),
-            "this test mounts a tmpfs (as CI does, as root); mounting at {} failed",
+            "as root, this test mounts a read-only tmpfs, since permissions do not stop root; mounting at {} failed",
             dir.path().display()
         );
-        Self { dir }
+        Self { dir, mounted: true }
     }
 
     fn path(&self) -> &Path {
@@ -178,20 +183,27 @@ impl Mount {
     }
 }
 
-impl Drop for Mount {
+impl Drop for ReadOnly {
     fn drop(&mut self) {
-        let _ = Command::new("umount").arg(self.dir.path()).status();
+        if self.mounted {
+            let _ = Command::new("umount").arg(self.dir.path()).status();
+        } else {
+            let _ = std::fs::set_permissions(self.dir.path(), std::os::unix::fs::PermissionsExt::from_mode(0o755));
+        }
     }
 }
 
 #[test]
 fn an_unwritable_folder_exits_2_naming_the_path() {
-    let mount = Mount::tmpfs("ro,size=1m");
+    let read_only = ReadOnly::new();
     let dir = folder_with(&[("turn.lesson", GOOD)]);
-    let target = mount.path().join("turn.rrd");
+    let target = read_only.path().join("turn.rrd");
     let output = quatlesson(dir.path(), &["record", "turn.lesson", "-o", target.to_str().unwrap()]);
     assert_eq!(code(&output), 2);
-    assert!(stderr(&output).contains(target.to_str().unwrap()), "{}", stderr(&output));
+    let message = stderr(&output);
+    assert!(message.contains(read_only.path().to_str().unwrap()), "{message}");
+    assert!(!message.contains(".turn.rrd."), "the temporary file is not the user's business: {message}");
+    assert!(message.contains("(os error"), "the system's reason: {message}");
     // A file where the folder should be, likewise.
     std::fs::write(dir.path().join("blocked"), "").unwrap();
     let output = quatlesson(dir.path(), &["record", "turn.lesson", "--out-dir", "blocked/out"]);
@@ -200,19 +212,36 @@ fn an_unwritable_folder_exits_2_naming_the_path() {
 }
 
 #[test]
+fn a_missing_folder_is_named_with_what_to_do() {
+    let dir = folder_with(&[("turn.lesson", GOOD)]);
+    let output = quatlesson(dir.path(), &["record", "turn.lesson", "-o", "missing/dir/x.rrd"]);
+    assert_eq!(code(&output), 2);
+    assert_eq!(
+        stderr(&output),
+        "error: cannot record turn.lesson: cannot write missing/dir/x.rrd: the folder missing/dir does not exist; \
+         create it first (`mkdir -p missing/dir`)\n"
+    );
+}
+
+#[test]
 fn a_full_disk_exits_2_and_leaves_the_earlier_recording_untouched() {
-    let mount = Mount::tmpfs("size=512k");
     let small = folder_with(&[("turn.lesson", GOOD), ("long.lesson", &GOOD.replace("90deg", "3600deg frames 40000"))]);
-    let target = mount.path().join("turn.rrd");
-    let output = quatlesson(small.path(), &["record", "turn.lesson", "-o", target.to_str().unwrap()]);
+    let limit = 256 << 10;
+    let output =
+        crate::support::quatlesson_with_file_limit(small.path(), &["record", "turn.lesson", "-o", "turn.rrd"], limit);
     assert_eq!(code(&output), 0, "a small recording fits: {}", stderr(&output));
-    let before = std::fs::read(&target).unwrap();
-    let output = quatlesson(small.path(), &["record", "long.lesson", "-o", target.to_str().unwrap()]);
+    let before = std::fs::read(small.path().join("turn.rrd")).unwrap();
+    let output =
+        crate::support::quatlesson_with_file_limit(small.path(), &["record", "long.lesson", "-o", "turn.rrd"], limit);
     assert_eq!(code(&output), 2, "{}", stdout(&output));
-    assert!(stderr(&output).contains(target.to_str().unwrap()), "{}", stderr(&output));
-    assert_eq!(std::fs::read(&target).unwrap(), before);
-    let names: Vec<_> = std::fs::read_dir(mount.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
-    assert_eq!(names, ["turn.rrd"], "no temporary file is left");
+    assert!(stderr(&output).contains("cannot write turn.rrd: File too large"), "{}", stderr(&output));
+    assert_eq!(std::fs::read(small.path().join("turn.rrd")).unwrap(), before);
+    let mut names: Vec<String> = std::fs::read_dir(small.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(names, ["long.lesson", "turn.lesson", "turn.rrd"], "no temporary file is left");
 }
 
 #[test]
@@ -244,22 +273,103 @@ fn ctrl_c_during_record_leaves_no_partial_file_and_the_earlier_recording_untouch
 // --- Reproducible ---
 
 #[test]
-fn two_runs_give_byte_identical_values_and_recordings_rerun_finds_equal() {
+fn two_runs_give_identical_values_and_recordings() {
     let project = crate::support::project();
     let dir = tempfile::tempdir().unwrap();
     let (a, b) = (dir.path().join("a.rrd"), dir.path().join("b.rrd"));
-    for (path, expected_code) in [(&a, 0), (&b, 0)] {
+    for path in [&a, &b] {
         let output =
             quatlesson(project, &["record", "lessons/11-slerp-and-what-it-beats.lesson", "-o", path.to_str().unwrap()]);
-        assert_eq!(code(&output), expected_code, "{}", stderr(&output));
+        assert_eq!(code(&output), 0, "{}", stderr(&output));
     }
-    let compare = Command::new(crate::support::project_path("../shared/tools/rerun-cli"))
-        .args(["rrd", "compare"])
-        .args([&a, &b])
-        .output()
-        .unwrap();
-    assert!(compare.status.success(), "{}", String::from_utf8_lossy(&compare.stderr));
+    crate::recording::assert_same_recording(&a, &b);
     let first = quatlesson(project, &["values", "--json", "lessons/11-slerp-and-what-it-beats.lesson"]);
     let second = quatlesson(project, &["values", "--json", "lessons/11-slerp-and-what-it-beats.lesson"]);
     assert_eq!(first.stdout, second.stdout);
+}
+
+#[test]
+#[ignore = "needs the official Rerun CLI (pip install rerun-sdk==0.36.3); .ci/run installs it"]
+fn the_official_rerun_cli_finds_two_runs_equal() {
+    let project = crate::support::project();
+    let dir = tempfile::tempdir().unwrap();
+    let (a, b) = (dir.path().join("a.rrd"), dir.path().join("b.rrd"));
+    for path in [&a, &b] {
+        let output =
+            quatlesson(project, &["record", "lessons/11-slerp-and-what-it-beats.lesson", "-o", path.to_str().unwrap()]);
+        assert_eq!(code(&output), 0, "{}", stderr(&output));
+    }
+    let compare = Command::new(crate::support::rerun_cli()).args(["rrd", "compare"]).args([&a, &b]).output().unwrap();
+    assert!(compare.status.success(), "{}", String::from_utf8_lossy(&compare.stderr));
+}
+
+// --- Shapes: long and flat is as hostile as deep ---
+
+/// A chain of 200 000 terms, `first op term op term …`, in a file of a few hundred kilobytes.
+fn chain(term: &str, op: &str) -> String {
+    vec![term; 200_000].join(op)
+}
+
+#[test]
+fn flat_chains_of_any_length_evaluate_without_overflowing_the_stack() {
+    for (text, expected) in [
+        (chain("1", "+"), "200000"),
+        (chain("1", "*"), "1"),
+        (chain("1", "-"), "-199998"),
+        (chain("i", " "), "1"),
+        (chain("1", " "), "1"),
+    ] {
+        let lesson = format!("let a = {text}\nexpect a = {expected}\nsay \"{{{{ {text} }}}}\"\n");
+        let output = check(lesson.as_bytes());
+        assert_eq!(code(&output), 0, "{}", &stderr(&output)[..stderr(&output).len().min(2_000)]);
+    }
+    // 2 2 2 … is 2^200000: too large, and said so.
+    rejected(format!("let a = {}\n", chain("2", " ")).as_bytes(), "1:9", "not a finite number");
+}
+
+#[test]
+fn wide_tuples_and_long_products_to_expand_are_errors() {
+    rejected(format!("vector v = ({})\n", chain("1", ",")).as_bytes(), "1:12", "a tuple needs 4 numbers, found 200000");
+    rejected(format!("expand {}\n", chain("i", " ")).as_bytes(), "1:8", "an `expand` writes out at most 64 factors");
+}
+
+#[test]
+fn a_device_that_never_ends_is_refused_at_the_size_limit() {
+    let dir = tempfile::tempdir().unwrap();
+    let output = quatlesson(dir.path(), &["check", "/dev/zero"]);
+    assert_eq!(code(&output), 2);
+    assert!(stderr(&output).contains("/dev/zero has more than 16777216 bytes"), "{}", stderr(&output));
+}
+
+/// A named pipe in `dir`, fed with `bytes` over and over (or once) by a thread of its own.
+fn fifo(dir: &Path, name: &str, bytes: &'static [u8], forever: bool) -> std::path::PathBuf {
+    use std::io::Write as _;
+    let path = dir.join(name);
+    let c_path = std::ffi::CString::new(path.to_str().unwrap()).unwrap();
+    // SAFETY: a valid, NUL-terminated path.
+    assert_eq!(unsafe { libc::mkfifo(c_path.as_ptr(), 0o644) }, 0, "mkfifo");
+    let writer_path = path.clone();
+    std::thread::spawn(move || {
+        let Ok(mut pipe) = std::fs::OpenOptions::new().write(true).open(writer_path) else { return };
+        loop {
+            // The reader closing the pipe ends the writing.
+            if pipe.write_all(bytes).is_err() || !forever {
+                return;
+            }
+        }
+    });
+    path
+}
+
+#[test]
+fn a_pipe_is_read_like_a_file_within_the_size_limit() {
+    let dir = tempfile::tempdir().unwrap();
+    let good = fifo(dir.path(), "good.lesson", b"frame body\nstep \"Turn\"\nrotate body global x 90deg\n", false);
+    let output = quatlesson(dir.path(), &["check", good.to_str().unwrap()]);
+    assert_eq!(code(&output), 0, "{}", stderr(&output));
+    assert!(stdout(&output).contains("1 step, 0 checks hold"), "{}", stdout(&output));
+    let endless = fifo(dir.path(), "endless.lesson", &[b'#'; 4096], true);
+    let output = quatlesson(dir.path(), &["check", endless.to_str().unwrap()]);
+    assert_eq!(code(&output), 2);
+    assert!(stderr(&output).contains("has more than 16777216 bytes"), "{}", stderr(&output));
 }

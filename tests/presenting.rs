@@ -6,7 +6,9 @@ use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
-use crate::support::{code, project, project_path, quatlesson, stderr, stdout};
+use rerun::external::re_log_types::LogMsg;
+
+use crate::support::{code, project, quatlesson, stderr, stdout};
 
 fn with_input(args: &[&str], input: &str) -> std::process::Output {
     let mut child = Command::new(env!("CARGO_BIN_EXE_quatlesson"))
@@ -99,27 +101,23 @@ fn connecting_to_nothing_says_so() {
 }
 
 /// The official Rerun CLI, serving gRPC on loopback and saving what it receives.
-struct Server {
+struct OfficialServer {
     child: Child,
     saved: PathBuf,
 }
 
-impl Server {
+impl OfficialServer {
     fn start(dir: &Path) -> (Self, u16) {
         let port = free_port();
         let saved = dir.join("received.rrd");
-        let child = Command::new(project_path("../shared/tools/rerun-cli"))
+        let child = Command::new(crate::support::rerun_cli())
             .args(["--bind", "127.0.0.1", "--port", &port.to_string(), "--save"])
             .arg(&saved)
             .stdout(Stdio::null())
             .stderr(Stdio::null())
             .spawn()
             .expect("the Rerun CLI starts");
-        let deadline = Instant::now() + Duration::from_secs(60);
-        while std::net::TcpStream::connect(("127.0.0.1", port)).is_err() {
-            assert!(Instant::now() < deadline, "the gRPC server did not start listening");
-            std::thread::sleep(Duration::from_millis(100));
-        }
+        wait_for_port(port);
         (Self { child, saved }, port)
     }
 
@@ -138,9 +136,61 @@ impl Server {
     }
 }
 
-impl Drop for Server {
+impl Drop for OfficialServer {
     fn drop(&mut self) {
         self.child.kill().ok();
+    }
+}
+
+/// The SDK's own gRPC server, on loopback in this process: what a viewer would receive.
+struct Receiver {
+    runtime: tokio::runtime::Runtime,
+    rx: re_log_channel::LogReceiver,
+    stop: rerun::external::re_grpc_server::shutdown::Signal,
+    port: u16,
+}
+
+impl Receiver {
+    fn start() -> Self {
+        use rerun::external::re_grpc_server::{ServerOptions, shutdown, spawn_with_recv};
+        let port = free_port();
+        let runtime = tokio::runtime::Builder::new_multi_thread().worker_threads(2).enable_all().build().unwrap();
+        let (stop, shutdown) = shutdown::shutdown();
+        let address = std::net::SocketAddr::from(([127, 0, 0, 1], port));
+        let (rx, _) = {
+            let _inside = runtime.enter();
+            spawn_with_recv(address, ServerOptions::default(), shutdown)
+        };
+        wait_for_port(port);
+        Self { runtime, rx, stop, port }
+    }
+
+    /// The data chunks received, once nothing more has come for a second.
+    fn chunks(&self) -> Vec<rerun::log::Chunk> {
+        let mut chunks = Vec::new();
+        while let Ok(message) = self.rx.recv_timeout(Duration::from_secs(1)) {
+            if let Some(re_log_channel::DataSourceMessage::LogMsg(LogMsg::ArrowMsg(store, arrow))) = message.into_data()
+                && store.is_recording()
+            {
+                chunks.push(rerun::log::Chunk::from_arrow_msg(&arrow).expect("a chunk"));
+            }
+        }
+        chunks
+    }
+}
+
+impl Drop for Receiver {
+    fn drop(&mut self) {
+        self.stop.stop();
+        let _ = &self.runtime;
+    }
+}
+
+fn wait_for_port(port: u16) {
+    let deadline = Instant::now() + Duration::from_secs(60);
+    while std::net::TcpStream::connect(("127.0.0.1", port)).is_err() {
+        assert!(Instant::now() < deadline, "the gRPC server did not start listening");
+        std::thread::sleep(Duration::from_millis(100));
     }
 }
 
@@ -153,23 +203,13 @@ fn interrupt(child: &Child) {
     assert!(status.success());
 }
 
-#[test]
-fn a_lesson_streams_live_to_a_grpc_server_on_loopback() {
-    let dir = tempfile::tempdir().unwrap();
-    let (server, port) = Server::start(dir.path());
-    let url = format!("rerun+http://127.0.0.1:{port}/proxy");
-    let args = ["play", "lessons/05-state-local-to-global.lesson", "--connect", &url, "--seconds-per-rotation", "0.1"];
-    let output = with_input(&args, "");
-    assert_eq!(code(&output), 0, "{}", stderr(&output));
-    std::thread::sleep(Duration::from_millis(500));
-    let saved = server.stop();
-
-    // What the server received: a narration for each step, in order, and the body turned.
-    let chunks = crate::recording::read_rrd_leniently(&saved);
-    let narrations: Vec<String> = crate::recording::texts(&chunks, "/narration");
+/// What a live session of lesson 05 must have delivered: a narration for each step, in order,
+/// and the body turned.
+fn assert_lesson_05_arrived(chunks: &[rerun::log::Chunk]) {
+    let narrations: Vec<String> = crate::recording::texts(chunks, "/narration");
     assert_eq!(narrations.len(), 4, "{narrations:#?}");
     assert!(narrations[1].contains("Step 1 of 3: Rotate the body about X by 90°"), "{}", narrations[1]);
-    let q = crate::recording::last_quaternion(&chunks, "/world/frames/body");
+    let q = crate::recording::last_quaternion(chunks, "/world/frames/body");
     crate::assert_same_rotation!(
         q,
         glam::DQuat::from_xyzw(std::f64::consts::FRAC_1_SQRT_2, 0.0, 0.0, std::f64::consts::FRAC_1_SQRT_2),
@@ -178,9 +218,32 @@ fn a_lesson_streams_live_to_a_grpc_server_on_loopback() {
 }
 
 #[test]
-fn interrupting_play_save_still_leaves_a_recording_the_viewer_accepts() {
+fn a_lesson_streams_live_to_a_grpc_server_on_loopback() {
+    let receiver = Receiver::start();
+    let url = format!("rerun+http://127.0.0.1:{}/proxy", receiver.port);
+    let args = ["play", "lessons/05-state-local-to-global.lesson", "--connect", &url, "--seconds-per-rotation", "0.1"];
+    let output = with_input(&args, "");
+    assert_eq!(code(&output), 0, "{}", stderr(&output));
+    assert_lesson_05_arrived(&receiver.chunks());
+}
+
+#[test]
+#[ignore = "needs the official Rerun CLI (pip install rerun-sdk==0.36.3); .ci/run installs it"]
+fn a_lesson_streams_live_to_the_official_rerun_server() {
     let dir = tempfile::tempdir().unwrap();
-    let saved = dir.path().join("session.rrd");
+    let (server, port) = OfficialServer::start(dir.path());
+    let url = format!("rerun+http://127.0.0.1:{port}/proxy");
+    let args = ["play", "lessons/05-state-local-to-global.lesson", "--connect", &url, "--seconds-per-rotation", "0.1"];
+    let output = with_input(&args, "");
+    assert_eq!(code(&output), 0, "{}", stderr(&output));
+    std::thread::sleep(Duration::from_millis(500));
+    let saved = server.stop();
+    assert_lesson_05_arrived(&crate::recording::read_rrd_leniently(&saved));
+}
+
+/// Starts `play --save` and interrupts it in the middle of the first step's animation.
+fn interrupted_session(dir: &Path) -> PathBuf {
+    let saved = dir.join("session.rrd");
     let mut child = Command::new(env!("CARGO_BIN_EXE_quatlesson"))
         .args(["play", "lessons/06-worked-example.lesson", "--seconds-per-rotation", "3", "--save"])
         .arg(&saved)
@@ -190,17 +253,30 @@ fn interrupting_play_save_still_leaves_a_recording_the_viewer_accepts() {
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    // In the middle of the first step's animation.
     std::thread::sleep(Duration::from_millis(2500));
     assert!(child.try_wait().unwrap().is_none(), "still playing");
     interrupt(&child);
     let output = child.wait_with_output().unwrap();
     assert_eq!(code(&output), 130, "{}", stderr(&output));
     assert!(saved.is_file(), "{}", stderr(&output));
-    let verify =
-        Command::new(project_path("../shared/tools/rerun-cli")).args(["rrd", "verify"]).arg(&saved).output().unwrap();
-    assert!(verify.status.success(), "{}", String::from_utf8_lossy(&verify.stderr));
     // No temporary file is left beside it.
-    let names: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
+    let names: Vec<_> = std::fs::read_dir(dir).unwrap().map(|e| e.unwrap().file_name()).collect();
     assert_eq!(names, ["session.rrd"]);
+    saved
+}
+
+#[test]
+fn interrupting_play_save_still_leaves_a_complete_recording() {
+    let dir = tempfile::tempdir().unwrap();
+    let saved = interrupted_session(dir.path());
+    assert!(crate::recording::verify(&saved) > 5);
+}
+
+#[test]
+#[ignore = "needs the official Rerun CLI (pip install rerun-sdk==0.36.3); .ci/run installs it"]
+fn interrupting_play_save_leaves_a_recording_the_official_cli_verifies() {
+    let dir = tempfile::tempdir().unwrap();
+    let saved = interrupted_session(dir.path());
+    let verify = Command::new(crate::support::rerun_cli()).args(["rrd", "verify"]).arg(&saved).output().unwrap();
+    assert!(verify.status.success(), "{}", String::from_utf8_lossy(&verify.stderr));
 }

@@ -9,7 +9,7 @@ use rerun::log::Chunk;
 use rerun::{Arrows3D, Transform3D};
 
 use crate::assert_close;
-use crate::support::{code, project_path, quatlesson, stderr};
+use crate::support::{code, quatlesson, stderr};
 
 /// Every data chunk of a recording, in file order, and its application and recording ids.
 fn read_rrd(path: &Path) -> (String, String, Vec<Chunk>) {
@@ -30,6 +30,35 @@ fn read_rrd(path: &Path) -> (String, String, Vec<Chunk>) {
     }
     let (application, recording) = ids.expect("a recording store");
     (application, recording, chunks)
+}
+
+/// Checks what `rerun rrd verify` checks of a recording, in process: every message decodes, and
+/// the file ends with its footer, whose manifest reads. Returns the number of messages.
+pub(crate) fn verify(path: &Path) -> usize {
+    let file = std::io::BufReader::new(std::fs::File::open(path).expect("the recording exists"));
+    let mut messages = DecoderApp::decode_lazy(file);
+    let mut count = 0;
+    for message in messages.by_ref() {
+        if let Err(error) = message {
+            panic!("{} does not decode: {error}", path.display());
+        }
+        count += 1;
+    }
+    let manifests = messages.rrd_manifests().unwrap_or_else(|e| panic!("{}: bad footer: {e}", path.display()));
+    assert!(!manifests.is_empty(), "{} has no footer", path.display());
+    count
+}
+
+/// Asserts that two recordings hold the same data, as `rerun rrd compare` does: the same ids
+/// and the same chunks, whatever their row ids.
+pub(crate) fn assert_same_recording(a: &Path, b: &Path) {
+    let (app_a, id_a, chunks_a) = read_rrd(a);
+    let (app_b, id_b, chunks_b) = read_rrd(b);
+    assert_eq!((app_a, id_a), (app_b, id_b));
+    assert_eq!(chunks_a.len(), chunks_b.len());
+    for (x, y) in chunks_a.iter().zip(&chunks_b) {
+        Chunk::ensure_similar(x, y).unwrap_or_else(|e| panic!("{}: {e:#}", x.entity_path()));
+    }
 }
 
 /// The data chunks of a recording that may have been cut off (no footer): as many as decode.
@@ -133,13 +162,6 @@ fn the_same_lesson_gives_the_same_recording() {
     let (a, b) = (dir.path().join("a.rrd"), dir.path().join("b.rrd"));
     record("lessons/06-worked-example.lesson", &a);
     record("lessons/06-worked-example.lesson", &b);
-    let (app_a, id_a, chunks_a) = read_rrd(&a);
-    let (app_b, id_b, chunks_b) = read_rrd(&b);
-    assert_eq!((app_a, id_a), (app_b, id_b));
-    assert_eq!(chunks_a.len(), chunks_b.len());
-    for (x, y) in chunks_a.iter().zip(&chunks_b) {
-        // What `rerun rrd compare` checks: the same data, whatever the row ids.
-        Chunk::ensure_similar(x, y).unwrap_or_else(|e| panic!("{}: {e:#}", x.entity_path()));
-    }
-    assert!(project_path("lessons/06-worked-example.lesson").is_file());
+    assert_same_recording(&a, &b);
+    assert!(verify(&a) > 10);
 }

@@ -111,3 +111,43 @@ pub fn folder_with(lessons: &[(&str, &str)]) -> tempfile::TempDir {
     }
     dir
 }
+
+/// Whether the tests run as root, for whom file permissions do not stop a write.
+pub fn is_root() -> bool {
+    // SAFETY: geteuid has no preconditions and cannot fail.
+    unsafe { libc::geteuid() == 0 }
+}
+
+/// Runs the real `quatlesson` binary in `dir` with files limited to `max_bytes`
+/// (`RLIMIT_FSIZE`), as a full disk limits them: a write past it fails with "File too large".
+pub fn quatlesson_with_file_limit(dir: &Path, args: &[&str], max_bytes: u64) -> Output {
+    use std::os::unix::process::CommandExt as _;
+    let mut command = Command::new(env!("CARGO_BIN_EXE_quatlesson"));
+    command.args(args).current_dir(dir).env("NO_COLOR", "1");
+    // SAFETY: between fork and exec the child only calls `signal` and `setrlimit`, which are
+    // async-signal-safe, on values of its own.
+    unsafe {
+        command.pre_exec(move || {
+            // Past the limit the kernel sends SIGXFSZ, which would kill the child: ignored, the
+            // write returns EFBIG instead, as a full disk's returns ENOSPC.
+            libc::signal(libc::SIGXFSZ, libc::SIG_IGN);
+            let limit = libc::rlimit { rlim_cur: max_bytes, rlim_max: max_bytes };
+            if libc::setrlimit(libc::RLIMIT_FSIZE, &limit) != 0 {
+                return Err(std::io::Error::last_os_error());
+            }
+            Ok(())
+        });
+    }
+    command.output().expect("the binary runs")
+}
+
+/// The official Rerun command-line tool, for the tests that compare with it: `$RERUN_CLI`, or
+/// `rerun` on the `PATH`. `.ci/run` installs it; these tests are `#[ignore]`d without it.
+pub fn rerun_cli() -> PathBuf {
+    if let Some(path) = std::env::var_os("RERUN_CLI") {
+        return PathBuf::from(path);
+    }
+    std::env::var_os("PATH")
+        .and_then(|paths| std::env::split_paths(&paths).map(|dir| dir.join("rerun")).find(|p| p.is_file()))
+        .expect("this test needs the official Rerun CLI (pip install rerun-sdk==0.36.3): set RERUN_CLI or put `rerun` on the PATH")
+}

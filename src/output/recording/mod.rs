@@ -47,6 +47,7 @@ pub use blueprint::Opening;
 
 use self::style::{BODY_AXIS_COLORS, COMPONENT_COLORS, COMPONENTS, FRAME_NAME_COLOR, PLOT_COLORS, WORLD_AXES};
 use crate::model::{FrameTrack, Lesson, PlotTrack, Sample, Tracer, VectorTrack};
+use crate::output::atomic::{self, WriteError};
 use crate::output::timing::Pace;
 
 /// The application id of every recording.
@@ -81,16 +82,8 @@ pub enum RecordError {
     #[error("interrupted; nothing was written")]
     Cancelled,
     /// The file system said no.
-    #[error("{action} {path}")]
-    Io {
-        /// What was being done.
-        action: &'static str,
-        /// To which path.
-        path: String,
-        /// Why it failed.
-        #[source]
-        source: std::io::Error,
-    },
+    #[error(transparent)]
+    File(#[from] WriteError),
 }
 
 /// The recording id of a lesson: its file's stem and a hash of its text, so the same lesson
@@ -147,16 +140,11 @@ pub fn write_rrd(
 /// [`RecordError`] if the messages cannot be encoded or the file cannot be written, or
 /// [`RecordError::Cancelled`].
 pub fn encode_to_file(messages: &[rerun::log::LogMsg], path: &Path, cancel: &AtomicBool) -> Result<(), RecordError> {
-    let path_text = path.display().to_string();
-    let io = |action: &'static str| {
-        let path = path_text.clone();
-        move |source| RecordError::Io { action, path, source }
-    };
-    let temp = crate::output::atomic::temp_beside(path).map_err(io("cannot create a file in the folder of"))?;
+    let temp = atomic::temp_beside(path)?;
     let mut writer = std::io::BufWriter::new(temp.as_file());
     // A write that fails (a full disk) is the file system's error, about this path.
     let encoding = |error: rerun::external::re_log_encoding::EncodeError| match error {
-        rerun::external::re_log_encoding::EncodeError::Write(source) => io("cannot write")(source),
+        rerun::external::re_log_encoding::EncodeError::Write(source) => WriteError::write(path, source).into(),
         other => RecordError::Encode(other),
     };
     let mut encoder =
@@ -169,12 +157,12 @@ pub fn encode_to_file(messages: &[rerun::log::LogMsg], path: &Path, cancel: &Ato
     }
     encoder.finish().map_err(encoding)?;
     drop(encoder);
-    writer.flush().map_err(io("cannot write"))?;
+    writer.flush().map_err(|e| WriteError::write(path, e))?;
     drop(writer);
     if cancel.load(Ordering::Relaxed) {
         return Err(RecordError::Cancelled);
     }
-    crate::output::atomic::commit(temp, path).map_err(io("cannot write"))?;
+    atomic::commit(temp, path)?;
     Ok(())
 }
 

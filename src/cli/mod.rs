@@ -2,22 +2,25 @@
 //!
 //! Exit codes: 0 success; 1 a lesson is wrong (syntax, evaluation or a failed `expect`), with
 //! every error of the file printed; 2 the command failed (usage, unreadable or unwritable path);
-//! 130 interrupted (Ctrl-C), after cleaning up.
+//! 130 interrupted (Ctrl-C), after cleaning up. A reader that stops reading
+//! (`quatlesson list | head -n 1`) ends the command quietly, as a pipeline expects.
+
+mod files;
 
 use std::io::{IsTerminal as _, Write as _};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use anyhow::{Context as _, bail};
 use clap::{Parser, Subcommand, ValueEnum};
 
-use std::sync::Arc;
-use std::sync::atomic::AtomicBool;
-
+use self::files::{create_dir, lesson_files, read_lesson, recording_name};
 use crate::error::diagnostic::LessonErrors;
+use crate::format::count;
 use crate::interactive::live::{DEFAULT_URL, Live, Viewer};
 use crate::interactive::terminal::ColorChoice;
-use crate::limits::MAX_LESSON_BYTES;
 use crate::model::Lesson;
 use crate::output::timing::{DEFAULT_SECONDS_PER_ROTATION, Pace};
 use crate::output::{recording, snapshot, values};
@@ -151,14 +154,43 @@ enum Outcome {
 
 /// Why one lesson's work did not happen.
 enum Failure {
+    /// The lesson is wrong.
     Lesson(Box<LessonErrors>),
+    /// The command could not do its work.
     Command(anyhow::Error),
+    /// Nothing more to do: standard output was closed (the reader has all it wants) or Ctrl-C
+    /// was pressed. Not reported.
+    Stop,
 }
 
 impl From<anyhow::Error> for Failure {
     fn from(error: anyhow::Error) -> Self {
-        Self::Command(error)
+        if is_closed_pipe(&error) { Self::Stop } else { Self::Command(error) }
     }
+}
+
+/// Whether an error comes from writing to a reader that stopped reading.
+fn is_closed_pipe(error: &anyhow::Error) -> bool {
+    error
+        .chain()
+        .any(|cause| cause.downcast_ref::<std::io::Error>().is_some_and(|e| e.kind() == std::io::ErrorKind::BrokenPipe))
+}
+
+/// Writes a line to standard output; a closed pipe is [`Failure::Stop`].
+fn say(line: std::fmt::Arguments<'_>) -> Result<(), Failure> {
+    let mut stdout = std::io::stdout().lock();
+    writeln!(stdout, "{line}").and_then(|()| stdout.flush()).map_err(|error| {
+        if error.kind() == std::io::ErrorKind::BrokenPipe {
+            Failure::Stop
+        } else {
+            Failure::Command(anyhow::Error::new(error).context("cannot write to standard output"))
+        }
+    })
+}
+
+/// [`say`] with `format!` arguments.
+macro_rules! say {
+    ($($arg:tt)*) => { say(format_args!($($arg)*)) };
 }
 
 struct Run {
@@ -169,23 +201,28 @@ struct Run {
 impl Run {
     /// Reports a failure, once, and remembers the worst.
     fn fail(&mut self, failure: Failure) {
-        // A reader that stopped reading (`quatlesson values x | head`) is not a failure of any
-        // command.
-        if let Failure::Command(error) = &failure
-            && error.chain().any(|cause| {
-                cause.downcast_ref::<std::io::Error>().is_some_and(|e| e.kind() == std::io::ErrorKind::BrokenPipe)
-            })
-        {
-            return;
-        }
         let (outcome, text) = match failure {
+            Failure::Stop => return,
+            Failure::Command(error) if is_closed_pipe(&error) => return,
             Failure::Lesson(errors) => {
                 (Outcome::LessonWrong, errors.render(self.color.enabled(std::io::stderr().is_terminal())))
             }
             Failure::Command(error) => (Outcome::CommandFailed, format!("error: {error:#}\n")),
         };
-        eprint!("{text}");
+        // Standard error closed too: nothing more can be said, and the exit code says the rest.
+        let _ = std::io::stderr().write_all(text.as_bytes());
         self.worst = self.worst.max(outcome);
+    }
+
+    /// Does `work` for each file in turn, reporting each failure, until told to stop.
+    fn each(&mut self, files: &[PathBuf], mut work: impl FnMut(&mut Self, &Path) -> Result<(), Failure>) {
+        for file in files {
+            match work(self, file) {
+                Ok(()) => {}
+                Err(Failure::Stop) => return,
+                Err(failure) => self.fail(failure),
+            }
+        }
     }
 
     fn command(&mut self, command: Command) -> anyhow::Result<()> {
@@ -200,77 +237,67 @@ impl Run {
                     create_dir(&out_dir)?;
                 }
                 let cancel = on_interrupt()?;
-                for file in files {
-                    if cancel.load(std::sync::atomic::Ordering::Relaxed) {
-                        break;
+                self.each(&files, |_, file| {
+                    if cancel.load(Ordering::Relaxed) {
+                        return Err(Failure::Stop);
                     }
-                    let target = out.clone().unwrap_or_else(|| out_dir.join(recording_name(&file)));
-                    if let Err(failure) = record(&file, &target, until_step, pace, &cancel) {
-                        self.fail(failure);
-                    }
-                }
-                if cancel.load(std::sync::atomic::Ordering::Relaxed) {
+                    let target = out.clone().unwrap_or_else(|| out_dir.join(recording_name(file)));
+                    record(file, &target, until_step, pace, &cancel)
+                });
+                if cancel.load(Ordering::Relaxed) {
                     self.worst = Outcome::Interrupted;
                 }
             }
-            Command::Check { lessons } => {
-                for file in lesson_files(&lessons)? {
-                    match load(&file) {
-                        Ok((lesson, _)) => {
-                            let checks = lesson.check_count();
-                            println!("ok {}: {} steps, {checks} checks hold", file.display(), lesson.last_step());
-                        }
-                        Err(failure) => self.fail(failure),
-                    }
-                }
-            }
-            Command::Values { lesson, json } => match load(&lesson) {
-                Ok((lesson, _)) => {
-                    let text = if json { values::json(&lesson) + "\n" } else { values::text(&lesson) };
-                    write_stdout(&text)?;
-                }
-                Err(failure) => self.fail(failure),
-            },
+            Command::Check { lessons } => self.each(&lesson_files(&lessons)?, |_, file| {
+                let (lesson, _) = load(file)?;
+                say!(
+                    "ok {}: {}, {}",
+                    file.display(),
+                    count(lesson.last_step(), "step", "steps"),
+                    count(lesson.check_count(), "check holds", "checks hold")
+                )
+            }),
+            Command::Values { lesson, json } => self.each(&[lesson], |_, file| {
+                let (lesson, _) = load(file)?;
+                let text = if json { values::json(&lesson) } else { values::text(&lesson) };
+                say!("{}", text.trim_end_matches('\n'))
+            }),
             Command::Snapshot { update, lessons } => {
-                for file in lesson_files(&lessons)? {
-                    if let Err(failure) = self.snapshot(&file, update) {
-                        self.fail(failure);
-                    }
-                }
+                self.each(&lesson_files(&lessons)?, |run, file| run.snapshot(file, update));
             }
             Command::Play { lesson, connect, spawn, save, seconds_per_rotation } => {
                 let pace = pace(seconds_per_rotation)?;
                 let viewer = if spawn { Some(Viewer::Spawn) } else { connect.map(Viewer::Connect) };
-                match load(&lesson) {
-                    Ok((lesson, source)) => self.play(&lesson, &source, viewer.as_ref(), save.as_deref(), pace)?,
-                    Err(failure) => self.fail(failure),
-                }
+                self.each(&[lesson], |run, file| {
+                    let (lesson, source) = load(file)?;
+                    Ok(run.play(&lesson, &source, viewer.as_ref(), save.as_deref(), pace)?)
+                });
             }
-            Command::Quiz { lesson } => match load(&lesson) {
-                Ok((lesson, _)) => {
-                    let color = self.color.enabled(std::io::stdout().is_terminal());
-                    let style = crate::interactive::quiz::Style { color, echo: !std::io::stdin().is_terminal() };
-                    let mut input = std::io::stdin().lock();
-                    let mut output = std::io::stdout().lock();
-                    crate::interactive::quiz::run(&lesson, &mut input, &mut output, style)
-                        .context("cannot run the quiz")?;
-                }
-                Err(failure) => self.fail(failure),
-            },
-            Command::List { dir } => {
-                for file in lesson_files(&[dir])? {
-                    let name = file.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
-                    match load(&file) {
-                        Ok((lesson, _)) => println!("{name:<36} {:>3} steps  {}", lesson.last_step(), lesson.title),
-                        // The listing names a broken lesson; `check` shows why.
-                        Err(Failure::Lesson(_)) => {
-                            println!("{name:<36}   ? steps  (has errors: run `quatlesson check {}`)", file.display());
-                            self.worst = self.worst.max(Outcome::LessonWrong);
-                        }
-                        Err(failure) => self.fail(failure),
+            Command::Quiz { lesson } => self.each(&[lesson], |run, file| {
+                let (lesson, _) = load(file)?;
+                let color = run.color.enabled(std::io::stdout().is_terminal());
+                let style = crate::interactive::quiz::Style { color, echo: !std::io::stdin().is_terminal() };
+                let mut input = std::io::stdin().lock();
+                let mut output = std::io::stdout().lock();
+                crate::interactive::quiz::run(&lesson, &mut input, &mut output, style)
+                    .context("cannot run the quiz")?;
+                Ok(())
+            }),
+            Command::List { dir } => self.each(&lesson_files(&[dir])?, |run, file| {
+                let name = file.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+                match load(file) {
+                    Ok((lesson, _)) => {
+                        let steps = count(lesson.last_step(), "step ", "steps");
+                        say!("{name:<36} {steps:>9}  {}", lesson.title)
                     }
+                    // The listing names a broken lesson; `check` shows why.
+                    Err(Failure::Lesson(_)) => {
+                        run.worst = run.worst.max(Outcome::LessonWrong);
+                        say!("{name:<36}   ? steps  (has errors: run `quatlesson check {}`)", file.display())
+                    }
+                    Err(failure) => Err(failure),
                 }
-            }
+            }),
         }
         Ok(())
     }
@@ -296,12 +323,12 @@ impl Run {
         };
         let finished = live.finish();
         presented?;
-        if stop.load(std::sync::atomic::Ordering::Relaxed) {
+        if stop.load(Ordering::Relaxed) {
             self.worst = self.worst.max(Outcome::Interrupted);
         }
         if let Some(save) = save {
             finished.with_context(|| format!("cannot save the session to {}", save.display()))?;
-            eprintln!("saved the session to {}", save.display());
+            let _ = writeln!(std::io::stderr(), "saved the session to {}", save.display());
         }
         Ok(())
     }
@@ -311,22 +338,19 @@ impl Run {
         let now = values::Values::of(&lesson);
         let kept_path = snapshot::path_for(file);
         if update {
-            crate::output::atomic::write(&kept_path, now.text().as_bytes())
-                .with_context(|| format!("cannot write {}", kept_path.display()))?;
-            println!("wrote {}", kept_path.display());
-            return Ok(());
+            crate::output::atomic::write(&kept_path, now.text().as_bytes()).map_err(anyhow::Error::new)?;
+            return say!("wrote {}", kept_path.display());
         }
         let kept = match std::fs::read_to_string(&kept_path) {
             Ok(kept) => kept,
             Err(error) if error.kind() == std::io::ErrorKind::NotFound => {
-                println!(
+                self.worst = self.worst.max(Outcome::LessonWrong);
+                return say!(
                     "{}: no snapshot {}: run `quatlesson snapshot --update {}`",
                     file.display(),
                     kept_path.display(),
                     file.display()
                 );
-                self.worst = self.worst.max(Outcome::LessonWrong);
-                return Ok(());
             }
             Err(error) => {
                 return Err(anyhow::Error::new(error).context(format!("cannot read {}", kept_path.display())).into());
@@ -334,16 +358,14 @@ impl Run {
         };
         let changes = snapshot::diff(&values::read(&kept), &now);
         if changes.is_empty() {
-            println!("ok {}: values match {}", file.display(), kept_path.display());
-        } else {
-            println!("{}: {} value(s) differ from {}:", file.display(), changes.len(), kept_path.display());
-            for change in changes {
-                println!("{change}");
-            }
-            println!("(if the change is meant, run `quatlesson snapshot --update {}`)", file.display());
-            self.worst = self.worst.max(Outcome::LessonWrong);
+            return say!("ok {}: values match {}", file.display(), kept_path.display());
         }
-        Ok(())
+        self.worst = self.worst.max(Outcome::LessonWrong);
+        say!("{}: {} differ from {}:", file.display(), count(changes.len(), "value", "values"), kept_path.display())?;
+        for change in changes {
+            say!("{change}")?;
+        }
+        say!("(if the change is meant, run `quatlesson snapshot --update {}`)", file.display())
     }
 }
 
@@ -360,14 +382,7 @@ fn on_interrupt() -> anyhow::Result<Arc<AtomicBool>> {
 
 /// Reads and compiles a lesson.
 fn load(file: &Path) -> Result<(Lesson, Source), Failure> {
-    let size = std::fs::metadata(file).with_context(|| format!("cannot read {}", file.display()))?.len();
-    if size > MAX_LESSON_BYTES {
-        let message =
-            format!("{} has {size} bytes; a lesson may have at most {MAX_LESSON_BYTES} (16 MiB)", file.display());
-        return Err(Failure::Command(anyhow::anyhow!(message)));
-    }
-    let bytes = std::fs::read(file).with_context(|| format!("cannot read {}", file.display()))?;
-    let source = Source::from_bytes(file.display().to_string(), &bytes);
+    let source = read_lesson(file)?;
     match crate::compile(&source) {
         Ok(lesson) => Ok((lesson, source)),
         Err(errors) => Err(Failure::Lesson(Box::new(errors))),
@@ -390,47 +405,13 @@ fn record(
     let opening = if until_step.is_some() { recording::Opening::AtEnd } else { recording::Opening::AtStart };
     let options = recording::RecordOptions { opening, pace, cancel };
     recording::write_rrd(&lesson, &id, options, target).with_context(|| format!("cannot record {}", file.display()))?;
-    println!(
-        "recorded {} → {} ({} steps, {} frames)",
+    say!(
+        "recorded {} → {} ({}, {})",
         file.display(),
         target.display(),
-        lesson.last_step(),
-        lesson.ticks
-    );
-    Ok(())
-}
-
-/// `<stem>.rrd`: only the lesson's file name is used, so a recording lands in the chosen folder
-/// whatever the lesson is called.
-fn recording_name(lesson: &Path) -> PathBuf {
-    let stem = lesson.file_stem().map_or_else(String::new, |s| s.to_string_lossy().into_owned());
-    // `..lesson` has the stem `.`: never a name that means a folder.
-    let stem = if stem.is_empty() || stem.chars().all(|c| c == '.') { "lesson".to_owned() } else { stem };
-    PathBuf::from(format!("{stem}.rrd"))
-}
-
-/// The lesson files named: files as they are, folders by their `*.lesson` files, in name order.
-fn lesson_files(inputs: &[PathBuf]) -> anyhow::Result<Vec<PathBuf>> {
-    let mut files = Vec::new();
-    for input in inputs {
-        let metadata = std::fs::metadata(input).with_context(|| format!("cannot read {}", input.display()))?;
-        if !metadata.is_dir() {
-            files.push(input.clone());
-            continue;
-        }
-        let mut found: Vec<PathBuf> = std::fs::read_dir(input)
-            .with_context(|| format!("cannot read the folder {}", input.display()))?
-            .map(|entry| entry.map(|e| e.path()))
-            .collect::<Result<_, _>>()
-            .with_context(|| format!("cannot read the folder {}", input.display()))?;
-        found.retain(|path| path.extension().is_some_and(|ext| ext == "lesson") && path.is_file());
-        if found.is_empty() {
-            bail!("the folder {} has no .lesson files", input.display());
-        }
-        found.sort();
-        files.extend(found);
-    }
-    Ok(files)
+        count(lesson.last_step(), "step", "steps"),
+        count(lesson.ticks as usize, "frame", "frames")
+    )
 }
 
 fn pace(seconds_per_rotation: f64) -> anyhow::Result<Pace> {
@@ -438,17 +419,4 @@ fn pace(seconds_per_rotation: f64) -> anyhow::Result<Pace> {
         bail!("--seconds-per-rotation must be from 0.01 to 3600, not {seconds_per_rotation}");
     }
     Ok(Pace { seconds_per_rotation })
-}
-
-fn create_dir(dir: &Path) -> anyhow::Result<()> {
-    match std::fs::create_dir(dir) {
-        Ok(()) => Ok(()),
-        Err(_) if dir.is_dir() => Ok(()),
-        Err(error) => Err(error).with_context(|| format!("cannot create the folder {}", dir.display())),
-    }
-}
-
-fn write_stdout(text: &str) -> anyhow::Result<()> {
-    let mut stdout = std::io::stdout().lock();
-    stdout.write_all(text.as_bytes()).and_then(|()| stdout.flush()).context("cannot write to standard output")
 }
