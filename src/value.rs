@@ -6,7 +6,7 @@
 
 use glam::{DMat3, DQuat, DVec3};
 
-use crate::format::{fixed, short};
+use crate::format::{fixed, readable};
 
 /// A value.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -186,14 +186,13 @@ impl Value {
         }
     }
 
-    /// Written for narration: few decimals, angles in degrees, quaternions as the note writes
-    /// them, `0.707107 + 0.707107 i`.
+    /// Written for narration: few decimals, small values such as `1.4e−7` rather than `0`,
+    /// angles in degrees, quaternions as the note writes them, `0.707107 + 0.707107 i`.
     #[must_use]
     pub fn short(&self) -> String {
         match *self {
             Self::Quat(q) => algebraic(q),
-            Self::Number(n) => crate::format::readable(n),
-            _ => self.write(short),
+            _ => self.write(readable),
         }
     }
 
@@ -251,12 +250,13 @@ pub fn comparable(a: Value, b: Value) -> Option<(Value, Value)> {
     }
 }
 
-/// `w + x i + y j + z k` without the zero terms: `0.707107 + 0.707107 i`, `k`, `−1`.
+/// `w + x i + y j + z k` without the zero terms: `0.707107 + 0.707107 i`, `k`, `−1`,
+/// `1 + 1.4e−7 k`.
 #[must_use]
 pub fn algebraic(q: DQuat) -> String {
     let mut out = String::new();
     for (c, unit) in [(q.w, ""), (q.x, "i"), (q.y, "j"), (q.z, "k")] {
-        let magnitude = short(c.abs());
+        let magnitude = readable(c.abs());
         if magnitude == "0" {
             continue;
         }

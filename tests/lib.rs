@@ -5,6 +5,8 @@ mod support;
 mod cli;
 mod errors;
 mod hostile;
+mod independent;
+mod keys;
 mod lesson_snapshots;
 mod math_properties;
 mod mutations;

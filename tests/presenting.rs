@@ -280,3 +280,53 @@ fn interrupting_play_save_leaves_a_recording_the_official_cli_verifies() {
     let verify = Command::new(crate::support::rerun_cli()).args(["rrd", "verify"]).arg(&saved).output().unwrap();
     assert!(verify.status.success(), "{}", String::from_utf8_lossy(&verify.stderr));
 }
+
+// --- Traps a teacher fell into ---
+
+const ANGLES: &str = "lesson \"Angles\"\nframe body\nstep \"Guess\"\n\
+                      ask \"How far?\" answer 31.5deg within 0.5\n\
+                      ask \"And now?\" answer 31.5deg within 0.5deg\n\
+                      say \"Tiny: {{ 1e-7 deg }} and {{ 3e-9 rad }}.\"\n\
+                      say \"| axis | angle |\\n|---|---|\\n| x | 90° |\\n| y | 45° |\"\n";
+
+fn in_folder(args: &[&str], input: &str, env: &[(&str, &str)]) -> std::process::Output {
+    let dir = crate::support::folder_with(&[("angles.lesson", ANGLES)]);
+    let mut command = Command::new(env!("CARGO_BIN_EXE_quatlesson"));
+    command.args(args).current_dir(dir.path()).env_remove("NO_COLOR");
+    for (key, value) in env {
+        command.env(key, value);
+    }
+    let mut child = command.stdin(Stdio::piped()).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().unwrap();
+    child.stdin.take().unwrap().write_all(input.as_bytes()).unwrap();
+    child.wait_with_output().unwrap()
+}
+
+#[test]
+fn an_angle_s_tolerance_is_in_degrees_with_or_without_a_unit() {
+    let output = in_folder(&["quiz", "angles.lesson"], "20\n31.8\n20\n31.3deg\n", &[("NO_COLOR", "1")]);
+    assert_eq!(code(&output), 0, "{}", stderr(&output));
+    let text = stdout(&output);
+    assert_eq!(text.matches("Not quite: that is off by 11.5° (within 0.5° counts).").count(), 2, "{text}");
+    assert!(text.contains("Score: 2 of 2 right (0 on the first try)."), "{text}");
+}
+
+#[test]
+fn small_angles_are_written_small_and_tables_keep_their_columns() {
+    let output = in_folder(&["play", "angles.lesson"], "", &[("NO_COLOR", "1")]);
+    assert_eq!(code(&output), 0, "{}", stderr(&output));
+    let text = stdout(&output);
+    assert!(text.contains("Tiny: 1e−7° and 1.7e−7°."), "{text}");
+    assert!(text.contains("axis │ angle\n─────┼──────\nx    │ 90°\ny    │ 45°"), "{text}");
+}
+
+#[test]
+fn color_never_and_no_color_are_honoured_by_play_and_quiz() {
+    for (args, input) in [(&["play", "angles.lesson"][..], ""), (&["quiz", "angles.lesson"][..], "31.5\n31.5\n")] {
+        let never = in_folder(&[args, &["--color", "never"]].concat(), input, &[]);
+        assert!(!stdout(&never).contains('\u{1b}'), "{args:?} --color never");
+        let no_color = in_folder(args, input, &[("NO_COLOR", "1")]);
+        assert!(!stdout(&no_color).contains('\u{1b}'), "{args:?} with NO_COLOR");
+        let always = in_folder(&[args, &["--color", "always"]].concat(), input, &[]);
+        assert!(stdout(&always).contains('\u{1b}'), "{args:?} --color always");
+    }
+}

@@ -101,7 +101,11 @@ pub(crate) fn last_quaternion(chunks: &[Chunk], entity: &str) -> DQuat {
 }
 
 /// The value of a component at the latest `frame` tick of an entity.
-fn last_value<C: rerun::Component + Clone>(chunks: &[Chunk], entity: &str, component: rerun::ComponentIdentifier) -> C {
+pub(crate) fn last_value<C: rerun::Component + Clone>(
+    chunks: &[Chunk],
+    entity: &str,
+    component: rerun::ComponentIdentifier,
+) -> C {
     let mut latest: Option<(i64, C)> = None;
     for chunk in chunks.iter().filter(|c| c.entity_path().to_string() == entity) {
         let Some(frames) = chunk.timelines().get(&rerun::TimelineName::from_static_str("frame")) else {

@@ -314,7 +314,7 @@ impl Run {
         // and a recording being saved gets its footer.
         let stop = on_interrupt()?;
         let id = recording::recording_id(lesson, source.text());
-        let mut live = Live::start(lesson, &id, viewer, save, pace, Arc::clone(&stop))?;
+        let mut live = Live::start(lesson, &id, viewer, save, pace)?;
         let color = self.color.enabled(std::io::stdout().is_terminal());
         let presented = if std::io::stdin().is_terminal() {
             crate::interactive::present::interactive(lesson, &mut live, &stop, color)

@@ -149,6 +149,8 @@ pub enum ErrorKind {
         name: String,
         /// The nearest function.
         suggestion: Option<String>,
+        /// Every function there is.
+        functions: Vec<&'static str>,
     },
     /// `foo` in an expression.
     UnknownConstant {
@@ -157,12 +159,14 @@ pub enum ErrorKind {
         /// The nearest constant or function.
         suggestion: Option<String>,
     },
-    /// `sqrt(1, 2)`.
+    /// `sqrt(1, 2)`: the wrong number of arguments.
     ArgumentCount {
         /// The function.
         function: &'static str,
-        /// How many it takes, at most.
-        expected: usize,
+        /// The numbers of arguments it takes.
+        takes: &'static [usize],
+        /// How it is written, in each of its forms.
+        forms: &'static [&'static str],
         /// How many it was given.
         found: usize,
     },
@@ -247,6 +251,8 @@ pub enum ErrorKind {
     },
     /// A rotation about an axis with no direction.
     Axis(AxisError),
+    /// `axis(q)` of the identity.
+    NoAxis,
     /// A vector rotated about a local axis.
     LocalAxisOfVector(String),
     /// `frames 0`, `frames 2.5`, `frames 1e9`.
@@ -337,14 +343,25 @@ impl ErrorKind {
         match self {
             Self::NotUtf8 => text("this byte is not UTF-8 text".into(), "not UTF-8"),
             Self::UnexpectedCharacter(c) => Description {
-                help: (*c == '\t').then(|| "use spaces, not tabs, inside a statement".into()),
+                help: match c {
+                    '\t' => Some("use spaces, not tabs, inside a statement".into()),
+                    '.' => Some(
+                        "a vector's component is `dot(v, x)`; a quaternion's are `scalar(q)` and `vec(q)`".into(),
+                    ),
+                    _ => None,
+                },
                 ..text(format!("unexpected character {}", describe_char(*c)), "not part of the lesson language")
             },
-            Self::UnterminatedString => text("this string has no closing `\"` on its line".into(), "string starts here"),
-            Self::UnterminatedTextBlock => {
-                text("this text block has no closing `\"\"\"`".into(), "text block starts here")
+            Self::UnterminatedString => {
+                text("this string has no closing `\"` on its line".into(), "this string is never closed")
             }
-            Self::UnknownEscape(c) => text(format!("unknown escape `\\{c}` in a string"), "use `\\\"`, `\\\\`, `\\n` or `\\t`"),
+            Self::UnterminatedTextBlock => {
+                text("this text block has no closing `\"\"\"`".into(), "this text block is never closed")
+            }
+            Self::UnknownEscape(c) => Description {
+                help: Some("the escapes are `\\\"`, `\\\\`, `\\n` and `\\t`".into()),
+                ..text(format!("unknown escape `\\{c}` in a string"), "not an escape")
+            },
             Self::BadNumber(literal) => text(format!("`{literal}` is not a number"), "not a number"),
             Self::UnknownStatement { found, suggestion, statements } => Description {
                 help: did_you_mean(suggestion).or_else(|| {
@@ -359,9 +376,11 @@ impl ErrorKind {
             },
             Self::UnclosedPlaceholder => Description {
                 help: Some("a value in narration is written `{{ expression }}`".into()),
-                ..text("this `{{` has no closing `}}`".into(), "opened here")
+                ..text("this `{{` has no closing `}}`".into(), "never closed")
             },
-            Self::TooDeep { limit } => text(format!("this expression is nested more than {limit} levels deep"), "too deep"),
+            Self::TooDeep { limit } => {
+                text(format!("this expression is nested more than {limit} levels deep"), &format!("{limit} levels deep here"))
+            }
             Self::UnknownName { name, wanted, suggestion } => Description {
                 help: did_you_mean(suggestion),
                 ..text(format!("unknown {wanted} `{name}`"), &format!("no {wanted} has this name"))
@@ -370,23 +389,32 @@ impl ErrorKind {
                 Description { help: did_you_mean(suggestion), ..text(format!("unknown colour `{name}`"), "not a colour") }
             }
             Self::WrongKind { name, found, wanted } => {
-                text(format!("`{name}` is a {found}, not a {wanted}"), &format!("expected a {wanted}"))
+                text(format!("`{name}` is a {found}, not a {wanted}"), &format!("a {found}, not a {wanted}"))
             }
             Self::Duplicate { name, first } => Description {
                 earlier: Some(Earlier { span: *first, label: "first defined here" }),
-                ..text(format!("`{name}` is already defined"), "defined again here")
+                ..text(format!("`{name}` is already defined"), "defined again")
             },
             Self::ReservedName { name, meaning } => Description {
                 help: Some("choose another name, such as `v` or `body`".into()),
-                ..text(format!("`{name}` is the name of {meaning} and cannot name a frame or vector"), "reserved")
+                ..text(
+                    format!("`{name}` is the name of {meaning} and cannot name a frame or vector"),
+                    &format!("already {meaning}"),
+                )
             },
             Self::SecondTitle { first } => Description {
                 earlier: Some(Earlier { span: *first, label: "first title here" }),
                 ..text("the lesson already has a title".into(), "second title")
             },
-            Self::UnknownFunction { name, suggestion } => Description {
-                help: did_you_mean(suggestion),
-                ..text(format!("unknown function `{name}`"), "unknown function")
+            Self::UnknownFunction { name, suggestion, functions } => Description {
+                help: Some({
+                    let all: Vec<String> = functions.iter().map(|f| format!("`{f}`")).collect();
+                    match did_you_mean(suggestion) {
+                        Some(hint) => format!("{hint} The functions are {}", all.join(", ")),
+                        None => format!("the functions are {}", all.join(", ")),
+                    }
+                }),
+                ..text(format!("unknown function `{name}`"), "no function has this name")
             },
             Self::UnknownConstant { name, suggestion } => Description {
                 help: did_you_mean(suggestion).or_else(|| {
@@ -397,24 +425,41 @@ impl ErrorKind {
                 }),
                 ..text(format!("unknown name `{name}`"), "not defined")
             },
-            Self::ArgumentCount { function, expected, found } => text(
-                format!("`{function}` takes {expected} argument{}, found {found}", plural(*expected)),
-                "wrong number of arguments",
-            ),
+            Self::ArgumentCount { function, takes, forms, found } => {
+                let counts: Vec<String> = takes.iter().map(ToString::to_string).collect();
+                let counts = counts.join(" or ");
+                let last = takes.last().copied().unwrap_or(0);
+                let forms: Vec<String> = forms.iter().map(|f| format!("`{f}`")).collect();
+                Description {
+                    help: Some(format!("write it {}", forms.join(" or "))),
+                    ..text(
+                        format!("`{function}` takes {counts} argument{}, found {found}", plural(last)),
+                        &format!("takes {counts}, not {found}"),
+                    )
+                }
+            }
             Self::Incompatible { op, left, right } => {
                 let message = match op {
                     Operator::Pow => format!("cannot raise {} to the power of {}", left.article(), right.article()),
                     _ if left == right => format!("cannot {} two {}", op.verb(), left.plural()),
                     _ => format!("cannot {} {} and {}", op.verb(), left.article(), right.article()),
                 };
-                text(message, "units do not match")
+                let label = if matches!((left, right), (Kind::Angle, Kind::Number) | (Kind::Number, Kind::Angle)) {
+                    "units do not match".to_owned()
+                } else {
+                    format!("{} and {} do not {}", left.article(), right.article(), op.verb())
+                };
+                text(message, &label)
             }
             Self::QuatPower { max } => {
-                text(format!("a quaternion's power must be a whole number from −{max} to {max}"), "units do not match")
+                text(
+                    format!("a quaternion's power must be a whole number from −{max} to {max}"),
+                    &format!("not a whole number from −{max} to {max}"),
+                )
             }
             Self::DotOf { left, right } => text(
                 format!("cannot take the dot product of {} and {}", left.article(), right.article()),
-                "units do not match",
+                "not two vectors or two quaternions",
             ),
             Self::AngleOf { left, right } => text(
                 format!(
@@ -422,16 +467,19 @@ impl ErrorKind {
                     left.article(),
                     right.article()
                 ),
-                "units do not match",
+                "not two vectors or two orientations",
             ),
             Self::AngleWithoutUnit => Description {
                 help: Some("write the unit after the number: `90deg`, `-45deg` or `pi/2 rad`".into()),
                 ..text("this angle has no unit".into(), "needs `deg` or `rad`")
             },
             Self::UnitTwice => text("this angle already has a unit".into(), "second unit"),
-            Self::UnexpectedAngle => text("expected a plain number, found an angle".into(), "remove the unit"),
+            Self::UnexpectedAngle => Description {
+                help: Some("remove the unit: here a plain number is wanted".into()),
+                ..text("expected a plain number, found an angle".into(), "an angle")
+            },
             Self::AngleTooLarge { max_deg } => {
-                text(format!("an angle may be at most {max_deg}° (a thousand turns)"), "too large")
+                text(format!("an angle may be at most {max_deg}° (a thousand turns)"), &format!("more than {max_deg}°"))
             }
             Self::NotFinite(x) => text(format!("this evaluates to {x}, not a finite number"), "not finite"),
             Self::Type { expected, found } => Description {
@@ -440,10 +488,10 @@ impl ErrorKind {
                 }),
                 ..text(format!("expected {expected}, found {}", found.article()), &format!("expected {expected}"))
             },
-            Self::NotComparable => text("`<` and `>` compare numbers or angles".into(), "not numbers"),
+            Self::NotComparable => text("`<` and `>` compare numbers or angles".into(), "not two numbers or two angles"),
             Self::BadSequence(found) => Description {
                 help: Some(format!("use one of {}", crate::math::euler::SEQUENCES.join(", "))),
-                ..text(format!("`{found}` is not an Euler axis sequence"), "not a sequence")
+                ..text(format!("`{found}` is not an Euler axis sequence"), "not one of the twelve sequences")
             },
             Self::NotInPlane(name) => {
                 text(format!("`{name}` is not in the XY plane, so it is not a complex number x + y i"), "has a z component")
@@ -454,16 +502,23 @@ impl ErrorKind {
             ),
             Self::DriftSteps { max, found } => text(
                 format!("a drift composes a whole number of rotations from 1 to {max}, found {found}"),
-                "not a number of steps",
+                &format!("not a whole number from 1 to {max}"),
             ),
             Self::TupleLength { what, expected, found } => {
                 text(format!("{what} needs {expected} numbers, found {found}"), &format!("expected {expected} numbers"))
             }
             Self::NotUnit { norm } => Description {
                 help: Some("divide by the norm, or write exact values such as `sqrt(2)/2`".into()),
-                ..text(format!("a frame's quaternion must be unit, but this one has norm {}", short(*norm)), "not unit")
+                ..text(
+                    format!("a frame's quaternion must be unit, but this one has norm {}", short(*norm)),
+                    &format!("norm {}, not 1", short(*norm)),
+                )
             },
             Self::Axis(error) => text(error.to_string(), "no direction"),
+            Self::NoAxis => Description {
+                help: Some("the identity turns by 0° about every axis; compare `angle(q)` with 0deg first".into()),
+                ..text("the identity rotation has no axis".into(), "turns by 0°")
+            },
             Self::LocalAxisOfVector(name) => Description {
                 help: Some(
                     "rotate the vector about a global axis, or `map` a frame's local axis into a vector first".into(),
@@ -472,7 +527,7 @@ impl ErrorKind {
             },
             Self::FrameCount { max, found } => text(
                 format!("the number of frames must be a whole number from 1 to {max}, found {found}"),
-                "not a number of frames",
+                &format!("not a whole number from 1 to {max}"),
             ),
             Self::TooManyFrames { max } => {
                 text(format!("the lesson asks for more than {max} animation frames in all"), "past the limit")
@@ -482,13 +537,13 @@ impl ErrorKind {
             Self::TooManyFactors { max } => {
                 text(format!("an `expand` writes out at most {max} factors"), "past the limit")
             }
-            Self::ExpandDivisor => text("`expand` divides only by a nonzero number".into(), "units do not match"),
+            Self::ExpandDivisor => text("`expand` divides only by a nonzero number".into(), "not a nonzero number"),
             Self::ExpandPower { max } => {
-                text(format!("`expand` raises only to a whole power from 0 to {max}"), "units do not match")
+                text(format!("`expand` raises only to a whole power from 0 to {max}"), &format!("not a whole number from 0 to {max}"))
             }
             Self::ExpandCoefficient => text(
                 "`expand` multiplies quaternions with number or symbol coefficients".into(),
-                "units do not match",
+                "not a number or a symbol",
             ),
             Self::BadTolerance(found) => {
                 text(format!("a tolerance must be a positive number, found {found}"), "not a positive number")
@@ -570,4 +625,161 @@ fn describe_char(c: char) -> String {
 
 fn plural(n: usize) -> &'static str {
     if n == 1 { "" } else { "s" }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::value::{Kind, Operator, Value};
+
+    /// One error of every kind. The match in `every_kind_is_here` has no `_` arm, so a new kind
+    /// does not compile until it is added here.
+    fn one_of_each() -> Vec<ErrorKind> {
+        let span = Span::new(0, 1);
+        vec![
+            ErrorKind::NotUtf8,
+            ErrorKind::UnexpectedCharacter('$'),
+            ErrorKind::UnterminatedString,
+            ErrorKind::UnterminatedTextBlock,
+            ErrorKind::UnknownEscape('q'),
+            ErrorKind::BadNumber("1.2.3".into()),
+            ErrorKind::UnknownStatement { found: "rotat".into(), suggestion: None, statements: vec!["rotate"] },
+            ErrorKind::Expected { expected: "`global`".into(), found: "`globl`".into(), suggestion: None },
+            ErrorKind::UnclosedPlaceholder,
+            ErrorKind::TooDeep { limit: 64 },
+            ErrorKind::UnknownName { name: "b".into(), wanted: "frame", suggestion: None },
+            ErrorKind::UnknownColor { name: "teal".into(), suggestion: None },
+            ErrorKind::WrongKind { name: "v".into(), found: "vector", wanted: "frame" },
+            ErrorKind::Duplicate { name: "v".into(), first: span },
+            ErrorKind::ReservedName { name: "pi".into(), meaning: "a constant" },
+            ErrorKind::SecondTitle { first: span },
+            ErrorKind::UnknownFunction { name: "det".into(), suggestion: None, functions: vec!["dot"] },
+            ErrorKind::UnknownConstant { name: "foo".into(), suggestion: None },
+            ErrorKind::ArgumentCount { function: "euler", takes: &[3, 5], forms: &["euler(…)"], found: 4 },
+            ErrorKind::Incompatible { op: Operator::Add, left: Kind::Vector, right: Kind::Matrix },
+            ErrorKind::QuatPower { max: 64 },
+            ErrorKind::DotOf { left: Kind::Angle, right: Kind::Vector },
+            ErrorKind::AngleOf { left: Kind::Number, right: Kind::Quat },
+            ErrorKind::AngleWithoutUnit,
+            ErrorKind::UnitTwice,
+            ErrorKind::UnexpectedAngle,
+            ErrorKind::AngleTooLarge { max_deg: 360_000.0 },
+            ErrorKind::NotFinite(f64::INFINITY),
+            ErrorKind::Type { expected: QUATERNION, found: Kind::Vector },
+            ErrorKind::NotComparable,
+            ErrorKind::BadSequence("xxy".into()),
+            ErrorKind::NotInPlane("v".into()),
+            ErrorKind::NotComplex,
+            ErrorKind::DriftSteps { max: 10, found: 0.0 },
+            ErrorKind::TupleLength { what: "a tuple", expected: 4, found: 5 },
+            ErrorKind::NotUnit { norm: 1.05 },
+            ErrorKind::Axis(AxisError::Zero { length: 0.0 }),
+            ErrorKind::NoAxis,
+            ErrorKind::LocalAxisOfVector("v".into()),
+            ErrorKind::FrameCount { max: 10, found: 0.0 },
+            ErrorKind::TooManyFrames { max: 10 },
+            ErrorKind::TooMany { what: "steps", max: 10 },
+            ErrorKind::ExpansionTooLarge { max: 400 },
+            ErrorKind::TooManyFactors { max: 64 },
+            ErrorKind::ExpandDivisor,
+            ErrorKind::ExpandPower { max: 8 },
+            ErrorKind::ExpandCoefficient,
+            ErrorKind::BadTolerance(-1.0),
+            ErrorKind::InequalityFailed { left: Value::Number(2.0), sign: "<", right: Value::Number(1.0) },
+            ErrorKind::ExpectFailed {
+                name: "v".into(),
+                expected: Value::Number(1.0),
+                actual: Value::Number(2.0),
+                max_difference: 1.0,
+                tolerance: 1e-9,
+                up_to_sign: false,
+                negative_matches: false,
+            },
+        ]
+    }
+
+    #[test]
+    fn every_kind_is_here() {
+        let kinds = one_of_each();
+        for kind in &kinds {
+            match kind {
+                ErrorKind::NotUtf8
+                | ErrorKind::UnexpectedCharacter(_)
+                | ErrorKind::UnterminatedString
+                | ErrorKind::UnterminatedTextBlock
+                | ErrorKind::UnknownEscape(_)
+                | ErrorKind::BadNumber(_)
+                | ErrorKind::UnknownStatement { .. }
+                | ErrorKind::Expected { .. }
+                | ErrorKind::UnclosedPlaceholder
+                | ErrorKind::TooDeep { .. }
+                | ErrorKind::UnknownName { .. }
+                | ErrorKind::UnknownColor { .. }
+                | ErrorKind::WrongKind { .. }
+                | ErrorKind::Duplicate { .. }
+                | ErrorKind::ReservedName { .. }
+                | ErrorKind::SecondTitle { .. }
+                | ErrorKind::UnknownFunction { .. }
+                | ErrorKind::UnknownConstant { .. }
+                | ErrorKind::ArgumentCount { .. }
+                | ErrorKind::Incompatible { .. }
+                | ErrorKind::QuatPower { .. }
+                | ErrorKind::DotOf { .. }
+                | ErrorKind::AngleOf { .. }
+                | ErrorKind::AngleWithoutUnit
+                | ErrorKind::UnitTwice
+                | ErrorKind::UnexpectedAngle
+                | ErrorKind::AngleTooLarge { .. }
+                | ErrorKind::NotFinite(_)
+                | ErrorKind::Type { .. }
+                | ErrorKind::NotComparable
+                | ErrorKind::BadSequence(_)
+                | ErrorKind::NotInPlane(_)
+                | ErrorKind::NotComplex
+                | ErrorKind::DriftSteps { .. }
+                | ErrorKind::TupleLength { .. }
+                | ErrorKind::NotUnit { .. }
+                | ErrorKind::Axis(_)
+                | ErrorKind::NoAxis
+                | ErrorKind::LocalAxisOfVector(_)
+                | ErrorKind::FrameCount { .. }
+                | ErrorKind::TooManyFrames { .. }
+                | ErrorKind::TooMany { .. }
+                | ErrorKind::ExpansionTooLarge { .. }
+                | ErrorKind::TooManyFactors { .. }
+                | ErrorKind::ExpandDivisor
+                | ErrorKind::ExpandPower { .. }
+                | ErrorKind::ExpandCoefficient
+                | ErrorKind::BadTolerance(_)
+                | ErrorKind::InequalityFailed { .. }
+                | ErrorKind::ExpectFailed { .. } => {}
+            }
+        }
+        assert_eq!(kinds.len(), 50, "one example of each kind");
+    }
+
+    #[test]
+    fn every_label_says_what_is_wrong() {
+        for kind in one_of_each() {
+            let description = kind.describe();
+            assert!(!description.message.is_empty(), "{kind:?}");
+            let label = description.label;
+            // A label is not a hint (those go in `help`), nor a word that fits any error.
+            for vague in ["", "error", "invalid", "wrong", "bad", "reserved", "too large", "remove the unit"] {
+                assert_ne!(label, vague, "{kind:?}");
+            }
+            assert!(!label.starts_with("use "), "a hint, not a label: {kind:?}");
+            // "units do not match" only where units are what does not match.
+            if label == "units do not match" {
+                assert!(
+                    matches!(
+                        kind,
+                        ErrorKind::Incompatible { left: Kind::Angle, right: Kind::Number, .. }
+                            | ErrorKind::Incompatible { left: Kind::Number, right: Kind::Angle, .. }
+                    ),
+                    "{kind:?}"
+                );
+            }
+        }
+    }
 }

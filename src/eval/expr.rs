@@ -105,13 +105,22 @@ impl Evaluator<'_> {
         math::unit_axis(axis).map_err(|e| Error::new(expr.span, e.into()))
     }
 
-    /// A tolerance: a positive number.
+    /// A tolerance for comparing values, in their own units: a positive number, or, where the
+    /// values are angles, an angle too (`within 0.5deg`). A plain number for angles is degrees
+    /// if `plain_is_degrees`, radians otherwise. Returned in the values' units (radians for
+    /// angles).
     ///
     /// # Errors
     ///
-    /// If the value is not one.
-    pub fn tolerance(&self, expr: &Expr) -> Result<f64> {
-        let tolerance = self.number(expr)?;
+    /// If the value is not a positive number, or is an angle where the values are not.
+    pub fn tolerance(&self, expr: &Expr, angles: bool, plain_is_degrees: bool) -> Result<f64> {
+        let tolerance = match self.value(expr)? {
+            Value::Number(x) if angles && plain_is_degrees => x.to_radians(),
+            Value::Number(x) => x,
+            Value::Angle(x) if angles => x,
+            Value::Angle(_) => return Err(Error::new(expr.span, ErrorKind::UnexpectedAngle)),
+            other => return Err(type_error(expr, "a number", other)),
+        };
         if tolerance.is_nan() || tolerance <= 0.0 {
             return Err(Error::new(expr.span, ErrorKind::BadTolerance(tolerance)));
         }

@@ -188,7 +188,7 @@ pub static FUNCTIONS: &[Function] = &[
     Function {
         name: "angle",
         forms: &["angle(a, b)", "angle(q)"],
-        summary: "between two vectors, or the rotation between two orientations; the rotation q turns by",
+        summary: "between two vectors, or the rotation between two orientations; the rotation q turns by, the short way, 0° to 180°",
         arity: &[1, 2],
         eval: angle,
     },
@@ -290,12 +290,20 @@ impl Evaluator<'_> {
             let suggestion = crate::syntax::suggestion::suggest(&function.text, FUNCTIONS.iter().map(|f| f.name));
             return Err(Error::new(
                 function.span,
-                ErrorKind::UnknownFunction { name: function.text.clone(), suggestion },
+                ErrorKind::UnknownFunction {
+                    name: function.text.clone(),
+                    suggestion,
+                    functions: FUNCTIONS.iter().map(|f| f.name).collect(),
+                },
             ));
         };
         if !definition.arity.contains(&args.len()) {
-            let most = definition.arity.iter().copied().max().unwrap_or(0);
-            let error = ErrorKind::ArgumentCount { function: definition.name, expected: most, found: args.len() };
+            let error = ErrorKind::ArgumentCount {
+                function: definition.name,
+                takes: definition.arity,
+                forms: definition.forms,
+                found: args.len(),
+            };
             return Err(Error::new(function.span, error));
         }
         (definition.eval)(&Call { ev: self, expr, args })
@@ -381,9 +389,13 @@ fn angle(c: &Call<'_>) -> Result<Value> {
     }
 }
 
+/// The axis of the short way round, as `angle(q)` gives its angle, so `q(axis(q), angle(q))` is
+/// `q` or `−q`.
 fn axis(c: &Call<'_>) -> Result<Value> {
-    let (axis, _) = c.unit_quat(0)?.to_axis_angle();
-    Ok(Value::Vector(axis))
+    match math::axis_angle(c.unit_quat(0)?) {
+        Some((axis, _)) => Ok(Value::Vector(axis)),
+        None => Err(Error::new(c.args[0].span, ErrorKind::NoAxis)),
+    }
 }
 
 fn euler_quat(c: &Call<'_>) -> Result<Value> {

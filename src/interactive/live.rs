@@ -10,8 +10,7 @@
 //! included, when the session finishes, however it finishes.
 
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::AtomicBool;
 use std::time::{Duration, Instant};
 
 use rerun::log::{Chunk, RowId};
@@ -62,6 +61,15 @@ impl From<rerun::RecordingStreamError> for LiveError {
     }
 }
 
+/// What a presenter can ask for while a step's animation plays.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Interrupt {
+    /// Show the rest of the animation at once.
+    Finish,
+    /// Stop showing this step: the presenter went to another step, or quit.
+    Leave,
+}
+
 /// How showing a step ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Shown {
@@ -78,11 +86,10 @@ pub struct Live<'a> {
     save: Option<(RecordingStream, MemorySinkStorage, PathBuf)>,
     seconds: Vec<f64>,
     started: Instant,
-    stop: Arc<AtomicBool>,
 }
 
 impl<'a> Live<'a> {
-    /// Starts a session. `stop`, once set (by Ctrl-C, say), ends the animation being sent.
+    /// Starts a session.
     ///
     /// # Errors
     ///
@@ -93,7 +100,6 @@ impl<'a> Live<'a> {
         viewer: Option<&Viewer>,
         save: Option<&Path>,
         pace: Pace,
-        stop: Arc<AtomicBool>,
     ) -> Result<Self, LiveError> {
         let id = format!("{recording_id}-live");
         let builder = || RecordingStreamBuilder::new(APPLICATION_ID).recording_id(id.as_str());
@@ -117,7 +123,7 @@ impl<'a> Live<'a> {
                 Some((rec, storage, path.to_owned()))
             }
         };
-        let live = Self { lesson, viewer, save, seconds: pace.seconds(lesson), started: Instant::now(), stop };
+        let live = Self { lesson, viewer, save, seconds: pace.seconds(lesson), started: Instant::now() };
         let recs = live.recs();
         for rec in &recs {
             recording::blueprint::send(rec, lesson, &format!("{id}-layout"), Opening::Live)
@@ -132,12 +138,18 @@ impl<'a> Live<'a> {
     }
 
     /// Shows step `index`: the state at its start, its narration, then its animation in real
-    /// time. Returns early, [`Shown::Interrupted`], if the session is asked to stop.
+    /// time. Between animation frames it calls `wait` with the time until the next one is due;
+    /// `wait` may return early with what the presenter asked for: [`Interrupt::Finish`] sends
+    /// the rest of the animation at once, [`Interrupt::Leave`] stops sending it.
     ///
     /// # Errors
     ///
     /// [`RecordError`] if the SDK refuses the data.
-    pub fn show_step(&mut self, index: usize) -> Result<Shown, RecordError> {
+    pub fn show_step(
+        &mut self,
+        index: usize,
+        wait: &mut dyn FnMut(Duration) -> Option<Interrupt>,
+    ) -> Result<Shown, RecordError> {
         let recs = self.recs();
         if recs.is_empty() {
             return Ok(Shown::Complete);
@@ -161,15 +173,27 @@ impl<'a> Live<'a> {
         Writer { lesson: self.lesson, recs: &recs, stamp: &stamp, window: first..first + 1, hold: true }.send()?;
         for tick in first + 1..ticks.end {
             let due = Duration::from_secs_f64(stamp(tick).seconds.max(0.0));
-            while let Some(wait) = due.checked_sub(self.started.elapsed()) {
-                if self.stop.load(Ordering::Relaxed) {
-                    return Ok(Shown::Interrupted);
+            while let Some(left) = due.checked_sub(self.started.elapsed()) {
+                match wait(left) {
+                    None => {}
+                    Some(Interrupt::Leave) => return Ok(Shown::Interrupted),
+                    Some(Interrupt::Finish) => {
+                        // The rest of the animation, now: a microsecond a frame.
+                        let now = self.started.elapsed().as_secs_f64();
+                        let at_once = |t: u64| Stamp {
+                            step: index as i64,
+                            frame: t as i64,
+                            seconds: now + 1e-6 * (t - tick + 1) as f64,
+                        };
+                        let window = tick..ticks.end;
+                        Writer { lesson: self.lesson, recs: &recs, stamp: &at_once, window, hold: false }.send()?;
+                        return Ok(Shown::Complete);
+                    }
                 }
-                std::thread::sleep(wait.min(Duration::from_millis(20)));
             }
             Writer { lesson: self.lesson, recs: &recs, stamp: &stamp, window: tick..tick + 1, hold: false }.send()?;
         }
-        Ok(if self.stop.load(Ordering::Relaxed) { Shown::Interrupted } else { Shown::Complete })
+        Ok(Shown::Complete)
     }
 
     /// Ends the session: flushes what the viewer has not received yet, and writes the saved

@@ -45,9 +45,10 @@ pub enum Verdict {
 /// Judges `given` against the question's answer.
 #[must_use]
 pub fn judge(question: &Question, given: Value) -> Verdict {
-    // A plain number where an angle is asked for is read as degrees.
+    // Plain numbers where angles are asked for are read as degrees.
     let given = match (question.answer, given) {
         (Value::Angle(_), Value::Number(degrees)) => Value::Angle(degrees.to_radians()),
+        (Value::Angles(_), Value::Vector(degrees)) => Value::Angles(degrees.to_array().map(f64::to_radians)),
         _ => given,
     };
     // A number may stand for a quaternion (`-1` for i²); a vector for a quaternion is a mistake
@@ -145,11 +146,11 @@ pub fn run(lesson: &Lesson, input: &mut dyn BufRead, output: &mut dyn Write, sty
                     )?;
                 }
                 Verdict::Wrong(by) => {
-                    let by = crate::format::magnitude(by);
                     writeln!(
                         output,
-                        "Not quite: that is off by {by} (within {} counts).",
-                        crate::format::magnitude(question.tolerance)
+                        "Not quite: that is off by {} (within {} counts).",
+                        in_units(question, by),
+                        in_units(question, question.tolerance)
                     )?;
                     hint_or_answer(output, question, tries)?;
                     continue;
@@ -169,6 +170,14 @@ pub fn run(lesson: &Lesson, input: &mut dyn BufRead, output: &mut dyn Write, sty
     }
     writeln!(output, "\nScore: {} of {} right ({} on the first try).", score.right, questions.len(), score.first_try)?;
     Ok(score)
+}
+
+/// A difference in the answer's own unit: degrees for an angle.
+fn in_units(question: &Question, x: f64) -> String {
+    match question.answer {
+        Value::Angle(_) | Value::Angles(_) => format!("{}°", crate::format::magnitude(x.to_degrees())),
+        _ => crate::format::magnitude(x),
+    }
 }
 
 fn hint_or_answer(output: &mut dyn Write, question: &Question, tries: usize) -> std::io::Result<()> {
@@ -213,6 +222,17 @@ mod tests {
     fn a_plain_number_for_an_angle_is_degrees() {
         let q = question(Value::Angle(std::f64::consts::FRAC_PI_2));
         assert_eq!(judge(&q, Value::Number(90.0)), Verdict::Right);
+    }
+
+    #[test]
+    fn an_angle_s_tolerance_is_in_degrees() {
+        let mut q = question(Value::Angle(31.5f64.to_radians()));
+        q.tolerance = 0.5f64.to_radians();
+        assert_eq!(judge(&q, Value::Number(31.8)), Verdict::Right);
+        assert!(matches!(judge(&q, Value::Number(20.0)), Verdict::Wrong(by) if (by.to_degrees() - 11.5).abs() < 1e-9));
+        assert_eq!(in_units(&q, q.tolerance), "0.5°");
+        let angles = question(Value::Angles([0.5, 0.25, -1.0].map(f64::to_radians)));
+        assert_eq!(judge(&angles, Value::Vector(glam::DVec3::new(0.5, 0.25, -1.0))), Verdict::Right);
     }
 
     #[test]

@@ -1,7 +1,7 @@
-//! Markdown → text for a terminal: headings, emphasis, lists and code, wrapped to a width,
-//! styled with ANSI escapes when asked to, plain otherwise.
+//! Markdown → text for a terminal: headings, emphasis, lists, code and tables, wrapped to a
+//! width, styled with ANSI escapes when asked to, plain otherwise.
 
-use pulldown_cmark::{Event, HeadingLevel, Parser, Tag, TagEnd};
+use pulldown_cmark::{Event, HeadingLevel, Options, Parser, Tag, TagEnd};
 
 /// When to use colour.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -37,7 +37,7 @@ const RESET: &str = "\u{1b}[0m";
 #[must_use]
 pub fn render(markdown: &str, width: usize, color: bool) -> String {
     let mut out = Renderer { width: width.max(20), color, ..Renderer::default() };
-    for event in Parser::new(markdown) {
+    for event in Parser::new_ext(markdown, Options::ENABLE_TABLES) {
         out.event(event);
     }
     out.flush_line();
@@ -58,6 +58,8 @@ struct Renderer {
     /// The marker of the list item being started.
     marker: Option<String>,
     in_code_block: bool,
+    /// The table being gathered: its rows of cells, the first the head.
+    table: Option<Vec<Vec<String>>>,
 }
 
 /// A word to wrap: pieces of text, each with its style.
@@ -65,6 +67,10 @@ type Word = Vec<(String, String)>;
 
 impl Renderer {
     fn run(&mut self, text: &str) {
+        if let Some(cell) = self.table.as_mut().and_then(|rows| rows.last_mut()).and_then(|row| row.last_mut()) {
+            cell.push_str(text);
+            return;
+        }
         let style = if self.color { self.styles.concat() } else { String::new() };
         self.runs.push((text.to_owned(), style));
     }
@@ -125,6 +131,16 @@ impl Renderer {
                 self.flush_line();
                 self.in_code_block = true;
             }
+            Tag::Table(_) => {
+                self.flush_line();
+                self.table = Some(Vec::new());
+            }
+            Tag::TableHead | Tag::TableRow => self.table.get_or_insert_with(Vec::new).push(Vec::new()),
+            Tag::TableCell => {
+                if let Some(row) = self.table.as_mut().and_then(|rows| rows.last_mut()) {
+                    row.push(String::new());
+                }
+            }
             _ => {}
         }
     }
@@ -163,8 +179,38 @@ impl Renderer {
                 self.in_code_block = false;
                 self.text.push('\n');
             }
+            TagEnd::Table => {
+                let rows = self.table.take().unwrap_or_default();
+                self.table_text(&rows);
+            }
             _ => {}
         }
+    }
+
+    /// A table, its columns aligned: the head, a rule, then the rows.
+    fn table_text(&mut self, rows: &[Vec<String>]) {
+        let columns = rows.iter().map(Vec::len).max().unwrap_or(0);
+        let widths: Vec<usize> = (0..columns)
+            .map(|c| {
+                rows.iter().filter_map(|row| row.get(c)).map(|cell| cell.trim().chars().count()).max().unwrap_or(0)
+            })
+            .collect();
+        let indent = "  ".repeat(self.lists.len());
+        for (index, row) in rows.iter().enumerate() {
+            let cells: Vec<String> = widths
+                .iter()
+                .enumerate()
+                .map(|(c, &width)| format!("{:<width$}", row.get(c).map_or("", |cell| cell.trim())))
+                .collect();
+            let line = cells.join(" │ ");
+            let line = if index == 0 && self.color { format!("{BOLD}{}{RESET}", line.trim_end()) } else { line };
+            self.text.push_str(&format!("{indent}{}\n", line.trim_end()));
+            if index == 0 {
+                let rule: Vec<String> = widths.iter().map(|&w| "─".repeat(w)).collect();
+                self.text.push_str(&format!("{indent}{}\n", rule.join("─┼─")));
+            }
+        }
+        self.text.push('\n');
     }
 
     /// The gathered runs as words: split at white space, a word keeping the styles of its parts
@@ -246,6 +292,19 @@ mod tests {
     fn paragraphs_wrap_at_the_width() {
         let text = render("one two three four five six seven eight nine ten", 20, false);
         assert_eq!(text, "one two three four\nfive six seven eight\nnine ten\n");
+    }
+
+    #[test]
+    fn tables_keep_their_columns() {
+        let text = render(
+            "Before.\n\n| sequence | angles |\n|---|---|\n| xyz | (30°, 45°, 60°) |\n| zxz | (10°, 20°, 30°) |\n",
+            60,
+            false,
+        );
+        assert_eq!(
+            text,
+            "Before.\n\nsequence │ angles\n─────────┼────────────────\nxyz      │ (30°, 45°, 60°)\nzxz      │ (10°, 20°, 30°)\n"
+        );
     }
 
     #[test]

@@ -85,21 +85,24 @@ pub fn to_matrix(order: Order, sequence: Sequence, angles: [f64; 3]) -> DMat3 {
 ///
 /// At gimbal lock (middle angle ±90° for Tait–Bryan, 0° or 180° for proper Euler) the first and
 /// third turns are about the same world axis, only their sum or difference is determined, and
-/// the third angle is set to 0. [`to_quat`] of the result is always `q` (up to sign).
+/// the third angle is set to 0. [`to_quat`] of the result is always `q` (up to sign), to
+/// rounding, at lock, near it and away from it.
 #[must_use]
 pub fn from_quat(order: Order, sequence: Sequence, q: DQuat) -> [f64; 3] {
+    let r = DMat3::from_quat(super::normalized_or_identity(q));
     match order {
-        Order::Intrinsic => intrinsic_from_matrix(sequence, DMat3::from_quat(super::normalized_or_identity(q))),
+        Order::Intrinsic => intrinsic_from_matrix(sequence, r),
         Order::Extrinsic => {
-            let [a, b, c] =
-                intrinsic_from_matrix(sequence.reversed(), DMat3::from_quat(super::normalized_or_identity(q)));
+            let [a, b, c] = intrinsic_from_matrix(sequence.reversed(), r);
             [c, b, a]
         }
     }
 }
 
-/// Below this, the middle angle's cosine (Tait–Bryan) or sine (proper Euler) counts as zero.
-const LOCKED: f64 = 1e-9;
+/// Below this, the middle angle's cosine (Tait–Bryan) or sine (proper Euler) counts as zero:
+/// the lock. It is read off the matrix to rounding (about 1e-16), so only an exact lock, as
+/// exact as the quaternion can say it, counts.
+const LOCKED: f64 = 1e-12;
 
 fn intrinsic_from_matrix(sequence: Sequence, r: DMat3) -> [f64; 3] {
     // r.col(c)[row] is the element in row `row`, column `c`.
@@ -108,27 +111,36 @@ fn intrinsic_from_matrix(sequence: Sequence, r: DMat3) -> [f64; 3] {
     let k = 3 - i - j; // the axis that is neither i nor j
     // +1 if (i, j, k) is a cyclic order of (x, y, z), −1 otherwise.
     let parity = if (j + 3 - i) % 3 == 1 { 1.0 } else { -1.0 };
-    let middle = if sequence.is_tait_bryan() {
-        (parity * at(i, last)).clamp(-1.0, 1.0).asin()
+    // The middle angle from atan2 of its sine and its cosine, both read off row i: accurate
+    // everywhere, where asin near ±1 (or acos near ±1) loses half the digits.
+    let (middle, legs) = if sequence.is_tait_bryan() {
+        let cos = at(i, i).hypot(at(i, j));
+        ((parity * at(i, last)).atan2(cos), cos)
     } else {
-        at(i, i).clamp(-1.0, 1.0).acos()
+        let sin = at(i, j).hypot(at(i, k));
+        (sin.atan2(at(i, i)), sin)
     };
-    let locked = if sequence.is_tait_bryan() { middle.cos().abs() < LOCKED } else { middle.sin().abs() < LOCKED };
-    if locked {
-        // Only the first and third turns combined are known: put all of it in the first.
-        let first_only = r * DMat3::from_axis_angle(BODY_AXES[j], middle).transpose();
-        let first = (parity * first_only.col(j)[k]).atan2(first_only.col(j)[j]);
-        return [first, middle, 0.0];
+    let second = DMat3::from_axis_angle(BODY_AXES[j], middle);
+    if legs < LOCKED {
+        // Only the first and third turns combined are known: all of it goes to the first.
+        return [angle_about(i, r * second.transpose()), middle, 0.0];
     }
-    if sequence.is_tait_bryan() {
-        let first = (-parity * at(j, last)).atan2(at(last, last));
-        let third = (-parity * at(i, j)).atan2(at(i, i));
-        [first, middle, third]
+    let first = if sequence.is_tait_bryan() {
+        (-parity * at(j, last)).atan2(at(last, last))
     } else {
-        let first = at(j, i).atan2(-parity * at(k, i));
-        let third = at(i, j).atan2(parity * at(i, k));
-        [first, middle, third]
-    }
+        at(j, i).atan2(-parity * at(k, i))
+    };
+    // The third turn is what the first two leave of the orientation: exact whatever rounding
+    // the first took, so the three always give the orientation back.
+    let rest = second.transpose() * DMat3::from_axis_angle(BODY_AXES[i], first).transpose() * r;
+    [first, middle, angle_about(last, rest)]
+}
+
+/// The angle of `m`, a rotation about the basis axis `axis`.
+fn angle_about(axis: usize, m: DMat3) -> f64 {
+    let (b, c) = ((axis + 1) % 3, (axis + 2) % 3);
+    // For a turn by θ about `axis`: cos θ at (b, b), sin θ at (c, b).
+    m.col(b)[c].atan2(m.col(b)[b])
 }
 
 /// The world axis each turn of a sequence is about, given the state before it: for extrinsic
@@ -164,6 +176,23 @@ mod tests {
                 let back = from_quat(order, sequence, q);
                 for (a, b) in angles.iter().zip(back) {
                     assert!((a - b).abs() < 1e-9, "{text} {order:?}: {angles:?} → {back:?}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn every_sequence_round_trips_at_lock_near_it_and_away_from_it() {
+        let lock = std::f64::consts::FRAC_PI_2;
+        for text in SEQUENCES {
+            let sequence = Sequence::parse(text).unwrap();
+            let at_lock = if sequence.is_tait_bryan() { [lock, -lock] } else { [0.0, std::f64::consts::PI] };
+            for order in [Order::Intrinsic, Order::Extrinsic] {
+                for middle in at_lock.into_iter().flat_map(|m| [m, m + 1e-6, m - 1e-6, m + 1e-9, m + 0.3]) {
+                    let angles = [-175.72f64.to_radians(), middle, -44.173f64.to_radians()];
+                    let q = to_quat(order, sequence, angles);
+                    let back = to_quat(order, sequence, from_quat(order, sequence, q));
+                    assert!(crate::math::same_rotation(back, q, 1e-12), "{text} {order:?} {angles:?}: {q} → {back}");
                 }
             }
         }

@@ -196,6 +196,21 @@ pub fn rotation_angle_between(a: DQuat, b: DQuat) -> f64 {
     4.0 * (a - b).length().atan2((a + b).length())
 }
 
+/// The axis and angle of the rotation `q` stands for, the short way: the angle is in `[0, π]`,
+/// the same as [`rotation_angle_between`] the identity and `q`, and the axis is the one it turns
+/// about, so `quat_from_axis_angle(axis, angle)` is `q` or `−q` (the same rotation). For
+/// `w < 0` that is the axis of `−q`. `None` for the identity, which turns about every axis.
+///
+/// Computed as `2 atan2(|v|, |w|)`, accurate for tiny and for half-turn angles alike. `q` need
+/// not be exactly unit.
+#[must_use]
+pub fn axis_angle(q: DQuat) -> Option<(DVec3, f64)> {
+    let q = nearer(DQuat::IDENTITY, q);
+    let v = DVec3::new(q.x, q.y, q.z);
+    let length = v.length();
+    (length > 0.0 && length.is_finite()).then(|| (v / length, 2.0 * length.atan2(q.w)))
+}
+
 /// Spherical linear interpolation from `start` (`t = 0`) to `end` (`t = 1`) along the shortest
 /// arc: if `start · end < 0` it heads for `−end`, which is the same rotation.
 ///
@@ -305,6 +320,16 @@ mod tests {
         let a = quat_from_axis_angle(DVec3::new(0.0, 0.0, 5.0), 1.0).unwrap();
         let b = quat_from_axis_angle(DVec3::Z, 1.0).unwrap();
         assert!(max_abs_diff(a, b) < 1e-15);
+    }
+
+    #[test]
+    fn axis_and_angle_are_the_short_way_for_either_sign() {
+        let a = DQuat::from_xyzw(0.5, 0.5, 0.5, -0.5);
+        let (axis, angle) = axis_angle(a).unwrap();
+        assert!((angle - 120f64.to_radians()).abs() < 1e-15);
+        assert!(same_rotation(quat_from_axis_angle(axis, angle).unwrap(), a, 1e-15));
+        assert_eq!(axis_angle(DQuat::IDENTITY), None);
+        assert_eq!(axis_angle(-DQuat::IDENTITY), None);
     }
 
     #[test]

@@ -6,6 +6,7 @@ use crate::eval::{ANSWER_TOLERANCE, Evaluator};
 use crate::model::Question;
 use crate::syntax::ast::{Expr, Narration, Text};
 use crate::syntax::parser::Parser;
+use crate::value::Value;
 use crate::source::Span;
 
 /// `ask "QUESTION" answer VALUE [within TOLERANCE] [hint "TEXT"]`
@@ -25,7 +26,7 @@ impl Statement for Ask {
     const SYNTAX: Syntax = Syntax {
         keyword: "ask",
         forms: &["ask QUESTION answer VALUE [within TOLERANCE] [hint HINT]"],
-        summary: "a question for the class, whose answer the lesson computes and reveals at the next step",
+        summary: "a question for the class, whose answer the lesson computes and reveals at the next step; the tolerance is in the answer's unit (degrees for an angle)",
     };
 
     fn parse(p: &mut Parser<'_>) -> Result<Self, Error> {
@@ -47,8 +48,12 @@ impl Statement for Ask {
 
     fn evaluate(&self, ev: &mut Evaluator<'_>, span: Span) -> Result<(), Error> {
         let answer = ev.value(&self.answer)?;
+        // Answers are read in the answer's own unit, degrees for an angle, and so is the
+        // tolerance: `within 0.5` is half a degree, as is `within 0.5deg`.
+        let angles = matches!(answer, Value::Angle(_) | Value::Angles(_));
         let tolerance = match &self.tolerance {
-            Some(expr) => ev.tolerance(expr)?,
+            Some(expr) => ev.tolerance(expr, angles, true)?,
+            None if angles => ANSWER_TOLERANCE.to_radians(),
             None => ANSWER_TOLERANCE,
         };
         let hint = self.hint.as_ref().map(|hint| ev.narration(hint)).transpose()?;

@@ -68,11 +68,13 @@ impl Statement for Expect {
     }
 
     fn evaluate(&self, ev: &mut Evaluator<'_>, span: Span) -> Result<(), Error> {
+        let (actual, expected) = (ev.value(&self.left)?, ev.value(&self.right)?);
+        // Angles are compared in radians: a plain tolerance is radians, or it may carry a unit.
+        let angles = matches!(actual, Value::Angle(_) | Value::Angles(_));
         let tolerance = match &self.tolerance {
             None => DEFAULT_TOLERANCE,
-            Some(expr) => ev.tolerance(expr)?,
+            Some(expr) => ev.tolerance(expr, angles, false)?,
         };
-        let (actual, expected) = (ev.value(&self.left)?, ev.value(&self.right)?);
         let max_difference = match self.relation {
             Relation::Equal => self.compare_equal(ev, span, actual, expected, tolerance)?,
             Relation::Less | Relation::Greater => {
