@@ -4,6 +4,7 @@ mod support;
 
 mod cli;
 mod errors;
+mod generated;
 mod hostile;
 mod independent;
 mod keys;

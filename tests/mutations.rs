@@ -16,25 +16,7 @@ use std::panic::AssertUnwindSafe;
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
-use quatlesson::source::Source;
-
-use crate::support::project_path;
-
-/// xorshift64*: small, seedable, the same everywhere.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
-    }
-
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n.max(1) as u64) as usize
-    }
-}
+use crate::support::{Rng, exercise, project_path};
 
 const NUMBERS: [&str; 16] = [
     "1e308",
@@ -143,32 +125,6 @@ fn mutate(rng: &mut Rng, input: &[u8]) -> Vec<u8> {
         }
     }
     bytes
-}
-
-/// Everything a lesson goes through, short of writing a file.
-fn exercise(bytes: &[u8], record: bool) {
-    let source = Source::from_bytes("fuzz.lesson", bytes);
-    match quatlesson::compile(&source) {
-        Ok(lesson) => {
-            let _ = quatlesson::output::values::text(&lesson);
-            let _ = quatlesson::output::values::json(&lesson);
-            for index in 0..lesson.steps.len() {
-                let _ = quatlesson::interactive::terminal::render(
-                    &quatlesson::output::narration::markdown(&lesson, index),
-                    80,
-                    false,
-                );
-            }
-            if record && lesson.ticks <= 20_000 {
-                let (rec, _storage) = rerun::RecordingStreamBuilder::new("fuzz").memory().unwrap();
-                quatlesson::output::recording::send_lesson(&lesson, &rec, quatlesson::output::timing::Pace::default())
-                    .unwrap();
-            }
-        }
-        Err(errors) => {
-            let _ = errors.render(false);
-        }
-    }
 }
 
 fn failures_dir() -> PathBuf {

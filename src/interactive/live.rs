@@ -6,21 +6,20 @@
 //! step's animation frame by frame: so going back shows the earlier state again, and the
 //! viewer, following the newest data, always shows the step being presented.
 //!
-//! The same session can be saved as it goes: it is kept in memory and written, footer
-//! included, when the session finishes, however it finishes.
+//! The same session can be saved as it goes: each chunk is encoded into the file as it is
+//! sent, so a session of any length takes no more memory than a short one, and the file gets
+//! its footer and is renamed into place when the session finishes, however it finishes.
 
-use std::path::{Path, PathBuf};
-use std::sync::atomic::AtomicBool;
+use std::path::Path;
 use std::time::{Duration, Instant};
 
 use rerun::log::{Chunk, RowId};
-use rerun::sink::MemorySinkStorage;
 use rerun::{Clear, RecordingStream, RecordingStreamBuilder, TimePoint, Timeline};
 
 use crate::model::Lesson;
 use crate::output::recording::style::SCENE_ROOTS;
 use crate::output::recording::{
-    self, APPLICATION_ID, Opening, RecordError, STEP_TIMELINE, Stamp, TIME_TIMELINE, Writer, send_chunk,
+    self, APPLICATION_ID, Chunks, Opening, RecordError, RrdFile, STEP_TIMELINE, Stamp, TIME_TIMELINE, Writer,
 };
 use crate::output::timing::Pace;
 
@@ -83,9 +82,28 @@ pub enum Shown {
 pub struct Live<'a> {
     lesson: &'a Lesson,
     viewer: Option<RecordingStream>,
-    save: Option<(RecordingStream, MemorySinkStorage, PathBuf)>,
+    /// The session saved as it goes, encoded chunk by chunk into its file.
+    save: Option<RrdFile<'static>>,
     seconds: Vec<f64>,
     started: Instant,
+}
+
+/// Where a live session's chunks go: to the viewer and to the saved file.
+struct Outputs<'s> {
+    viewer: Option<&'s RecordingStream>,
+    save: Option<&'s RrdFile<'static>>,
+}
+
+impl Chunks for Outputs<'_> {
+    fn send(&self, chunk: Chunk) -> Result<(), RecordError> {
+        if let Some(save) = self.save {
+            save.send(chunk.clone())?;
+        }
+        if let Some(viewer) = self.viewer {
+            viewer.send_chunk(chunk);
+        }
+        Ok(())
+    }
 }
 
 impl<'a> Live<'a> {
@@ -116,25 +134,18 @@ impl<'a> Live<'a> {
                 Some(builder().spawn()?)
             }
         };
-        let save = match save {
-            None => None,
-            Some(path) => {
-                let (rec, storage) = builder().memory()?;
-                Some((rec, storage, path.to_owned()))
-            }
-        };
-        let live = Self { lesson, viewer, save, seconds: pace.seconds(lesson), started: Instant::now() };
-        let recs = live.recs();
-        for rec in &recs {
-            recording::blueprint::send(rec, lesson, &format!("{id}-layout"), Opening::Live)
+        if let Some(viewer) = &viewer {
+            recording::blueprint::send(viewer, lesson, &format!("{id}-layout"), Opening::Live)
                 .map_err(RecordError::from)?;
         }
-        recording::send_scene(lesson, &recs)?;
+        let save = save.map(|path| RrdFile::create(lesson, &id, Opening::Live, path, None)).transpose()?;
+        let live = Self { lesson, viewer, save, seconds: pace.seconds(lesson), started: Instant::now() };
+        recording::send_scene(lesson, &live.outputs())?;
         Ok(live)
     }
 
-    fn recs(&self) -> Vec<&RecordingStream> {
-        self.viewer.iter().chain(self.save.iter().map(|(rec, _, _)| rec)).collect()
+    fn outputs(&self) -> Outputs<'_> {
+        Outputs { viewer: self.viewer.as_ref(), save: self.save.as_ref() }
     }
 
     /// Shows step `index`: the state at its start, its narration, then its animation in real
@@ -150,8 +161,8 @@ impl<'a> Live<'a> {
         index: usize,
         wait: &mut dyn FnMut(Duration) -> Option<Interrupt>,
     ) -> Result<Shown, RecordError> {
-        let recs = self.recs();
-        if recs.is_empty() {
+        let out = self.outputs();
+        if out.viewer.is_none() && out.save.is_none() {
             return Ok(Shown::Complete);
         }
         let ticks = self.lesson.ticks_of_step(index);
@@ -160,9 +171,9 @@ impl<'a> Live<'a> {
             .with(Timeline::new_sequence(STEP_TIMELINE), index as i64)
             .with(Timeline::new_duration(TIME_TIMELINE), recording::seconds_to_nanos(now));
         for root in SCENE_ROOTS {
-            let chunk =
-                Chunk::builder(root).with_archetype(RowId::new(), clear_point.clone(), &Clear::recursive()).build()?;
-            send_chunk(&recs, chunk);
+            out.send(
+                Chunk::builder(root).with_archetype(RowId::new(), clear_point.clone(), &Clear::recursive()).build()?,
+            )?;
         }
         // A millisecond after the clear, so the new state is the newer.
         let base = self.seconds[ticks.start as usize] - now - 0.001;
@@ -170,7 +181,7 @@ impl<'a> Live<'a> {
         let stamp =
             |tick: u64| Stamp { step: index as i64, frame: tick as i64, seconds: seconds[tick as usize] - base };
         let first = ticks.start;
-        Writer { lesson: self.lesson, recs: &recs, stamp: &stamp, window: first..first + 1, hold: true }.send()?;
+        Writer { lesson: self.lesson, out: &out, stamp: &stamp, window: first..first + 1, hold: true }.send()?;
         for tick in first + 1..ticks.end {
             let due = Duration::from_secs_f64(stamp(tick).seconds.max(0.0));
             while let Some(left) = due.checked_sub(self.started.elapsed()) {
@@ -186,12 +197,12 @@ impl<'a> Live<'a> {
                             seconds: now + 1e-6 * (t - tick + 1) as f64,
                         };
                         let window = tick..ticks.end;
-                        Writer { lesson: self.lesson, recs: &recs, stamp: &at_once, window, hold: false }.send()?;
+                        Writer { lesson: self.lesson, out: &out, stamp: &at_once, window, hold: false }.send()?;
                         return Ok(Shown::Complete);
                     }
                 }
             }
-            Writer { lesson: self.lesson, recs: &recs, stamp: &stamp, window: tick..tick + 1, hold: false }.send()?;
+            Writer { lesson: self.lesson, out: &out, stamp: &stamp, window: tick..tick + 1, hold: false }.send()?;
         }
         Ok(Shown::Complete)
     }
@@ -207,11 +218,9 @@ impl<'a> Live<'a> {
             // A viewer that went away must not hold the presenter up.
             viewer.flush_with_timeout(Duration::from_secs(2)).ok();
         }
-        if let Some((rec, storage, path)) = self.save.take() {
-            let messages = storage.take();
-            drop(rec);
-            // Written however the session ended: a stop asked for by Ctrl-C is why we are here.
-            recording::encode_to_file(&messages, &path, &AtomicBool::new(false))?;
+        if let Some(save) = self.save.take() {
+            // Finished however the session ended: a stop asked for by Ctrl-C is why we are here.
+            save.finish()?;
         }
         Ok(())
     }

@@ -151,3 +151,65 @@ pub fn rerun_cli() -> PathBuf {
         .and_then(|paths| std::env::split_paths(&paths).map(|dir| dir.join("rerun")).find(|p| p.is_file()))
         .expect("this test needs the official Rerun CLI (pip install rerun-sdk==0.36.3): set RERUN_CLI or put `rerun` on the PATH")
 }
+
+/// xorshift64*: small, seedable, the same everywhere.
+pub struct Rng(pub u64);
+
+impl Rng {
+    /// The next number.
+    pub fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
+    }
+
+    /// A number in `0..n`.
+    pub fn below(&mut self, n: usize) -> usize {
+        (self.next() % n.max(1) as u64) as usize
+    }
+
+    /// True one time in `n`.
+    pub fn one_in(&mut self, n: usize) -> bool {
+        self.below(n) == 0
+    }
+
+    /// One of `items`.
+    pub fn pick<'a, T>(&mut self, items: &'a [T]) -> &'a T {
+        &items[self.below(items.len())]
+    }
+
+    /// A number in `[low, high)`.
+    pub fn between(&mut self, low: f64, high: f64) -> f64 {
+        low + (high - low) * (self.next() >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// Everything a lesson goes through, short of writing a file: parse, evaluate, values as text
+/// and JSON, each step's narration rendered for the terminal, and (when `record` is set and the
+/// lesson is not too long) the recording, whole and cut at a step.
+pub fn exercise(bytes: &[u8], record: bool) -> bool {
+    let source = quatlesson::source::Source::from_bytes("fuzz.lesson", bytes);
+    match quatlesson::compile(&source) {
+        Ok(lesson) => {
+            let _ = quatlesson::output::values::text(&lesson);
+            let _ = quatlesson::output::values::json(&lesson);
+            for index in 0..lesson.steps.len() {
+                let markdown = quatlesson::output::narration::markdown(&lesson, index);
+                let _ = quatlesson::interactive::terminal::render(&markdown, 80, false);
+            }
+            if record && lesson.ticks <= 20_000 {
+                let pace = quatlesson::output::timing::Pace::default();
+                let (rec, _storage) = rerun::RecordingStreamBuilder::new("fuzz").memory().unwrap();
+                quatlesson::output::recording::send_lesson(&lesson, &rec, pace).unwrap();
+                let cut = lesson.clone().until_step(lesson.last_step() / 2);
+                quatlesson::output::recording::send_lesson(&cut, &rec, pace).unwrap();
+            }
+            true
+        }
+        Err(errors) => {
+            let _ = errors.render(false);
+            false
+        }
+    }
+}

@@ -26,19 +26,19 @@
 //! All data goes out as whole chunks (`send_columns` and `send_chunk`), never through the row
 //! batcher, so chunk boundaries and order do not depend on timing.
 
-use std::io::Write as _;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use glam::{DQuat, DVec3};
 use rerun::external::re_build_info::CrateVersion;
-use rerun::external::re_log_encoding::{Encoder, EncodingOptions};
+use rerun::external::re_log_encoding::{EncodeError, Encoder, EncodingOptions};
 use rerun::log::{Chunk, RowId};
 use rerun::{
     Arrows3D, AsComponents, Color, EntityPath, LineStrips3D, Points3D, RecordingStream, RecordingStreamBuilder,
     Scalars, SerializedComponentColumn, SeriesLines, TextDocument, TimeColumn, TimePoint, Timeline, Transform3D,
     TransformAxes3D, ViewCoordinates,
 };
+use tempfile::NamedTempFile;
 
 pub mod blueprint;
 pub mod style;
@@ -77,7 +77,10 @@ pub enum RecordError {
     Serialization(#[from] rerun::SerializationError),
     /// Encoding the `.rrd` failed.
     #[error("encoding the recording failed: {0}")]
-    Encode(rerun::external::re_log_encoding::EncodeError),
+    Encode(EncodeError),
+    /// The SDK made no recording store.
+    #[error("the Rerun SDK made no recording store")]
+    NoStore,
     /// Ctrl-C: nothing was written.
     #[error("interrupted; nothing was written")]
     Cancelled,
@@ -112,8 +115,9 @@ pub struct RecordOptions<'a> {
 }
 
 /// Writes `lesson` to an `.rrd` file at `path`, atomically: the recording is encoded into a
-/// temporary file beside `path`, footer included, and renamed over `path` only once complete.
-/// On any error the temporary file is removed and whatever was at `path` is left untouched.
+/// temporary file beside `path` as its chunks are made, footer included, and renamed over `path`
+/// only once complete. On any error the temporary file is removed and whatever was at `path` is
+/// left untouched.
 ///
 /// # Errors
 ///
@@ -124,46 +128,162 @@ pub fn write_rrd(
     options: RecordOptions<'_>,
     path: &Path,
 ) -> Result<(), RecordError> {
-    let (rec, storage) = RecordingStreamBuilder::new(APPLICATION_ID).recording_id(recording_id).memory()?;
-    blueprint::send(&rec, lesson, &format!("{recording_id}-layout"), options.opening)?;
-    send_lesson(lesson, &rec, options.pace)?;
-    let messages = storage.take();
-    drop(rec);
-    encode_to_file(&messages, path, options.cancel)
+    let file = RrdFile::create(lesson, recording_id, options.opening, path, Some(options.cancel))?;
+    send_lesson_to(lesson, &file, options.pace).map_err(|e| file.error(e))?;
+    file.finish()
 }
 
-/// Encodes messages into an `.rrd` at `path`, atomically (see [`write_rrd`]). If `cancel` is set
-/// before the file is complete, the temporary file is removed and nothing is written.
+/// The bytes of `lesson`'s `.rrd`, as [`write_rrd`] writes them.
 ///
 /// # Errors
 ///
-/// [`RecordError`] if the messages cannot be encoded or the file cannot be written, or
-/// [`RecordError::Cancelled`].
-pub fn encode_to_file(messages: &[rerun::log::LogMsg], path: &Path, cancel: &AtomicBool) -> Result<(), RecordError> {
-    let temp = atomic::temp_beside(path)?;
-    let mut writer = std::io::BufWriter::new(temp.as_file());
-    // A write that fails (a full disk) is the file system's error, about this path.
-    let encoding = |error: rerun::external::re_log_encoding::EncodeError| match error {
-        rerun::external::re_log_encoding::EncodeError::Write(source) => WriteError::write(path, source).into(),
-        other => RecordError::Encode(other),
-    };
-    let mut encoder =
-        Encoder::new_eager(CrateVersion::LOCAL, EncodingOptions::PROTOBUF_COMPRESSED, &mut writer).map_err(encoding)?;
-    for message in messages {
-        if cancel.load(Ordering::Relaxed) {
+/// [`RecordError`] if the data cannot be encoded.
+pub fn rrd_bytes(lesson: &Lesson, recording_id: &str, options: RecordOptions<'_>) -> Result<Vec<u8>, RecordError> {
+    let encoder = RrdEncoder::start(lesson, recording_id, options.opening, Vec::new(), Some(options.cancel))?;
+    send_lesson_to(lesson, &encoder, options.pace)?;
+    encoder.finish()
+}
+
+/// Where the chunks of a recording go, as they are made.
+pub(crate) trait Chunks {
+    /// Takes one chunk.
+    fn send(&self, chunk: Chunk) -> Result<(), RecordError>;
+}
+
+/// An `.rrd` being encoded, chunk by chunk as they are made: nothing of the recording is held
+/// but the chunk being encoded.
+pub(crate) struct RrdEncoder<'a, W: std::io::Write> {
+    store_id: rerun::external::re_log_types::StoreId,
+    encoder: std::cell::RefCell<Encoder<W>>,
+    /// Once set (by Ctrl-C), encoding stops.
+    cancel: Option<&'a AtomicBool>,
+}
+
+impl<'a, W: std::io::Write> RrdEncoder<'a, W> {
+    /// Starts the `.rrd` of `lesson`: its store info and its layout, as the SDK makes them.
+    ///
+    /// # Errors
+    ///
+    /// [`RecordError`] if the SDK or the encoder fails.
+    pub(crate) fn start(
+        lesson: &Lesson,
+        recording_id: &str,
+        opening: Opening,
+        writer: W,
+        cancel: Option<&'a AtomicBool>,
+    ) -> Result<Self, RecordError> {
+        let (rec, storage) = RecordingStreamBuilder::new(APPLICATION_ID).recording_id(recording_id).memory()?;
+        blueprint::send(&rec, lesson, &format!("{recording_id}-layout"), opening)?;
+        let store_id = rec.store_info().map(|info| info.store_id).ok_or(RecordError::NoStore)?;
+        drop(rec);
+        let mut encoder = Encoder::new_eager(CrateVersion::LOCAL, EncodingOptions::PROTOBUF_COMPRESSED, writer)
+            .map_err(RecordError::Encode)?;
+        for message in storage.take() {
+            encoder.append(&message).map_err(RecordError::Encode)?;
+        }
+        Ok(Self { store_id, encoder: std::cell::RefCell::new(encoder), cancel })
+    }
+
+    /// Writes the footer, and returns the writer.
+    ///
+    /// # Errors
+    ///
+    /// [`RecordError`] if the footer cannot be written.
+    pub(crate) fn finish(self) -> Result<W, RecordError> {
+        let mut encoder = self.encoder.into_inner();
+        encoder.finish().map_err(RecordError::Encode)?;
+        encoder.into_inner().map_err(RecordError::Encode)
+    }
+}
+
+impl<W: std::io::Write> Chunks for RrdEncoder<'_, W> {
+    fn send(&self, chunk: Chunk) -> Result<(), RecordError> {
+        if self.cancel.is_some_and(|cancel| cancel.load(Ordering::Relaxed)) {
             return Err(RecordError::Cancelled);
         }
-        encoder.append(message).map_err(encoding)?;
+        let message = rerun::log::LogMsg::ArrowMsg(self.store_id.clone(), chunk.to_arrow_msg()?);
+        self.encoder.borrow_mut().append(&message).map_err(RecordError::Encode)?;
+        Ok(())
     }
-    encoder.finish().map_err(encoding)?;
-    drop(encoder);
-    writer.flush().map_err(|e| WriteError::write(path, e))?;
-    drop(writer);
-    if cancel.load(Ordering::Relaxed) {
-        return Err(RecordError::Cancelled);
+}
+
+/// An `.rrd` file being written atomically, chunk by chunk: into a temporary file beside it,
+/// renamed over it by [`RrdFile::finish`]. Dropped unfinished, it leaves nothing behind.
+pub(crate) struct RrdFile<'a> {
+    path: PathBuf,
+    temp: NamedTempFile,
+    encoder: RrdEncoder<'a, std::io::BufWriter<std::fs::File>>,
+}
+
+impl<'a> RrdFile<'a> {
+    /// Starts the file of `lesson` at `path`.
+    ///
+    /// # Errors
+    ///
+    /// [`RecordError`] if the folder cannot hold it, or the encoder fails.
+    pub(crate) fn create(
+        lesson: &Lesson,
+        recording_id: &str,
+        opening: Opening,
+        path: &Path,
+        cancel: Option<&'a AtomicBool>,
+    ) -> Result<Self, RecordError> {
+        let temp = atomic::temp_beside(path)?;
+        let file = temp.as_file().try_clone().map_err(|e| WriteError::write(path, e))?;
+        let writer = std::io::BufWriter::new(file);
+        let encoder = RrdEncoder::start(lesson, recording_id, opening, writer, cancel).map_err(|e| on_path(path, e))?;
+        Ok(Self { path: path.to_owned(), temp, encoder })
     }
-    atomic::commit(temp, path)?;
-    Ok(())
+
+    /// An error of writing this file, about its path.
+    pub(crate) fn error(&self, error: RecordError) -> RecordError {
+        on_path(&self.path, error)
+    }
+
+    /// Writes the footer, and renames the file into place.
+    ///
+    /// # Errors
+    ///
+    /// [`RecordError`] if it cannot be written, or was cancelled.
+    pub(crate) fn finish(self) -> Result<(), RecordError> {
+        let cancel = self.encoder.cancel;
+        let writer = self.encoder.finish().map_err(|e| on_path(&self.path, e))?;
+        writer.into_inner().map_err(|e| WriteError::write(&self.path, e.into_error()))?;
+        if cancel.is_some_and(|cancel| cancel.load(Ordering::Relaxed)) {
+            return Err(RecordError::Cancelled);
+        }
+        atomic::commit(self.temp, &self.path)?;
+        Ok(())
+    }
+}
+
+impl Chunks for RrdFile<'_> {
+    fn send(&self, chunk: Chunk) -> Result<(), RecordError> {
+        self.encoder.send(chunk)
+    }
+}
+
+/// A write that fails (a full disk) is the file system's error, about the file's path.
+fn on_path(path: &Path, error: RecordError) -> RecordError {
+    match error {
+        RecordError::Encode(EncodeError::Write(source)) => WriteError::write(path, source).into(),
+        other => other,
+    }
+}
+
+/// Recording streams: a live viewer, say.
+pub(crate) struct Streams<'a>(pub &'a [&'a RecordingStream]);
+
+impl Chunks for Streams<'_> {
+    fn send(&self, chunk: Chunk) -> Result<(), RecordError> {
+        if let Some((last, others)) = self.0.split_last() {
+            for rec in others {
+                rec.send_chunk(chunk.clone());
+            }
+            last.send_chunk(chunk);
+        }
+        Ok(())
+    }
 }
 
 /// Sends everything of `lesson` to `rec`: the static scene, then each frame, vector, path,
@@ -173,14 +293,18 @@ pub fn encode_to_file(messages: &[rerun::log::LogMsg], path: &Path, cancel: &Ato
 ///
 /// [`RecordError`] if the SDK refuses the data.
 pub fn send_lesson(lesson: &Lesson, rec: &RecordingStream, pace: Pace) -> Result<(), RecordError> {
+    send_lesson_to(lesson, &Streams(&[rec]), pace)
+}
+
+pub(crate) fn send_lesson_to(lesson: &Lesson, out: &dyn Chunks, pace: Pace) -> Result<(), RecordError> {
     let seconds = pace.seconds(lesson);
     let stamp = |tick: u64| Stamp {
         step: lesson.step_of_tick(tick) as i64,
         frame: tick as i64,
         seconds: seconds[tick as usize],
     };
-    send_scene(lesson, &[rec])?;
-    Writer { lesson, recs: &[rec], stamp: &stamp, window: 0..lesson.ticks, hold: false }.send()
+    send_scene(lesson, out)?;
+    Writer { lesson, out, stamp: &stamp, window: 0..lesson.ticks, hold: false }.send()
 }
 
 /// The static part of the scene: the recording's name, the view coordinates, the world axes.
@@ -188,7 +312,7 @@ pub fn send_lesson(lesson: &Lesson, rec: &RecordingStream, pace: Pace) -> Result
 /// # Errors
 ///
 /// [`RecordError`] if the SDK refuses the data.
-pub fn send_scene(lesson: &Lesson, recs: &[&RecordingStream]) -> Result<(), RecordError> {
+pub(crate) fn send_scene(lesson: &Lesson, out: &dyn Chunks) -> Result<(), RecordError> {
     let info = rerun::RecordingInfo::update_fields().with_name(lesson.title.as_str());
     let axes = Arrows3D::from_vectors([[1.5, 0.0, 0.0], [0.0, 1.5, 0.0], [0.0, 0.0, 1.5]])
         .with_colors(WORLD_AXES.map(|(rgb, _)| Color::from_rgb(rgb[0], rgb[1], rgb[2])))
@@ -200,19 +324,9 @@ pub fn send_scene(lesson: &Lesson, recs: &[&RecordingStream]) -> Result<(), Reco
         ("world/axes".into(), &axes),
     ];
     for (path, archetype) in rows {
-        let chunk = Chunk::builder(path).with_archetype(RowId::new(), TimePoint::default(), archetype).build()?;
-        send_chunk(recs, chunk);
+        out.send(Chunk::builder(path).with_archetype(RowId::new(), TimePoint::default(), archetype).build()?)?;
     }
     Ok(())
-}
-
-pub(crate) fn send_chunk(recs: &[&RecordingStream], chunk: Chunk) {
-    if let Some((last, others)) = recs.split_last() {
-        for rec in others {
-            rec.send_chunk(chunk.clone());
-        }
-        last.send_chunk(chunk);
-    }
 }
 
 /// Where a tick of the lesson is shown on the timelines.
@@ -234,8 +348,8 @@ pub struct Stamp {
 pub(crate) struct Writer<'a> {
     /// The lesson.
     pub lesson: &'a Lesson,
-    /// Where to send.
-    pub recs: &'a [&'a RecordingStream],
+    /// Where the chunks go.
+    pub out: &'a dyn Chunks,
     /// Where each tick is shown on the timelines.
     pub stamp: &'a dyn Fn(u64) -> Stamp,
     /// The ticks to send.
@@ -266,9 +380,7 @@ impl Writer<'_> {
         if !self.window.contains(&0) && !self.hold {
             return Ok(()); // sent with the window that starts the lesson
         }
-        let chunk = Chunk::builder(path).with_archetype(RowId::new(), TimePoint::default(), archetype).build()?;
-        send_chunk(self.recs, chunk);
-        Ok(())
+        self.out.send(Chunk::builder(path).with_archetype(RowId::new(), TimePoint::default(), archetype).build()?)
     }
 
     fn timepoint(&self, tick: u64) -> TimePoint {
@@ -280,9 +392,7 @@ impl Writer<'_> {
     }
 
     fn row(&self, path: impl Into<EntityPath>, tick: u64, archetype: &dyn AsComponents) -> Result<(), RecordError> {
-        let chunk = Chunk::builder(path).with_archetype(RowId::new(), self.timepoint(tick), archetype).build()?;
-        send_chunk(self.recs, chunk);
-        Ok(())
+        self.out.send(Chunk::builder(path).with_archetype(RowId::new(), self.timepoint(tick), archetype).build()?)
     }
 
     /// Where a thing that starts at `first` is shown from, in this window: its first tick, or the
@@ -327,7 +437,7 @@ impl Writer<'_> {
                 [steps, frames, time].into_iter().map(|c| (*c.timeline().name(), c)).collect(),
                 to_columns(values)?.into_iter().map(|c| (c.descriptor, c.list_array)).collect(),
             )?;
-            send_chunk(self.recs, chunk);
+            self.out.send(chunk)?;
         }
         Ok(())
     }
