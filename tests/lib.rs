@@ -2,6 +2,7 @@
 
 mod support;
 
+mod browser;
 mod cli;
 mod errors;
 mod generated;
@@ -13,4 +14,5 @@ mod math_properties;
 mod mutations;
 mod presenting;
 mod recording;
+mod site;
 mod symbolic_products;

@@ -1,13 +1,21 @@
-//! The command line: `record`, `check`, `values`, `snapshot`, `list`, `play`, `quiz`.
+//! The command line: `record`, `check`, `values`, `snapshot`, `list`, `site`, `serve`, `play`,
+//! `quiz`.
 //!
 //! Exit codes: 0 success; 1 a lesson is wrong (syntax, evaluation or a failed `expect`), with
 //! every error of the file printed; 2 the command failed (usage, unreadable or unwritable path);
 //! 130 interrupted (Ctrl-C), after cleaning up. A reader that stops reading
 //! (`quatlesson list | head -n 1`) ends the command quietly, as a pipeline expects.
 
+/// [`say`] with `format!` arguments.
+macro_rules! say {
+    ($($arg:tt)*) => { crate::cli::say(format_args!($($arg)*)) };
+}
+
+mod course;
 mod files;
 
 use std::io::{IsTerminal as _, Write as _};
+use std::net::IpAddr;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::Arc;
@@ -25,6 +33,9 @@ use crate::model::Lesson;
 use crate::output::timing::{DEFAULT_SECONDS_PER_ROTATION, Pace};
 use crate::output::{recording, snapshot, values};
 use crate::source::Source;
+
+/// The title of a course's site, unless one is given.
+const DEFAULT_TITLE: &str = "Quaternions for 3D rotations";
 
 /// Lessons on 3D rotations with quaternions, recorded for the Rerun viewer.
 #[derive(Debug, Parser)]
@@ -93,6 +104,43 @@ pub enum Command {
         #[arg(required = true)]
         lessons: Vec<PathBuf>,
     },
+    /// Write the course as a static site: an index, a page per lesson with the web viewer on
+    /// its recording and its text, downloads. Any web host serves it, from any folder.
+    Site {
+        /// Lesson files, or folders of them, in teaching order.
+        #[arg(required = true)]
+        lessons: Vec<PathBuf>,
+        /// The folder to write the site to.
+        #[arg(short, long, value_name = "DIR")]
+        out: PathBuf,
+        /// The course's title, on the index.
+        #[arg(long, default_value = DEFAULT_TITLE)]
+        title: String,
+        /// How long each rotation takes on the `time` timeline.
+        #[arg(long, value_name = "SECONDS", default_value_t = DEFAULT_SECONDS_PER_ROTATION)]
+        seconds_per_rotation: f64,
+    },
+    /// Build the course's site and serve it for a class, on 127.0.0.1 unless told otherwise.
+    Serve {
+        /// Lesson files, or folders of them, in teaching order.
+        #[arg(required = true)]
+        lessons: Vec<PathBuf>,
+        /// The address to listen at: 0.0.0.0 for every network of the machine (a classroom).
+        #[arg(long, default_value = "127.0.0.1")]
+        bind: IpAddr,
+        /// The port to listen at.
+        #[arg(long, default_value_t = 8000)]
+        port: u16,
+        /// Re-record a lesson when its file changes; its open page shows the new recording.
+        #[arg(long)]
+        watch: bool,
+        /// The course's title, on the index.
+        #[arg(long, default_value = DEFAULT_TITLE)]
+        title: String,
+        /// How long each rotation takes on the `time` timeline.
+        #[arg(long, value_name = "SECONDS", default_value_t = DEFAULT_SECONDS_PER_ROTATION)]
+        seconds_per_rotation: f64,
+    },
     /// Present a lesson step by step in the terminal, optionally live in a Rerun viewer.
     ///
     /// Keys: Enter or → next step, ← or b back, a number then Enter jumps, q quits. Without a
@@ -104,8 +152,18 @@ pub enum Command {
         #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = DEFAULT_URL, conflicts_with = "spawn")]
         connect: Option<String>,
         /// Start a Rerun viewer (`rerun` must be on the PATH) and stream to it.
-        #[arg(long)]
+        #[arg(long, conflicts_with = "web")]
         spawn: bool,
+        /// Put the presentation on every screen in the room: students open the printed address
+        /// in a browser, and each step reaches them as it is shown.
+        #[arg(long, conflicts_with = "connect")]
+        web: bool,
+        /// With --web, the address to listen at: 0.0.0.0 for every network of the machine.
+        #[arg(long, default_value = "127.0.0.1", requires = "web")]
+        bind: IpAddr,
+        /// With --web, the port of the page; the live stream takes the next one.
+        #[arg(long, default_value_t = 9090, requires = "web")]
+        port: u16,
         /// Also save the session, as presented, to this recording.
         #[arg(long, value_name = "FILE.rrd")]
         save: Option<PathBuf>,
@@ -153,7 +211,7 @@ enum Outcome {
 }
 
 /// Why one lesson's work did not happen.
-enum Failure {
+pub(crate) enum Failure {
     /// The lesson is wrong.
     Lesson(Box<LessonErrors>),
     /// The command could not do its work.
@@ -177,7 +235,7 @@ fn is_closed_pipe(error: &anyhow::Error) -> bool {
 }
 
 /// Writes a line to standard output; a closed pipe is [`Failure::Stop`].
-fn say(line: std::fmt::Arguments<'_>) -> Result<(), Failure> {
+pub(crate) fn say(line: std::fmt::Arguments<'_>) -> Result<(), Failure> {
     let mut stdout = std::io::stdout().lock();
     writeln!(stdout, "{line}").and_then(|()| stdout.flush()).map_err(|error| {
         if error.kind() == std::io::ErrorKind::BrokenPipe {
@@ -186,11 +244,6 @@ fn say(line: std::fmt::Arguments<'_>) -> Result<(), Failure> {
             Failure::Command(anyhow::Error::new(error).context("cannot write to standard output"))
         }
     })
-}
-
-/// [`say`] with `format!` arguments.
-macro_rules! say {
-    ($($arg:tt)*) => { say(format_args!($($arg)*)) };
 }
 
 struct Run {
@@ -265,9 +318,31 @@ impl Run {
             Command::Snapshot { update, lessons } => {
                 self.each(&lesson_files(&lessons)?, |run, file| run.snapshot(file, update));
             }
-            Command::Play { lesson, connect, spawn, save, seconds_per_rotation } => {
+            Command::Site { lessons, out, title, seconds_per_rotation } => {
+                let started = std::time::Instant::now();
                 let pace = pace(seconds_per_rotation)?;
-                let viewer = if spawn { Some(Viewer::Spawn) } else { connect.map(Viewer::Connect) };
+                let files = lesson_files(&lessons)?;
+                self.each_course(&files, pace, |_, course| course::site(&course, &out, title.clone(), started));
+            }
+            Command::Serve { lessons, bind, port, watch, title, seconds_per_rotation } => {
+                let pace = pace(seconds_per_rotation)?;
+                let files = lesson_files(&lessons)?;
+                let stop = on_interrupt()?;
+                let options = course::ServeOptions { bind, port, watch, title, pace, color: self.color };
+                self.each_course(&files, pace, |_, course| course::serve(course, &files, &options, &stop));
+                if stop.load(Ordering::Relaxed) {
+                    self.worst = self.worst.max(Outcome::Interrupted);
+                }
+            }
+            Command::Play { lesson, connect, spawn, web, bind, port, save, seconds_per_rotation } => {
+                let pace = pace(seconds_per_rotation)?;
+                let viewer = if spawn {
+                    Some(Viewer::Spawn)
+                } else if web {
+                    Some(Viewer::Web { bind, port })
+                } else {
+                    connect.map(Viewer::Connect)
+                };
                 self.each(&[lesson], |run, file| {
                     let (lesson, source) = load(file)?;
                     Ok(run.play(&lesson, &source, viewer.as_ref(), save.as_deref(), pace)?)
@@ -315,6 +390,13 @@ impl Run {
         let stop = on_interrupt()?;
         let id = recording::recording_id(lesson, source.text());
         let mut live = Live::start(lesson, &id, viewer, save, pace)?;
+        if !live.web_addresses().is_empty() {
+            let addresses = live.web_addresses().join(" or ");
+            let _ = writeln!(
+                std::io::stderr(),
+                "students open {addresses} in a browser; each step reaches it as you show it"
+            );
+        }
         let color = self.color.enabled(std::io::stdout().is_terminal());
         let presented = if std::io::stdin().is_terminal() {
             crate::interactive::present::interactive(lesson, &mut live, &stop, color)
@@ -380,8 +462,39 @@ fn on_interrupt() -> anyhow::Result<Arc<AtomicBool>> {
     Ok(flag)
 }
 
+impl Run {
+    /// Loads every lesson and records it, reporting the lessons that are wrong; then, if all
+    /// are right, does `work` with the course.
+    fn each_course(
+        &mut self,
+        files: &[PathBuf],
+        pace: Pace,
+        work: impl FnOnce(&mut Self, Vec<course::CourseLesson>) -> Result<(), Failure>,
+    ) {
+        let mut lessons = Vec::new();
+        let mut wrong = false;
+        for file in files {
+            match course::record(file, pace) {
+                Ok(lesson) => lessons.push(lesson),
+                Err(failure) => {
+                    wrong = true;
+                    self.fail(failure);
+                }
+            }
+        }
+        if wrong {
+            let _ = writeln!(std::io::stderr(), "error: nothing was written: the lessons above must check first");
+            return;
+        }
+        match work(self, lessons) {
+            Ok(()) | Err(Failure::Stop) => {}
+            Err(failure) => self.fail(failure),
+        }
+    }
+}
+
 /// Reads and compiles a lesson.
-fn load(file: &Path) -> Result<(Lesson, Source), Failure> {
+pub(crate) fn load(file: &Path) -> Result<(Lesson, Source), Failure> {
     let source = read_lesson(file)?;
     match crate::compile(&source) {
         Ok(lesson) => Ok((lesson, source)),

@@ -11,16 +11,21 @@
 //! its footer and is renamed into place when the session finishes, however it finishes.
 
 use std::path::Path;
+use std::sync::{Arc, RwLock};
 use std::time::{Duration, Instant};
 
 use rerun::log::{Chunk, RowId};
 use rerun::{Clear, RecordingStream, RecordingStreamBuilder, TimePoint, Timeline};
 
+use rerun::external::re_grpc_server::{MemoryLimit, PlaybackBehavior, ServerOptions};
+
+use crate::interactive::server::{ListenError, Served, Server, addresses};
 use crate::model::Lesson;
 use crate::output::recording::style::SCENE_ROOTS;
 use crate::output::recording::{
     self, APPLICATION_ID, Chunks, Opening, RecordError, RrdFile, STEP_TIMELINE, Stamp, TIME_TIMELINE, Writer,
 };
+use crate::output::site::Site;
 use crate::output::timing::Pace;
 
 /// The address a viewer started with `rerun` listens at.
@@ -33,7 +38,19 @@ pub enum Viewer {
     Connect(String),
     /// A new viewer, started from the `rerun` on the `PATH`.
     Spawn,
+    /// Every browser in the room: a page with the web viewer at `bind`:`port`, which connects
+    /// to this session's own gRPC server on the port after it.
+    Web {
+        /// The address to listen at.
+        bind: std::net::IpAddr,
+        /// The page's port.
+        port: u16,
+    },
 }
+
+/// How much of a live session its gRPC server keeps for browsers that join late, at most: the
+/// oldest goes first, and a class of any length takes no more.
+const LIVE_HISTORY_BYTES: u64 = 256 << 20;
 
 /// Why a live session could not start.
 #[derive(Debug, thiserror::Error)]
@@ -49,6 +66,9 @@ pub enum LiveError {
         /// What the connection said.
         reason: String,
     },
+    /// The page of `play --web` cannot be served.
+    #[error(transparent)]
+    Listen(#[from] crate::interactive::server::ListenError),
     /// The SDK refused.
     #[error(transparent)]
     Record(#[from] RecordError),
@@ -86,6 +106,8 @@ pub struct Live<'a> {
     save: Option<RrdFile<'static>>,
     seconds: Vec<f64>,
     started: Instant,
+    /// The page of `play --web`, and the addresses it can be opened at.
+    web: Option<(Server, Vec<String>)>,
 }
 
 /// Where a live session's chunks go: to the viewer and to the saved file.
@@ -120,6 +142,7 @@ impl<'a> Live<'a> {
         pace: Pace,
     ) -> Result<Self, LiveError> {
         let id = format!("{recording_id}-live");
+        let mut web = None;
         let builder = || RecordingStreamBuilder::new(APPLICATION_ID).recording_id(id.as_str());
         let viewer = match viewer {
             None => None,
@@ -133,15 +156,39 @@ impl<'a> Live<'a> {
                 }
                 Some(builder().spawn()?)
             }
+            Some(Viewer::Web { bind, port }) => {
+                let grpc = port.checked_add(1).ok_or_else(|| ListenError {
+                    address: std::net::SocketAddr::new(*bind, *port),
+                    reason: "the live stream needs the port after it".into(),
+                })?;
+                let options = ServerOptions {
+                    playback_behavior: PlaybackBehavior::OldestFirst,
+                    memory_limit: MemoryLimit::from_bytes(LIVE_HISTORY_BYTES),
+                    // The page is served from this machine on `port`, whatever host it is reached by.
+                    cors_allowed_origins: vec![format!("http://*:{port}")],
+                };
+                let stream = builder().serve_grpc_opts(bind.to_string(), grpc, options)?;
+                let served =
+                    Served { site: Site::live(lesson, grpc), watched: Default::default(), connect_port: Some(grpc) };
+                let server = Server::start(Arc::new(RwLock::new(served)), *bind, *port)?;
+                web = Some((server, addresses(*bind, *port)));
+                Some(stream)
+            }
         };
         if let Some(viewer) = &viewer {
             recording::blueprint::send(viewer, lesson, &format!("{id}-layout"), Opening::Live)
                 .map_err(RecordError::from)?;
         }
         let save = save.map(|path| RrdFile::create(lesson, &id, Opening::Live, path, None)).transpose()?;
-        let live = Self { lesson, viewer, save, seconds: pace.seconds(lesson), started: Instant::now() };
+        let live = Self { lesson, viewer, save, seconds: pace.seconds(lesson), started: Instant::now(), web };
         recording::send_scene(lesson, &live.outputs())?;
         Ok(live)
+    }
+
+    /// The addresses students open for `play --web`.
+    #[must_use]
+    pub fn web_addresses(&self) -> &[String] {
+        self.web.as_ref().map_or(&[], |(_, addresses)| addresses)
     }
 
     fn outputs(&self) -> Outputs<'_> {

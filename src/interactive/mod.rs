@@ -4,4 +4,5 @@
 pub mod live;
 pub mod present;
 pub mod quiz;
+pub mod server;
 pub mod terminal;

@@ -5,6 +5,7 @@
 pub mod atomic;
 pub mod narration;
 pub mod recording;
+pub mod site;
 pub mod snapshot;
 pub mod timing;
 pub mod values;

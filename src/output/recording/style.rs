@@ -3,12 +3,16 @@
 
 use crate::model::{Color, DriftSeries, Plot, VectorTrack};
 
+// Labels are drawn in their entity's colour on a box of the viewer's background: every colour
+// here is of middle lightness and saturated, so that it reads on the light theme (the web
+// viewer's, on a browser's first visit) and on the dark one (the native viewer's) alike.
+
 /// The world axes' colours and labels.
-pub const WORLD_AXES: [([u8; 3], &str); 3] = [([220, 50, 47], "X"), ([40, 170, 60], "Y"), ([38, 110, 230], "Z")];
+pub const WORLD_AXES: [([u8; 3], &str); 3] = [([205, 45, 40], "X"), ([35, 145, 55], "Y"), ([35, 95, 215], "Z")];
 /// The colours of a frame's own axes and of the paths their tips trace.
-pub const BODY_AXIS_COLORS: [[u8; 3]; 3] = [[255, 120, 110], [120, 220, 120], [110, 170, 255]];
+pub const BODY_AXIS_COLORS: [[u8; 3]; 3] = [[230, 85, 75], [50, 165, 75], [65, 125, 235]];
 /// The colour of the dot and label at a frame's origin.
-pub const FRAME_NAME_COLOR: [u8; 3] = [235, 235, 235];
+pub const FRAME_NAME_COLOR: [u8; 3] = [105, 110, 130];
 /// The colours of plotted quantities, in the order they are defined.
 pub const PLOT_COLORS: [[u8; 3]; 6] =
     [[255, 150, 0], [0, 190, 200], [190, 90, 230], [120, 220, 120], [230, 60, 160], [200, 180, 0]];
@@ -23,16 +27,16 @@ pub fn rgb(color: Color) -> [u8; 3] {
     match color {
         Color::Orange => [255, 150, 0],
         Color::Purple => [190, 90, 230],
-        Color::Cyan => [0, 190, 200],
+        Color::Cyan => [0, 155, 175],
         Color::Magenta => [230, 60, 160],
-        Color::Gold => [220, 190, 0],
+        Color::Gold => [195, 150, 0],
         Color::Brown => [160, 110, 70],
-        Color::Green => [90, 200, 90],
+        Color::Green => [45, 160, 60],
         Color::Red => [230, 70, 60],
         Color::Blue => [70, 130, 240],
-        Color::Pink => [255, 150, 200],
+        Color::Pink => [225, 100, 165],
         Color::White => [240, 240, 240],
-        Color::Gray => [150, 150, 150],
+        Color::Gray => [125, 125, 125],
     }
 }
 

@@ -1,0 +1,318 @@
+//! The pages of the site, its style sheet and its one script.
+
+use std::fmt::Write as _;
+
+use pulldown_cmark::{Event, HeadingLevel, Options, Parser, Tag, TagEnd};
+use pulldown_cmark_escape::escape_html;
+
+use super::{CONTENT_SECURITY_POLICY, CourseLesson, SiteOptions};
+use crate::format::count;
+
+/// Text, escaped for HTML.
+fn escaped(text: &str) -> String {
+    let mut out = String::new();
+    let _ = escape_html(&mut out, text);
+    out
+}
+
+/// The start of every page, up to its `<body>`: `base` leads back to the site's root. The page
+/// carries its policy itself, for a host that sends none; a page only a quatlesson server
+/// serves (`play --web`) has it from the server, which names the live stream's origin in it.
+fn head(title: &str, base: &str, policy_in_page: bool) -> String {
+    let policy = if policy_in_page {
+        format!("<meta http-equiv=\"Content-Security-Policy\" content=\"{CONTENT_SECURITY_POLICY}\">\n")
+    } else {
+        String::new()
+    };
+    format!(
+        "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
+         <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n{policy}\
+         <title>{}</title>\n<link rel=\"stylesheet\" href=\"{base}site.css\">\n\
+         <link rel=\"icon\" href=\"{base}favicon.ico\">\n</head>\n",
+        escaped(title)
+    )
+}
+
+/// A lesson's number: the digits its file name starts with, or its place in the course.
+fn number(lesson: &CourseLesson, index: usize) -> String {
+    let digits: String = lesson.stem.chars().take_while(char::is_ascii_digit).collect();
+    if digits.is_empty() { format!("{:02}", index + 1) } else { digits }
+}
+
+/// Markdown as HTML, its headings one level down (the page has its own `<h1>`).
+pub(crate) fn markdown(text: &str) -> String {
+    let deeper = |level: HeadingLevel| match level {
+        HeadingLevel::H1 => HeadingLevel::H2,
+        HeadingLevel::H2 => HeadingLevel::H3,
+        HeadingLevel::H3 => HeadingLevel::H4,
+        HeadingLevel::H4 => HeadingLevel::H5,
+        _ => HeadingLevel::H6,
+    };
+    let events = Parser::new_ext(text, Options::ENABLE_TABLES).map(|event| match event {
+        Event::Start(Tag::Heading { level, id, classes, attrs }) => {
+            Event::Start(Tag::Heading { level: deeper(level), id, classes, attrs })
+        }
+        Event::End(TagEnd::Heading(level)) => Event::End(TagEnd::Heading(deeper(level))),
+        // Narration is the teacher's: raw HTML in it is shown as text, never run.
+        Event::Html(html) | Event::InlineHtml(html) => Event::Text(html),
+        other => other,
+    });
+    let mut out = String::new();
+    pulldown_cmark::html::push_html(&mut out, events);
+    out
+}
+
+/// The first sentence of some markdown, as plain text.
+fn first_sentence(text: &str) -> String {
+    let mut plain = String::new();
+    for event in Parser::new(text) {
+        match event {
+            Event::Text(t) | Event::Code(t) => plain.push_str(&t),
+            Event::SoftBreak | Event::HardBreak => plain.push(' '),
+            Event::End(TagEnd::Paragraph) if !plain.is_empty() => break,
+            _ => {}
+        }
+    }
+    let end = plain.find(". ").map_or(plain.len(), |i| i + 1);
+    let sentence = plain[..end].trim();
+    if sentence.chars().count() > 220 {
+        let cut: String = sentence.chars().take(200).collect();
+        format!("{}…", cut.trim_end())
+    } else {
+        sentence.to_owned()
+    }
+}
+
+/// The index of the course, in teaching order.
+pub(crate) fn index(lessons: &[CourseLesson], title: &str) -> String {
+    let mut out = head(title, "", true);
+    let _ = write!(
+        out,
+        "<body class=\"index\">\n<header>\n<h1>{}</h1>\n<p>{}, in teaching order. Each opens in the Rerun \
+         viewer, here in the browser: nothing to install. Below each viewer is the lesson's text, \
+         step by step.</p>\n</header>\n<main>\n<ol class=\"course\">\n",
+        escaped(title),
+        count(lessons.len(), "lesson", "lessons")
+    );
+    for (index, lesson) in lessons.iter().enumerate() {
+        let model = &lesson.lesson;
+        let _ = write!(
+            out,
+            "<li>\n<a href=\"lessons/{stem}.html\"><span class=\"number\">{number}</span> \
+             <span class=\"title\">{title}</span></a> <span class=\"steps\">{steps}</span>\n",
+            stem = escaped(&lesson.stem),
+            number = number(lesson, index),
+            title = escaped(&model.title),
+            steps = count(model.last_step(), "step", "steps"),
+        );
+        let summary = first_sentence(&model.steps[0].narration);
+        if !summary.is_empty() {
+            let _ = writeln!(out, "<p class=\"summary\">{}</p>", escaped(&summary));
+        }
+        let questions: Vec<String> = model.questions().map(|(_, q)| format!("<li>{}</li>", escaped(&q.text))).collect();
+        if !questions.is_empty() {
+            let _ = writeln!(
+                out,
+                "<p class=\"asks\">It asks:</p>\n<ul class=\"questions\">\n{}\n</ul>",
+                questions.join("\n")
+            );
+        }
+        out.push_str("</li>\n");
+    }
+    out.push_str(
+        "</ol>\n</main>\n<footer>Made with quatlesson. The viewer is the official Rerun web viewer \
+         0.36.3; this site asks nothing of any other server.</footer>\n</body>\n</html>\n",
+    );
+    out
+}
+
+/// The previous and next lessons, as links.
+fn neighbours(lessons: &[CourseLesson], index: usize) -> String {
+    let link = |i: usize, rel: &str, arrow_before: bool| {
+        let lesson = &lessons[i];
+        let text = format!("{} {}", number(lesson, i), escaped(&lesson.lesson.title));
+        let text = if arrow_before { format!("← {text}") } else { format!("{text} →") };
+        format!("<a rel=\"{rel}\" href=\"{}.html\">{text}</a>", escaped(&lesson.stem))
+    };
+    let mut parts = vec!["<a href=\"../index.html\">All lessons</a>".to_owned()];
+    if index > 0 {
+        parts.push(link(index - 1, "prev", true));
+    }
+    if index + 1 < lessons.len() {
+        parts.push(link(index + 1, "next", false));
+    }
+    format!("<nav class=\"neighbours\">{}</nav>\n", parts.join(" · "))
+}
+
+/// The page of one lesson: the viewer on its recording, then its text.
+pub(crate) fn lesson(lessons: &[CourseLesson], index: usize, options: &SiteOptions) -> String {
+    let lesson = &lessons[index];
+    let model = &lesson.lesson;
+    let stem = escaped(&lesson.stem);
+    let mut out = head(&model.title, "../", true);
+    let watch = if options.watch { format!(" data-watch=\"/__watch/{stem}.json\"") } else { String::new() };
+    let _ = write!(
+        out,
+        "<body class=\"lesson\">\n<header>\n{nav}<h1><span class=\"number\">Lesson {number}</span> {title}</h1>\n\
+         <p class=\"downloads\">{steps}. Download the <a href=\"{stem}.rrd\" download>recording</a> \
+         (for the Rerun viewer, <code>rerun {stem}.rrd</code>) or the \
+         <a href=\"{stem}.lesson\" download>lesson script</a>.</p>\n</header>\n\
+         <section class=\"viewer\" aria-label=\"The lesson in the Rerun viewer\">\n\
+         <canvas id=\"viewer\" data-recording=\"{stem}.rrd\" data-wasm=\"../viewer/re_viewer_bg.wasm\"{watch}></canvas>\n\
+         <p id=\"viewer-status\" role=\"status\">Starting the viewer…</p>\n\
+         <noscript><p>The viewer needs JavaScript. The lesson's text is below.</p></noscript>\n\
+         </section>\n<p id=\"watch-errors\" role=\"alert\" hidden></p>\n\
+         <article id=\"text\" class=\"text\">\n",
+        nav = neighbours(lessons, index),
+        number = number(lesson, index),
+        title = escaped(&model.title),
+        steps = count(model.last_step(), "step", "steps"),
+    );
+    for step in 0..model.steps.len() {
+        let _ = write!(
+            out,
+            "<section class=\"step\" id=\"step-{step}\">\n{}</section>\n",
+            markdown(&crate::output::narration::markdown(model, step))
+        );
+    }
+    let _ = write!(
+        out,
+        "</article>\n<footer>{}</footer>\n<script src=\"../viewer/re_viewer.js\"></script>\n\
+         <script src=\"../site.js\"></script>\n</body>\n</html>\n",
+        neighbours(lessons, index)
+    );
+    out
+}
+
+/// The one page of a live session: the viewer, following the presenter.
+pub(crate) fn live(lesson: &crate::model::Lesson, grpc_port: u16) -> String {
+    let mut out = head(&lesson.title, "", false);
+    let _ = write!(
+        out,
+        "<body class=\"lesson live\">\n<header>\n<h1><span class=\"number\">Live</span> {title}</h1>\n\
+         <p>The viewer follows the presenter: each step appears here as it is shown.</p>\n</header>\n\
+         <section class=\"viewer\" aria-label=\"The lesson in the Rerun viewer\">\n\
+         <canvas id=\"viewer\" data-live=\"{grpc_port}\" data-wasm=\"viewer/re_viewer_bg.wasm\"></canvas>\n\
+         <p id=\"viewer-status\" role=\"status\">Starting the viewer…</p>\n\
+         <noscript><p>The viewer needs JavaScript.</p></noscript>\n</section>\n\
+         <script src=\"viewer/re_viewer.js\"></script>\n<script src=\"site.js\"></script>\n</body>\n</html>\n",
+        title = escaped(&lesson.title),
+    );
+    out
+}
+
+/// How the pages look: readable text, and a dark viewer, whose theme the labels read on.
+pub(crate) const STYLE: &str = r#"/* quatlesson: the course's pages. */
+:root { color-scheme: light; --ink: #1b1f24; --soft: #59636e; --line: #d0d7de; --accent: #0b63c5; }
+* { box-sizing: border-box; }
+body { margin: 0; font: 17px/1.55 system-ui, -apple-system, "Segoe UI", Roboto, sans-serif; color: var(--ink); background: #fbfbfc; }
+header, main, article, footer, .neighbours, #watch-errors { max-width: 60rem; margin: 0 auto; padding: 0 1.25rem; }
+header { padding-top: 1.25rem; }
+h1 { font-size: 1.7rem; line-height: 1.25; margin: 0.6rem 0; }
+h1 .number { display: block; font-size: 0.95rem; color: var(--soft); font-weight: 600; }
+a { color: var(--accent); }
+code { font: 0.92em ui-monospace, "SFMono-Regular", Menlo, Consolas, monospace; background: #eef1f4; padding: 0.05em 0.3em; border-radius: 4px; }
+.course { list-style: none; padding: 0; }
+.course > li { border-top: 1px solid var(--line); padding: 0.9rem 0; }
+.course .number { color: var(--soft); font-variant-numeric: tabular-nums; margin-right: 0.4rem; }
+.course .title { font-weight: 600; font-size: 1.1rem; }
+.course .steps { color: var(--soft); margin-left: 0.5rem; white-space: nowrap; }
+.course .summary { margin: 0.3rem 0; }
+.course .asks { margin: 0.3rem 0 0; color: var(--soft); }
+.course .questions { margin: 0.1rem 0; }
+.viewer { position: relative; height: 72vh; min-height: 26rem; margin: 0.75rem 0; background: #0d1011; }
+.viewer canvas { position: absolute; inset: 0; width: 100%; height: 100%; }
+#viewer-status { position: absolute; top: 45%; width: 100%; text-align: center; color: #cad8de; margin: 0; }
+#watch-errors { white-space: pre-wrap; font: 0.9rem ui-monospace, monospace; background: #fff1f0; border: 1px solid #f0b5b0; padding: 0.75rem; }
+.text .step { border-top: 1px solid var(--line); padding-top: 0.25rem; }
+.text blockquote { border-left: 4px solid var(--accent); margin: 0.75rem 0; padding: 0.1rem 0.9rem; background: #f1f6fd; }
+.text table { border-collapse: collapse; margin: 0.75rem 0; }
+.text th, .text td { border: 1px solid var(--line); padding: 0.25rem 0.6rem; text-align: left; }
+footer { color: var(--soft); font-size: 0.9rem; padding-top: 1.5rem; padding-bottom: 2rem; }
+@media print { .viewer, .neighbours, #watch-errors { display: none; } body { background: white; } }
+"#;
+
+/// The pages' one script: it starts the official web viewer on the lesson's recording and, when
+/// the server watches the lesson, loads each new recording as it is made. It asks nothing of
+/// any origin but its own.
+pub(crate) const SCRIPT: &str = r#"// quatlesson: starts the official Rerun web viewer on this page's recording.
+"use strict";
+(function () {
+  const canvas = document.getElementById("viewer");
+  if (!canvas) {
+    return;
+  }
+  const status = document.getElementById("viewer-status");
+  // The viewer needs the recording's absolute address; the page's own gives it. A live page
+  // connects to the session's stream, on the host the page came from.
+  let recording = canvas.dataset.live
+    ? "rerun+http://" + window.location.hostname + ":" + canvas.dataset.live + "/proxy"
+    : new URL(canvas.dataset.recording, window.location.href).href;
+  const wasm = new URL(canvas.dataset.wasm, window.location.href);
+  const query = new URLSearchParams(window.location.search);
+
+  wasm_bindgen({ module_or_path: wasm })
+    .then(function () {
+      const handle = new wasm_bindgen.WebHandle({
+        url: [recording],
+        hide_welcome_screen: true,
+        enable_history: false,
+        // The light theme, as the page is: the web viewer 0.36.3 takes the system's theme on a
+        // browser's first visit whatever it is asked, so the labels' colours read on both.
+        theme: query.get("theme") || "light",
+        render_backend: query.get("renderer") || undefined,
+      });
+      return handle.start(canvas).then(function () {
+        window.quatlesson = { handle: handle, recording: function () { return recording; } };
+        status.hidden = true;
+        if (canvas.dataset.watch) {
+          watch(handle, canvas.dataset.watch);
+        }
+      });
+    })
+    .catch(function (error) {
+      status.textContent = "The viewer could not start (" + error + "). The lesson's text is below.";
+    });
+
+  // Asks the server, every half second, which version of the lesson it has; shows a new one
+  // as soon as it is made, or the errors of a lesson that no longer checks.
+  function watch(handle, path) {
+    let version = null;
+    const errors = document.getElementById("watch-errors");
+    function ask() {
+      fetch(path, { cache: "no-store" })
+        .then(function (response) { return response.json(); })
+        .then(function (state) {
+          errors.hidden = !state.errors;
+          errors.textContent = state.errors || "";
+          if (version !== null && state.version !== version) {
+            const next = new URL(canvas.dataset.recording, window.location.href);
+            next.searchParams.set("v", state.version);
+            handle.remove_receiver(recording);
+            recording = next.href;
+            handle.add_receiver(recording);
+            refreshText();
+          }
+          version = state.version;
+        })
+        .catch(function () {})
+        .finally(function () { window.setTimeout(ask, 500); });
+    }
+    ask();
+  }
+
+  // The lesson's text, from the new page.
+  function refreshText() {
+    fetch(window.location.href, { cache: "no-store" })
+      .then(function (response) { return response.text(); })
+      .then(function (html) {
+        const page = new DOMParser().parseFromString(html, "text/html");
+        const text = page.getElementById("text");
+        if (text) {
+          document.getElementById("text").replaceWith(text);
+        }
+      })
+      .catch(function () {});
+  }
+})();
+"#;

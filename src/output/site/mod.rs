@@ -1,0 +1,191 @@
+//! The course as a static site a class opens in a browser: an index in teaching order, a page
+//! per lesson with the official Rerun web viewer on its recording and its text beside it
+//! (readable without the viewer, for screen readers, search and printing), downloads of the
+//! `.rrd` and the `.lesson`, and the viewer's files taken byte for byte from the rerun crate.
+//!
+//! Every link is relative, so the site works from any folder of any web host. Every page
+//! carries a Content-Security-Policy that lets it reach its own origin and nothing else: the
+//! viewer's usage analytics, which the web build cannot turn off, are blocked, and so is any
+//! font or script from elsewhere.
+
+mod html;
+
+use std::borrow::Cow;
+use std::path::Path;
+use std::sync::LazyLock;
+
+use re_web_viewer_server::WebViewerData;
+
+use crate::model::Lesson;
+use crate::output::atomic::{self, WriteError};
+use crate::source::Source;
+
+/// A lesson of the course, evaluated and recorded.
+#[derive(Debug, Clone)]
+pub struct CourseLesson {
+    /// The lesson.
+    pub lesson: Lesson,
+    /// Its text.
+    pub source: Source,
+    /// Its file's name without `.lesson`: the name of its page, recording and download.
+    pub stem: String,
+    /// Its recording, the bytes `record` writes.
+    pub recording: Vec<u8>,
+}
+
+/// One file of the site.
+#[derive(Debug, Clone)]
+pub struct SiteFile {
+    /// Its path in the site, with `/` between folders and no leading `/`.
+    pub path: String,
+    /// Its bytes.
+    pub bytes: Cow<'static, [u8]>,
+}
+
+impl SiteFile {
+    /// The media type a server sends it with.
+    #[must_use]
+    pub fn content_type(&self) -> &'static str {
+        match self.path.rsplit('.').next() {
+            Some("html") => "text/html; charset=utf-8",
+            Some("css") => "text/css; charset=utf-8",
+            Some("js") => "text/javascript; charset=utf-8",
+            Some("wasm") => "application/wasm",
+            Some("json") => "application/json",
+            Some("ico") => "image/x-icon",
+            Some("lesson") => "text/plain; charset=utf-8",
+            _ => "application/octet-stream",
+        }
+    }
+}
+
+/// How the site is built.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct SiteOptions {
+    /// The course's title, on the index.
+    pub title: String,
+    /// Whether the pages watch for new recordings (`serve --watch`): they ask the server for
+    /// each lesson's version and load a new recording when it changes.
+    pub watch: bool,
+}
+
+/// The Content-Security-Policy of every page: its own origin, and nothing else. WebAssembly
+/// needs `'wasm-unsafe-eval'` to be compiled; the viewer draws into blobs and workers.
+pub const CONTENT_SECURITY_POLICY: &str = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; \
+     style-src 'self'; img-src 'self' data: blob:; font-src 'self'; connect-src 'self'; \
+     worker-src 'self' blob:; object-src 'none'; base-uri 'none'; form-action 'none'";
+
+/// A whole site, in memory.
+#[derive(Debug, Clone, Default)]
+pub struct Site {
+    /// Its files.
+    pub files: Vec<SiteFile>,
+}
+
+impl Site {
+    /// The site of `lessons`, in the order given (teaching order).
+    #[must_use]
+    pub fn build(lessons: &[CourseLesson], options: &SiteOptions) -> Self {
+        let mut files = vec![
+            Self::index(lessons, options),
+            file("site.css", html::STYLE.as_bytes().to_vec()),
+            file("site.js", html::SCRIPT.as_bytes().to_vec()),
+        ];
+        files.extend(viewer_files());
+        for (index, lesson) in lessons.iter().enumerate() {
+            files.extend(lesson_files(lessons, index, lesson, options));
+        }
+        Self { files }
+    }
+
+    /// The site of a live session, `play --web`: one page, whose viewer connects to the
+    /// session's gRPC server on `grpc_port` of the host the page came from.
+    #[must_use]
+    pub fn live(lesson: &Lesson, grpc_port: u16) -> Self {
+        let mut files = vec![
+            file("index.html", html::live(lesson, grpc_port).into_bytes()),
+            file("site.css", html::STYLE.as_bytes().to_vec()),
+            file("site.js", html::SCRIPT.as_bytes().to_vec()),
+        ];
+        files.extend(viewer_files());
+        Self { files }
+    }
+
+    /// The index of the course.
+    #[must_use]
+    pub fn index(lessons: &[CourseLesson], options: &SiteOptions) -> SiteFile {
+        file("index.html", html::index(lessons, &options.title).into_bytes())
+    }
+
+    /// The page of one lesson, its recording and its download: what changes when the lesson
+    /// is edited.
+    #[must_use]
+    pub fn lesson(lessons: &[CourseLesson], index: usize, options: &SiteOptions) -> Vec<SiteFile> {
+        lesson_files(lessons, index, &lessons[index], options)
+    }
+
+    /// The file at `path`, if the site has one.
+    #[must_use]
+    pub fn get(&self, path: &str) -> Option<&SiteFile> {
+        self.files.iter().find(|f| f.path == path)
+    }
+
+    /// Puts `new` in place of the files of the same paths, or adds them.
+    pub fn replace(&mut self, new: Vec<SiteFile>) {
+        for file in new {
+            match self.files.iter_mut().find(|f| f.path == file.path) {
+                Some(old) => *old = file,
+                None => self.files.push(file),
+            }
+        }
+    }
+
+    /// The bytes of all its files.
+    #[must_use]
+    pub fn size(&self) -> u64 {
+        self.files.iter().map(|f| f.bytes.len() as u64).sum()
+    }
+
+    /// Writes the site into `dir`, each file atomically.
+    ///
+    /// # Errors
+    ///
+    /// If a folder cannot be made or a file cannot be written.
+    pub fn write_to(&self, dir: &Path) -> Result<(), WriteError> {
+        for file in &self.files {
+            let path = dir.join(&file.path);
+            if let Some(parent) = path.parent() {
+                std::fs::create_dir_all(parent).map_err(|e| WriteError::write(&path, e))?;
+            }
+            atomic::write(&path, &file.bytes)?;
+        }
+        Ok(())
+    }
+}
+
+fn file(path: &str, bytes: Vec<u8>) -> SiteFile {
+    SiteFile { path: path.to_owned(), bytes: Cow::Owned(bytes) }
+}
+
+/// The official web viewer, byte for byte as the rerun crate ships it: its script, its
+/// WebAssembly and its icon. Its stock `index.html` is not used, for it loads fonts and a
+/// script from other origins; the lesson pages start the viewer themselves.
+fn viewer_files() -> Vec<SiteFile> {
+    static VIEWER: LazyLock<Option<WebViewerData>> = LazyLock::new(|| WebViewerData::load(None).ok());
+    let Some(viewer) = VIEWER.as_ref() else { return Vec::new() };
+    let borrowed = |path: &str, bytes: &'static [u8]| SiteFile { path: path.to_owned(), bytes: Cow::Borrowed(bytes) };
+    vec![
+        borrowed("viewer/re_viewer.js", viewer.viewer_js()),
+        borrowed("viewer/re_viewer_bg.wasm", viewer.viewer_wasm()),
+        borrowed("favicon.ico", viewer.favicon()),
+    ]
+}
+
+fn lesson_files(lessons: &[CourseLesson], index: usize, lesson: &CourseLesson, options: &SiteOptions) -> Vec<SiteFile> {
+    let stem = &lesson.stem;
+    vec![
+        file(&format!("lessons/{stem}.html"), html::lesson(lessons, index, options).into_bytes()),
+        file(&format!("lessons/{stem}.rrd"), lesson.recording.clone()),
+        file(&format!("lessons/{stem}.lesson"), lesson.source.text().as_bytes().to_vec()),
+    ]
+}

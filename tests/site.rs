@@ -1,0 +1,229 @@
+//! `site` and `serve` without a browser: what the site holds, the server's paths, and where it
+//! listens.
+
+use std::io::{Read as _, Write as _};
+use std::path::Path;
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+use crate::support::{code, project, quatlesson, stderr, stdout};
+
+/// Writes the course's site into a temporary folder.
+fn course_site() -> tempfile::TempDir {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("site");
+    let output = quatlesson(project(), &["site", "lessons", "-o", out.to_str().unwrap()]);
+    assert_eq!(code(&output), 0, "{}", stderr(&output));
+    assert!(stdout(&output).contains("wrote the site of 14 lessons"), "{}", stdout(&output));
+    dir
+}
+
+fn read(path: &Path) -> String {
+    std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// The `href` and `src` values of a page.
+fn links(html: &str) -> Vec<String> {
+    let mut found = Vec::new();
+    for attribute in ["href=\"", "src=\""] {
+        let mut rest = html;
+        while let Some(at) = rest.find(attribute) {
+            rest = &rest[at + attribute.len()..];
+            let end = rest.find('"').unwrap();
+            found.push(rest[..end].to_owned());
+            rest = &rest[end..];
+        }
+    }
+    found
+}
+
+#[test]
+fn the_site_holds_every_lesson_its_recording_its_script_and_the_official_viewer() {
+    let dir = course_site();
+    let site = dir.path().join("site");
+    let index = read(&site.join("index.html"));
+    let lessons: Vec<_> = std::fs::read_dir(project().join("lessons"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "lesson"))
+        .collect();
+    assert_eq!(lessons.len(), 14);
+    for lesson in &lessons {
+        let stem = lesson.file_stem().unwrap().to_str().unwrap();
+        assert!(index.contains(&format!("href=\"lessons/{stem}.html\"")), "{stem} is on the index");
+        let page = read(&site.join(format!("lessons/{stem}.html")));
+        assert!(page.contains(&format!("data-recording=\"{stem}.rrd\"")), "{stem}");
+        // The download is the lesson as written; the recording verifies.
+        assert_eq!(std::fs::read(site.join(format!("lessons/{stem}.lesson"))).unwrap(), std::fs::read(lesson).unwrap());
+        crate::recording::verify(&site.join(format!("lessons/{stem}.rrd")));
+    }
+    // The same bytes `record` writes, chunk for chunk.
+    let recorded = dir.path().join("06.rrd");
+    let output =
+        quatlesson(project(), &["record", "lessons/06-worked-example.lesson", "-o", recorded.to_str().unwrap()]);
+    assert_eq!(code(&output), 0);
+    crate::recording::assert_same_recording(&recorded, &site.join("lessons/06-worked-example.rrd"));
+    // The viewer, byte for byte as the rerun crate ships it.
+    let viewer = re_web_viewer_server::WebViewerData::load(None).unwrap();
+    assert_eq!(std::fs::read(site.join("viewer/re_viewer.js")).unwrap(), viewer.viewer_js());
+    assert_eq!(std::fs::read(site.join("viewer/re_viewer_bg.wasm")).unwrap(), viewer.viewer_wasm());
+}
+
+#[test]
+fn every_page_keeps_to_its_own_origin_and_every_link_is_relative_and_resolves() {
+    let dir = course_site();
+    let site = dir.path().join("site");
+    let mut pages = vec![site.join("index.html")];
+    pages.extend(
+        std::fs::read_dir(site.join("lessons"))
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .filter(|p| p.extension().is_some_and(|e| e == "html")),
+    );
+    assert_eq!(pages.len(), 15);
+    for page in pages {
+        let html = read(&page);
+        assert!(
+            html.contains("<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'self';"),
+            "{}",
+            page.display()
+        );
+        assert!(html.contains("connect-src 'self';"), "{}", page.display());
+        assert!(!html.contains("http://") && !html.contains("https://"), "no other origin in {}", page.display());
+        assert!(
+            !html.contains("<script>") && !html.contains(" style=\""),
+            "no inline script or style in {}",
+            page.display()
+        );
+        for link in links(&html) {
+            assert!(!link.starts_with('/') && !link.contains("://"), "{link} in {}", page.display());
+            let target = page.parent().unwrap().join(&link);
+            assert!(target.is_file(), "{link} in {} names no file", page.display());
+        }
+    }
+    let script = read(&site.join("site.js"));
+    // site.js names no origin but the page's own: its one address is the live stream's, on the
+    // host the page came from.
+    assert!(!script.contains("https://"));
+    assert_eq!(
+        script.matches("http://").count(),
+        script.matches("\"rerun+http://\" + window.location.hostname").count()
+    );
+}
+
+/// The course served on a free port, until dropped.
+struct Serve {
+    child: Child,
+    port: u16,
+}
+
+impl Serve {
+    fn start(args: &[&str]) -> Self {
+        let port = free_port();
+        let child = Command::new(env!("CARGO_BIN_EXE_quatlesson"))
+            .args(["serve", "lessons", "--port", &port.to_string()])
+            .args(args)
+            .current_dir(project())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let deadline = Instant::now() + Duration::from_secs(60);
+        while std::net::TcpStream::connect(("127.0.0.1", port)).is_err() {
+            assert!(Instant::now() < deadline, "serve did not start listening");
+            std::thread::sleep(Duration::from_millis(50));
+        }
+        Self { child, port }
+    }
+
+    /// The status line of a request sent byte for byte as written, as an attacker would send it
+    /// (no client library normalises the path).
+    fn status(&self, path: &str) -> String {
+        let mut stream = std::net::TcpStream::connect(("127.0.0.1", self.port)).unwrap();
+        write!(stream, "GET {path} HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n").unwrap();
+        let mut response = Vec::new();
+        let _ = stream.read_to_end(&mut response);
+        String::from_utf8_lossy(&response).lines().next().unwrap_or("").to_owned()
+    }
+}
+
+impl Drop for Serve {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+pub(crate) fn free_port() -> u16 {
+    std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port()
+}
+
+#[test]
+fn serve_answers_its_files_and_404_for_every_path_outside_them() {
+    let server = Serve::start(&[]);
+    assert_eq!(server.status("/"), "HTTP/1.1 200 OK");
+    assert_eq!(server.status("/lessons/06-worked-example.html"), "HTTP/1.1 200 OK");
+    assert_eq!(server.status("/lessons/06-worked-example.rrd"), "HTTP/1.1 200 OK");
+    for escape in [
+        "/../Cargo.toml",
+        "/lessons/../../Cargo.toml",
+        "/%2e%2e/Cargo.toml",
+        "/%2E%2E/%2E%2E/Cargo.toml",
+        "/lessons%2f..%2f..%2fCargo.toml",
+        "/..%5cCargo.toml",
+        "/lessons/..%2F06-worked-example.html",
+        "/./index.html",
+        "//etc/passwd",
+        "/lessons/06-worked-example.lesson/..",
+        "/Cargo.toml",
+        "/src/lib.rs",
+        "/lessons/README.md",
+    ] {
+        assert_eq!(server.status(escape), "HTTP/1.1 404 Not Found", "{escape}");
+    }
+}
+
+/// The local addresses of sockets listening on `port`, from /proc/net/tcp: `0100007F` for
+/// 127.0.0.1, `00000000` for all of them.
+fn listening_at(port: u16) -> Vec<String> {
+    let table = std::fs::read_to_string("/proc/net/tcp").unwrap();
+    table
+        .lines()
+        .skip(1)
+        .filter_map(|line| {
+            let fields: Vec<&str> = line.split_whitespace().collect();
+            let (address, local_port) = fields[1].split_once(':')?;
+            (u16::from_str_radix(local_port, 16).ok()? == port && fields[3] == "0A").then(|| address.to_owned())
+        })
+        .collect()
+}
+
+#[test]
+fn serve_listens_on_loopback_unless_told_otherwise() {
+    let server = Serve::start(&[]);
+    assert_eq!(listening_at(server.port), ["0100007F"], "127.0.0.1 only");
+    drop(server);
+    let mut open = Serve::start(&["--bind", "0.0.0.0"]);
+    assert_eq!(listening_at(open.port), ["00000000"], "every address, when asked");
+    let _ = open.child.kill();
+    let mut out = String::new();
+    open.child.stdout.take().unwrap().read_to_string(&mut out).unwrap();
+    assert!(out.contains("serving 14 lessons at http://"), "it prints the addresses students open: {out}");
+    assert!(!out.contains("http://0.0.0.0"), "not an address to open: {out}");
+}
+
+#[test]
+fn ctrl_c_stops_serve_at_once() {
+    let mut server = Serve::start(&[]);
+    let started = Instant::now();
+    let status = Command::new("kill").args(["-INT", &server.child.id().to_string()]).status().unwrap();
+    assert!(status.success());
+    let status = loop {
+        if let Some(status) = server.child.try_wait().unwrap() {
+            break status;
+        }
+        assert!(started.elapsed() < Duration::from_secs(5), "serve did not stop");
+        std::thread::sleep(Duration::from_millis(20));
+    };
+    assert_eq!(status.code(), Some(130));
+}
