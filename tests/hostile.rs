@@ -246,8 +246,9 @@ fn a_full_disk_exits_2_and_leaves_the_earlier_recording_untouched() {
 
 #[test]
 fn ctrl_c_during_record_leaves_no_partial_file_and_the_earlier_recording_untouched() {
+    // 0.18° a frame: every one of the two million frames is a row, seconds of work.
     let frames =
-        "frame body\nvector v = (1, 0, 0)\nstep \"long\"\nrotate body global (1, 2, 3) 3600deg frames 1999000\n";
+        "frame body\nvector v = (1, 0, 0)\nstep \"long\"\nrotate body global (1, 2, 3) 360000deg frames 1999000\n";
     let dir = folder_with(&[("long.lesson", frames), ("turn.lesson", GOOD)]);
     assert_eq!(code(&quatlesson(dir.path(), &["record", "turn.lesson", "-o", "out.rrd"])), 0);
     let before = std::fs::read(dir.path().join("out.rrd")).unwrap();

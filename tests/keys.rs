@@ -116,10 +116,16 @@ fn the_first_right_arrow_finishes_the_animation_and_a_second_goes_on() {
     session.expect("step 1 of 7 · Enter/→ next", AT_ONCE);
     session.press(RIGHT);
     session.expect("step 2 of 7", AT_ONCE);
+    session.press(LEFT);
+    session.expect("step 1 of 7", AT_ONCE);
     session.press(b"q");
     assert_eq!(session.ended(AT_ONCE), 0);
-    // The saved session shows v turned the whole way, (0, 1, 0) onto Z.
     let chunks = crate::recording::read_rrd_leniently(&session.saved);
+    // Step 2 carried on from step 1, shown whole; going back to step 1 cleared the scene and sent
+    // its state again.
+    let clears = chunks.iter().filter(|c| c.entity_path().to_string() == "/world/frames").count();
+    assert_eq!(clears, 2, "cleared at the start and on going back");
+    // The saved session shows v turned the whole way, (0, 1, 0) onto Z.
     let v: rerun::components::Vector3D =
         crate::recording::last_value(&chunks, "/world/vectors/v", rerun::Arrows3D::descriptor_vectors().component);
     crate::assert_close!(glam::DVec3::new(v.0.0[0].into(), v.0.0[1].into(), v.0.0[2].into()), glam::DVec3::Z, 1e-6);

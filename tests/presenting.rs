@@ -281,6 +281,39 @@ fn interrupting_play_save_leaves_a_recording_the_official_cli_verifies() {
     assert!(verify.status.success(), "{}", String::from_utf8_lossy(&verify.stderr));
 }
 
+#[test]
+fn a_session_played_in_order_sends_each_thing_once_in_few_chunks() {
+    let dir = tempfile::tempdir().unwrap();
+    let saved = dir.path().join("session.rrd");
+    let args = ["play", "lessons/06-worked-example.lesson", "--seconds-per-rotation", "0.05", "--save"];
+    let output = Command::new(env!("CARGO_BIN_EXE_quatlesson"))
+        .args(args)
+        .arg(&saved)
+        .current_dir(project())
+        .stdin(Stdio::null())
+        .output()
+        .unwrap();
+    assert_eq!(code(&output), 0, "{}", stderr(&output));
+    assert!(crate::recording::verify(&saved) > 5);
+    let chunks = crate::recording::read_rrd_leniently(&saved);
+    let lesson = quatlesson::compile(&quatlesson::source::Source::new(
+        "06.lesson",
+        &std::fs::read_to_string(project().join("lessons/06-worked-example.lesson")).unwrap(),
+    ))
+    .unwrap();
+    // Each path is sent once, when its motion starts: a step that carries on from the one before
+    // does not send the scene again.
+    for path in &lesson.paths {
+        let entity = format!("/world/paths/{}/{}", path.owner, path.number);
+        assert_eq!(chunks.iter().filter(|c| c.entity_path().to_string() == entity).count(), 1, "{entity}");
+    }
+    let clears = chunks.iter().filter(|c| c.entity_path().to_string() == "/world/frames").count();
+    assert_eq!(clears, 1, "the scene is cleared once, at the start");
+    // The body's frame-by-frame rows are gathered into a chunk per step, not one per frame.
+    let body = chunks.iter().filter(|c| c.entity_path().to_string() == "/world/frames/body").count();
+    assert!(body <= 2 * lesson.steps.len(), "{body} chunks for the body's transform");
+}
+
 // --- Traps a teacher fell into ---
 
 const ANGLES: &str = "lesson \"Angles\"\nframe body\nstep \"Guess\"\n\

@@ -169,3 +169,106 @@ fn the_same_lesson_gives_the_same_recording() {
     assert_same_recording(&a, &b);
     assert!(verify(&a) > 10);
 }
+
+/// Records a lesson given as text, returning its chunks.
+fn record_text(text: &str) -> Vec<Chunk> {
+    let dir = tempfile::tempdir().unwrap();
+    let lesson = dir.path().join("long.lesson");
+    std::fs::write(&lesson, text).unwrap();
+    let out = dir.path().join("long.rrd");
+    record(lesson.to_str().unwrap(), &out);
+    assert!(verify(&out) > 5);
+    read_rrd(&out).2
+}
+
+/// The `frame` ticks and values of one component of an entity, in tick order.
+fn rows_of<C: rerun::Component + Clone>(
+    chunks: &[Chunk],
+    entity: &str,
+    component: rerun::ComponentIdentifier,
+) -> Vec<(i64, Vec<C>)> {
+    let mut rows = Vec::new();
+    for chunk in chunks.iter().filter(|c| c.entity_path().to_string() == entity) {
+        let Some(frames) = chunk.timelines().get(&rerun::TimelineName::from_static_str("frame")) else { continue };
+        for (tick, batch) in frames.times_raw().iter().zip(chunk.iter_component::<C>(component)) {
+            if !batch.is_empty() {
+                rows.push((*tick, batch.to_vec()));
+            }
+        }
+    }
+    rows.sort_by_key(|(tick, _)| *tick);
+    rows
+}
+
+const LONG_SLERP: &str = "frame body\nframe target = euler(intrinsic, xyz, 120deg, 40deg, 60deg) at (0, 3, 0)\n\
+     vector v = (0.5, 0.5, 0) in body\nplot body speed\nstep \"SLERP\"\nslerp body to target frames 100000\n";
+
+#[test]
+fn a_long_motion_is_stored_as_finely_as_the_eye_sees_and_ends_exactly() {
+    let chunks = record_text(LONG_SLERP);
+    let quaternion = Transform3D::descriptor_quaternion().component;
+    let rows: Vec<(i64, DQuat)> = rows_of::<rerun::components::RotationQuat>(&chunks, "/world/frames/body", quaternion)
+        .into_iter()
+        .map(|(tick, q)| {
+            let [x, y, z, w] = q[0].0.0;
+            (tick, DQuat::from_xyzw(x.into(), y.into(), z.into(), w.into()))
+        })
+        .collect();
+    // The body turns by about 135°: some 600 rows a quarter of a degree apart, not 100 000.
+    let lesson = quatlesson::compile(&quatlesson::source::Source::new("long.lesson", LONG_SLERP)).unwrap();
+    let end = lesson.steps[1].frames[0].value;
+    let angle = quatlesson::math::rotation_angle_between(DQuat::IDENTITY, end);
+    let expected = (angle / 0.004).ceil() as usize + 2;
+    assert!((expected - 10..=expected + 10).contains(&rows.len()), "{} rows, about {expected} expected", rows.len());
+    assert!(rows.windows(2).all(|w| w[0].0 < w[1].0), "ticks only grow");
+    for pair in rows.windows(2) {
+        let step = 2.0 * (pair[1].1 - pair[0].1).length();
+        assert!(step <= 0.004 + 1e-6, "a gap of {step} between ticks {} and {}", pair[0].0, pair[1].0);
+    }
+    // The last row is the last frame, at the exact end (to f32).
+    let (last_tick, last) = *rows.last().unwrap();
+    assert_eq!(last_tick as u64, lesson.ticks - 1);
+    assert_close!(last, end, 1e-7);
+    // The speed plot has a point at each of the body's rows of the motion, the constant speed.
+    let speeds = rows_of::<rerun::components::Scalar>(
+        &chunks,
+        "/plots/speed/body",
+        rerun::Scalars::descriptor_scalars().component,
+    );
+    assert_eq!(speeds.len(), rows.len() - 1, "every row but the definition's");
+    let per_frame = angle.to_degrees() / 100_000.0;
+    assert!(speeds.iter().all(|(_, s)| (s[0].0.0 - per_frame).abs() < 1e-9), "{per_frame}° a frame throughout");
+}
+
+#[test]
+fn components_plot_as_one_entity_of_four_series_and_translations_only_where_a_frame_is_placed() {
+    let chunks = record_text(LONG_SLERP);
+    let names: Vec<rerun::components::Name> =
+        last_static(&chunks, "/values/body", rerun::SeriesLines::descriptor_names().component);
+    assert_eq!(names.iter().map(|n| n.as_str()).collect::<Vec<_>>(), ["body w", "body x", "body y", "body z"]);
+    let scalars =
+        rows_of::<rerun::components::Scalar>(&chunks, "/values/body", rerun::Scalars::descriptor_scalars().component);
+    assert!(scalars.iter().all(|(_, row)| row.len() == 4), "w, x, y, z in each row");
+    assert!(
+        !chunks.iter().any(|c| c.entity_path().to_string().starts_with("/values/body/")),
+        "no entity per component"
+    );
+    let translation = Transform3D::descriptor_translation().component;
+    assert!(rows_of::<rerun::components::Translation3D>(&chunks, "/world/frames/body", translation).is_empty());
+    let target = rows_of::<rerun::components::Translation3D>(&chunks, "/world/frames/target", translation);
+    assert!(!target.is_empty() && target.iter().all(|(_, t)| t[0].0.0 == [0.0, 3.0, 0.0]));
+}
+
+/// The value of a static component of an entity.
+fn last_static<C: rerun::Component + Clone>(
+    chunks: &[Chunk],
+    entity: &str,
+    component: rerun::ComponentIdentifier,
+) -> Vec<C> {
+    chunks
+        .iter()
+        .filter(|c| c.is_static() && c.entity_path().to_string() == entity)
+        .filter_map(|c| c.iter_component::<C>(component).last().map(|batch| batch.to_vec()))
+        .last()
+        .unwrap_or_else(|| panic!("{entity} has no static value"))
+}

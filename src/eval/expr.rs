@@ -7,7 +7,6 @@ use super::{Entity, Evaluator, Result, UNIT_TOLERANCE, arith, builtins};
 use crate::error::{Error, ErrorKind};
 use crate::limits::MAX_ANGLE_DEG;
 use crate::math;
-use crate::model::last;
 use crate::syntax::ast::{Expr, ExprKind, Name, Unit};
 use crate::syntax::suggestion::suggest;
 use crate::value::Value;
@@ -165,8 +164,8 @@ impl Evaluator<'_> {
             return Ok(builtin.value);
         }
         match self.names.entities.get(&name.text) {
-            Some((Entity::Frame(index), _)) => Ok(Value::Quat(last(&self.scene.frames[*index].samples))),
-            Some((Entity::Vector(index), _)) => Ok(Value::Vector(last(&self.scene.vectors[*index].samples))),
+            Some((Entity::Frame(index), _)) => Ok(Value::Quat(self.scene.frames[*index].track.last())),
+            Some((Entity::Vector(index), _)) => Ok(Value::Vector(self.scene.vectors[*index].track.last())),
             Some((Entity::Let(value), _)) => Ok(*value),
             Some((Entity::Symbol(value), _)) => Ok(Value::Number(*value)),
             None => {

@@ -1,11 +1,11 @@
 //! The second stage: the statements' syntax → an evaluated [`Lesson`]: every number computed,
-//! every motion sampled, every `expect` tested.
+//! every motion laid out, every `expect` tested.
 //!
 //! The [`Evaluator`] holds the state a lesson builds up, in three parts: its [`Names`], its
 //! [`Scene`] (frames, vectors, what they traced and what is plotted) and its [`Timeline`]
 //! (steps and ticks). Each statement, in [`crate::statements`], is carried out with the
 //! primitives below; [`expr`] evaluates expressions, with the functions of [`functions`] and
-//! the built-in names of [`builtins`]; [`motion`] samples motions over animation frames.
+//! the built-in names of [`builtins`]; [`motion`] moves frames and vectors over animation frames.
 
 pub mod arith;
 pub mod builtins;
@@ -19,7 +19,7 @@ use glam::{DQuat, DVec3};
 
 use crate::error::{Error, ErrorKind};
 use crate::limits::{MAX_NAMES, MAX_STEPS, MAX_TICKS};
-use crate::model::{Check, FrameTrack, Lesson, Named, Path, PlotTrack, Question, Step, VectorTrack, last};
+use crate::model::{Check, FrameTrack, Lesson, Named, Path, PlotTrack, Question, Step, VectorTrack};
 use crate::source::{Source, Span};
 use crate::syntax::ast::{Name, Narration};
 use crate::syntax::suggestion::suggest;
@@ -97,7 +97,7 @@ pub struct Scene {
 #[derive(Debug)]
 pub struct Timeline {
     steps: Vec<Step>,
-    /// The tick of the latest sample.
+    /// The latest tick taken.
     tick: u64,
     /// The ticks of each animated motion, first and last.
     motions: Vec<(u64, u64)>,
@@ -212,10 +212,9 @@ impl<'a> Evaluator<'a> {
 
     /// Records the state at the end of the current step.
     fn close_step(&mut self) {
-        let frames =
-            self.scene.frames.iter().map(|f| Named { name: f.name.clone(), value: last(&f.samples) }).collect();
+        let frames = self.scene.frames.iter().map(|f| Named { name: f.name.clone(), value: f.track.last() }).collect();
         let vectors =
-            self.scene.vectors.iter().map(|v| Named { name: v.name.clone(), value: last(&v.samples) }).collect();
+            self.scene.vectors.iter().map(|v| Named { name: v.name.clone(), value: v.track.last() }).collect();
         let lets = self
             .names
             .values
@@ -373,16 +372,16 @@ impl<'a> Evaluator<'a> {
     /// A frame's orientation now.
     #[must_use]
     pub fn orientation(&self, frame: usize) -> DQuat {
-        last(&self.scene.frames[frame].samples)
+        self.scene.frames[frame].track.last()
     }
 
     /// A vector's value now.
     #[must_use]
     pub fn vector_now(&self, vector: usize) -> DVec3 {
-        last(&self.scene.vectors[vector].samples)
+        self.scene.vectors[vector].track.last()
     }
 
-    /// The tick of the latest sample.
+    /// The latest tick taken.
     #[must_use]
     pub fn tick(&self) -> u64 {
         self.timeline.tick

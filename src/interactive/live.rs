@@ -1,10 +1,11 @@
 //! A lesson presented live: each step streams to a Rerun viewer when the presenter reaches it,
 //! its animation paced in real time, so the class watches the body turn as the teacher speaks.
 //!
-//! A live session has its own `time` timeline, the seconds since it began. Showing a step clears
-//! what the scene holds and sends the state the lesson is in at that step's start, then the
-//! step's animation frame by frame: so going back shows the earlier state again, and the
-//! viewer, following the newest data, always shows the step being presented.
+//! A live session has its own `time` timeline, the seconds since it began. Showing a step sends
+//! its animation frame by frame. The step after one shown whole carries on from it; any other
+//! first clears what the scene holds and sends the state the lesson is in at that step's start:
+//! so going back shows the earlier state again, and the viewer, following the newest data,
+//! always shows the step being presented.
 //!
 //! The same session can be saved as it goes: each chunk is encoded into the file as it is
 //! sent, so a session of any length takes no more memory than a short one, and the file gets
@@ -26,7 +27,7 @@ use crate::output::recording::{
     self, APPLICATION_ID, Chunks, Opening, RecordError, RrdFile, STEP_TIMELINE, Stamp, TIME_TIMELINE, Writer,
 };
 use crate::output::site::Site;
-use crate::output::timing::Pace;
+use crate::output::timing::{Clock, Pace};
 
 /// The address a viewer started with `rerun` listens at.
 pub const DEFAULT_URL: &str = "rerun+http://127.0.0.1:9876/proxy";
@@ -103,17 +104,71 @@ pub struct Live<'a> {
     lesson: &'a Lesson,
     viewer: Option<RecordingStream>,
     /// The session saved as it goes, encoded chunk by chunk into its file.
-    save: Option<RrdFile<'static>>,
-    seconds: Vec<f64>,
+    save: Option<Batched<RrdFile<'static>>>,
+    clock: Clock,
     started: Instant,
     /// The page of `play --web`, and the addresses it can be opened at.
     web: Option<(Server, Vec<String>)>,
+    /// The step last shown whole, if it was: the next one then carries on from its end.
+    complete: Option<usize>,
 }
 
 /// Where a live session's chunks go: to the viewer and to the saved file.
 struct Outputs<'s> {
     viewer: Option<&'s RecordingStream>,
-    save: Option<&'s RrdFile<'static>>,
+    save: Option<&'s Batched<RrdFile<'static>>>,
+}
+
+/// The most rows of one entity gathered into one chunk of a saved session.
+const ROWS_PER_SAVED_CHUNK: usize = 1024;
+
+/// A saved session's chunks, gathered per entity before they are written. A live session sends
+/// a chunk per moving entity per animation frame, for the viewer to show at once; written so,
+/// each would cost the file its own schema and the file's index (its footer, which the official
+/// tools require, held in memory until the end) a row. Gathered, a session's file and its index
+/// grow with its steps and its motions' rows, not with every frame sent.
+struct Batched<C> {
+    file: C,
+    /// Each entity's rows not yet written, by path.
+    pending: std::cell::RefCell<std::collections::BTreeMap<String, Chunk>>,
+}
+
+impl<C: Chunks> Batched<C> {
+    fn new(file: C) -> Self {
+        Self { file, pending: std::cell::RefCell::default() }
+    }
+
+    /// Writes every gathered chunk, in the order of their paths.
+    fn flush(&self) -> Result<(), RecordError> {
+        let pending = std::mem::take(&mut *self.pending.borrow_mut());
+        pending.into_values().try_for_each(|chunk| self.file.send(chunk))
+    }
+}
+
+impl<C: Chunks> Chunks for Batched<C> {
+    fn send(&self, chunk: Chunk) -> Result<(), RecordError> {
+        if chunk.is_static() {
+            return self.file.send(chunk);
+        }
+        let mut pending = self.pending.borrow_mut();
+        let path = chunk.entity_path().to_string();
+        let Some(gathered) = pending.get_mut(&path) else {
+            pending.insert(path, chunk);
+            return Ok(());
+        };
+        let columns = |chunk: &Chunk| {
+            chunk.components().component_descriptors().cloned().collect::<std::collections::BTreeSet<_>>()
+        };
+        let same_columns = gathered.concatenable(&chunk) && columns(gathered) == columns(&chunk);
+        let joined = (same_columns && gathered.num_rows() + chunk.num_rows() <= ROWS_PER_SAVED_CHUNK)
+            .then(|| Chunk::concat_and_sort(gathered, &chunk).ok())
+            .flatten();
+        match joined {
+            Some(joined) => *gathered = joined,
+            None => self.file.send(std::mem::replace(gathered, chunk))?,
+        }
+        Ok(())
+    }
 }
 
 impl Chunks for Outputs<'_> {
@@ -176,11 +231,12 @@ impl<'a> Live<'a> {
             }
         };
         if let Some(viewer) = &viewer {
-            recording::blueprint::send(viewer, lesson, &format!("{id}-layout"), Opening::Live)
-                .map_err(RecordError::from)?;
+            recording::blueprint::send(viewer, lesson, &format!("{id}-layout"), Opening::Live)?;
         }
-        let save = save.map(|path| RrdFile::create(lesson, &id, Opening::Live, path, None)).transpose()?;
-        let live = Self { lesson, viewer, save, seconds: pace.seconds(lesson), started: Instant::now(), web };
+        let save =
+            save.map(|path| RrdFile::create(lesson, &id, Opening::Live, path, None).map(Batched::new)).transpose()?;
+        let live =
+            Self { lesson, viewer, save, clock: pace.clock(lesson), started: Instant::now(), web, complete: None };
         recording::send_scene(lesson, &live.outputs())?;
         Ok(live)
     }
@@ -200,6 +256,11 @@ impl<'a> Live<'a> {
     /// `wait` may return early with what the presenter asked for: [`Interrupt::Finish`] sends
     /// the rest of the animation at once, [`Interrupt::Leave`] stops sending it.
     ///
+    /// The step after one shown whole carries on from it, sending only what is new; any other
+    /// (going back, jumping ahead, after a step left part way) first clears the scene and sends
+    /// the whole state at its start. A class that goes through a lesson in order is sent each
+    /// thing once, however long it goes on.
+    ///
     /// # Errors
     ///
     /// [`RecordError`] if the SDK refuses the data.
@@ -208,27 +269,47 @@ impl<'a> Live<'a> {
         index: usize,
         wait: &mut dyn FnMut(Duration) -> Option<Interrupt>,
     ) -> Result<Shown, RecordError> {
+        let carries_on = index > 0 && self.complete == Some(index - 1);
+        self.complete = None;
+        let shown = self.send_step(index, carries_on, wait);
+        if let Some(save) = &self.save {
+            save.flush()?;
+        }
+        let shown = shown?;
+        if shown == Shown::Complete {
+            self.complete = Some(index);
+        }
+        Ok(shown)
+    }
+
+    fn send_step(
+        &self,
+        index: usize,
+        carries_on: bool,
+        wait: &mut dyn FnMut(Duration) -> Option<Interrupt>,
+    ) -> Result<Shown, RecordError> {
         let out = self.outputs();
         if out.viewer.is_none() && out.save.is_none() {
             return Ok(Shown::Complete);
         }
         let ticks = self.lesson.ticks_of_step(index);
         let now = self.started.elapsed().as_secs_f64();
-        let clear_point = TimePoint::default()
-            .with(Timeline::new_sequence(STEP_TIMELINE), index as i64)
-            .with(Timeline::new_duration(TIME_TIMELINE), recording::seconds_to_nanos(now));
-        for root in SCENE_ROOTS {
-            out.send(
-                Chunk::builder(root).with_archetype(RowId::new(), clear_point.clone(), &Clear::recursive()).build()?,
-            )?;
+        if !carries_on {
+            let clear_point = TimePoint::default()
+                .with(Timeline::new_sequence(STEP_TIMELINE), index as i64)
+                .with(Timeline::new_duration(TIME_TIMELINE), recording::seconds_to_nanos(now));
+            for root in SCENE_ROOTS {
+                let clear = Chunk::builder(root).with_archetype(RowId::new(), clear_point.clone(), &Clear::recursive());
+                out.send(clear.build()?)?;
+            }
         }
         // A millisecond after the clear, so the new state is the newer.
-        let base = self.seconds[ticks.start as usize] - now - 0.001;
-        let seconds = &self.seconds;
-        let stamp =
-            |tick: u64| Stamp { step: index as i64, frame: tick as i64, seconds: seconds[tick as usize] - base };
+        let base = self.clock.seconds(ticks.start) - now - 0.001;
+        let clock = &self.clock;
+        let stamp = |tick: u64| Stamp { step: index as i64, frame: tick as i64, seconds: clock.seconds(tick) - base };
         let first = ticks.start;
-        Writer { lesson: self.lesson, out: &out, stamp: &stamp, window: first..first + 1, hold: true }.send()?;
+        let hold = !carries_on;
+        Writer { lesson: self.lesson, out: &out, stamp: &stamp, window: first..first + 1, hold }.send()?;
         for tick in first + 1..ticks.end {
             let due = Duration::from_secs_f64(stamp(tick).seconds.max(0.0));
             while let Some(left) = due.checked_sub(self.started.elapsed()) {
@@ -267,7 +348,8 @@ impl<'a> Live<'a> {
         }
         if let Some(save) = self.save.take() {
             // Finished however the session ended: a stop asked for by Ctrl-C is why we are here.
-            save.finish()?;
+            save.flush()?;
+            save.file.finish()?;
         }
         Ok(())
     }

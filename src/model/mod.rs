@@ -14,8 +14,10 @@ use glam::{DQuat, DVec3};
 use crate::value::Value;
 
 mod color;
+pub mod track;
 
 pub use color::Color;
+pub use track::{Movement, Moving, Segment, Track, Turn};
 
 /// A lesson, evaluated.
 #[derive(Debug, Clone, PartialEq)]
@@ -82,7 +84,7 @@ impl Lesson {
         self.steps.iter().flat_map(|step| step.questions.iter().map(move |q| (step.index, q)))
     }
 
-    /// The lesson up to the end of step `last`: later steps, samples and paths are dropped.
+    /// The lesson up to the end of step `last`: later steps, motions and paths are dropped.
     /// A recording of it opens at that step, which is how a class is shown a lesson part way.
     #[must_use]
     pub fn until_step(mut self, last: usize) -> Self {
@@ -93,21 +95,50 @@ impl Lesson {
         self.steps.truncate(last + 1);
         self.cut = true;
         self.ticks = end;
-        self.frames.retain(|f| f.samples[0].tick < end);
-        self.vectors.retain(|v| v.samples[0].tick < end);
-        for samples in self.frames.iter_mut().map(|f| &mut f.samples) {
-            samples.retain(|s| s.tick < end);
+        // What is defined after the cut goes. Frames are kept in the order they were defined, so
+        // those that stay keep their indices, which the plots refer to them by.
+        self.frames.retain(|f| f.track.first_tick() < end);
+        self.vectors.retain(|v| v.track.first_tick() < end);
+        for frame in &mut self.frames {
+            frame.track.truncate(end);
         }
-        for samples in self.vectors.iter_mut().map(|v| &mut v.samples) {
-            samples.retain(|s| s.tick < end);
+        for vector in &mut self.vectors {
+            vector.track.truncate(end);
         }
         self.paths.retain(|p| p.tick < end);
         for plot in &mut self.plots {
-            plot.samples.retain(|s| s.tick < end);
+            match &mut plot.data {
+                PlotData::Follows { motions, .. } => motions.retain(|(first, _)| *first < end),
+                PlotData::Series { first_tick, values } => {
+                    values.truncate(usize::try_from(end.saturating_sub(*first_tick)).unwrap_or(usize::MAX));
+                }
+            }
         }
-        self.plots.retain(|p| !p.samples.is_empty());
+        self.plots.retain(|p| !p.data.is_empty());
         self.motions.retain(|(first, _)| *first < end);
         self
+    }
+
+    /// The value of a plot at a tick it covers.
+    #[must_use]
+    pub fn plot_value(&self, plot: &PlotTrack, tick: u64) -> Option<f64> {
+        match &plot.data {
+            PlotData::Series { first_tick, values } => {
+                values.get(usize::try_from(tick.checked_sub(*first_tick)?).ok()?).copied()
+            }
+            PlotData::Follows { frame, .. } => {
+                let track = &self.frames[*frame].track;
+                let now = track.at(tick)?;
+                match plot.plot {
+                    Plot::Speed { .. } => {
+                        let before = track.at(tick.checked_sub(1)?)?;
+                        Some(crate::math::rotation_angle_between(before, now).to_degrees())
+                    }
+                    Plot::Norm { .. } => Some(now.length()),
+                    Plot::Drift { .. } => None,
+                }
+            }
+        }
     }
 }
 
@@ -188,21 +219,6 @@ pub struct Check {
     pub max_difference: f64,
 }
 
-/// A value at a tick.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Sample<T> {
-    /// When.
-    pub tick: u64,
-    /// What.
-    pub value: T,
-}
-
-/// The value of the last sample of a track, which always has one from its definition on.
-#[must_use]
-pub fn last<T: Copy>(samples: &[Sample<T>]) -> T {
-    samples.last().expect("a track has a sample from its definition on").value
-}
-
 /// A frame: an orientation `world_from_body`, drawn as the body's axes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FrameTrack {
@@ -210,8 +226,8 @@ pub struct FrameTrack {
     pub name: String,
     /// Where its axes are drawn.
     pub position: DVec3,
-    /// Its orientation over time, from its definition on; only the ticks at which it is set.
-    pub samples: Vec<Sample<DQuat>>,
+    /// Its orientation over time, from its definition on.
+    pub track: Track<DQuat>,
 }
 
 /// A vector, drawn as an arrow.
@@ -225,8 +241,8 @@ pub struct VectorTrack {
     pub origin: DVec3,
     /// Its colour.
     pub color: Color,
-    /// Its value over time, from its definition on; only the ticks at which it is set.
-    pub samples: Vec<Sample<DVec3>>,
+    /// Its value over time, from its definition on.
+    pub track: Track<DVec3>,
 }
 
 /// What a plot follows.
@@ -315,8 +331,39 @@ impl Plot {
 pub struct PlotTrack {
     /// What it follows.
     pub plot: Plot,
-    /// Its values, at the ticks they were computed for.
-    pub samples: Vec<Sample<f64>>,
+    /// Its values.
+    pub data: PlotData,
+}
+
+/// Where a plot's values come from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum PlotData {
+    /// A quantity of a frame ([`Plot::Speed`], [`Plot::Norm`]), at each tick of the motions it
+    /// follows: computed from the frame's track when asked for ([`Lesson::plot_value`]).
+    Follows {
+        /// The frame's index.
+        frame: usize,
+        /// The motions followed: their first and last ticks.
+        motions: Vec<(u64, u64)>,
+    },
+    /// Values computed elsewhere (a drift's errors), one per tick.
+    Series {
+        /// The tick of the first.
+        first_tick: u64,
+        /// The values.
+        values: Vec<f64>,
+    },
+}
+
+impl PlotData {
+    /// Whether it has no value at all.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        match self {
+            Self::Follows { motions, .. } => motions.is_empty(),
+            Self::Series { values, .. } => values.is_empty(),
+        }
+    }
 }
 
 /// The curves traced by one motion: the tips of a frame's three axes, or of a vector.

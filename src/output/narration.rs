@@ -2,14 +2,8 @@
 //! renders in the terminal. It is built from the lesson alone.
 
 use crate::format::{quat_with, short, vec3_with};
-use crate::model::{Lesson, Question, Sample};
+use crate::model::{Lesson, Question};
 use crate::value::Value;
-
-/// Whether a track has a sample in a range of ticks.
-fn touched<T>(samples: &[Sample<T>], ticks: &std::ops::Range<u64>) -> bool {
-    let first = samples.partition_point(|s| s.tick < ticks.start);
-    samples.get(first).is_some_and(|s| s.tick < ticks.end)
-}
 
 /// An answer as the class reads it; a quaternion both as (w, x, y, z) and as the note writes it.
 fn answer_text(question: &Question) -> String {
@@ -49,11 +43,11 @@ pub fn markdown(lesson: &Lesson, index: usize) -> String {
     let new_lets = &step.lets[earlier.min(step.lets.len())..];
     // What this step moved or made; the rest is as the earlier steps left it.
     let ticks = lesson.ticks_of_step(index);
-    // Tracks are in the order of definition, as are a step's values, and samples in tick order.
+    // Tracks are in the order of definition, as are a step's values.
     let frames: Vec<_> =
-        step.frames.iter().zip(&lesson.frames).filter(|(_, t)| touched(&t.samples, &ticks)).map(|(f, _)| f).collect();
+        step.frames.iter().zip(&lesson.frames).filter(|(_, f)| f.track.changes_in(&ticks)).map(|(f, _)| f).collect();
     let vectors: Vec<_> =
-        step.vectors.iter().zip(&lesson.vectors).filter(|(_, t)| touched(&t.samples, &ticks)).map(|(v, _)| v).collect();
+        step.vectors.iter().zip(&lesson.vectors).filter(|(_, v)| v.track.changes_in(&ticks)).map(|(v, _)| v).collect();
     if !frames.is_empty() || !vectors.is_empty() || !new_lets.is_empty() {
         out.push_str("**What this step changed**\n\n");
         for frame in frames {

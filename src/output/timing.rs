@@ -45,26 +45,25 @@ impl Pace {
         (narration.split_whitespace().count() as f64 / WORDS_PER_SECOND).clamp(READING.0, READING.1)
     }
 
-    /// The time of every tick of `lesson`, in seconds from its start.
+    /// When each tick of `lesson` happens.
     #[must_use]
-    pub fn seconds(&self, lesson: &Lesson) -> Vec<f64> {
-        let mut seconds = vec![0.0; lesson.ticks as usize];
+    pub fn clock(&self, lesson: &Lesson) -> Clock {
+        let mut clock = Clock { steps: Vec::with_capacity(lesson.steps.len()), motions: Vec::new() };
+        let mut motions = lesson.motions.iter().copied().peekable();
         let mut now = 0.0;
         for (index, step) in lesson.steps.iter().enumerate() {
             let ticks = lesson.ticks_of_step(index);
             let start = now;
-            seconds[step.first_tick as usize] = start;
+            clock.steps.push((step.first_tick, start));
             let mut moved = false;
-            for &(first, last) in lesson.motions.iter().filter(|(first, _)| ticks.contains(first)) {
+            while let Some((first, last)) = motions.next_if(|(first, _)| ticks.contains(first)) {
                 if !moved {
                     now += PAUSE;
                     moved = true;
                 }
                 let frames = last - first + 1;
                 let per_frame = self.motion_seconds(frames) / frames as f64;
-                for (k, tick) in (first..=last).enumerate() {
-                    seconds[tick as usize] = now + per_frame * (k + 1) as f64;
-                }
+                clock.motions.push(MotionTime { first, last, before: now, per_frame });
                 now += self.motion_seconds(frames);
             }
             if moved {
@@ -72,7 +71,42 @@ impl Pace {
             }
             now = now.max(start + self.reading_seconds(&step.narration));
         }
-        seconds
+        clock
+    }
+}
+
+/// When each tick of a lesson happens, in seconds from its start: computed for the tick asked
+/// for, from one entry per step and per motion, so that a lesson of a million animation frames
+/// needs no table of a million times.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Clock {
+    /// Each step's first tick, and when it is shown.
+    steps: Vec<(u64, f64)>,
+    /// Each motion's timing, in tick order.
+    motions: Vec<MotionTime>,
+}
+
+/// When one motion's ticks happen.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct MotionTime {
+    first: u64,
+    last: u64,
+    /// The time just before its first tick.
+    before: f64,
+    per_frame: f64,
+}
+
+impl Clock {
+    /// The time of `tick`: its motion's frames take equal shares of the motion's time; a tick
+    /// outside every motion (a step's start) is when its step is shown.
+    #[must_use]
+    pub fn seconds(&self, tick: u64) -> f64 {
+        let after = self.motions.partition_point(|m| m.first <= tick);
+        if let Some(motion) = after.checked_sub(1).map(|m| self.motions[m]).filter(|m| tick <= m.last) {
+            return motion.before + motion.per_frame * (tick - motion.first + 1) as f64;
+        }
+        let step = self.steps.partition_point(|(first, _)| *first <= tick).saturating_sub(1);
+        self.steps.get(step).map_or(0.0, |(_, seconds)| *seconds)
     }
 }
 
@@ -89,8 +123,8 @@ mod tests {
     fn each_motion_takes_the_same_time_and_steps_wait_to_be_read() {
         let lesson = lesson("frame b\nstep \"one\"\nrotate b global x 90deg\nrotate b global y 30deg\nstep \"two\"\n");
         let pace = Pace { seconds_per_rotation: 2.0 };
-        let seconds = pace.seconds(&lesson);
-        assert_eq!(seconds.len() as u64, lesson.ticks);
+        let clock = pace.clock(&lesson);
+        let seconds: Vec<f64> = (0..lesson.ticks).map(|tick| clock.seconds(tick)).collect();
         assert!(seconds.windows(2).all(|w| w[0] <= w[1]), "time only moves on: {seconds:?}");
         // Step 1 starts after step 0 was held for reading.
         let step1 = lesson.steps[1].first_tick as usize;

@@ -1,13 +1,11 @@
 //! `drift NAME about AXIS by ANGLE steps N`: many small rotations composed in single precision.
 
-use glam::DVec3;
-
 use super::{Statement, Syntax};
 use crate::error::{Error, ErrorKind};
 use crate::eval::{Entity, Evaluator};
 use crate::limits::MAX_DRIFT_STEPS;
 use crate::math::{self, drift};
-use crate::model::{DriftSeries, FrameTrack, Plot, Sample};
+use crate::model::{DriftSeries, Plot};
 use crate::syntax::ast::{Expr, Name};
 use crate::syntax::parser::Parser;
 use crate::source::Span;
@@ -69,19 +67,11 @@ impl Statement for Drift {
         let frame = ev.frames().len();
         ev.define(&self.name, Entity::Frame(frame))?;
         let start_tick = ev.tick();
-        let ticks: Vec<u64> = (0..samples.len() as u64).map(|k| start_tick + k).collect();
-        ev.push_computed_frame(FrameTrack {
-            name: self.name.text.clone(),
-            position: DVec3::ZERO,
-            samples: samples
-                .iter()
-                .zip(&ticks)
-                .map(|(s, &tick)| Sample { tick, value: math::normalized_or_identity(s.quat) })
-                .collect(),
-        });
+        let name = self.name.text.clone();
+        ev.push_computed_frame(name.clone(), samples.iter().map(|s| math::normalized_or_identity(s.quat)).collect());
         for series in DriftSeries::ALL {
-            let values = samples.iter().zip(&ticks).map(|(s, &tick)| Sample { tick, value: series.of(s) }).collect();
-            ev.plot_samples(Plot::Drift { frame: self.name.text.clone(), series }, values);
+            let values = samples.iter().map(|s| series.of(s)).collect();
+            ev.plot_series(Plot::Drift { frame: name.clone(), series }, start_tick, values);
         }
         let last = samples.last().expect("at least the start");
         let results = [

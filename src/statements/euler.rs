@@ -4,6 +4,7 @@ use super::{Statement, Syntax};
 use crate::error::{Error, ErrorKind};
 use crate::eval::Evaluator;
 use crate::math::{self, euler};
+use crate::model::Turn;
 use crate::syntax::ast::{Expr, Name};
 use crate::syntax::parser::Parser;
 use crate::source::Span;
@@ -62,7 +63,7 @@ impl Statement for Euler {
             let world_axis = euler::turn_axis(self.order, axis, start);
             let count = ev.frames_for_angle(self.frames.as_ref(), angle)?;
             let end = math::rotate_global(start, world_axis, angle).expect("a basis axis has a direction");
-            let turn = |t: f64| math::rotate_global(start, world_axis, angle * t).unwrap_or(start);
+            let turn = Turn::About { start, axis: world_axis, angle };
             ev.animate_frame(index, self.angles.span, count, turn, end)?;
         }
         Ok(())

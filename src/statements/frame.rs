@@ -5,7 +5,7 @@ use glam::{DQuat, DVec3};
 use super::{Statement, Syntax};
 use crate::error::Error;
 use crate::eval::{Entity, Evaluator};
-use crate::model::{FrameTrack, Sample};
+use crate::model::{FrameTrack, Track};
 use crate::syntax::TokenKind;
 use crate::syntax::ast::{Expr, Name};
 use crate::syntax::parser::Parser;
@@ -42,9 +42,9 @@ impl Statement for Frame {
         // The name is defined even if its value is wrong, so that later lines using it are not
         // reported too.
         ev.define(&self.name, Entity::Frame(ev.frames().len()))?;
-        let samples = vec![Sample { tick: ev.tick(), value: *q.as_ref().unwrap_or(&DQuat::IDENTITY) }];
+        let track = Track::new(ev.tick(), *q.as_ref().unwrap_or(&DQuat::IDENTITY));
         let position_value = *position.as_ref().unwrap_or(&DVec3::ZERO);
-        ev.push_frame(FrameTrack { name: self.name.text.clone(), position: position_value, samples });
+        ev.push_frame(FrameTrack { name: self.name.text.clone(), position: position_value, track });
         q?;
         position?;
         Ok(())

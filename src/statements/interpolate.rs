@@ -1,10 +1,13 @@
 //! `interpolate FRAME to OTHER by METHOD`: a frame moved to another's orientation.
 
+use glam::DQuat;
+
 use super::euler::sequence_of;
 use super::{Statement, Syntax};
 use crate::error::Error;
 use crate::eval::Evaluator;
 use crate::math::{self, euler};
+use crate::model::{Moving, Turn};
 use crate::syntax::ast::{Expr, Name};
 use crate::syntax::parser::Parser;
 use crate::source::Span;
@@ -63,22 +66,16 @@ impl Statement for Interpolate {
         let count = ev.frames_for_angle(self.frames.as_ref(), arc)?;
         let span = self.frame.span;
         match &self.method {
-            Method::Slerp => {
-                let at = |t| if long { math::slerp_long(start, goal, t) } else { math::slerp(start, goal, t) };
-                ev.animate_frame(index, span, count, at, end)
-            }
-            Method::Nlerp => ev.animate_frame(index, span, count, |t| math::nlerp(start, end, t), end),
-            Method::Lerp => ev.animate_frame(index, span, count, |t| math::lerp(start, end, t), end),
+            Method::Slerp => ev.animate_frame(index, span, count, Turn::Slerp { start, goal, long }, end),
+            Method::Nlerp => ev.animate_frame(index, span, count, Turn::Nlerp { start, end }, end),
+            Method::Lerp => ev.animate_frame(index, span, count, Turn::Lerp { start, end }, end),
             Method::Euler(sequence) => {
                 let sequence = sequence_of(sequence)?;
                 let from = euler::from_quat(euler::Order::Intrinsic, sequence, start);
                 let to = euler::from_quat(euler::Order::Intrinsic, sequence, end);
-                let at = |t: f64| {
-                    let angles = [0, 1, 2].map(|i| from[i] + t * (to[i] - from[i]));
-                    euler::to_quat(euler::Order::Intrinsic, sequence, angles)
-                };
-                let end = at(1.0);
-                ev.animate_frame(index, span, count, at, end)
+                let turn = Turn::EulerAngles { sequence, from, to };
+                let end = DQuat::at(&turn, 1.0);
+                ev.animate_frame(index, span, count, turn, end)
             }
         }
     }

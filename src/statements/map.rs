@@ -7,7 +7,7 @@ use super::{Statement, Syntax};
 use crate::error::Error;
 use crate::eval::{Entity, Evaluator};
 use crate::math;
-use crate::model::{Color, Sample, VectorTrack};
+use crate::model::{Color, Track, VectorTrack};
 use crate::syntax::ast::{Expr, Name};
 use crate::syntax::parser::Parser;
 use crate::source::Span;
@@ -56,7 +56,7 @@ impl Statement for Map {
             frame: None,
             origin,
             color: color.as_ref().ok().copied().flatten().unwrap_or_else(|| Color::in_turn(index)),
-            samples: vec![Sample { tick: ev.tick(), value: v }],
+            track: Track::new(ev.tick(), v),
         });
         mapped?;
         color?;

@@ -5,6 +5,7 @@ use glam::DVec3;
 use super::{Statement, Syntax};
 use crate::error::{Error, ErrorKind};
 use crate::eval::Evaluator;
+use crate::model::Movement;
 use crate::syntax::ast::{Expr, Name};
 use crate::syntax::parser::Parser;
 use crate::source::Span;
@@ -50,11 +51,7 @@ impl Statement for Multiply {
         }
         let (r, phi) = (w.w.hypot(w.x), w.x.atan2(w.w));
         let count = ev.frames_for_angle(self.frames.as_ref(), phi)?;
-        let times = |t: f64| {
-            let (scale, turn) = (r.powf(t), phi * t);
-            let (sin, cos) = turn.sin_cos();
-            DVec3::new(scale * (cos * start.x - sin * start.y), scale * (sin * start.x + cos * start.y), 0.0)
-        };
+        let times = Movement::Complex { start, r, phi };
         let end = DVec3::new(w.w * start.x - w.x * start.y, w.x * start.x + w.w * start.y, 0.0);
         ev.animate_vector(index, self.by.span, count, times, end)
     }

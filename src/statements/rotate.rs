@@ -6,6 +6,7 @@ use super::{Statement, Syntax};
 use crate::error::{Error, ErrorKind};
 use crate::eval::{Entity, Evaluator, wrong_kind};
 use crate::math;
+use crate::model::{Movement, Turn};
 use crate::syntax::ast::{Expr, Name};
 use crate::syntax::parser::Parser;
 use crate::source::Span;
@@ -105,26 +106,22 @@ impl Statement for Rotate {
                     Space::LocalRight => math::rotate_local_right(start, axis_value, angle_rad),
                 }
                 .map_err(|e| Error::new(axis.span, e.into()))?;
-                let turn = |t: f64| math::rotate_global(start, axis_in_world, angle_rad * t).unwrap_or(start);
+                let turn = Turn::About { start, axis: axis_in_world, angle: angle_rad };
                 ev.animate_frame(index, angle.span, count, turn, end)
             }
             (Entity::Frame(index), Rotation::By { quaternion, right }) => {
                 let g = ev.unit_quat(quaternion)?;
                 let count = ev.frames_for_angle(frames, math::rotation_angle_between(DQuat::IDENTITY, g))?;
                 let start = ev.orientation(index);
-                let partial = |t: f64| math::slerp(DQuat::IDENTITY, g, t);
-                if *right {
-                    ev.animate_frame(index, quaternion.span, count, |t| start * partial(t), start * g)
-                } else {
-                    ev.animate_frame(index, quaternion.span, count, |t| partial(t) * start, g * start)
-                }
+                let end = if *right { start * g } else { g * start };
+                ev.animate_frame(index, quaternion.span, count, Turn::By { start, g, right: *right }, end)
             }
             (Entity::Vector(index), Rotation::Axis { space: Space::Global, axis, angle }) => {
                 let axis_value = ev.axis_value(axis)?;
                 let angle_rad = ev.angle(angle)?;
                 let count = ev.frames_for_angle(frames, angle_rad)?;
                 let start = ev.vector_now(index);
-                let at = |t: f64| math::rodrigues(axis_value, angle_rad * t, start);
+                let at = Movement::Rodrigues { start, axis: axis_value, angle: angle_rad };
                 let g =
                     math::quat_from_axis_angle(axis_value, angle_rad).map_err(|e| Error::new(axis.span, e.into()))?;
                 ev.animate_vector(index, angle.span, count, at, math::sandwich(g, start))
@@ -136,7 +133,7 @@ impl Statement for Rotate {
                 let g = ev.unit_quat(quaternion)?;
                 let count = ev.frames_for_angle(frames, math::rotation_angle_between(DQuat::IDENTITY, g))?;
                 let start = ev.vector_now(index);
-                let at = |t: f64| math::sandwich(math::slerp(DQuat::IDENTITY, g, t), start);
+                let at = Movement::By { start, g };
                 ev.animate_vector(index, quaternion.span, count, at, math::sandwich(g, start))
             }
             (other, _) => Err(wrong_kind(&self.target, other, "frame or vector")),

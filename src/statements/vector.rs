@@ -5,7 +5,7 @@ use glam::DVec3;
 use super::{Statement, Syntax};
 use crate::error::{Error, ErrorKind};
 use crate::eval::{Entity, Evaluator};
-use crate::model::{Color, Sample, VectorTrack};
+use crate::model::{Color, Track, VectorTrack};
 use crate::syntax::ast::{Expr, Name};
 use crate::syntax::parser::Parser;
 use crate::source::Span;
@@ -65,7 +65,7 @@ impl Statement for Vector {
             frame: frame_name,
             origin: *origin.as_ref().unwrap_or(&DVec3::ZERO),
             color: color.as_ref().ok().copied().flatten().unwrap_or_else(|| Color::in_turn(index)),
-            samples: vec![Sample { tick: ev.tick(), value: *v.as_ref().unwrap_or(&DVec3::ZERO) }],
+            track: Track::new(ev.tick(), *v.as_ref().unwrap_or(&DVec3::ZERO)),
         };
         ev.push_vector(track);
         v?;

@@ -3,11 +3,13 @@
 //!
 //! It is written with the blueprint archetypes directly rather than `rerun::blueprint`, for two
 //! things that API does not offer: a camera placed to frame the lesson's scene, and fixed ids,
-//! so the same lesson gives the same layout.
+//! so the same lesson gives the same layout. Its chunks are made here, one per row at time 0 of
+//! the `blueprint` timeline, without a recording stream: no threads, and no wall-clock time in
+//! the layout.
 
 use glam::DVec3;
 use rerun::blueprint::components::{PanelState, PlayState};
-use rerun::external::re_log_types::{BlueprintActivationCommand, LogMsg};
+use rerun::external::re_log_types::{BlueprintActivationCommand, LogMsg, SetStoreInfo, StoreId, StoreInfo, StoreKind};
 use rerun::external::re_sdk_types::blueprint::archetypes::{
     ContainerBlueprint, EyeControls3D, PanelBlueprint, TimePanelBlueprint, ViewBlueprint, ViewContents,
     ViewportBlueprint,
@@ -16,9 +18,10 @@ use rerun::external::re_sdk_types::blueprint::components::{
     ColumnShare, ContainerKind, IncludedContent, QueryExpression, RootContainer, RowShare, TimelineName, ViewClass,
 };
 use rerun::external::re_sdk_types::datatypes::{Float32, Uuid};
-use rerun::{RecordingStream, RecordingStreamBuilder, RecordingStreamResult};
+use rerun::log::{Chunk, RowId};
+use rerun::{AsComponents, EntityPath, RecordingStream, TimePoint, Timeline};
 
-use super::{APPLICATION_ID, TIME_TIMELINE};
+use super::{APPLICATION_ID, RecordError, TIME_TIMELINE};
 use crate::model::Lesson;
 
 /// The ids of the layout's containers and views: fixed, so layouts compare equal run to run.
@@ -46,34 +49,41 @@ pub enum Opening {
 ///
 /// # Errors
 ///
-/// If the SDK cannot create the blueprint stream.
-pub fn send(rec: &RecordingStream, lesson: &Lesson, blueprint_id: &str, opening: Opening) -> RecordingStreamResult<()> {
-    let messages = messages(lesson, blueprint_id, opening)?;
-    let Some(id) = messages.iter().find_map(|m| match m {
-        LogMsg::SetStoreInfo(info) => Some(info.info.store_id.clone()),
-        _ => None,
-    }) else {
-        return Ok(()); // nothing was logged: nothing to activate
-    };
-    rec.send_blueprint(
-        messages,
-        BlueprintActivationCommand { blueprint_id: id, make_active: true, make_default: true },
-    );
+/// If a chunk of it cannot be made.
+pub fn send(rec: &RecordingStream, lesson: &Lesson, blueprint_id: &str, opening: Opening) -> Result<(), RecordError> {
+    let (messages, activation) = messages(lesson, blueprint_id, opening)?;
+    rec.send_blueprint(messages, activation);
     Ok(())
 }
 
-fn messages(lesson: &Lesson, blueprint_id: &str, opening: Opening) -> RecordingStreamResult<Vec<LogMsg>> {
-    let (bp, storage) = RecordingStreamBuilder::new(APPLICATION_ID).recording_id(blueprint_id).blueprint().memory()?;
-    bp.set_time_sequence("blueprint", 0);
+/// What a store starts with: its id and what made it.
+pub(crate) fn store_info(kind: StoreKind, id: &str) -> LogMsg {
+    let store_source = rerun::new_store_info(APPLICATION_ID).store_source;
+    let info = StoreInfo::new(StoreId::new(kind, APPLICATION_ID, id), store_source);
+    LogMsg::SetStoreInfo(SetStoreInfo { row_id: RowId::new().as_tuid(), info })
+}
 
-    view(&bp, SCENE, "3D", "Scene", "/world")?;
+/// The layout's store, rows, and the command that makes it the active and default layout once
+/// it has all arrived.
+///
+/// # Errors
+///
+/// If a chunk cannot be made.
+pub(crate) fn messages(
+    lesson: &Lesson,
+    blueprint_id: &str,
+    opening: Opening,
+) -> Result<(Vec<LogMsg>, BlueprintActivationCommand), RecordError> {
+    let store_id = StoreId::new(StoreKind::Blueprint, APPLICATION_ID, blueprint_id);
+    let mut bp = Layout { store_id: store_id.clone(), messages: vec![store_info(StoreKind::Blueprint, blueprint_id)] };
+    view(&mut bp, SCENE, "3D", "Scene", "/world")?;
     let (eye, target) = camera(lesson);
     bp.log(
         format!("{}/EyeControls3D", path("view", SCENE)),
         &EyeControls3D::new().with_position(eye).with_look_target(target),
     )?;
-    view(&bp, NARRATION, "TextDocument", "Narration", "/narration")?;
-    view(&bp, PLOTS, "TimeSeries", "Quaternion components", "/values")?;
+    view(&mut bp, NARRATION, "TextDocument", "Narration", "/narration")?;
+    view(&mut bp, PLOTS, "TimeSeries", "Quaternion components", "/values")?;
     let groups = plot_groups(lesson);
     let below_narration = if groups.is_empty() && lesson.frames.is_empty() {
         None
@@ -83,7 +93,7 @@ fn messages(lesson: &Lesson, blueprint_id: &str, opening: Opening) -> RecordingS
         let mut tabs = Vec::new();
         for (n, (group, title)) in groups.iter().enumerate() {
             let id = FIRST_PLOT_VIEW + n as u8;
-            view(&bp, id, "TimeSeries", title, &format!("/plots/{group}"))?;
+            view(&mut bp, id, "TimeSeries", title, &format!("/plots/{group}"))?;
             tabs.push(view_path(id));
         }
         tabs.push(view_path(PLOTS));
@@ -120,10 +130,28 @@ fn messages(lesson: &Lesson, blueprint_id: &str, opening: Opening) -> RecordingS
         .with_timeline(TimelineName(TIME_TIMELINE.into()))
         .with_play_state(play_state);
     bp.log("time_panel", &time_panel)?;
-    Ok(storage.take())
+    let activation = BlueprintActivationCommand { blueprint_id: store_id, make_active: true, make_default: true };
+    Ok((bp.messages, activation))
 }
 
-fn view(bp: &RecordingStream, id: u8, class: &str, name: &str, origin: &str) -> RecordingStreamResult<()> {
+/// The layout's messages, as they are made.
+struct Layout {
+    store_id: StoreId,
+    messages: Vec<LogMsg>,
+}
+
+impl Layout {
+    /// Adds one row, at time 0 of the `blueprint` timeline, which is where the viewer reads a
+    /// layout.
+    fn log(&mut self, path: impl Into<EntityPath>, archetype: &dyn AsComponents) -> Result<(), RecordError> {
+        let time = TimePoint::default().with(Timeline::new_sequence("blueprint"), 0);
+        let chunk = Chunk::builder(path).with_archetype(RowId::new(), time, archetype).build()?;
+        self.messages.push(LogMsg::ArrowMsg(self.store_id.clone(), chunk.to_arrow_msg()?));
+        Ok(())
+    }
+}
+
+fn view(bp: &mut Layout, id: u8, class: &str, name: &str, origin: &str) -> Result<(), RecordError> {
     let blueprint = ViewBlueprint::new(ViewClass(class.into())).with_display_name(name).with_space_origin(origin);
     bp.log(path("view", id), &blueprint)?;
     bp.log(format!("{}/ViewContents", path("view", id)), &ViewContents::new([QueryExpression("$origin/**".into())]))

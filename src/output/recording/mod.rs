@@ -15,7 +15,7 @@
 //! | `/world/vectors/NAME` | `Arrows3D`, labelled with the name |
 //! | `/world/paths/NAME/K` | `LineStrips3D`: the curves traced by NAME's K-th motion |
 //! | `/narration` | a markdown `TextDocument` per step |
-//! | `/values/NAME/{w,x,y,z}` | `Scalars`: a frame's components over time |
+//! | `/values/NAME` | `Scalars`: a frame's components w, x, y, z over time, four series |
 //! | `/plots/…` | `Scalars`: what `plot` and `drift` follow (speeds, norms, errors) |
 //! | `/world/frames/F/vectors/NAME` | `Arrows3D`: a vector given in frame F's coordinates |
 //!
@@ -32,21 +32,23 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use glam::{DQuat, DVec3};
 use rerun::external::re_build_info::CrateVersion;
 use rerun::external::re_log_encoding::{EncodeError, Encoder, EncodingOptions};
+use rerun::external::re_log_types::{LogMsg, StoreId, StoreKind};
 use rerun::log::{Chunk, RowId};
 use rerun::{
-    Arrows3D, AsComponents, Color, EntityPath, LineStrips3D, Points3D, RecordingStream, RecordingStreamBuilder,
-    Scalars, SerializedComponentColumn, SeriesLines, TextDocument, TimeColumn, TimePoint, Timeline, Transform3D,
+    Arrows3D, AsComponents, Color, EntityPath, LineStrips3D, Points3D, RecordingStream, Scalars,
+    SerializedComponentColumn, SeriesLines, TextDocument, TimeColumn, TimePoint, Timeline, Transform3D,
     TransformAxes3D, ViewCoordinates,
 };
 use tempfile::NamedTempFile;
 
 pub mod blueprint;
+mod rows;
 pub mod style;
 
 pub use blueprint::Opening;
 
 use self::style::{BODY_AXIS_COLORS, COMPONENT_COLORS, COMPONENTS, FRAME_NAME_COLOR, PLOT_COLORS, WORLD_AXES};
-use crate::model::{FrameTrack, Lesson, PlotTrack, Sample, Tracer, VectorTrack};
+use crate::model::{FrameTrack, Lesson, PlotData, PlotTrack, Tracer, VectorTrack};
 use crate::output::atomic::{self, WriteError};
 use crate::output::timing::Pace;
 
@@ -153,7 +155,7 @@ pub(crate) trait Chunks {
 /// An `.rrd` being encoded, chunk by chunk as they are made: nothing of the recording is held
 /// but the chunk being encoded.
 pub(crate) struct RrdEncoder<'a, W: std::io::Write> {
-    store_id: rerun::external::re_log_types::StoreId,
+    store_id: StoreId,
     encoder: std::cell::RefCell<Encoder<W>>,
     /// Once set (by Ctrl-C), encoding stops.
     cancel: Option<&'a AtomicBool>,
@@ -172,13 +174,12 @@ impl<'a, W: std::io::Write> RrdEncoder<'a, W> {
         writer: W,
         cancel: Option<&'a AtomicBool>,
     ) -> Result<Self, RecordError> {
-        let (rec, storage) = RecordingStreamBuilder::new(APPLICATION_ID).recording_id(recording_id).memory()?;
-        blueprint::send(&rec, lesson, &format!("{recording_id}-layout"), opening)?;
-        let store_id = rec.store_info().map(|info| info.store_id).ok_or(RecordError::NoStore)?;
-        drop(rec);
+        let store_id = StoreId::new(StoreKind::Recording, APPLICATION_ID, recording_id);
         let mut encoder = Encoder::new_eager(CrateVersion::LOCAL, EncodingOptions::PROTOBUF_COMPRESSED, writer)
             .map_err(RecordError::Encode)?;
-        for message in storage.take() {
+        let (layout, activation) = blueprint::messages(lesson, &format!("{recording_id}-layout"), opening)?;
+        let start = std::iter::once(blueprint::store_info(StoreKind::Recording, recording_id)).chain(layout);
+        for message in start.chain([LogMsg::BlueprintActivationCommand(activation)]) {
             encoder.append(&message).map_err(RecordError::Encode)?;
         }
         Ok(Self { store_id, encoder: std::cell::RefCell::new(encoder), cancel })
@@ -201,7 +202,7 @@ impl<W: std::io::Write> Chunks for RrdEncoder<'_, W> {
         if self.cancel.is_some_and(|cancel| cancel.load(Ordering::Relaxed)) {
             return Err(RecordError::Cancelled);
         }
-        let message = rerun::log::LogMsg::ArrowMsg(self.store_id.clone(), chunk.to_arrow_msg()?);
+        let message = LogMsg::ArrowMsg(self.store_id.clone(), chunk.to_arrow_msg()?);
         self.encoder.borrow_mut().append(&message).map_err(RecordError::Encode)?;
         Ok(())
     }
@@ -297,12 +298,9 @@ pub fn send_lesson(lesson: &Lesson, rec: &RecordingStream, pace: Pace) -> Result
 }
 
 pub(crate) fn send_lesson_to(lesson: &Lesson, out: &dyn Chunks, pace: Pace) -> Result<(), RecordError> {
-    let seconds = pace.seconds(lesson);
-    let stamp = |tick: u64| Stamp {
-        step: lesson.step_of_tick(tick) as i64,
-        frame: tick as i64,
-        seconds: seconds[tick as usize],
-    };
+    let clock = pace.clock(lesson);
+    let stamp =
+        |tick: u64| Stamp { step: lesson.step_of_tick(tick) as i64, frame: tick as i64, seconds: clock.seconds(tick) };
     send_scene(lesson, out)?;
     Writer { lesson, out, stamp: &stamp, window: 0..lesson.ticks, hold: false }.send()
 }
@@ -407,18 +405,7 @@ impl Writer<'_> {
         }
     }
 
-    /// The samples in the window, and the one held at its start.
-    fn in_window<T: Copy>(&self, samples: &[Sample<T>]) -> Vec<(u64, T)> {
-        let mut out: Vec<(u64, T)> = Vec::new();
-        let before = samples.partition_point(|s| s.tick < self.window.start);
-        if self.hold && before > 0 && samples.get(before).is_none_or(|s| s.tick != self.window.start) {
-            out.push((self.window.start, samples[before - 1].value));
-        }
-        out.extend(samples[before..].iter().take_while(|s| s.tick < self.window.end).map(|s| (s.tick, s.value)));
-        out
-    }
-
-    /// Sends one column per component, one row per tick, in chunks of [`ROWS_PER_CHUNK`].
+    /// Sends one chunk: one column per component, one row per tick.
     fn columns<T>(
         &self,
         path: &str,
@@ -426,27 +413,23 @@ impl Writer<'_> {
         values: &[T],
         to_columns: impl Fn(&[T]) -> Result<Vec<SerializedComponentColumn>, RecordError>,
     ) -> Result<(), RecordError> {
-        for (ticks, values) in ticks.chunks(ROWS_PER_CHUNK).zip(values.chunks(ROWS_PER_CHUNK)) {
-            let stamps: Vec<Stamp> = ticks.iter().map(|&t| (self.stamp)(t)).collect();
-            let steps = TimeColumn::new_sequence(STEP_TIMELINE, stamps.iter().map(|s| s.step));
-            let frames = TimeColumn::new_sequence(FRAME_TIMELINE, stamps.iter().map(|s| s.frame));
-            let time = TimeColumn::new_duration_secs(TIME_TIMELINE, stamps.iter().map(|s| s.seconds));
-            let chunk = Chunk::from_auto_row_ids(
-                rerun::log::ChunkId::new(),
-                path.into(),
-                [steps, frames, time].into_iter().map(|c| (*c.timeline().name(), c)).collect(),
-                to_columns(values)?.into_iter().map(|c| (c.descriptor, c.list_array)).collect(),
-            )?;
-            self.out.send(chunk)?;
-        }
-        Ok(())
+        let stamps: Vec<Stamp> = ticks.iter().map(|&t| (self.stamp)(t)).collect();
+        let steps = TimeColumn::new_sequence(STEP_TIMELINE, stamps.iter().map(|s| s.step));
+        let frames = TimeColumn::new_sequence(FRAME_TIMELINE, stamps.iter().map(|s| s.frame));
+        let time = TimeColumn::new_duration_secs(TIME_TIMELINE, stamps.iter().map(|s| s.seconds));
+        let chunk = Chunk::from_auto_row_ids(
+            rerun::log::ChunkId::new(),
+            path.into(),
+            [steps, frames, time].into_iter().map(|c| (*c.timeline().name(), c)).collect(),
+            to_columns(values)?.into_iter().map(|c| (c.descriptor, c.list_array)).collect(),
+        )?;
+        self.out.send(chunk)
     }
 
     fn frame(&self, track: &FrameTrack) -> Result<(), RecordError> {
         let name = &track.name;
         let path = style::frame(name);
-        let position = to_f32(track.position);
-        if let Some(tick) = self.appears_at(track.samples[0].tick) {
+        if let Some(tick) = self.appears_at(track.track.first_tick()) {
             self.row(path.as_str(), tick, &TransformAxes3D::new(1.0))?;
             // The frame's own axes, drawn bolder than `TransformAxes3D` draws them and labelled:
             // a child entity, so the frame's transform turns them.
@@ -461,60 +444,66 @@ impl Writer<'_> {
                 .with_colors([rgb(FRAME_NAME_COLOR)]);
             self.row(format!("{path}/name"), tick, &label)?;
         }
-        let (ticks, quats): (Vec<u64>, Vec<DQuat>) = self.in_window(&track.samples).into_iter().unzip();
-        self.columns(&path, &ticks, &quats, |quats| {
-            // The viewer reads a transform's components together, so every row repeats the
-            // translation (constant, it compresses to nothing). A quaternion off the unit
-            // sphere (plain LERP) is drawn as the rotation it stands for.
+        // The viewer reads a transform's components as one: a row without a translation stands
+        // for none. A frame at the origin needs none; one placed elsewhere repeats it in every
+        // row (constant, it compresses to almost nothing). A quaternion off the unit sphere
+        // (plain LERP) is drawn as the rotation it stands for.
+        let position = (track.position != DVec3::ZERO).then(|| to_f32(track.position));
+        let mut transforms = Column::new(self, path, |quats: &[DQuat]| {
             let quats = quats
                 .iter()
                 .map(|q| rerun::Quaternion::from_xyzw(crate::math::normalized_or_identity(*q).as_quat().to_array()));
-            let translations = std::iter::repeat_n(position, quats.len());
-            let transforms =
-                Transform3D::update_fields().with_many_quaternion(quats).with_many_translation(translations);
+            let mut transforms = Transform3D::update_fields().with_many_quaternion(quats.clone());
+            if let Some(position) = position {
+                transforms = transforms.with_many_translation(std::iter::repeat_n(position, quats.len()));
+            }
             Ok(transforms.columns_of_unit_batches()?.collect())
-        })?;
-
+        });
+        // The components, four series of one entity, so that its timelines are stored once.
+        let series = style::components(name);
+        let names = COMPONENTS.map(|component| format!("{name} {component}"));
+        self.static_row(series.as_str(), &SeriesLines::new().with_names(names).with_colors(COMPONENT_COLORS.map(rgb)))?;
+        let mut components = Column::new(self, series, |quats: &[DQuat]| {
+            let scalars = quats.iter().flat_map(|q| [q.w, q.x, q.y, q.z]);
+            Ok(Scalars::new(scalars).columns(std::iter::repeat_n(COMPONENTS.len(), quats.len()))?.collect())
+        });
         // The plots also get a point at each step's start, so a frame that stands still for a
         // while shows as a flat line rather than nothing.
-        let (ticks, quats): (Vec<u64>, Vec<DQuat>) =
-            self.in_window(&with_step_starts(self.lesson, &track.samples)).into_iter().unzip();
-        for (index, component) in COMPONENTS.into_iter().enumerate() {
-            let series = style::component(name, component);
-            let color = rgb(COMPONENT_COLORS[index]);
-            let style = SeriesLines::new().with_names([format!("{name} {component}")]).with_colors([color]);
-            self.static_row(series.as_str(), &style)?;
-            self.columns(&series, &ticks, &quats, |quats| {
-                let scalars = quats.iter().map(|q| [q.w, q.x, q.y, q.z][index]);
-                Ok(Scalars::new(scalars).columns_of_unit_batches()?.collect())
-            })?;
-        }
-        Ok(())
+        let holds: Vec<u64> =
+            self.lesson.steps.iter().map(|step| step.first_tick).chain([self.lesson.ticks - 1]).collect();
+        rows::rows(&track.track, self.window.clone(), self.hold, &holds, &mut |row| {
+            if !row.held {
+                transforms.push(row.tick, row.value)?;
+            }
+            components.push(row.tick, row.value)
+        })?;
+        transforms.finish()?;
+        components.finish()
     }
 
     fn vector(&self, track: &VectorTrack) -> Result<(), RecordError> {
         // A vector given in a frame's coordinates is the frame's child: its transform carries it.
         let path = style::vector(track);
-        let samples = self.in_window(&track.samples);
-        let Some((first_tick, first_value)) = samples.first().copied() else { return Ok(()) };
-        let rest = if self.appears_at(track.samples[0].tick).is_some() {
-            let style = Arrows3D::from_vectors([to_f32(first_value)])
-                .with_origins([to_f32(track.origin)])
-                .with_colors([rgb(style::rgb(track.color))])
-                .with_labels([track.name.as_str()])
-                .with_radii([0.02]);
-            self.row(path.as_str(), first_tick, &style)?;
-            &samples[1..]
-        } else {
-            &samples[..]
-        };
-        let (ticks, values): (Vec<u64>, Vec<DVec3>) = rest.iter().copied().unzip();
-        self.columns(&path, &ticks, &values, |values| {
+        let mut styled = self.appears_at(track.track.first_tick()).is_none();
+        let mut arrows = Column::new(self, path.clone(), |values: &[DVec3]| {
             Ok(Arrows3D::update_fields()
                 .with_vectors(values.iter().copied().map(to_f32))
                 .columns_of_unit_batches()?
                 .collect())
-        })
+        });
+        rows::rows(&track.track, self.window.clone(), self.hold, &[], &mut |row| {
+            if styled {
+                return arrows.push(row.tick, row.value);
+            }
+            styled = true;
+            let style = Arrows3D::from_vectors([to_f32(row.value)])
+                .with_origins([to_f32(track.origin)])
+                .with_colors([rgb(style::rgb(track.color))])
+                .with_labels([track.name.as_str()])
+                .with_radii([0.02]);
+            self.row(path.as_str(), row.tick, &style)
+        })?;
+        arrows.finish()
     }
 
     fn path(&self, path: &crate::model::Path) -> Result<(), RecordError> {
@@ -530,39 +519,86 @@ impl Writer<'_> {
 
     fn plot(&self, index: usize, plot: &PlotTrack) -> Result<(), RecordError> {
         let style = style::plot(&plot.plot);
-        let path = style.path;
         let color = rgb(PLOT_COLORS[index % PLOT_COLORS.len()]);
-        self.static_row(path.as_str(), &SeriesLines::new().with_names([style.label.as_str()]).with_colors([color]))?;
-        let in_window = plot.samples.iter().filter(|s| self.window.contains(&s.tick));
-        let (ticks, values): (Vec<u64>, Vec<f64>) = in_window.map(|s| (s.tick, s.value)).unzip();
-        self.columns(&path, &ticks, &values, |values| {
+        self.static_row(
+            style.path.as_str(),
+            &SeriesLines::new().with_names([style.label.as_str()]).with_colors([color]),
+        )?;
+        let mut column = Column::new(self, style.path, |values: &[f64]| {
             Ok(Scalars::new(values.iter().copied()).columns_of_unit_batches()?.collect())
-        })
+        });
+        match &plot.data {
+            PlotData::Series { first_tick, values } => {
+                for (tick, value) in (*first_tick..).zip(values).filter(|(tick, _)| self.window.contains(tick)) {
+                    column.push(tick, *value)?;
+                }
+            }
+            // A frame's quantity, at the ticks its orientation has rows.
+            PlotData::Follows { frame, motions } => {
+                let track = &self.lesson.frames[*frame].track;
+                for &(first, last) in motions {
+                    let window = first.max(self.window.start)..(last + 1).min(self.window.end);
+                    rows::rows(track, window, false, &[], &mut |row| match self.lesson.plot_value(plot, row.tick) {
+                        Some(value) => column.push(row.tick, value),
+                        None => Ok(()),
+                    })?;
+                }
+            }
+        }
+        column.finish()
     }
 
+    /// Each step's text, at its first tick, as one column.
     fn narration(&self) -> Result<(), RecordError> {
+        let mut column = Column::new(self, "narration".into(), |texts: &[String]| {
+            let documents = TextDocument::update_fields()
+                .with_many_text(texts.iter().map(String::as_str))
+                .with_many_media_type(std::iter::repeat_n(rerun::components::MediaType::markdown(), texts.len()));
+            Ok(documents.columns_of_unit_batches()?.collect())
+        });
         for step in self.lesson.steps.iter().filter(|s| self.window.contains(&s.first_tick)) {
-            let document = TextDocument::from_markdown(crate::output::narration::markdown(self.lesson, step.index));
-            self.row("narration", step.first_tick, &document)?;
+            column.push(step.first_tick, crate::output::narration::markdown(self.lesson, step.index))?;
         }
-        Ok(())
+        column.finish()
     }
 }
 
-/// A frame's samples, and its value held at the start of every later step and at the end.
-fn with_step_starts(lesson: &Lesson, samples: &[Sample<DQuat>]) -> Vec<Sample<DQuat>> {
-    let mut points: Vec<Sample<DQuat>> = samples.to_vec();
-    let first = samples[0].tick;
-    let end = lesson.ticks - 1;
-    let holds = lesson.steps.iter().map(|step| step.first_tick).chain([end]).filter(|&tick| tick > first);
-    for tick in holds {
-        let held = samples.partition_point(|s| s.tick <= tick);
-        if samples[held - 1].tick != tick && points.iter().all(|p| p.tick != tick) {
-            points.push(Sample { tick, value: samples[held - 1].value });
-        }
+/// One entity's temporal rows, sent in chunks of [`ROWS_PER_CHUNK`] as they come: one column per
+/// component, made by `encode`.
+struct Column<'w, T, F> {
+    writer: &'w Writer<'w>,
+    path: String,
+    ticks: Vec<u64>,
+    values: Vec<T>,
+    encode: F,
+}
+
+impl<'w, T, F> Column<'w, T, F>
+where
+    F: Fn(&[T]) -> Result<Vec<SerializedComponentColumn>, RecordError>,
+{
+    fn new(writer: &'w Writer<'w>, path: String, encode: F) -> Self {
+        Self { writer, path, ticks: Vec::new(), values: Vec::new(), encode }
     }
-    points.sort_by_key(|p| p.tick);
-    points
+
+    fn push(&mut self, tick: u64, value: T) -> Result<(), RecordError> {
+        self.ticks.push(tick);
+        self.values.push(value);
+        if self.ticks.len() == ROWS_PER_CHUNK { self.flush() } else { Ok(()) }
+    }
+
+    fn flush(&mut self) -> Result<(), RecordError> {
+        if !self.ticks.is_empty() {
+            self.writer.columns(&self.path, &self.ticks, &self.values, &self.encode)?;
+            self.ticks.clear();
+            self.values.clear();
+        }
+        Ok(())
+    }
+
+    fn finish(mut self) -> Result<(), RecordError> {
+        self.flush()
+    }
 }
 
 /// Seconds → the whole nanoseconds Rerun stores a duration as.

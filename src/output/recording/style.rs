@@ -61,10 +61,10 @@ pub fn path(owner: &str, number: usize) -> String {
     format!("world/paths/{owner}/{number}")
 }
 
-/// Where a frame's quaternion component is plotted.
+/// Where a frame's quaternion components are plotted, as four series.
 #[must_use]
-pub fn component(frame: &str, component: &str) -> String {
-    format!("values/{frame}/{component}")
+pub fn components(frame: &str) -> String {
+    format!("values/{frame}")
 }
 
 /// The entity roots a live session clears when it shows a step.
