@@ -175,3 +175,36 @@ fn counts_are_singular_or_plural_as_they_need() {
     let output = quatlesson(dir.path(), &["list", "."]);
     assert_eq!(stdout(&output), format!("{:<36}   1 step   one\n", "one.lesson"));
 }
+
+#[test]
+fn two_lessons_of_one_name_are_not_recorded_into_one_file() {
+    let dir = folder_with(&[("turn.lesson", "frame b\nstep \"a\"\nrotate b global x 90deg\n")]);
+    std::fs::create_dir(dir.path().join("other")).unwrap();
+    std::fs::write(dir.path().join("other/turn.lesson"), "frame c\n").unwrap();
+    let output = quatlesson(dir.path(), &["record", "turn.lesson", "other/turn.lesson", "--out-dir", "out"]);
+    assert_eq!(code(&output), 2, "{}", stderr(&output));
+    assert!(
+        stderr(&output).contains("turn.lesson and other/turn.lesson would both be recorded to out/turn.rrd"),
+        "{}",
+        stderr(&output)
+    );
+    assert!(!dir.path().join("out/turn.rrd").exists(), "nothing was recorded");
+}
+
+#[test]
+fn several_lessons_recorded_at_once_are_reported_in_the_order_given() {
+    let lessons: Vec<(String, String)> = (0..12)
+        .map(|n| (format!("l{n:02}.lesson"), format!("frame b\nstep \"s\"\nrotate b global z {n}0deg\n")))
+        .collect();
+    let named: Vec<(&str, &str)> = lessons.iter().map(|(n, t)| (n.as_str(), t.as_str())).collect();
+    let dir = folder_with(&named);
+    // Given out of name order, on purpose.
+    let mut args = vec!["record", "--out-dir", "out"];
+    let order: Vec<&str> = named.iter().rev().map(|(n, _)| *n).collect();
+    args.extend(&order);
+    let output = quatlesson(dir.path(), &args);
+    assert_eq!(code(&output), 0, "{}", stderr(&output));
+    let reported: Vec<String> =
+        stdout(&output).lines().map(|l| l.split_whitespace().nth(1).unwrap_or_default().to_owned()).collect();
+    assert_eq!(reported, order);
+}

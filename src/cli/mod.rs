@@ -13,6 +13,7 @@ macro_rules! say {
 
 mod course;
 mod files;
+mod parallel;
 
 use std::io::{IsTerminal as _, Write as _};
 use std::net::IpAddr;
@@ -278,6 +279,19 @@ impl Run {
         }
     }
 
+    /// Does `work` for the items, several at once, reporting each outcome (the line it says, or
+    /// its failure) in the items' order, until told to stop.
+    fn each_at_once<T: Sync>(&mut self, items: &[T], work: impl Fn(&T) -> Result<String, Failure> + Sync) {
+        parallel::in_order(items, work, |outcome| match outcome.and_then(|line| say!("{line}")) {
+            Ok(()) => true,
+            Err(Failure::Stop) => false,
+            Err(failure) => {
+                self.fail(failure);
+                true
+            }
+        });
+    }
+
     fn command(&mut self, command: Command) -> anyhow::Result<()> {
         match command {
             Command::Record { lessons, out, out_dir, until_step, seconds_per_rotation } => {
@@ -289,13 +303,17 @@ impl Run {
                 if out.is_none() {
                     create_dir(&out_dir)?;
                 }
+                let targets: Vec<(PathBuf, PathBuf)> = files
+                    .iter()
+                    .map(|file| (file.clone(), out.clone().unwrap_or_else(|| out_dir.join(recording_name(file)))))
+                    .collect();
+                same_target(&targets)?;
                 let cancel = on_interrupt()?;
-                self.each(&files, |_, file| {
+                self.each_at_once(&targets, |(file, target)| {
                     if cancel.load(Ordering::Relaxed) {
                         return Err(Failure::Stop);
                     }
-                    let target = out.clone().unwrap_or_else(|| out_dir.join(recording_name(file)));
-                    record(file, &target, until_step, pace, &cancel)
+                    record(file, target, until_step, pace, &cancel)
                 });
                 if cancel.load(Ordering::Relaxed) {
                     self.worst = Outcome::Interrupted;
@@ -473,15 +491,20 @@ impl Run {
     ) {
         let mut lessons = Vec::new();
         let mut wrong = false;
-        for file in files {
-            match course::record(file, pace) {
-                Ok(lesson) => lessons.push(lesson),
-                Err(failure) => {
-                    wrong = true;
-                    self.fail(failure);
+        parallel::in_order(
+            files,
+            |file| course::record(file, pace),
+            |recorded| {
+                match recorded {
+                    Ok(lesson) => lessons.push(lesson),
+                    Err(failure) => {
+                        wrong = true;
+                        self.fail(failure);
+                    }
                 }
-            }
-        }
+                true
+            },
+        );
         if wrong {
             let _ = writeln!(std::io::stderr(), "error: nothing was written: the lessons above must check first");
             return;
@@ -508,7 +531,7 @@ fn record(
     until_step: Option<usize>,
     pace: Pace,
     cancel: &AtomicBool,
-) -> Result<(), Failure> {
+) -> Result<String, Failure> {
     let (lesson, source) = load(file)?;
     let lesson = match until_step {
         Some(step) => lesson.until_step(step),
@@ -518,13 +541,29 @@ fn record(
     let opening = if until_step.is_some() { recording::Opening::AtEnd } else { recording::Opening::AtStart };
     let options = recording::RecordOptions { opening, pace, cancel };
     recording::write_rrd(&lesson, &id, options, target).with_context(|| format!("cannot record {}", file.display()))?;
-    say!(
+    Ok(format!(
         "recorded {} → {} ({}, {})",
         file.display(),
         target.display(),
         count(lesson.last_step(), "step", "steps"),
         count(lesson.ticks as usize, "frame", "frames")
-    )
+    ))
+}
+
+/// Refuses to record two lessons into one file, where the second would replace the first.
+fn same_target(targets: &[(PathBuf, PathBuf)]) -> anyhow::Result<()> {
+    let mut seen: std::collections::HashMap<&Path, &Path> = std::collections::HashMap::new();
+    for (file, target) in targets {
+        if let Some(first) = seen.insert(target, file) {
+            bail!(
+                "{} and {} would both be recorded to {}: record them into different folders with --out-dir",
+                first.display(),
+                file.display(),
+                target.display()
+            );
+        }
+    }
+    Ok(())
 }
 
 fn pace(seconds_per_rotation: f64) -> anyhow::Result<Pace> {
