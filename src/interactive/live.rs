@@ -259,7 +259,8 @@ impl<'a> Live<'a> {
     /// The step after one shown whole carries on from it, sending only what is new; any other
     /// (going back, jumping ahead, after a step left part way) first clears the scene and sends
     /// the whole state at its start. A class that goes through a lesson in order is sent each
-    /// thing once, however long it goes on.
+    /// thing once, however long it goes on. With `play --web`, whose server forgets the oldest
+    /// of a long session, every step is sent whole.
     ///
     /// # Errors
     ///
@@ -269,7 +270,9 @@ impl<'a> Live<'a> {
         index: usize,
         wait: &mut dyn FnMut(Duration) -> Option<Interrupt>,
     ) -> Result<Shown, RecordError> {
-        let carries_on = index > 0 && self.complete == Some(index - 1);
+        // Browsers that join `play --web` late are sent the history the server still holds, the
+        // oldest forgotten first: there every step is sent whole, so that the latest always is.
+        let carries_on = self.web.is_none() && index > 0 && self.complete == Some(index - 1);
         self.complete = None;
         let shown = self.send_step(index, carries_on, wait);
         if let Some(save) = &self.save {
