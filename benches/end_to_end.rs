@@ -19,7 +19,7 @@ type Generator = fn(u64) -> String;
 fn rotations(frames: u64) -> String {
     let half = frames / 2;
     format!(
-        "lesson \"{frames} frames\"\nframe body\nvector v = (1, 0, 0)\nstep \"Spin\"\n\
+        "lesson \"{frames} frames\"\nframe body\nvector v = (1, 0, 0)\nplot body components\nstep \"Spin\"\n\
          rotate body global (1, 2, 3) 720deg frames {half}\nrotate v global z 720deg frames {half}\n"
     )
 }
@@ -29,7 +29,7 @@ fn slerp(frames: u64) -> String {
     format!(
         "lesson \"{frames} frames of SLERP\"\nframe body\n\
          frame target = euler(intrinsic, xyz, 120deg, 40deg, 60deg) at (0, 3, 0)\n\
-         vector v = (0.5, 0.5, 0) in body\nstep \"SLERP\"\nslerp body to target frames {frames}\n"
+         vector v = (0.5, 0.5, 0) in body\nplot body components\nstep \"SLERP\"\nslerp body to target frames {frames}\n"
     )
 }
 

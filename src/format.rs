@@ -37,6 +37,69 @@ pub fn readable(x: f64) -> String {
     }
 }
 
+/// A lesson's expression as a student reads it: `√2/2` for `sqrt(2)/2`, `√(a + b)` for
+/// `sqrt(a + b)`, `π` for `pi`, `90°` for `90deg`, `a · b` for `a * b`, `−` for a minus sign.
+/// Only the notation changes, never the order of what is written.
+#[must_use]
+pub fn written(expression: &str) -> String {
+    let mut out = String::with_capacity(expression.len());
+    let mut rest = expression;
+    while !rest.is_empty() {
+        let word_end = rest.find(|c: char| !(c.is_alphanumeric() || c == '_' || c == '.')).unwrap_or(rest.len());
+        let (word, after) = rest.split_at(word_end.max(rest.chars().next().map_or(1, char::len_utf8)));
+        let previous_is_word = out.chars().last().is_some_and(|c| c.is_alphanumeric() || c == '_');
+        match word {
+            "sqrt" if after.starts_with('(') => {
+                // `sqrt(2)` → `√2`; anything longer keeps its parentheses.
+                let Some(close) = matching_paren(after) else {
+                    out.push('√');
+                    rest = after;
+                    continue;
+                };
+                let inside = &after[1..close];
+                if inside.chars().all(|c| c.is_ascii_digit() || c == '.') {
+                    out.push('√');
+                    out.push_str(inside);
+                } else {
+                    out.push_str("√(");
+                    out.push_str(&written(inside));
+                    out.push(')');
+                }
+                rest = &after[close + 1..];
+                continue;
+            }
+            "pi" if !previous_is_word => out.push('π'),
+            "*" => out.push('·'),
+            "-" => out.push('−'),
+            w if w.ends_with("deg") && w[..w.len() - 3].parse::<f64>().is_ok() => {
+                out.push_str(&w[..w.len() - 3]);
+                out.push('°');
+            }
+            w => out.push_str(w),
+        }
+        rest = after;
+    }
+    out
+}
+
+/// The index of the `)` that closes the `(` at the start of `text`, if there is one.
+fn matching_paren(text: &str) -> Option<usize> {
+    let mut depth = 0;
+    for (i, c) in text.char_indices() {
+        match c {
+            '(' => depth += 1,
+            ')' => {
+                depth -= 1;
+                if depth == 0 {
+                    return Some(i);
+                }
+            }
+            _ => {}
+        }
+    }
+    None
+}
+
 /// A size or a tolerance, readably: `0.25`, `3`, `1e-9`, `2.2e-16`.
 #[must_use]
 pub fn magnitude(x: f64) -> String {
@@ -76,6 +139,16 @@ pub fn vec3_with(v: DVec3, number: fn(f64) -> String) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn expressions_are_written_as_a_student_reads_them() {
+        assert_eq!(written("sqrt(2)/2"), "√2/2");
+        assert_eq!(written("2 sqrt(a + b*c)"), "2 √(a + b·c)");
+        assert_eq!(written("angle(r, x) = 90deg"), "angle(r, x) = 90°");
+        assert_eq!(written("q(x, pi/2 rad) * v - 1"), "q(x, π/2 rad) · v − 1");
+        assert_eq!(written("pipe - spin_pi"), "pipe − spin_pi");
+        assert_eq!(written("sqrt("), "√(");
+    }
 
     #[test]
     fn negative_zero_is_folded() {

@@ -23,6 +23,45 @@ pub enum Value {
     Angles([f64; 3]),
     /// A 3×3 matrix.
     Matrix(DMat3),
+    /// What a plot holds: its values, summed up.
+    Series(Series),
+}
+
+/// The values of a plotted quantity (a frame's speed or norm, frame by frame), summed up: what
+/// an `expect` can say about a plot.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Series {
+    /// How many values.
+    pub count: usize,
+    /// The least.
+    pub min: f64,
+    /// The greatest.
+    pub max: f64,
+    /// Their mean.
+    pub mean: f64,
+    /// Whether they are angles, in radians (a speed in angle per frame), rather than numbers.
+    pub angles: bool,
+}
+
+impl Series {
+    /// The summary of `values`, angles if `angles`; `None` if there are none.
+    #[must_use]
+    pub fn of(values: impl IntoIterator<Item = f64>, angles: bool) -> Option<Self> {
+        let (mut count, mut min, mut max, mut sum) = (0_usize, f64::INFINITY, f64::NEG_INFINITY, 0.0);
+        for value in values {
+            count += 1;
+            min = min.min(value);
+            max = max.max(value);
+            sum += value;
+        }
+        (count > 0).then(|| Self { count, min, max, mean: sum / count as f64, angles })
+    }
+
+    /// One of its figures as a value: an angle or a number, as the series is.
+    #[must_use]
+    pub fn figure(&self, x: f64) -> Value {
+        if self.angles { Value::Angle(x) } else { Value::Number(x) }
+    }
 }
 
 /// The kinds of value, for messages.
@@ -40,6 +79,8 @@ pub enum Kind {
     Angles,
     /// A matrix.
     Matrix,
+    /// A plotted series.
+    Series,
 }
 
 impl Kind {
@@ -53,6 +94,7 @@ impl Kind {
             Self::Quat => "a quaternion",
             Self::Angles => "three angles",
             Self::Matrix => "a matrix",
+            Self::Series => "a plotted series",
         }
     }
 
@@ -66,6 +108,7 @@ impl Kind {
             Self::Quat => "quaternions",
             Self::Angles => "sets of three angles",
             Self::Matrix => "matrices",
+            Self::Series => "plotted series",
         }
     }
 }
@@ -109,6 +152,7 @@ impl Value {
             Self::Quat(_) => Kind::Quat,
             Self::Angles(_) => Kind::Angles,
             Self::Matrix(_) => Kind::Matrix,
+            Self::Series(_) => Kind::Series,
         }
     }
 
@@ -133,6 +177,7 @@ impl Value {
             Self::Quat(q) => vec![q.w, q.x, q.y, q.z],
             Self::Angles(a) => a.to_vec(),
             Self::Matrix(m) => m.transpose().to_cols_array().to_vec(),
+            Self::Series(s) => vec![s.min, s.max, s.mean],
         }
     }
 
@@ -143,6 +188,7 @@ impl Value {
             Self::Vector(_) => "(x, y, z)",
             Self::Quat(_) => "(w, x, y, z)",
             Self::Matrix(_) => "(row by row)",
+            Self::Series(_) => "(least, greatest, mean)",
             Self::Number(_) | Self::Angle(_) | Self::Angles(_) => "",
         }
     }
@@ -192,6 +238,11 @@ impl Value {
     pub fn short(&self) -> String {
         match *self {
             Self::Quat(q) => algebraic(q),
+            // Rows and columns cannot be mistaken for each other.
+            Self::Matrix(m) => {
+                let rows: Vec<String> = (0..3).map(|r| crate::format::vec3_with(m.row(r), readable)).collect();
+                format!("the matrix with rows {}", rows.join(", "))
+            }
             _ => self.write(readable),
         }
     }
@@ -207,6 +258,10 @@ impl Value {
             Self::Matrix(m) => {
                 let rows: Vec<String> = (0..3).map(|r| crate::format::vec3_with(m.row(r), number)).collect();
                 format!("[{}]", rows.join(", "))
+            }
+            Self::Series(s) => {
+                let figure = |x: f64| if s.angles { degrees(x) } else { number(x) };
+                format!("{} values from {} to {}, mean {}", s.count, figure(s.min), figure(s.max), figure(s.mean))
             }
         }
     }
@@ -233,6 +288,7 @@ impl Value {
             Self::Quat(q) => Self::Quat(-q),
             Self::Angles(a) => Self::Angles(a.map(|x| -x)),
             Self::Matrix(m) => Self::Matrix(-m),
+            Self::Series(s) => Self::Series(Series { min: -s.max, max: -s.min, mean: -s.mean, ..s }),
         }
     }
 }

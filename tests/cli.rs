@@ -168,7 +168,7 @@ fn a_closed_stdout_ends_every_command_quietly() {
 
 #[test]
 fn counts_are_singular_or_plural_as_they_need() {
-    let one = "frame body\nstep \"Turn\"\nrotate body global x 90deg\nexpect body = q(x, 90deg)\n";
+    let one = "frame body at (4, 4, 0)\nstep \"Turn\"\nrotate body global x 90deg\nexpect body = q(x, 90deg)\n";
     let dir = folder_with(&[("one.lesson", one)]);
     let output = quatlesson(dir.path(), &["check", "one.lesson"]);
     assert_eq!(stdout(&output), "ok one.lesson: 1 step, 1 check holds\n");
@@ -207,4 +207,49 @@ fn several_lessons_recorded_at_once_are_reported_in_the_order_given() {
     let reported: Vec<String> =
         stdout(&output).lines().map(|l| l.split_whitespace().nth(1).unwrap_or_default().to_owned()).collect();
     assert_eq!(reported, order);
+}
+
+#[test]
+fn check_warns_like_a_compiler_and_deny_warnings_fails() {
+    let dir = folder_with(&[("seen.lesson", "frame a at (3, 0, 0)\nframe b = q(z, 40deg) at (3, 0, 0)\n")]);
+    let output = quatlesson(dir.path(), &["check", "seen.lesson"]);
+    assert_eq!(code(&output), 0, "a warning is not an error");
+    assert_eq!(stdout(&output), "ok seen.lesson: 0 steps, 0 checks hold, 1 warning\n");
+    let text = stderr(&output);
+    assert!(text.starts_with("warning: frames `b` and `a` are drawn at one place, turned differently"), "{text}");
+    assert!(text.contains("--> seen.lesson:2:1"), "file, line and column: {text}");
+    assert!(
+        text.contains(
+            "help: place one elsewhere with `at (x, y, z)`; if it is meant, end the statement with `overlapping`"
+        ),
+        "{text}"
+    );
+    assert_eq!(code(&quatlesson(dir.path(), &["check", "--deny-warnings", "seen.lesson"])), 1);
+    // Said to be meant: silent.
+    std::fs::write(
+        dir.path().join("seen.lesson"),
+        "frame a at (3, 0, 0)\nframe b = q(z, 40deg) at (3, 0, 0) overlapping\n",
+    )
+    .unwrap();
+    let output = quatlesson(dir.path(), &["check", "--deny-warnings", "seen.lesson"]);
+    assert_eq!((code(&output), stderr(&output).as_str()), (0, ""));
+}
+
+#[test]
+fn the_lessons_use_only_characters_the_viewer_draws_and_no_raw_tex() {
+    // Rendered together on one page of the web viewer 0.36.3 and looked at: every one is drawn.
+    const DRAWN: &str = "°±²³·¹×âûαβγθπφψ–—…′″⁻₀₁₂₃←→−√≈≠✔";
+    for entry in std::fs::read_dir(project().join("lessons")).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "lesson") {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).unwrap();
+        for c in text.chars().filter(|c| !c.is_ascii()) {
+            assert!(DRAWN.contains(c), "{}: {c:?} (U+{:04X}) has not been seen drawn", path.display(), u32::from(c));
+        }
+        for tex in ["^{", "_{", "\\frac", "\\cdot", "\\theta"] {
+            assert!(!text.contains(tex), "{}: raw TeX {tex}", path.display());
+        }
+    }
 }

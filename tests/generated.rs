@@ -51,7 +51,7 @@ fn want_of(slot: &str) -> Want {
         "N" | "K" => Want::Count,
         "TOLERANCE" => Want::Tolerance,
         "ANGLE" => Want::Angle,
-        "VECTOR" | "POINT" | "AXIS" => Want::Vector,
+        "VECTOR" | "POINT" | "AXIS" | "DIRECTION" => Want::Vector,
         "QUATERNION" | "PRODUCT" => Want::UnitQuat,
         "COMPLEX" => Want::Complex,
         "ANGLES" => Want::Angles,

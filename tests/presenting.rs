@@ -41,7 +41,7 @@ fn play_without_a_terminal_prints_every_step_in_order() {
     }
     // Values, checks, questions and their answers are all there, as plain text.
     assert!(text.contains("• frame body: (w, x, y, z) = (0.5, 0.5, 0.5, 0.5)"), "{text}");
-    assert!(text.contains("• ✔ expect z_world = (1, 0, 0) within 1e-12"), "{text}");
+    assert!(text.contains("• ✔ z_world = (1, 0, 0) within 1e−12"), "{text}");
     assert!(text.contains("Question: Predict: where does the body's new local z axis point"), "{text}");
     assert!(text.contains("Answer: (1, 0, 0)"), "{text}");
     assert!(!text.contains("**") && !text.contains('\u{1b}'), "rendered, not raw markdown");

@@ -201,7 +201,8 @@ fn rows_of<C: rerun::Component + Clone>(
 }
 
 const LONG_SLERP: &str = "frame body\nframe target = euler(intrinsic, xyz, 120deg, 40deg, 60deg) at (0, 3, 0)\n\
-     vector v = (0.5, 0.5, 0) in body\nplot body speed\nstep \"SLERP\"\nslerp body to target frames 100000\n";
+     vector v = (0.5, 0.5, 0) in body\nplot body speed\nplot body components\nstep \"SLERP\"\n\
+     slerp body to target frames 100000\n";
 
 #[test]
 fn a_long_motion_is_stored_as_finely_as_the_eye_sees_and_ends_exactly() {

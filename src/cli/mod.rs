@@ -26,7 +26,7 @@ use anyhow::{Context as _, bail};
 use clap::{Parser, Subcommand, ValueEnum};
 
 use self::files::{create_dir, lesson_files, read_lesson, recording_name};
-use crate::error::diagnostic::LessonErrors;
+use crate::error::diagnostic::{LessonErrors, LessonWarnings};
 use crate::format::count;
 use crate::interactive::live::{DEFAULT_URL, Live, Viewer};
 use crate::interactive::terminal::ColorChoice;
@@ -82,11 +82,16 @@ pub enum Command {
         #[arg(long, value_name = "SECONDS", default_value_t = DEFAULT_SECONDS_PER_ROTATION)]
         seconds_per_rotation: f64,
     },
-    /// Parse and evaluate lessons and test every `expect`; write nothing.
+    /// Parse and evaluate lessons and test every `expect`; write nothing. Warns, as a compiler
+    /// does, about what will look wrong in a lesson's picture: frames drawn on top of each other,
+    /// a vector along another arrow, labels too close to read, a frame at the world origin
     Check {
         /// Lesson files or folders.
         #[arg(required = true)]
         lessons: Vec<PathBuf>,
+        /// Exit with 1 if there is any warning.
+        #[arg(long)]
+        deny_warnings: bool,
     },
     /// Print the state at the end of each step.
     Values {
@@ -319,10 +324,24 @@ impl Run {
                     self.worst = Outcome::Interrupted;
                 }
             }
-            Command::Check { lessons } => self.each(&lesson_files(&lessons)?, |_, file| {
-                let (lesson, _) = load(file)?;
+            Command::Check { lessons, deny_warnings } => self.each(&lesson_files(&lessons)?, |run, file| {
+                let (lesson, source) = load(file)?;
+                let warnings = crate::output::warnings::warnings(&lesson);
+                if !warnings.is_empty() {
+                    let text = LessonWarnings { source, warnings: warnings.clone() }
+                        .render(run.color.enabled(std::io::stderr().is_terminal()));
+                    let _ = std::io::stderr().write_all(text.as_bytes());
+                    if deny_warnings {
+                        run.worst = run.worst.max(Outcome::LessonWrong);
+                    }
+                }
+                let warned = if warnings.is_empty() {
+                    String::new()
+                } else {
+                    format!(", {}", count(warnings.len(), "warning", "warnings"))
+                };
                 say!(
-                    "ok {}: {}, {}",
+                    "ok {}: {}, {}{warned}",
                     file.display(),
                     count(lesson.last_step(), "step", "steps"),
                     count(lesson.check_count(), "check holds", "checks hold")

@@ -3,7 +3,8 @@
 
 use annotate_snippets::{AnnotationKind, Group, Level, Renderer, Snippet};
 
-use super::Error;
+use super::warning::Warning;
+use super::{Description, Error};
 use crate::limits::MAX_ERRORS;
 use crate::source::{Source, Span};
 
@@ -46,41 +47,75 @@ impl LessonErrors {
     }
 
     fn report<'a>(&'a self, error: &'a Error) -> Vec<Group<'a>> {
-        let description = error.kind.describe();
-        let mut group = Level::ERROR.primary_title(description.message).element(self.snippet(
-            error.span,
-            AnnotationKind::Primary,
-            description.label,
-        ));
-        if let Some(earlier) = description.earlier {
-            group = group.element(self.snippet(earlier.span, AnnotationKind::Context, earlier.label.to_owned()));
-        }
-        for note in description.notes {
-            group = group.element(Level::NOTE.message(note));
-        }
-        if let Some(help) = description.help {
-            group = group.element(Level::HELP.message(help));
-        }
-        vec![group]
+        report(&self.source, Level::ERROR, error.span, error.kind.describe())
     }
+}
 
-    /// The lines a span covers, annotated. Only those lines are handed to the renderer, so a
-    /// long file costs nothing per error.
-    fn snippet(
-        &self,
-        span: Span,
-        kind: AnnotationKind,
-        label: String,
-    ) -> Snippet<'_, annotate_snippets::Annotation<'_>> {
-        let text = self.source.text();
-        let line_start = text[..span.start].rfind('\n').map_or(0, |i| i + 1);
-        let line_end = text[span.end..].find('\n').map_or(text.len(), |i| span.end + i);
-        let line = self.source.position(span.start).line + 1;
-        Snippet::source(&text[line_start..line_end])
-            .line_start(line)
-            .path(self.source.name())
-            .annotation(kind.span(span.start - line_start..span.end - line_start).label(label))
+/// Every warning of one lesson file: what will look wrong, though every value is right.
+#[derive(Debug, Clone)]
+pub struct LessonWarnings {
+    /// The file.
+    pub source: Source,
+    /// What will look wrong, in the order of the text.
+    pub warnings: Vec<Warning>,
+}
+
+impl LessonWarnings {
+    /// Every warning as text, each followed by a blank line; with `color`, styled for a terminal.
+    #[must_use]
+    pub fn render(&self, color: bool) -> String {
+        let renderer = if color { Renderer::styled() } else { Renderer::plain() };
+        let mut out = String::new();
+        for warning in &self.warnings {
+            out.push_str(&renderer.render(&report(
+                &self.source,
+                Level::WARNING,
+                warning.span,
+                warning.kind.describe(),
+            )));
+            out.push_str("\n\n");
+        }
+        out
     }
+}
+
+/// One error or warning: the headline, the line with a caret and its label, the earlier place,
+/// the notes and the hint.
+fn report<'a>(source: &'a Source, level: Level<'a>, span: Span, description: Description) -> Vec<Group<'a>> {
+    let mut group = level.primary_title(description.message).element(snippet(
+        source,
+        span,
+        AnnotationKind::Primary,
+        description.label,
+    ));
+    if let Some(earlier) = description.earlier {
+        group = group.element(snippet(source, earlier.span, AnnotationKind::Context, earlier.label.to_owned()));
+    }
+    for note in description.notes {
+        group = group.element(Level::NOTE.message(note));
+    }
+    if let Some(help) = description.help {
+        group = group.element(Level::HELP.message(help));
+    }
+    vec![group]
+}
+
+/// The lines a span covers, annotated. Only those lines are handed to the renderer, so a long
+/// file costs nothing per error.
+fn snippet(
+    source: &Source,
+    span: Span,
+    kind: AnnotationKind,
+    label: String,
+) -> Snippet<'_, annotate_snippets::Annotation<'_>> {
+    let text = source.text();
+    let line_start = text[..span.start].rfind('\n').map_or(0, |i| i + 1);
+    let line_end = text[span.end..].find('\n').map_or(text.len(), |i| span.end + i);
+    let line = source.position(span.start).line + 1;
+    Snippet::source(&text[line_start..line_end])
+        .line_start(line)
+        .path(source.name())
+        .annotation(kind.span(span.start - line_start..span.end - line_start).label(label))
 }
 
 impl std::fmt::Display for LessonErrors {

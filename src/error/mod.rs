@@ -5,6 +5,7 @@
 //! [`diagnostic`] turns a list of errors into the text a teacher reads.
 
 pub mod diagnostic;
+pub mod warning;
 
 use crate::format::{fixed, magnitude, short};
 use crate::math::AxisError;
@@ -136,6 +137,13 @@ pub enum ErrorKind {
         /// What it names: "an axis", "a constant".
         meaning: &'static str,
     },
+    /// A second `view`.
+    SecondView {
+        /// Where the first is.
+        first: Span,
+    },
+    /// `view from (0, 0, 0)`: no direction.
+    NoViewDirection,
     /// A second `lesson` title.
     SecondTitle {
         /// Where the first title is.
@@ -253,6 +261,15 @@ pub enum ErrorKind {
     Axis(AxisError),
     /// `axis(q)` of the identity.
     NoAxis,
+    /// `speeds(F)` of a frame whose speed is not plotted.
+    NotPlotted {
+        /// The frame.
+        frame: String,
+        /// "speed" or "norm".
+        what: &'static str,
+    },
+    /// `swept(X)` of something that never moved.
+    NeverMoved(String),
     /// A vector rotated about a local axis.
     LocalAxisOfVector(String),
     /// `frames 0`, `frames 2.5`, `frames 1e9`.
@@ -266,6 +283,20 @@ pub enum ErrorKind {
     TooManyFrames {
         /// The limit.
         max: u64,
+    },
+    /// `together` inside `together`.
+    NestedTogether {
+        /// Where the open one starts.
+        open: Span,
+    },
+    /// `end` without `together`.
+    EndWithoutTogether,
+    /// `together` never ended.
+    UnclosedTogether,
+    /// A `step` between `together` and `end`.
+    StepInTogether {
+        /// Where the open one starts.
+        open: Span,
     },
     /// More steps or names than a lesson may have.
     TooMany {
@@ -402,6 +433,15 @@ impl ErrorKind {
                     &format!("already {meaning}"),
                 )
             },
+            Self::SecondView { first } => Description {
+                help: Some("a lesson is seen from one place; keep the view that serves every step".into()),
+                earlier: Some(Earlier { span: *first, label: "first view here" }),
+                ..text("the lesson already has a view".into(), "second view")
+            },
+            Self::NoViewDirection => Description {
+                help: Some("give the direction the class looks from, such as `view from (1, -1.6, 0.9)`".into()),
+                ..text("(0, 0, 0) is no direction to look from".into(), "no direction")
+            },
             Self::SecondTitle { first } => Description {
                 earlier: Some(Earlier { span: *first, label: "first title here" }),
                 ..text("the lesson already has a title".into(), "second title")
@@ -519,6 +559,11 @@ impl ErrorKind {
                 help: Some("the identity turns by 0° about every axis; compare `angle(q)` with 0deg first".into()),
                 ..text("the identity rotation has no axis".into(), "turns by 0°")
             },
+            Self::NotPlotted { frame, what } => Description {
+                help: Some(format!("write `plot {frame} {what}` before the motions it should follow")),
+                ..text(format!("`{frame}`'s {what} is not plotted, or not yet"), "no such plot so far")
+            },
+            Self::NeverMoved(name) => text(format!("`{name}` has not moved yet: it swept no angle"), "never moved"),
             Self::LocalAxisOfVector(name) => Description {
                 help: Some(
                     "rotate the vector about a global axis, or `map` a frame's local axis into a vector first".into(),
@@ -532,6 +577,24 @@ impl ErrorKind {
             Self::TooManyFrames { max } => {
                 text(format!("the lesson asks for more than {max} animation frames in all"), "past the limit")
             }
+            Self::NestedTogether { open } => Description {
+                help: Some("end the first with `end` before starting another".into()),
+                earlier: Some(Earlier { span: *open, label: "the first starts here" }),
+                ..text("`together` inside `together`".into(), "already together")
+            },
+            Self::EndWithoutTogether => Description {
+                help: Some("`end` closes a `together` block: motions between them play at once".into()),
+                ..text("`end` without `together`".into(), "nothing to end")
+            },
+            Self::UnclosedTogether => Description {
+                help: Some("write `end` after the last motion that plays at once".into()),
+                ..text("this `together` has no `end`".into(), "never ended")
+            },
+            Self::StepInTogether { open } => Description {
+                help: Some("end the motions with `end` before the next step".into()),
+                earlier: Some(Earlier { span: *open, label: "together starts here" }),
+                ..text("a step cannot start between `together` and `end`".into(), "inside together")
+            },
             Self::TooMany { what, max } => text(format!("a lesson may have at most {max} {what}"), "past the limit"),
             Self::ExpansionTooLarge { max } => text(format!("this expansion has more than {max} terms"), "past the limit"),
             Self::TooManyFactors { max } => {
@@ -653,6 +716,8 @@ mod tests {
             ErrorKind::Duplicate { name: "v".into(), first: span },
             ErrorKind::ReservedName { name: "pi".into(), meaning: "a constant" },
             ErrorKind::SecondTitle { first: span },
+            ErrorKind::SecondView { first: span },
+            ErrorKind::NoViewDirection,
             ErrorKind::UnknownFunction { name: "det".into(), suggestion: None, functions: vec!["dot"] },
             ErrorKind::UnknownConstant { name: "foo".into(), suggestion: None },
             ErrorKind::ArgumentCount { function: "euler", takes: &[3, 5], forms: &["euler(…)"], found: 4 },
@@ -675,9 +740,15 @@ mod tests {
             ErrorKind::NotUnit { norm: 1.05 },
             ErrorKind::Axis(AxisError::Zero { length: 0.0 }),
             ErrorKind::NoAxis,
+            ErrorKind::NotPlotted { frame: "b".into(), what: "speed" },
+            ErrorKind::NeverMoved("b".into()),
             ErrorKind::LocalAxisOfVector("v".into()),
             ErrorKind::FrameCount { max: 10, found: 0.0 },
             ErrorKind::TooManyFrames { max: 10 },
+            ErrorKind::NestedTogether { open: span },
+            ErrorKind::EndWithoutTogether,
+            ErrorKind::UnclosedTogether,
+            ErrorKind::StepInTogether { open: span },
             ErrorKind::TooMany { what: "steps", max: 10 },
             ErrorKind::ExpansionTooLarge { max: 400 },
             ErrorKind::TooManyFactors { max: 64 },
@@ -719,6 +790,8 @@ mod tests {
                 | ErrorKind::Duplicate { .. }
                 | ErrorKind::ReservedName { .. }
                 | ErrorKind::SecondTitle { .. }
+                | ErrorKind::SecondView { .. }
+                | ErrorKind::NoViewDirection
                 | ErrorKind::UnknownFunction { .. }
                 | ErrorKind::UnknownConstant { .. }
                 | ErrorKind::ArgumentCount { .. }
@@ -741,9 +814,15 @@ mod tests {
                 | ErrorKind::NotUnit { .. }
                 | ErrorKind::Axis(_)
                 | ErrorKind::NoAxis
+                | ErrorKind::NotPlotted { .. }
+                | ErrorKind::NeverMoved(_)
                 | ErrorKind::LocalAxisOfVector(_)
                 | ErrorKind::FrameCount { .. }
                 | ErrorKind::TooManyFrames { .. }
+                | ErrorKind::NestedTogether { .. }
+                | ErrorKind::EndWithoutTogether
+                | ErrorKind::UnclosedTogether
+                | ErrorKind::StepInTogether { .. }
                 | ErrorKind::TooMany { .. }
                 | ErrorKind::ExpansionTooLarge { .. }
                 | ErrorKind::TooManyFactors { .. }
@@ -755,7 +834,7 @@ mod tests {
                 | ErrorKind::ExpectFailed { .. } => {}
             }
         }
-        assert_eq!(kinds.len(), 50, "one example of each kind");
+        assert_eq!(kinds.len(), 58, "one example of each kind");
     }
 
     #[test]

@@ -4,11 +4,11 @@
 
 use glam::{DMat3, DQuat, DVec3};
 
-use super::{Evaluator, Result};
+use super::{Entity, Evaluator, Quantity, Result};
 use crate::error::{Error, ErrorKind, QUATERNION};
 use crate::math::{self, euler};
-use crate::syntax::ast::{Expr, Name};
-use crate::value::Value;
+use crate::syntax::ast::{Expr, ExprKind, Name};
+use crate::value::{Series, Value};
 
 /// A function of the language.
 #[derive(Debug, Clone, Copy)]
@@ -68,6 +68,23 @@ impl Call<'_> {
 
     fn axis(&self, n: usize) -> Result<DVec3> {
         self.ev.axis_value(&self.args[n])
+    }
+
+    fn series(&self, n: usize) -> Result<Series> {
+        match self.value(n)? {
+            Value::Series(series) => Ok(series),
+            other => Err(type_error(&self.args[n], "a plotted series, such as `speeds(body)`", other)),
+        }
+    }
+
+    /// The frame or vector an argument names.
+    fn entity(&self, n: usize, wanted: &'static str) -> Result<Entity> {
+        let expr = &self.args[n];
+        let name = match &expr.kind {
+            ExprKind::Name(name) => name,
+            _ => return Err(Error::new(expr.span, ErrorKind::Type { expected: wanted, found: self.value(n)?.kind() })),
+        };
+        self.ev.lookup(name, wanted)
     }
 
     fn order(&self, n: usize) -> Result<euler::Order> {
@@ -275,6 +292,55 @@ pub static FUNCTIONS: &[Function] = &[
             Ok(Value::Vector(DVec3::new(q.x, q.y, q.z)))
         },
     },
+    Function {
+        name: "speeds",
+        forms: &["speeds(frame)"],
+        summary: "what the frame's speed plot shows so far, the angle turned frame by frame: for `spread`, `max`, `min`, `mean`",
+        arity: &[1],
+        eval: |c| plotted(c, Quantity::Speed),
+    },
+    Function {
+        name: "norms",
+        forms: &["norms(frame)"],
+        summary: "what the frame's norm plot shows so far, frame by frame",
+        arity: &[1],
+        eval: |c| plotted(c, Quantity::Norm),
+    },
+    Function {
+        name: "spread",
+        forms: &["spread(series)"],
+        summary: "the greatest value of a plotted series less the least: 0 for a flat line",
+        arity: &[1],
+        eval: |c| c.series(0).map(|s| s.figure(s.max - s.min)),
+    },
+    Function {
+        name: "max",
+        forms: &["max(series)"],
+        summary: "the greatest value of a plotted series",
+        arity: &[1],
+        eval: |c| c.series(0).map(|s| s.figure(s.max)),
+    },
+    Function {
+        name: "min",
+        forms: &["min(series)"],
+        summary: "the least value of a plotted series",
+        arity: &[1],
+        eval: |c| c.series(0).map(|s| s.figure(s.min)),
+    },
+    Function {
+        name: "mean",
+        forms: &["mean(series)"],
+        summary: "the mean of a plotted series",
+        arity: &[1],
+        eval: |c| c.series(0).map(|s| s.figure(s.mean)),
+    },
+    Function {
+        name: "swept",
+        forms: &["swept(frame)", "swept(vector)"],
+        summary: "the angle a frame turned through, or a vector's direction swept, in its last motion, summed frame by frame along the way",
+        arity: &[1],
+        eval: swept,
+    },
 ];
 
 /// The function called `name`.
@@ -417,6 +483,31 @@ fn lerp(c: &Call<'_>, normalise: bool) -> Result<Value> {
     let t = c.number(2)?;
     let b = math::nearer(a, b);
     Ok(Value::Quat(if normalise { math::nlerp(a, b, t) } else { math::lerp(a, b, t) }))
+}
+
+/// `speeds(frame)`, `norms(frame)`.
+fn plotted(c: &Call<'_>, quantity: Quantity) -> Result<Value> {
+    let what = match quantity {
+        Quantity::Speed => "speed",
+        Quantity::Norm => "norm",
+    };
+    match c.entity(0, "frame")? {
+        Entity::Frame(index) => c.ev.plotted(index, quantity).map(Value::Series).ok_or_else(|| {
+            let frame = c.ev.frames()[index].name.clone();
+            Error::new(c.args[0].span, ErrorKind::NotPlotted { frame, what })
+        }),
+        other => Err(super::wrong_kind(c.args[0].word_name().expect("a name"), other, "frame")),
+    }
+}
+
+/// `swept(frame)`, `swept(vector)`.
+fn swept(c: &Call<'_>) -> Result<Value> {
+    let (swept, name) = match c.entity(0, "frame or vector")? {
+        Entity::Frame(index) => (c.ev.swept_by_frame(index), &c.ev.frames()[index].name),
+        Entity::Vector(index) => (c.ev.swept_by_vector(index), &c.ev.vectors()[index].name),
+        other => return Err(super::wrong_kind(c.args[0].word_name().expect("a name"), other, "frame or vector")),
+    };
+    swept.map(Value::Angle).ok_or_else(|| Error::new(c.args[0].span, ErrorKind::NeverMoved(name.clone())))
 }
 
 /// `extrinsic` or `intrinsic`, written as a word in a call.

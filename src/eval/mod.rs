@@ -19,11 +19,15 @@ use glam::{DQuat, DVec3};
 
 use crate::error::{Error, ErrorKind};
 use crate::limits::{MAX_NAMES, MAX_STEPS, MAX_TICKS};
-use crate::model::{Check, FrameTrack, Lesson, Named, Path, PlotTrack, Question, Step, VectorTrack};
+use crate::math;
+use crate::model::Plot;
+use crate::model::{
+    Check, Color, Eye, FrameTrack, Lesson, Named, Path, PlotTrack, Question, SceneLabel, Step, VectorTrack, View,
+};
 use crate::source::{Source, Span};
 use crate::syntax::ast::{Name, Narration};
 use crate::syntax::suggestion::suggest;
-use crate::value::Value;
+use crate::value::{Series, Value};
 
 pub use motion::Quantity;
 
@@ -91,6 +95,11 @@ pub struct Scene {
     plots: Vec<PlotTrack>,
     /// For each frame, what `plot` asked to follow.
     plotted: HashMap<usize, Vec<Quantity>>,
+    labels: Vec<SceneLabel>,
+    /// The frames whose components `plot` asked for, in that order.
+    components: Vec<usize>,
+    /// The `view`, and where it was written.
+    view: Option<(View, Span)>,
 }
 
 /// The lesson's steps and ticks.
@@ -101,6 +110,19 @@ pub struct Timeline {
     tick: u64,
     /// The ticks of each animated motion, first and last.
     motions: Vec<(u64, u64)>,
+    /// The `together` open, if one is.
+    together: Option<Together>,
+}
+
+/// Motions playing at once: each starts at `start`; the lesson goes on from `end`.
+#[derive(Debug, Clone, Copy)]
+struct Together {
+    /// The `together` statement.
+    span: Span,
+    /// The tick the motions start after.
+    start: u64,
+    /// The last tick of the longest so far.
+    end: u64,
 }
 
 /// The state of a lesson being evaluated.
@@ -129,7 +151,12 @@ impl<'a> Evaluator<'a> {
             title: None,
             names: Names::default(),
             scene: Scene::default(),
-            timeline: Timeline { steps: vec![Step::new(0, FIRST_STEP_TITLE.into(), 0)], tick: 0, motions: Vec::new() },
+            timeline: Timeline {
+                steps: vec![Step::new(0, FIRST_STEP_TITLE.into(), 0)],
+                tick: 0,
+                motions: Vec::new(),
+                together: None,
+            },
         }
     }
 
@@ -161,6 +188,8 @@ impl<'a> Evaluator<'a> {
     pub fn finish(mut self) -> Lesson {
         self.close_step();
         let title = self.title.map_or_else(|| default_title(self.source.name()), |(title, _)| title);
+        let step_count = self.timeline.steps.len() - 1;
+        let component_plots = self.scene.components;
         Lesson {
             title,
             file: self.source.name().to_owned(),
@@ -170,7 +199,11 @@ impl<'a> Evaluator<'a> {
             paths: self.scene.paths,
             plots: self.scene.plots,
             motions: self.timeline.motions,
+            labels: self.scene.labels,
+            component_plots,
+            view: self.scene.view.map(|(view, _)| view),
             cut: false,
+            step_count,
             ticks: self.timeline.tick + 1,
         }
     }
@@ -198,6 +231,9 @@ impl<'a> Evaluator<'a> {
     pub fn start_step(&mut self, title: &str, span: Span) -> Result<()> {
         if self.timeline.steps.len() > MAX_STEPS {
             return Err(Error::new(span, ErrorKind::TooMany { what: "steps", max: MAX_STEPS }));
+        }
+        if let Some(open) = self.timeline.together {
+            return Err(Error::new(span, ErrorKind::StepInTogether { open: open.span }));
         }
         self.close_step();
         self.timeline.tick = self.next_ticks(span, 1)?;
@@ -397,11 +433,132 @@ impl<'a> Evaluator<'a> {
         self.scene.vectors.push(vector);
     }
 
+    /// Sets where the class looks from.
+    ///
+    /// # Errors
+    ///
+    /// If the lesson has a view already.
+    pub fn set_view(&mut self, eye: Eye, target: Option<DVec3>, span: Span) -> Result<()> {
+        if let Some((_, first)) = self.scene.view {
+            return Err(Error::new(span, ErrorKind::SecondView { first }));
+        }
+        self.scene.view = Some((View { eye, target }, span));
+        Ok(())
+    }
+
+    /// What the plot of a frame's `quantity` shows so far, summed up; `None` if it is not
+    /// plotted or has no value yet.
+    #[must_use]
+    pub fn plotted(&self, frame: usize, quantity: Quantity) -> Option<Series> {
+        let name = &self.scene.frames[frame].name;
+        let plot = self.scene.plots.iter().find(|p| match (quantity, &p.plot) {
+            (Quantity::Speed, Plot::Speed { frame }) | (Quantity::Norm, Plot::Norm { frame }) => frame == name,
+            _ => false,
+        })?;
+        // The plot shows degrees; an `expect` compares angles.
+        match quantity {
+            Quantity::Speed => Series::of(plot.values(&self.scene.frames).map(f64::to_radians), true),
+            Quantity::Norm => Series::of(plot.values(&self.scene.frames), false),
+        }
+    }
+
+    /// The angle a frame turned through in its last motion, frame by frame: the length of its
+    /// path among orientations. `None` if it never moved.
+    #[must_use]
+    pub fn swept_by_frame(&self, frame: usize) -> Option<f64> {
+        let track = &self.scene.frames[frame].track;
+        let (start, end) = last_motion(track)?;
+        (start..end).map(|t| Some(math::rotation_angle_between(track.at(t)?, track.at(t + 1)?))).sum()
+    }
+
+    /// The angle a vector's direction swept in its last motion, frame by frame. `None` if it
+    /// never moved.
+    #[must_use]
+    pub fn swept_by_vector(&self, vector: usize) -> Option<f64> {
+        let track = &self.scene.vectors[vector].track;
+        let (start, end) = last_motion(track)?;
+        (start..end).map(|t| Some(track.at(t)?.angle_between(track.at(t + 1)?))).sum()
+    }
+
+    /// Shows a frame's components in the components plot.
+    pub fn plot_components(&mut self, frame: usize) {
+        if !self.scene.components.contains(&frame) {
+            self.scene.components.push(frame);
+        }
+    }
+
+    /// Draws words in the scene from now on.
+    pub fn push_label(&mut self, text: String, position: DVec3, color: Option<Color>, span: Span) {
+        let tick = self.timeline.tick;
+        self.scene.labels.push(SceneLabel { text, position, tick, color, span });
+    }
+
     /// Follows a quantity of a frame in a plot, from its next motion on.
     pub fn follow(&mut self, frame: usize, quantity: Quantity) {
         let wanted = self.scene.plotted.entry(frame).or_default();
         if !wanted.contains(&quantity) {
             wanted.push(quantity);
+        }
+    }
+
+    /// Starts motions that play at once.
+    ///
+    /// # Errors
+    ///
+    /// If some already do.
+    pub fn start_together(&mut self, span: Span) -> Result<()> {
+        if let Some(open) = self.timeline.together {
+            return Err(Error::new(span, ErrorKind::NestedTogether { open: open.span }));
+        }
+        let tick = self.timeline.tick;
+        self.timeline.together = Some(Together { span, start: tick, end: tick });
+        Ok(())
+    }
+
+    /// Ends motions that play at once: they are one motion of the timeline, as long as the
+    /// longest, and the lesson goes on after it.
+    ///
+    /// # Errors
+    ///
+    /// If none were started.
+    pub fn end_together(&mut self, span: Span) -> Result<()> {
+        let Some(together) = self.timeline.together.take() else {
+            return Err(Error::new(span, ErrorKind::EndWithoutTogether));
+        };
+        if together.end > together.start {
+            self.timeline.motions.push((together.start + 1, together.end));
+        }
+        self.timeline.tick = together.end;
+        Ok(())
+    }
+
+    /// A `together` the lesson never ended, as an error.
+    #[must_use]
+    pub fn unclosed_together(&self) -> Option<Error> {
+        self.timeline.together.map(|open| Error::new(open.span, ErrorKind::UnclosedTogether))
+    }
+
+    /// Where a motion of the track last changed at `last_tick` starts: now; in an open
+    /// `together`, when the track's own motions in it so far have ended, so that each thing's
+    /// motions there play one after another and different things' at once.
+    fn motion_start(&self, last_tick: u64) -> u64 {
+        match self.timeline.together {
+            Some(open) => open.start.max(last_tick),
+            None => self.timeline.tick,
+        }
+    }
+
+    /// Takes the ticks of a motion through `start + 1 ..= end`: a motion of the timeline of its
+    /// own, or one of an open `together`'s.
+    fn take_motion(&mut self, start: u64, end: u64) {
+        match &mut self.timeline.together {
+            Some(open) => open.end = open.end.max(end),
+            None => {
+                if end > start {
+                    self.timeline.motions.push((start + 1, end));
+                }
+                self.timeline.tick = end;
+            }
         }
     }
 
@@ -411,12 +568,29 @@ impl<'a> Evaluator<'a> {
     ///
     /// Past [`MAX_TICKS`] in all.
     pub fn next_ticks(&self, span: Span, count: u64) -> Result<u64> {
-        let last = self.timeline.tick.saturating_add(count);
-        if last >= MAX_TICKS {
-            return Err(Error::new(span, ErrorKind::TooManyFrames { max: MAX_TICKS }));
-        }
-        Ok(last)
+        ticks_after(self.timeline.tick, span, count)
     }
+}
+
+/// The last of `count` ticks after `tick`.
+///
+/// # Errors
+///
+/// Past [`MAX_TICKS`] in all.
+fn ticks_after(tick: u64, span: Span, count: u64) -> Result<u64> {
+    let last = tick.saturating_add(count);
+    if last >= MAX_TICKS {
+        return Err(Error::new(span, ErrorKind::TooManyFrames { max: MAX_TICKS }));
+    }
+    Ok(last)
+}
+
+/// The ticks of a track's last motion: the one before it starts, and its last.
+fn last_motion<T: crate::model::Moving>(track: &crate::model::Track<T>) -> Option<(u64, u64)> {
+    track.segments().iter().rev().find_map(|segment| match segment {
+        crate::model::Segment::Motion { start, end, .. } => Some((*start, *end)),
+        crate::model::Segment::Set { .. } => None,
+    })
 }
 
 pub(crate) fn wrong_kind(name: &Name, found: Entity, wanted: &'static str) -> Error {

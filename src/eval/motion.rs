@@ -53,9 +53,9 @@ impl Evaluator<'_> {
     ///
     /// Past the limit on animation frames.
     pub fn animate_frame(&mut self, index: usize, span: Span, count: u64, curve: Turn, end: DQuat) -> Result<()> {
-        let end_tick = self.next_ticks(span, count)?;
-        let start_tick = self.timeline.tick;
         let frame = &self.scene.frames[index];
+        let start_tick = self.motion_start(frame.track.last_tick());
+        let end_tick = super::ticks_after(start_tick, span, count)?;
         let strips = (0..3)
             .map(|axis| Strip {
                 tracer: Tracer::Axis(axis),
@@ -70,9 +70,8 @@ impl Evaluator<'_> {
         let owner = frame.name.clone();
         self.scene.frames[index].track.push_motion(start_tick, end_tick, curve, end);
         self.push_path(owner, start_tick, strips);
-        self.timeline.motions.push((start_tick + 1, end_tick));
+        self.take_motion(start_tick, end_tick);
         self.follow_motion(index, (start_tick + 1, end_tick));
-        self.timeline.tick = end_tick;
         Ok(())
     }
 
@@ -108,9 +107,9 @@ impl Evaluator<'_> {
     ///
     /// Past the limit on animation frames.
     pub fn animate_vector(&mut self, index: usize, span: Span, count: u64, curve: Movement, end: DVec3) -> Result<()> {
-        let end_tick = self.next_ticks(span, count)?;
-        let start_tick = self.timeline.tick;
         let vector = &self.scene.vectors[index];
+        let start_tick = self.motion_start(vector.track.last_tick());
+        let end_tick = super::ticks_after(start_tick, span, count)?;
         // A vector given in a frame's coordinates traces its path where the frame holds it.
         let (frame_q, frame_position) =
             match vector.frame.as_ref().and_then(|f| self.scene.frames.iter().find(|t| &t.name == f)) {
@@ -127,24 +126,24 @@ impl Evaluator<'_> {
         let owner = vector.name.clone();
         self.scene.vectors[index].track.push_motion(start_tick, end_tick, curve, end);
         self.push_path(owner, start_tick, strips);
-        self.timeline.motions.push((start_tick + 1, end_tick));
-        self.timeline.tick = end_tick;
+        self.take_motion(start_tick, end_tick);
         Ok(())
     }
 
     /// Adds a frame whose orientations were computed elsewhere (a `drift`): defined at the current
-    /// tick as `values[0]`, then one value per tick after it, as one motion.
-    pub fn push_computed_frame(&mut self, name: String, values: Vec<DQuat>) {
+    /// tick as `values[0]`, then one value per tick after it, as one motion. The frame's own
+    /// track is replaced.
+    pub fn push_computed_frame(&mut self, mut frame: FrameTrack, values: Vec<DQuat>) {
         let start = self.timeline.tick;
         let mut track = Track::new(start, values[0]);
         let moves = values.len() as u64 - 1;
         if moves > 0 {
             let last = values[values.len() - 1];
             track.push_motion(start, start + moves, Turn::Samples(values[1..].to_vec()), last);
-            self.timeline.motions.push((start + 1, start + moves));
         }
-        self.timeline.tick = start + moves;
-        self.scene.frames.push(FrameTrack { name, position: DVec3::ZERO, track });
+        self.take_motion(start, start + moves);
+        frame.track = track;
+        self.scene.frames.push(frame);
     }
 
     fn push_path(&mut self, owner: String, tick: u64, strips: Vec<Strip>) {

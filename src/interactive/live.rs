@@ -231,10 +231,11 @@ impl<'a> Live<'a> {
             }
         };
         if let Some(viewer) = &viewer {
-            recording::blueprint::send(viewer, lesson, &format!("{id}-layout"), Opening::Live)?;
+            recording::blueprint::send(viewer, lesson, &format!("{id}-layout"), Opening::Live, pace)?;
         }
-        let save =
-            save.map(|path| RrdFile::create(lesson, &id, Opening::Live, path, None).map(Batched::new)).transpose()?;
+        let save = save
+            .map(|path| RrdFile::create(lesson, &id, Opening::Live, pace, path, None).map(Batched::new))
+            .transpose()?;
         let live =
             Self { lesson, viewer, save, clock: pace.clock(lesson), started: Instant::now(), web, complete: None };
         recording::send_scene(lesson, &live.outputs())?;

@@ -27,6 +27,8 @@ pub struct Errors {
     pub matrix_from_reference: f64,
     /// How far the `f32` quaternion is from the `f64` reference, in degrees of rotation.
     pub quat_angle_from_reference_deg: f64,
+    /// How far the `f32` quaternion normalised every step is from the reference, in degrees.
+    pub quat_fixed_angle_from_reference_deg: f64,
     /// The reference orientation, in `f64`.
     pub reference: DQuat,
     /// The `f32` quaternion (not renormalised), widened.
@@ -68,6 +70,8 @@ pub fn simulate(axis: DVec3, angle: f64, steps: u64, every: u64) -> Result<Vec<E
                     .iter()
                     .fold(0.0, |worst, e| e.abs().max(worst)),
                 quat_angle_from_reference_deg: super::rotation_angle_between(q.as_dquat(), reference).to_degrees(),
+                quat_fixed_angle_from_reference_deg: super::rotation_angle_between(q_fixed.as_dquat(), reference)
+                    .to_degrees(),
                 reference,
                 quat: q.as_dquat(),
             });

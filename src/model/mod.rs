@@ -39,9 +39,18 @@ pub struct Lesson {
     /// The ticks of each animated motion, first and last: a rotation, a SLERP, one turn of an
     /// Euler sequence. Ticks outside every motion are step starts.
     pub motions: Vec<(u64, u64)>,
+    /// The frames whose components the components plot shows, by index, in the order
+    /// `plot FRAME components` named them.
+    pub component_plots: Vec<usize>,
+    /// Words drawn in the scene (`label`).
+    pub labels: Vec<SceneLabel>,
+    /// Where the class looks from, if the lesson says (`view`).
+    pub view: Option<View>,
     /// Whether later steps were cut off ([`Lesson::until_step`]): then the last step's
     /// questions are still answered "at the next step", not given away.
     pub cut: bool,
+    /// How many steps the whole lesson has, after step 0, cut or not: "step 2 of 7".
+    pub step_count: usize,
     /// How many ticks the lesson lasts: ticks are `0..ticks`.
     pub ticks: u64,
 }
@@ -106,6 +115,9 @@ impl Lesson {
             vector.track.truncate(end);
         }
         self.paths.retain(|p| p.tick < end);
+        self.labels.retain(|l| l.tick < end);
+        let frames = self.frames.len();
+        self.component_plots.retain(|&frame| frame < frames);
         for plot in &mut self.plots {
             match &mut plot.data {
                 PlotData::Follows { motions, .. } => motions.retain(|(first, _)| *first < end),
@@ -122,23 +134,7 @@ impl Lesson {
     /// The value of a plot at a tick it covers.
     #[must_use]
     pub fn plot_value(&self, plot: &PlotTrack, tick: u64) -> Option<f64> {
-        match &plot.data {
-            PlotData::Series { first_tick, values } => {
-                values.get(usize::try_from(tick.checked_sub(*first_tick)?).ok()?).copied()
-            }
-            PlotData::Follows { frame, .. } => {
-                let track = &self.frames[*frame].track;
-                let now = track.at(tick)?;
-                match plot.plot {
-                    Plot::Speed { .. } => {
-                        let before = track.at(tick.checked_sub(1)?)?;
-                        Some(crate::math::rotation_angle_between(before, now).to_degrees())
-                    }
-                    Plot::Norm { .. } => Some(now.length()),
-                    Plot::Drift { .. } => None,
-                }
-            }
-        }
+        plot.value(&self.frames, tick)
     }
 }
 
@@ -219,11 +215,63 @@ pub struct Check {
     pub max_difference: f64,
 }
 
+/// Where the class looks at the scene from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Eye {
+    /// Straight down the Z axis, Y up the screen.
+    Top,
+    /// From in front, looking along +Y.
+    Front,
+    /// From the right, looking along −X.
+    Side,
+    /// From a direction, as seen from what it looks at.
+    From(DVec3),
+}
+
+/// A `view`: where the eye is, and what it looks at (the middle of the scene if not given).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct View {
+    /// Where the eye is.
+    pub eye: Eye,
+    /// What it looks at.
+    pub target: Option<DVec3>,
+}
+
+/// Words drawn in the scene.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SceneLabel {
+    /// The words.
+    pub text: String,
+    /// Where.
+    pub position: DVec3,
+    /// From when.
+    pub tick: u64,
+    /// Their colour, if not the default.
+    pub color: Option<Color>,
+    /// The statement that draws them.
+    pub span: crate::source::Span,
+}
+
+/// Where a frame or vector was defined, and whether the lesson said it is meant to overlap
+/// what it is drawn over: what `check`'s warnings point at.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Drawn {
+    /// The statement that defined it.
+    pub span: crate::source::Span,
+    /// `overlapping` was written: no warning about what it is drawn over.
+    pub overlapping: bool,
+    /// `plain` was written: a frame's axes are drawn without their letters, told apart by
+    /// their colours alone, for a gallery of many frames.
+    pub plain: bool,
+}
+
 /// A frame: an orientation `world_from_body`, drawn as the body's axes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FrameTrack {
     /// Its name.
     pub name: String,
+    /// Where it was defined.
+    pub drawn: Drawn,
     /// Where its axes are drawn.
     pub position: DVec3,
     /// Its orientation over time, from its definition on.
@@ -235,6 +283,8 @@ pub struct FrameTrack {
 pub struct VectorTrack {
     /// Its name.
     pub name: String,
+    /// Where it was defined.
+    pub drawn: Drawn,
     /// The frame whose coordinates its values are in, and which carries it; `None` for the world.
     pub frame: Option<String>,
     /// Where its arrow starts.
@@ -282,17 +332,20 @@ pub enum DriftSeries {
     MatrixFromReference,
     /// Degrees from the `f64` reference orientation.
     QuatAngleFromReference,
+    /// Degrees from the `f64` reference orientation, renormalised every step.
+    QuatFixedAngleFromReference,
 }
 
 impl DriftSeries {
     /// Every series, in the order they are plotted.
-    pub const ALL: [DriftSeries; 6] = [
+    pub const ALL: [DriftSeries; 7] = [
         Self::MatrixOrthogonality,
         Self::QuatNorm,
         Self::MatrixOrthogonalityFixed,
         Self::QuatNormFixed,
         Self::MatrixFromReference,
         Self::QuatAngleFromReference,
+        Self::QuatFixedAngleFromReference,
     ];
 
     /// The series' value in a sample of the errors.
@@ -305,6 +358,7 @@ impl DriftSeries {
             Self::QuatNormFixed => errors.quat_norm_fixed,
             Self::MatrixFromReference => errors.matrix_from_reference,
             Self::QuatAngleFromReference => errors.quat_angle_from_reference_deg,
+            Self::QuatFixedAngleFromReference => errors.quat_fixed_angle_from_reference_deg,
         }
     }
 
@@ -312,7 +366,7 @@ impl DriftSeries {
     /// from the `f64` result.
     #[must_use]
     pub fn is_rotation_error(self) -> bool {
-        !matches!(self, Self::MatrixFromReference | Self::QuatAngleFromReference)
+        !matches!(self, Self::MatrixFromReference | Self::QuatAngleFromReference | Self::QuatFixedAngleFromReference)
     }
 }
 
@@ -355,7 +409,51 @@ pub enum PlotData {
     },
 }
 
+impl PlotTrack {
+    /// Its value at a tick it covers; `frames` are the lesson's, which it may follow.
+    #[must_use]
+    pub fn value(&self, frames: &[FrameTrack], tick: u64) -> Option<f64> {
+        match &self.data {
+            PlotData::Series { first_tick, values } => {
+                values.get(usize::try_from(tick.checked_sub(*first_tick)?).ok()?).copied()
+            }
+            PlotData::Follows { frame, .. } => {
+                let track = &frames[*frame].track;
+                let now = track.at(tick)?;
+                match self.plot {
+                    Plot::Speed { .. } => {
+                        let before = track.at(tick.checked_sub(1)?)?;
+                        Some(crate::math::rotation_angle_between(before, now).to_degrees())
+                    }
+                    Plot::Norm { .. } => Some(now.length()),
+                    Plot::Drift { .. } => None,
+                }
+            }
+        }
+    }
+
+    /// Every value it has, tick by tick; `frames` are the lesson's.
+    pub fn values<'a>(&'a self, frames: &'a [FrameTrack]) -> impl Iterator<Item = f64> + 'a {
+        let ticks: Box<dyn Iterator<Item = u64>> = match &self.data {
+            PlotData::Series { first_tick, values } => Box::new(*first_tick..*first_tick + values.len() as u64),
+            PlotData::Follows { motions, .. } => Box::new(motions.iter().flat_map(|&(first, last)| first..=last)),
+        };
+        ticks.filter_map(move |tick| self.value(frames, tick))
+    }
+}
+
 impl PlotData {
+    /// The first and last ticks it has values at.
+    #[must_use]
+    pub fn span(&self) -> Option<(u64, u64)> {
+        match self {
+            Self::Follows { motions, .. } => motions.iter().copied().reduce(|(a, b), (c, d)| (a.min(c), b.max(d))),
+            Self::Series { first_tick, values } => {
+                (!values.is_empty()).then(|| (*first_tick, first_tick + values.len() as u64 - 1))
+            }
+        }
+    }
+
     /// Whether it has no value at all.
     #[must_use]
     pub fn is_empty(&self) -> bool {

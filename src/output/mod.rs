@@ -3,9 +3,11 @@
 //! step's [`narration`], and the [`timing`] a class plays it at.
 
 pub mod atomic;
+pub mod camera;
 pub mod narration;
 pub mod recording;
 pub mod site;
 pub mod snapshot;
 pub mod timing;
 pub mod values;
+pub mod warnings;

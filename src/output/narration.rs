@@ -18,7 +18,8 @@ fn answer_text(question: &Question) -> String {
 #[must_use]
 pub fn markdown(lesson: &Lesson, index: usize) -> String {
     let step = &lesson.steps[index];
-    let count = lesson.last_step();
+    // A recording cut at a step still says how long the whole lesson is.
+    let count = lesson.step_count;
     let mut out = if index == 0 {
         format!("# {}\n\n", lesson.title)
     } else {
@@ -76,9 +77,39 @@ pub fn markdown(lesson: &Lesson, index: usize) -> String {
     }
     if !step.checks.is_empty() {
         out.push_str("\n**Checked**\n\n");
-        for check in &step.checks {
-            out.push_str(&format!("- ✔ `{}`\n", check.text));
+        // As plain text, which reads as the narration does, not as grey code; a long list is
+        // cut short, so that the checks do not crowd out what the step says.
+        let (shown, rest) = step.checks.split_at(step.checks.len().min(LISTED_CHECKS));
+        for check in shown {
+            let claim = check.text.strip_prefix("expect").map_or(check.text.as_str(), str::trim_start);
+            out.push_str(&format!("- ✔ {}\n", escape_markdown(&crate::format::written(claim))));
         }
+        if let (Some(first), Some(last)) = (rest.first(), rest.last()) {
+            let lines = if first.line == last.line {
+                format!("line {}", first.line)
+            } else {
+                format!("lines {}–{}", first.line, last.line)
+            };
+            out.push_str(&format!(
+                "- ✔ and {} more, {lines} of the lesson\n",
+                crate::format::count(rest.len(), "check", "checks")
+            ));
+        }
+    }
+    out
+}
+
+/// How many of a step's checks its narration lists one by one.
+const LISTED_CHECKS: usize = 4;
+
+/// Text that markdown shows as written.
+fn escape_markdown(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        if matches!(c, '\\' | '`' | '*' | '_' | '[' | ']' | '<' | '>' | '#' | '|' | '~') {
+            out.push('\\');
+        }
+        out.push(c);
     }
     out
 }
@@ -99,9 +130,17 @@ mod tests {
     }
 
     #[test]
-    fn a_lesson_cut_short_does_not_give_the_answer_away() {
+    fn a_lesson_cut_short_does_not_give_the_answer_away_and_counts_all_its_steps() {
         let lesson = crate::compile(&Source::new("q.lesson", LESSON)).unwrap().until_step(1);
         let text = markdown(&lesson, 1);
         assert!(text.contains("the next step shows the answer") && !text.contains("Answer:"), "{text}");
+        assert!(text.starts_with("## Step 1 of 2: one"), "{text}");
+    }
+
+    #[test]
+    fn checks_read_as_plain_text() {
+        let lesson = crate::compile(&Source::new("c.lesson", "frame b_1\nexpect b_1 * b_1 = b_1 * b_1\n")).unwrap();
+        let text = markdown(&lesson, 0);
+        assert!(text.contains("- ✔ b\\_1 · b\\_1 = b\\_1 · b\\_1\n"), "{text}");
     }
 }

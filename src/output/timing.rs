@@ -97,6 +97,12 @@ struct MotionTime {
 }
 
 impl Clock {
+    /// How long the longest motion takes, in seconds; 0 without motions.
+    #[must_use]
+    pub fn longest_motion(&self) -> f64 {
+        self.motions.iter().map(|m| m.per_frame * (m.last - m.first + 1) as f64).fold(0.0, f64::max)
+    }
+
     /// The time of `tick`: its motion's frames take equal shares of the motion's time; a tick
     /// outside every motion (a step's start) is when its step is shown.
     #[must_use]

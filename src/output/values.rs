@@ -237,6 +237,10 @@ impl Serialize for InOrder<'_, Value> {
                     let rows: Vec<[f64; 3]> = (0..3).map(|r| m.row(r).to_array()).collect();
                     map.serialize_entry(name, &serde_json::json!({ "rows": rows }))?;
                 }
+                Value::Series(s) => map.serialize_entry(
+                    name,
+                    &serde_json::json!({ "count": s.count, "min": s.min, "max": s.max, "mean": s.mean }),
+                )?,
             }
         }
         map.end()

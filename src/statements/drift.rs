@@ -1,17 +1,20 @@
-//! `drift NAME about AXIS by ANGLE steps N`: many small rotations composed in single precision.
+//! `drift NAME about AXIS by ANGLE steps N [every K] [at POINT] [overlapping]`: many small
+//! rotations composed in single precision.
+
+use glam::{DQuat, DVec3};
 
 use super::{Statement, Syntax};
 use crate::error::{Error, ErrorKind};
 use crate::eval::{Entity, Evaluator};
 use crate::limits::MAX_DRIFT_STEPS;
 use crate::math::{self, drift};
-use crate::model::{DriftSeries, Plot};
+use crate::model::{DriftSeries, Drawn, FrameTrack, Plot, Track};
 use crate::syntax::ast::{Expr, Name};
 use crate::syntax::parser::Parser;
 use crate::source::Span;
 use crate::value::Value;
 
-/// `drift NAME about AXIS by ANGLE steps N [every K]`
+/// `drift NAME about AXIS by ANGLE steps N [every K] [at POINT] [overlapping]`
 #[derive(Debug, Clone, PartialEq)]
 pub struct Drift {
     /// The frame that shows the composed rotation.
@@ -24,12 +27,16 @@ pub struct Drift {
     pub steps: Expr,
     /// How often the errors are sampled; a default if absent.
     pub every: Option<Expr>,
+    /// Where the frame is drawn; the origin if absent.
+    pub at: Option<Expr>,
+    /// Whether it is meant to be drawn over what else is there: no warning about it.
+    pub overlapping: bool,
 }
 
 impl Statement for Drift {
     const SYNTAX: Syntax = Syntax {
         keyword: "drift",
-        forms: &["drift NAME about AXIS by ANGLE steps N [every K]"],
+        forms: &["drift NAME about AXIS by ANGLE steps N [every K] [at POINT] [overlapping]"],
         summary: "composes one small rotation N times in f32, as matrices and quaternions, and plots how far each drifts",
     };
 
@@ -42,12 +49,15 @@ impl Statement for Drift {
         p.keyword(&["steps"])?;
         let steps = p.expr()?;
         let every = p.option("every")?;
-        Ok(Self { name, axis, angle, steps, every })
+        let at = p.option("at")?;
+        let overlapping = p.eat("overlapping");
+        Ok(Self { name, axis, angle, steps, every, at, overlapping })
     }
 
     /// The frame `name` turns with the `f32` quaternion, one animation frame per sample.
-    fn evaluate(&self, ev: &mut Evaluator<'_>, _: Span) -> Result<(), Error> {
+    fn evaluate(&self, ev: &mut Evaluator<'_>, span: Span) -> Result<(), Error> {
         let axis = ev.axis_value(&self.axis)?;
+        let position = self.at.as_ref().map(|at| ev.vector_value(at)).transpose()?.unwrap_or(DVec3::ZERO);
         let angle = ev.angle(&self.angle)?;
         let steps = ev.number(&self.steps)?;
         if steps.fract() != 0.0 || !(1.0..=MAX_DRIFT_STEPS as f64).contains(&steps) {
@@ -68,7 +78,9 @@ impl Statement for Drift {
         ev.define(&self.name, Entity::Frame(frame))?;
         let start_tick = ev.tick();
         let name = self.name.text.clone();
-        ev.push_computed_frame(name.clone(), samples.iter().map(|s| math::normalized_or_identity(s.quat)).collect());
+        let drawn = Drawn { span, overlapping: self.overlapping, plain: false };
+        let orientations = samples.iter().map(|s| math::normalized_or_identity(s.quat)).collect();
+        ev.push_computed_frame(FrameTrack { name: name.clone(), drawn, position, track: Track::new(0, DQuat::IDENTITY) }, orientations);
         for series in DriftSeries::ALL {
             let values = samples.iter().map(|s| series.of(s)).collect();
             ev.plot_series(Plot::Drift { frame: name.clone(), series }, start_tick, values);
@@ -81,6 +93,7 @@ impl Statement for Drift {
             ("quat_fixed_error", Value::Number(last.quat_norm_fixed)),
             ("matrix_reference_error", Value::Number(last.matrix_from_reference)),
             ("quat_reference_angle", Value::Angle(last.quat_angle_from_reference_deg.to_radians())),
+            ("quat_fixed_reference_angle", Value::Angle(last.quat_fixed_angle_from_reference_deg.to_radians())),
             ("reference", Value::Quat(last.reference)),
         ];
         let definition = format!("drift {}", self.name.text);

@@ -116,7 +116,8 @@ pub fn expand(
         let given: Vec<String> = used
             .iter()
             .map(|(name, value, text)| {
-                if text.trim() == short(*value) {
+                let text = crate::format::written(text.trim());
+                if text == short(*value) {
                     format!("{name} = {text}")
                 } else {
                     format!("{name} = {text} ≈ {}", short(*value))

@@ -1,4 +1,5 @@
-//! `map FRAME local AXIS as NAME [color COLOR]`: where a frame's local axis points now.
+//! `map FRAME local AXIS as NAME [at POINT] [color COLOR] [overlapping]`: where a frame's local
+//! axis points now.
 
 use glam::DVec3;
 
@@ -7,12 +8,12 @@ use super::{Statement, Syntax};
 use crate::error::Error;
 use crate::eval::{Entity, Evaluator};
 use crate::math;
-use crate::model::{Color, Track, VectorTrack};
+use crate::model::{Color, Drawn, Track, VectorTrack};
 use crate::syntax::ast::{Expr, Name};
 use crate::syntax::parser::Parser;
 use crate::source::Span;
 
-/// `map FRAME local AXIS as NAME [color COLOR]`
+/// `map FRAME local AXIS as NAME [at POINT] [color COLOR] [overlapping]`
 #[derive(Debug, Clone, PartialEq)]
 pub struct Map {
     /// The frame whose axis is mapped.
@@ -21,14 +22,18 @@ pub struct Map {
     pub axis: Expr,
     /// The new world vector.
     pub name: Name,
+    /// Where its arrow starts; the frame's origin if absent.
+    pub at: Option<Expr>,
     /// Its colour.
     pub color: Option<Name>,
+    /// Whether it is meant to be drawn over what else is there: no warning about it.
+    pub overlapping: bool,
 }
 
 impl Statement for Map {
     const SYNTAX: Syntax = Syntax {
         keyword: "map",
-        forms: &["map FRAME local AXIS as NAME [color COLOR]"],
+        forms: &["map FRAME local AXIS as NAME [at POINT] [color COLOR] [overlapping]"],
         summary: "a new world vector: where the frame's local axis points now, Im(q (0, â) q⁻¹)",
     };
 
@@ -38,14 +43,20 @@ impl Statement for Map {
         let axis = p.axis()?;
         p.keyword(&["as"])?;
         let name = p.name("the new world vector")?;
+        let at = p.option("at")?;
         let color = if p.eat("color") { Some(p.name("a colour")?) } else { None };
-        Ok(Self { frame, axis, name, color })
+        let overlapping = p.eat("overlapping");
+        Ok(Self { frame, axis, name, at, color, overlapping })
     }
 
-    fn evaluate(&self, ev: &mut Evaluator<'_>, _: Span) -> Result<(), Error> {
+    fn evaluate(&self, ev: &mut Evaluator<'_>, span: Span) -> Result<(), Error> {
         let mapped = ev.frame(&self.frame).and_then(|index| {
             let world_from_body = ev.orientation(index);
-            Ok((math::local_to_world(world_from_body, ev.vector_value(&self.axis)?), ev.frames()[index].position))
+            let origin = match &self.at {
+                Some(at) => ev.vector_value(at)?,
+                None => ev.frames()[index].position,
+            };
+            Ok((math::local_to_world(world_from_body, ev.vector_value(&self.axis)?), origin))
         });
         let color = self.color.as_ref().map(color_named).transpose();
         let index = ev.vectors().len();
@@ -53,6 +64,7 @@ impl Statement for Map {
         let (v, origin) = *mapped.as_ref().unwrap_or(&(DVec3::ZERO, DVec3::ZERO));
         ev.push_vector(VectorTrack {
             name: self.name.text.clone(),
+            drawn: Drawn { span, overlapping: self.overlapping, plain: false },
             frame: None,
             origin,
             color: color.as_ref().ok().copied().flatten().unwrap_or_else(|| Color::in_turn(index)),

@@ -106,6 +106,10 @@ statements! {
     slerp::Slerp,
     interpolate::Interpolate,
     plot::Plot,
+    view::View,
+    label::Label,
+    together::Together,
+    end::End,
     expand::Expand,
     drift::Drift,
     ask::Ask,
@@ -242,6 +246,9 @@ pub fn evaluate(source: &Source, script: &Script, parse_failed: bool) -> Result<
             }
             errors.push(error);
         }
+    }
+    if let Some(error) = ev.unclosed_together() {
+        errors.push(error);
     }
     let lesson = ev.finish();
     if errors.is_empty() {

@@ -1,4 +1,5 @@
-//! `plot FRAME speed|norm`: a frame's motions followed in a plot.
+//! `plot FRAME speed|norm|components`: a frame's motions followed in a plot, or its quaternion's
+//! components chosen for the components plot.
 
 use super::{Statement, Syntax};
 use crate::error::Error;
@@ -7,34 +8,39 @@ use crate::syntax::ast::Name;
 use crate::syntax::parser::Parser;
 use crate::source::Span;
 
-/// `plot FRAME speed|norm`
+/// `plot FRAME speed|norm|components`
 #[derive(Debug, Clone, PartialEq)]
 pub struct Plot {
     /// The frame.
     pub frame: Name,
-    /// What to plot.
-    pub quantity: Quantity,
+    /// What to plot; `None` for the components.
+    pub quantity: Option<Quantity>,
 }
 
 impl Statement for Plot {
     const SYNTAX: Syntax = Syntax {
         keyword: "plot",
-        forms: &["plot FRAME speed|norm"],
-        summary: "follows a frame's motions from here on in a plot: degrees turned per frame, or the norm |q|",
+        forms: &["plot FRAME speed|norm|components"],
+        summary: "follows a frame's motions from here on in a plot: degrees turned per frame, or the norm |q|; \
+                  or shows its components w, x, y, z in the components plot",
     };
 
     fn parse(p: &mut Parser<'_>) -> Result<Self, Error> {
         let frame = p.name("the frame to plot")?;
-        let quantity = match p.keyword(&["speed", "norm"])? {
-            "speed" => Quantity::Speed,
-            _ => Quantity::Norm,
+        let quantity = match p.keyword(&["speed", "norm", "components"])? {
+            "speed" => Some(Quantity::Speed),
+            "norm" => Some(Quantity::Norm),
+            _ => None,
         };
         Ok(Self { frame, quantity })
     }
 
     fn evaluate(&self, ev: &mut Evaluator<'_>, _: Span) -> Result<(), Error> {
         let index = ev.frame(&self.frame)?;
-        ev.follow(index, self.quantity);
+        match self.quantity {
+            Some(quantity) => ev.follow(index, quantity),
+            None => ev.plot_components(index),
+        }
         Ok(())
     }
 }

@@ -1,6 +1,7 @@
 use super::interpolate::Method;
 use super::rotate::{Rotation, Space};
 use super::*;
+use crate::model::Segment;
 use crate::syntax::ast::ExprKind;
 use crate::syntax::form::Item;
 
@@ -117,4 +118,123 @@ fn every_bad_line_is_reported() {
 #[test]
 fn a_bad_character_is_reported_once() {
     assert_eq!(errors("rotate body global x 90deg $"), [ErrorKind::UnexpectedCharacter('$')]);
+}
+
+fn compiled(text: &str) -> Lesson {
+    crate::compile(&Source::new("t.lesson", text)).unwrap_or_else(|e| panic!("{}", e.render(false)))
+}
+
+fn evaluation_errors(text: &str) -> Vec<ErrorKind> {
+    let source = Source::new("t.lesson", text);
+    let (script, parse_errors) = parse(&source);
+    assert_eq!(parse_errors, []);
+    evaluate(&source, &script, false).err().unwrap_or_default().into_iter().map(|e| *e.kind).collect()
+}
+
+#[test]
+fn together_starts_its_motions_on_one_frame_and_goes_on_after_the_longest() {
+    let lesson = compiled(
+        "frame a\nframe b at (0, 2, 0)\nvector v = (1, 0, 0)\nstep \"race\"\ntogether\n\
+         rotate a global z 90deg frames 30\nrotate b global z 90deg frames 60\nrotate v global x 45deg frames 15\nend\n\
+         rotate a global x 10deg frames 5\n",
+    );
+    let start = lesson.steps[1].first_tick;
+    let firsts: Vec<u64> = lesson
+        .frames
+        .iter()
+        .map(|f| f.track.segments()[1].first_tick())
+        .chain([lesson.vectors[0].track.segments()[1].first_tick()])
+        .collect();
+    assert_eq!(firsts, [start + 1; 3], "all three start on the frame after the step's");
+    assert_eq!(lesson.motions, [(start + 1, start + 60), (start + 61, start + 65)], "one motion, then the next");
+    assert_eq!(lesson.frames[0].track.segments()[2].first_tick(), start + 61);
+    assert_eq!(lesson.ticks, start + 66);
+}
+
+#[test]
+fn in_together_each_things_motions_follow_each_other_and_others_play_at_once() {
+    let lesson = compiled(
+        "frame a\nframe b at (0, 2, 0)\nstep \"s\"\ntogether\nrotate a global x 90deg frames 10\n\
+         rotate a global y 90deg frames 10\nrotate b global z 90deg frames 30\nend\n",
+    );
+    let start = lesson.steps[1].first_tick;
+    let a: Vec<u64> = lesson.frames[0].track.segments().iter().map(Segment::first_tick).collect();
+    let b: Vec<u64> = lesson.frames[1].track.segments().iter().map(Segment::first_tick).collect();
+    assert_eq!(a, [0, start + 1, start + 11], "a's second turn follows its first");
+    assert_eq!(b, [0, start + 1], "b turns meanwhile");
+    assert_eq!(lesson.motions, [(start + 1, start + 30)]);
+}
+
+#[test]
+fn together_is_ended_once_and_holds_no_step() {
+    let base = "frame a\nstep \"s\"\n";
+    type Case = (&'static str, fn(&ErrorKind) -> bool);
+    let cases: [Case; 4] = [
+        ("together\ntogether\nend\n", |k| matches!(k, ErrorKind::NestedTogether { .. })),
+        ("end\n", |k| matches!(k, ErrorKind::EndWithoutTogether)),
+        ("together\nrotate a global x 9deg\n", |k| matches!(k, ErrorKind::UnclosedTogether)),
+        ("together\nstep \"t\"\nend\n", |k| matches!(k, ErrorKind::StepInTogether { .. })),
+    ];
+    for (text, wanted) in cases {
+        let found = evaluation_errors(&format!("{base}{text}"));
+        assert!(found.iter().any(wanted), "{text:?}: {found:?}");
+    }
+}
+
+#[test]
+fn a_plot_is_summed_up_for_expect_as_the_plot_shows_it() {
+    let lesson = compiled(
+        "frame s at (0, -3, 0)\nframe n at (0, 3, 0)\nframe l at (0, 6, 0)\nframe goal = q(z, 120deg)\n\
+         plot s speed\nplot n speed\nplot l norm\nstep \"race\"\ntogether\n\
+         interpolate s to goal by slerp frames 40\ninterpolate n to goal by nlerp frames 40\n\
+         interpolate l to goal by lerp frames 40\nend\n\
+         expect spread(speeds(s)) = 0deg within 1e-9deg\nexpect mean(speeds(s)) = 3deg within 1e-9deg\n\
+         expect max(speeds(n)) > 3deg\nexpect min(speeds(n)) < 3deg\n\
+         expect min(norms(l)) = cos(30deg) within 1e-9\nexpect max(norms(l)) = 1 within 1e-9\n\
+         expect swept(s) = 120deg within 1e-9deg\nexpect swept(n) = 120deg within 1e-9deg\n",
+    );
+    assert_eq!(lesson.check_count(), 8);
+}
+
+#[test]
+fn swept_is_the_road_not_the_distance() {
+    // Two quarter turns about different axes: 180° of road to a rotation of 120° from the start.
+    let lesson = compiled(
+        "frame b\nvector v = (1, 0, 0) color gold\nstep \"s\"\nrotate b global x 90deg\nrotate b global y 90deg\n\
+         rotate v global z 90deg\nexpect swept(b) = 90deg within 1e-9deg\nexpect angle(b) = 120deg within 1e-9deg\n\
+         expect swept(v) = 90deg within 1e-9deg\n",
+    );
+    assert_eq!(lesson.check_count(), 3, "swept is of the last motion");
+}
+
+#[test]
+fn a_series_needs_a_plot_and_an_angle_swept_needs_a_motion() {
+    let found = evaluation_errors("frame b\nstep \"s\"\nrotate b global x 9deg\nlet s = speeds(b)\n");
+    assert!(matches!(&found[..], [ErrorKind::NotPlotted { frame, what: "speed" }] if frame == "b"), "{found:?}");
+    let found = evaluation_errors("frame b\nlet s = swept(b)\n");
+    assert!(matches!(&found[..], [ErrorKind::NeverMoved(name)] if name == "b"), "{found:?}");
+    let found = evaluation_errors("frame b\nplot b speed\nstep \"s\"\nrotate b global x 9deg\nlet s = max(b)\n");
+    assert!(matches!(&found[..], [ErrorKind::Type { .. }]), "{found:?}");
+}
+
+#[test]
+fn view_and_label_are_kept_and_a_second_view_is_an_error() {
+    let lesson = compiled("view top at (1, 2, 0)\nlabel \"row\" at (0, 0, 3) color blue\n");
+    assert_eq!(
+        lesson.view,
+        Some(crate::model::View { eye: crate::model::Eye::Top, target: Some(glam::DVec3::new(1.0, 2.0, 0.0)) })
+    );
+    assert_eq!(lesson.labels.len(), 1);
+    assert_eq!(lesson.labels[0].text, "row");
+    let found = evaluation_errors("view top\nview side\n");
+    assert!(matches!(&found[..], [ErrorKind::SecondView { .. }]), "{found:?}");
+    let found = evaluation_errors("view from (0, 0, 0)\n");
+    assert!(matches!(&found[..], [ErrorKind::NoViewDirection]), "{found:?}");
+}
+
+#[test]
+fn the_components_plot_shows_the_frames_named_in_order() {
+    let lesson = compiled("frame a\nframe b\nframe c\nplot c components\nplot a components\nplot c components\n");
+    assert_eq!(lesson.component_plots, [2, 0]);
+    assert_eq!(compiled("frame a\n").component_plots, [] as [usize; 0]);
 }

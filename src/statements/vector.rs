@@ -1,17 +1,17 @@
-//! `vector NAME = VECTOR [in FRAME] [at POINT] [color COLOR]`: an arrow.
+//! `vector NAME = VECTOR [in FRAME] [at POINT] [color COLOR] [overlapping]`: an arrow.
 
 use glam::DVec3;
 
 use super::{Statement, Syntax};
 use crate::error::{Error, ErrorKind};
 use crate::eval::{Entity, Evaluator};
-use crate::model::{Color, Track, VectorTrack};
+use crate::model::{Color, Drawn, Track, VectorTrack};
 use crate::syntax::ast::{Expr, Name};
 use crate::syntax::parser::Parser;
 use crate::source::Span;
 use crate::syntax::suggestion::suggest;
 
-/// `vector NAME = VECTOR [in FRAME] [at POINT] [color COLOR]`
+/// `vector NAME = VECTOR [in FRAME] [at POINT] [color COLOR] [overlapping]`
 #[derive(Debug, Clone, PartialEq)]
 pub struct Vector {
     /// Its name.
@@ -24,12 +24,14 @@ pub struct Vector {
     pub at: Option<Expr>,
     /// Its colour; the next in turn if absent.
     pub color: Option<Name>,
+    /// Whether it is meant to be drawn over what else is there: no warning about it.
+    pub overlapping: bool,
 }
 
 impl Statement for Vector {
     const SYNTAX: Syntax = Syntax {
         keyword: "vector",
-        forms: &["vector NAME = VECTOR [in FRAME] [at POINT] [color COLOR]"],
+        forms: &["vector NAME = VECTOR [in FRAME] [at POINT] [color COLOR] [overlapping]"],
         summary: "a vector, drawn as an arrow labelled with its name",
     };
 
@@ -37,7 +39,7 @@ impl Statement for Vector {
         let name = p.name("the new vector")?;
         p.equals("the vector's value")?;
         let value = p.expr()?;
-        let (mut frame, mut at, mut color) = (None, None, None);
+        let (mut frame, mut at, mut color, mut overlapping) = (None, None, None, false);
         loop {
             if frame.is_none() && p.eat("in") {
                 frame = Some(p.name("the frame whose coordinates these are")?);
@@ -45,14 +47,16 @@ impl Statement for Vector {
                 at = Some(p.expr()?);
             } else if color.is_none() && p.eat("color") {
                 color = Some(p.name("a colour")?);
+            } else if !overlapping && p.eat("overlapping") {
+                overlapping = true;
             } else {
                 break;
             }
         }
-        Ok(Self { name, value, frame, at, color })
+        Ok(Self { name, value, frame, at, color, overlapping })
     }
 
-    fn evaluate(&self, ev: &mut Evaluator<'_>, _: Span) -> Result<(), Error> {
+    fn evaluate(&self, ev: &mut Evaluator<'_>, span: Span) -> Result<(), Error> {
         let v = ev.vector_value(&self.value);
         let origin = self.at.as_ref().map_or(Ok(DVec3::ZERO), |at| ev.vector_value(at));
         let in_frame = self.frame.as_ref().map(|f| ev.frame(f)).transpose();
@@ -62,6 +66,7 @@ impl Statement for Vector {
         let frame_name = in_frame.as_ref().ok().copied().flatten().map(|i| ev.frames()[i].name.clone());
         let track = VectorTrack {
             name: self.name.text.clone(),
+            drawn: Drawn { span, overlapping: self.overlapping, plain: false },
             frame: frame_name,
             origin: *origin.as_ref().unwrap_or(&DVec3::ZERO),
             color: color.as_ref().ok().copied().flatten().unwrap_or_else(|| Color::in_turn(index)),

@@ -112,8 +112,14 @@ impl Expr {
     /// (`euler(intrinsic, xyz, …)`).
     #[must_use]
     pub fn word(&self) -> Option<&str> {
+        self.word_name().map(|name| name.text.as_str())
+    }
+
+    /// The name, if the expression is a single word.
+    #[must_use]
+    pub fn word_name(&self) -> Option<&Name> {
         match &self.kind {
-            ExprKind::Name(name) => Some(&name.text),
+            ExprKind::Name(name) => Some(name),
             _ => None,
         }
     }

@@ -12,7 +12,7 @@ pub enum Slot {
     /// A name being defined, or the name of a frame or vector: `NAME`, `FRAME`, `OTHER`,
     /// `TARGET`, `PARENT`.
     Name,
-    /// A string in double or triple quotes: `TITLE`, `MARKDOWN`, `QUESTION`, `HINT`.
+    /// A string in double or triple quotes: `TITLE`, `MARKDOWN`, `QUESTION`, `HINT`, `TEXT`.
     Text,
     /// One of the twelve axis sequences, written as a word: `SEQUENCE`.
     Sequence,
@@ -30,7 +30,7 @@ impl Slot {
     pub fn of(name: &str) -> Slot {
         match name {
             "NAME" | "FRAME" | "OTHER" | "TARGET" | "PARENT" => Slot::Name,
-            "TITLE" | "MARKDOWN" | "QUESTION" | "HINT" => Slot::Text,
+            "TITLE" | "MARKDOWN" | "QUESTION" | "HINT" | "TEXT" => Slot::Text,
             "SEQUENCE" => Slot::Sequence,
             "COLOR" => Slot::Color,
             "AXIS" | "ANGLES" => Slot::Atom,

@@ -7,22 +7,24 @@
 //! the `blueprint` timeline, without a recording stream: no threads, and no wall-clock time in
 //! the layout.
 
-use glam::DVec3;
 use rerun::blueprint::components::{PanelState, PlayState};
+use rerun::components::Range1D;
 use rerun::external::re_log_types::{BlueprintActivationCommand, LogMsg, SetStoreInfo, StoreId, StoreInfo, StoreKind};
 use rerun::external::re_sdk_types::blueprint::archetypes::{
-    ContainerBlueprint, EyeControls3D, PanelBlueprint, TimePanelBlueprint, ViewBlueprint, ViewContents,
-    ViewportBlueprint,
+    ContainerBlueprint, EyeControls3D, PanelBlueprint, ScalarAxis, TimeAxis, TimePanelBlueprint, ViewBlueprint,
+    ViewContents, ViewportBlueprint,
 };
 use rerun::external::re_sdk_types::blueprint::components::{
-    ColumnShare, ContainerKind, IncludedContent, QueryExpression, RootContainer, RowShare, TimelineName, ViewClass,
+    ColumnShare, ContainerKind, IncludedContent, LinkAxis, LockRangeDuringZoom, QueryExpression, RootContainer,
+    RowShare, TimeRange, TimelineName, ViewClass,
 };
 use rerun::external::re_sdk_types::datatypes::{Float32, Uuid};
 use rerun::log::{Chunk, RowId};
 use rerun::{AsComponents, EntityPath, RecordingStream, TimePoint, Timeline};
 
 use super::{APPLICATION_ID, RecordError, TIME_TIMELINE};
-use crate::model::Lesson;
+use crate::model::{Lesson, Plot};
+use crate::output::timing::Pace;
 
 /// The ids of the layout's containers and views: fixed, so layouts compare equal run to run.
 const ROOT: u8 = 1;
@@ -30,7 +32,6 @@ const RIGHT: u8 = 2;
 const SCENE: u8 = 3;
 const NARRATION: u8 = 4;
 const PLOTS: u8 = 5;
-const PLOT_TABS: u8 = 6;
 /// Views of `/plots` groups take the ids from here on.
 const FIRST_PLOT_VIEW: u8 = 16;
 
@@ -50,8 +51,14 @@ pub enum Opening {
 /// # Errors
 ///
 /// If a chunk of it cannot be made.
-pub fn send(rec: &RecordingStream, lesson: &Lesson, blueprint_id: &str, opening: Opening) -> Result<(), RecordError> {
-    let (messages, activation) = messages(lesson, blueprint_id, opening)?;
+pub fn send(
+    rec: &RecordingStream,
+    lesson: &Lesson,
+    blueprint_id: &str,
+    opening: Opening,
+    pace: Pace,
+) -> Result<(), RecordError> {
+    let (messages, activation) = messages(lesson, blueprint_id, opening, pace)?;
     rec.send_blueprint(messages, activation);
     Ok(())
 }
@@ -73,44 +80,54 @@ pub(crate) fn messages(
     lesson: &Lesson,
     blueprint_id: &str,
     opening: Opening,
+    pace: Pace,
 ) -> Result<(Vec<LogMsg>, BlueprintActivationCommand), RecordError> {
+    let clock = pace.clock(lesson);
+    // What the plots' time axes show: in a recording, the span of what they plot, so that a step
+    // about a plot shows all of it whenever it is played; live, where the times are the
+    // session's own, the moments up to now, as long as the longest motion and a little more.
+    let time_axis = |ticks: Option<(u64, u64)>| match (opening, ticks) {
+        (Opening::Live, _) | (_, None) => TimeWindow::Recent(clock.longest_motion() + 2.5),
+        (_, Some((first, last))) => TimeWindow::Span(clock.seconds(first), clock.seconds(last)),
+    };
     let store_id = StoreId::new(StoreKind::Blueprint, APPLICATION_ID, blueprint_id);
-    let mut bp = Layout { store_id: store_id.clone(), messages: vec![store_info(StoreKind::Blueprint, blueprint_id)] };
+    let mut bp =
+        Messages { store_id: store_id.clone(), messages: vec![store_info(StoreKind::Blueprint, blueprint_id)] };
     view(&mut bp, SCENE, "3D", "Scene", "/world")?;
-    let (eye, target) = camera(lesson);
-    bp.log(
-        format!("{}/EyeControls3D", path("view", SCENE)),
-        &EyeControls3D::new().with_position(eye).with_look_target(target),
-    )?;
+    let camera = crate::output::camera::camera(lesson);
+    let eye_controls = EyeControls3D::new()
+        .with_position(camera.eye.as_vec3().to_array())
+        .with_look_target(camera.target.as_vec3().to_array())
+        .with_eye_up(camera.up.as_vec3().to_array());
+    bp.log(format!("{}/EyeControls3D", path("view", SCENE)), &eye_controls)?;
     view(&mut bp, NARRATION, "TextDocument", "Narration", "/narration")?;
-    view(&mut bp, PLOTS, "TimeSeries", "Quaternion components", "/values")?;
-    let groups = plot_groups(lesson);
-    let below_narration = if groups.is_empty() && lesson.frames.is_empty() {
-        None
-    } else if groups.is_empty() {
-        Some(view_path(PLOTS))
-    } else {
-        let mut tabs = Vec::new();
-        for (n, (group, title)) in groups.iter().enumerate() {
-            let id = FIRST_PLOT_VIEW + n as u8;
-            view(&mut bp, id, "TimeSeries", title, &format!("/plots/{group}"))?;
-            tabs.push(view_path(id));
+    // Every plot in view at once, under the narration: a plot that a step is about is never on
+    // a hidden tab. Each has a fixed scalar range, so that a constant plots as the flat line it
+    // is rather than its rounding errors magnified to fill the plot.
+    let mut plots = Vec::new();
+    for (n, (group, title, range, ticks)) in plot_groups(lesson).into_iter().enumerate() {
+        let id = FIRST_PLOT_VIEW + n as u8;
+        view(&mut bp, id, "TimeSeries", &title, &format!("/plots/{group}"))?;
+        time_range(&mut bp, id, time_axis(ticks))?;
+        if let Some(range) = range {
+            scalar_range(&mut bp, id, range)?;
         }
-        tabs.push(view_path(PLOTS));
-        let first = path("view", FIRST_PLOT_VIEW);
-        let container =
-            ContainerBlueprint::new(ContainerKind::Tabs).with_contents(tabs).with_active_tab(first.as_str());
-        bp.log(path("container", PLOT_TABS), &container)?;
-        Some(IncludedContent::from(path("container", PLOT_TABS).as_str()))
-    };
-
-    // Without frames or plots there is nothing to plot: the narration takes the whole column.
-    let right = match below_narration {
-        Some(below) => ContainerBlueprint::new(ContainerKind::Vertical)
-            .with_contents([view_path(NARRATION), below])
-            .with_row_shares([1.3, 1.0].map(|s| RowShare(Float32(s)))),
-        None => ContainerBlueprint::new(ContainerKind::Vertical).with_contents([view_path(NARRATION)]),
-    };
+        plots.push(view_path(id));
+    }
+    if !lesson.component_plots.is_empty() {
+        view(&mut bp, PLOTS, "TimeSeries", "Quaternion components", "/values")?;
+        let moving = lesson.component_plots.iter().filter_map(|&f| motion_span(&lesson.frames[f].track));
+        let ticks = moving.reduce(|(a, b), (c, d)| (a.min(c), b.max(d)));
+        time_range(&mut bp, PLOTS, time_axis(ticks))?;
+        scalar_range(&mut bp, PLOTS, (-1.05, 1.05))?;
+        plots.push(view_path(PLOTS));
+    }
+    // The narration keeps half the column at least; without plots it takes all of it.
+    let narration_share = (plots.len() as f32).max(1.4);
+    let shares = std::iter::once(narration_share).chain(std::iter::repeat_n(1.0, plots.len()));
+    let right = ContainerBlueprint::new(ContainerKind::Vertical)
+        .with_contents(std::iter::once(view_path(NARRATION)).chain(plots))
+        .with_row_shares(shares.map(|s| RowShare(Float32(s))));
     bp.log(path("container", RIGHT), &right)?;
     let root = ContainerBlueprint::new(ContainerKind::Horizontal)
         .with_contents([view_path(SCENE), IncludedContent::from(path("container", RIGHT).as_str())])
@@ -135,12 +152,12 @@ pub(crate) fn messages(
 }
 
 /// The layout's messages, as they are made.
-struct Layout {
+struct Messages {
     store_id: StoreId,
     messages: Vec<LogMsg>,
 }
 
-impl Layout {
+impl Messages {
     /// Adds one row, at time 0 of the `blueprint` timeline, which is where the viewer reads a
     /// layout.
     fn log(&mut self, path: impl Into<EntityPath>, archetype: &dyn AsComponents) -> Result<(), RecordError> {
@@ -151,44 +168,94 @@ impl Layout {
     }
 }
 
-fn view(bp: &mut Layout, id: u8, class: &str, name: &str, origin: &str) -> Result<(), RecordError> {
+fn view(bp: &mut Messages, id: u8, class: &str, name: &str, origin: &str) -> Result<(), RecordError> {
     let blueprint = ViewBlueprint::new(ViewClass(class.into())).with_display_name(name).with_space_origin(origin);
     bp.log(path("view", id), &blueprint)?;
     bp.log(format!("{}/ViewContents", path("view", id)), &ViewContents::new([QueryExpression("$origin/**".into())]))
 }
 
-/// The groups of plotted quantities, each with a title, in the order they first appear. At most
-/// as many as there are view ids for them.
-fn plot_groups(lesson: &Lesson) -> Vec<(String, String)> {
-    let mut groups: Vec<(String, String)> = Vec::new();
+/// A group of plotted quantities, shown in one view: its path below `/plots`, its title, the
+/// scalar range its view shows (the data's own if `None`), and the first and last ticks of what
+/// it plots.
+type PlotGroup = (String, String, Option<(f64, f64)>, Option<(u64, u64)>);
+
+/// The groups of plotted quantities, in the order they first appear. At most as many as there
+/// are view ids for them.
+fn plot_groups(lesson: &Lesson) -> Vec<PlotGroup> {
+    let mut groups: Vec<PlotGroup> = Vec::new();
     for plot in &lesson.plots {
         let style = super::style::plot(&plot.plot);
-        if groups.iter().any(|(g, _)| *g == style.group) || groups.len() >= usize::from(u8::MAX - FIRST_PLOT_VIEW) {
+        if groups.iter().any(|(g, _, _, _)| *g == style.group) || groups.len() >= usize::from(u8::MAX - FIRST_PLOT_VIEW)
+        {
             continue;
         }
-        groups.push((style.group, style.title));
+        let ticks = lesson
+            .plots
+            .iter()
+            .filter(|p| super::style::plot(&p.plot).group == style.group)
+            .filter_map(|p| p.data.span())
+            .reduce(|(a, b), (c, d)| (a.min(c), b.max(d)));
+        let range = match plot.plot {
+            // From zero, so a speed reads as a speed, to a little above the fastest of the group.
+            Plot::Speed { .. } => {
+                let fastest = lesson
+                    .plots
+                    .iter()
+                    .filter(|p| matches!(p.plot, Plot::Speed { .. }))
+                    .filter_map(|p| super::plot_extent(lesson, p))
+                    .map(|(_, max)| max)
+                    .fold(0.0, f64::max);
+                Some((0.0, if fastest > 0.0 { 1.15 * fastest } else { 1.0 }))
+            }
+            Plot::Norm { .. } => Some((0.0, 1.1)),
+            // Errors span orders of magnitude as they grow: the view follows them.
+            Plot::Drift { .. } => None,
+        };
+        groups.push((style.group, style.title, range, ticks));
     }
     groups
 }
 
-/// A camera that sees every frame and vector of the lesson: it looks at the middle of their
-/// positions from the front right, a little above, far enough for the widest spread.
-fn camera(lesson: &Lesson) -> ([f32; 3], [f32; 3]) {
-    let positions: Vec<DVec3> = lesson
-        .frames
-        .iter()
-        .map(|f| f.position)
-        .chain(lesson.vectors.iter().map(|v| v.origin))
-        .chain([DVec3::ZERO])
-        .collect();
-    let (low, high) =
-        positions.iter().fold((DVec3::splat(f64::MAX), DVec3::splat(f64::MIN)), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
-    let target = (low + high) / 2.0;
-    // Every axis and vector reaches about 1.5 from where it is drawn.
-    let radius = (high - low).length() / 2.0 + 1.6;
-    let direction = DVec3::new(1.0, -1.6, 0.9).normalize();
-    let eye = target + direction * (1.0 + 1.75 * radius);
-    (eye.as_vec3().to_array(), target.as_vec3().to_array())
+/// Fixes the scalar axis of view `id` to `range`.
+fn scalar_range(bp: &mut Messages, id: u8, (low, high): (f64, f64)) -> Result<(), RecordError> {
+    let axis = ScalarAxis::new().with_range(Range1D::new(low, high)).with_zoom_lock(LockRangeDuringZoom(false.into()));
+    bp.log(format!("{}/ScalarAxis", path("view", id)), &axis)
+}
+
+/// What a plot's time axis shows.
+#[derive(Debug, Clone, Copy)]
+enum TimeWindow {
+    /// From this many seconds before the time cursor to just after it.
+    Recent(f64),
+    /// From one time to another, in seconds, wherever the cursor is.
+    Span(f64, f64),
+}
+
+/// Sets what the time axis of plot view `id` shows: not the whole lesson, mostly reading time,
+/// in which a motion is a sliver, but the motions plotted.
+fn time_range(bp: &mut Messages, id: u8, window: TimeWindow) -> Result<(), RecordError> {
+    use rerun::datatypes::TimeRangeBoundary::{Absolute, CursorRelative};
+    let nanos = |s: f64| rerun::datatypes::TimeInt(super::seconds_to_nanos(s));
+    let (start, end) = match window {
+        TimeWindow::Recent(seconds) => (CursorRelative(nanos(-seconds)), CursorRelative(nanos(0.25))),
+        TimeWindow::Span(first, last) => {
+            let margin = 0.04 * (last - first).max(0.5);
+            (Absolute(nanos(first - margin)), Absolute(nanos(last + margin)))
+        }
+    };
+    let axis = TimeAxis::new()
+        .with_link(LinkAxis::Independent)
+        .with_view_range(TimeRange(rerun::datatypes::TimeRange { start, end }));
+    bp.log(format!("{}/TimeAxis", path("view", id)), &axis)
+}
+
+/// The first and last ticks of a track's motions.
+fn motion_span<T: crate::model::Moving>(track: &crate::model::Track<T>) -> Option<(u64, u64)> {
+    let motions = track.segments().iter().filter_map(|s| match s {
+        crate::model::Segment::Motion { start, end, .. } => Some((*start, *end)),
+        crate::model::Segment::Set { .. } => None,
+    });
+    motions.reduce(|(a, b), (c, d)| (a.min(c), b.max(d)))
 }
 
 fn uuid(id: u8) -> Uuid {
@@ -206,4 +273,80 @@ fn path(kind: &str, id: u8) -> String {
 
 fn view_path(id: u8) -> IncludedContent {
     IncludedContent::from(path("view", id).as_str())
+}
+
+#[cfg(test)]
+mod tests {
+    use rerun::components::Range1D;
+
+    use super::*;
+    use crate::source::Source;
+
+    /// The layout's chunks, by entity path.
+    fn layout(text: &str, opening: Opening) -> Vec<Chunk> {
+        let lesson = crate::compile(&Source::new("b.lesson", text)).unwrap();
+        let (messages, _) = messages(&lesson, "b-layout", opening, Pace::default()).unwrap();
+        messages
+            .into_iter()
+            .filter_map(|m| match m {
+                LogMsg::ArrowMsg(_, arrow) => Some(Chunk::from_arrow_msg(&arrow).unwrap()),
+                _ => None,
+            })
+            .collect()
+    }
+
+    fn range_of(chunks: &[Chunk], view: u8) -> Range1D {
+        let entity = format!("/{}/ScalarAxis", path("view", view));
+        let chunk = chunks.iter().find(|c| c.entity_path().to_string() == entity).unwrap_or_else(|| panic!("{entity}"));
+        chunk.iter_component::<Range1D>(ScalarAxis::descriptor_range().component).next().unwrap()[0]
+    }
+
+    const RACE: &str = "frame s at (0, -3, 0)\nframe n at (0, 3, 0)\nframe goal = q(z, 120deg)\nplot s speed\nplot n speed\n\
+                        plot n norm\nplot s components\nstep \"race\"\ntogether\ninterpolate s to goal by slerp frames 40\n\
+                        interpolate n to goal by lerp frames 40\nend\n";
+
+    #[test]
+    fn a_constant_plots_flat_because_the_ranges_are_fixed() {
+        let chunks = layout(RACE, Opening::AtStart);
+        // Speeds from 0 to a little above the fastest, so SLERP's constant 3° a frame is a flat
+        // line, whatever its rounding; the norm from 0; the components from −1 to 1.
+        let speed = range_of(&chunks, FIRST_PLOT_VIEW);
+        assert_eq!(speed.start(), 0.0);
+        assert!((3.4..4.5).contains(&speed.end()), "{speed:?}");
+        assert_eq!(
+            (range_of(&chunks, FIRST_PLOT_VIEW + 1).start(), range_of(&chunks, FIRST_PLOT_VIEW + 1).end()),
+            (0.0, 1.1)
+        );
+        assert_eq!((range_of(&chunks, PLOTS).start(), range_of(&chunks, PLOTS).end()), (-1.05, 1.05));
+    }
+
+    #[test]
+    fn every_plot_is_in_view_under_the_narration() {
+        let chunks = layout(RACE, Opening::AtStart);
+        let right =
+            chunks.iter().find(|c| c.entity_path().to_string() == format!("/{}", path("container", RIGHT))).unwrap();
+        let contents: Vec<IncludedContent> = right
+            .iter_component::<IncludedContent>(ContainerBlueprint::descriptor_contents().component)
+            .next()
+            .unwrap()
+            .to_vec();
+        let views = [NARRATION, FIRST_PLOT_VIEW, FIRST_PLOT_VIEW + 1, PLOTS].map(|id| path("view", id));
+        let contents: Vec<String> = contents.iter().map(|c| c.0.0.as_str().to_owned()).collect();
+        assert_eq!(contents, views, "the narration, each plot group, the components: no tabs");
+        // No plot at all: the narration alone.
+        let chunks = layout("frame b at (0, 3, 0)\n", Opening::AtStart);
+        assert!(!chunks.iter().any(|c| c.entity_path().to_string().contains(&path("view", PLOTS))));
+    }
+
+    #[test]
+    fn a_top_view_looks_straight_down_with_y_up() {
+        let lesson = crate::compile(&Source::new("t.lesson", "view top\nvector p = (2, 1, 0)\n")).unwrap();
+        let camera = crate::output::camera::camera(&lesson);
+        let down = (camera.target - camera.eye).normalize();
+        assert!(down.abs_diff_eq(-glam::DVec3::Z, 1e-12) && camera.up == glam::DVec3::Y, "{camera:?}");
+        assert_eq!(crate::output::camera::world_axes_drawn(&lesson), [true, true, false], "Z would be a point");
+        // Everything drawn is in view.
+        let tip = camera.project(glam::DVec3::new(2.0, 1.0, 0.0), crate::output::camera::VIEW_PIXELS).unwrap();
+        assert!((0.0..820.0).contains(&tip.0) && (0.0..800.0).contains(&tip.1), "{tip:?}");
+    }
 }

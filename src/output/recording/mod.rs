@@ -8,12 +8,16 @@
 //! | entity | what |
 //! |---|---|
 //! | `/world` | `ViewCoordinates` right-handed, Z up (static) |
-//! | `/world/axes` | the world's X, Y, Z: red, green, blue arrows, labelled (static) |
+//! | `/world/axes` | the world's X, Y, Z: red, green, blue arrows (static) |
+//! | `/world/axes/labels` | their labels, past their tips (static) |
 //! | `/world/frames/NAME` | `Transform3D` (the frame's quaternion) and `TransformAxes3D` |
-//! | `/world/frames/NAME/axes` | the frame's own axes as arrows `x`, `y`, `z`, turned by its transform |
+//! | `/world/frames/NAME/axes` | the frame's own axes as arrows, turned by its transform |
+//! | `/world/frames/NAME/axes/labels` | their labels `x`, `y`, `z`, past their tips |
 //! | `/world/frames/NAME/name` | a dot at the frame's origin, labelled with its name |
-//! | `/world/vectors/NAME` | `Arrows3D`, labelled with the name |
+//! | `/world/vectors/NAME` | `Arrows3D` |
+//! | `/world/vectors/NAME/label` | `Points3D`: the vector's name, just past its tip |
 //! | `/world/paths/NAME/K` | `LineStrips3D`: the curves traced by NAME's K-th motion |
+//! | `/world/labels/K` | `Points3D`: the K-th `label`'s words, at its point |
 //! | `/narration` | a markdown `TextDocument` per step |
 //! | `/values/NAME` | `Scalars`: a frame's components w, x, y, z over time, four series |
 //! | `/plots/…` | `Scalars`: what `plot` and `drift` follow (speeds, norms, errors) |
@@ -47,8 +51,8 @@ pub mod style;
 
 pub use blueprint::Opening;
 
-use self::style::{BODY_AXIS_COLORS, COMPONENT_COLORS, COMPONENTS, FRAME_NAME_COLOR, PLOT_COLORS, WORLD_AXES};
-use crate::model::{FrameTrack, Lesson, PlotData, PlotTrack, Tracer, VectorTrack};
+use self::style::{BODY_AXIS_COLORS, COMPONENTS, FRAME_NAME_COLOR, LABEL_COLOR, PLOT_COLORS, WORLD_AXES};
+use crate::model::{FrameTrack, Lesson, PlotData, PlotTrack, SceneLabel, Tracer, VectorTrack};
 use crate::output::atomic::{self, WriteError};
 use crate::output::timing::Pace;
 
@@ -130,7 +134,7 @@ pub fn write_rrd(
     options: RecordOptions<'_>,
     path: &Path,
 ) -> Result<(), RecordError> {
-    let file = RrdFile::create(lesson, recording_id, options.opening, path, Some(options.cancel))?;
+    let file = RrdFile::create(lesson, recording_id, options.opening, options.pace, path, Some(options.cancel))?;
     send_lesson_to(lesson, &file, options.pace).map_err(|e| file.error(e))?;
     file.finish()
 }
@@ -141,7 +145,8 @@ pub fn write_rrd(
 ///
 /// [`RecordError`] if the data cannot be encoded.
 pub fn rrd_bytes(lesson: &Lesson, recording_id: &str, options: RecordOptions<'_>) -> Result<Vec<u8>, RecordError> {
-    let encoder = RrdEncoder::start(lesson, recording_id, options.opening, Vec::new(), Some(options.cancel))?;
+    let encoder =
+        RrdEncoder::start(lesson, recording_id, options.opening, options.pace, Vec::new(), Some(options.cancel))?;
     send_lesson_to(lesson, &encoder, options.pace)?;
     encoder.finish()
 }
@@ -171,13 +176,14 @@ impl<'a, W: std::io::Write> RrdEncoder<'a, W> {
         lesson: &Lesson,
         recording_id: &str,
         opening: Opening,
+        pace: Pace,
         writer: W,
         cancel: Option<&'a AtomicBool>,
     ) -> Result<Self, RecordError> {
         let store_id = StoreId::new(StoreKind::Recording, APPLICATION_ID, recording_id);
         let mut encoder = Encoder::new_eager(CrateVersion::LOCAL, EncodingOptions::PROTOBUF_COMPRESSED, writer)
             .map_err(RecordError::Encode)?;
-        let (layout, activation) = blueprint::messages(lesson, &format!("{recording_id}-layout"), opening)?;
+        let (layout, activation) = blueprint::messages(lesson, &format!("{recording_id}-layout"), opening, pace)?;
         let start = std::iter::once(blueprint::store_info(StoreKind::Recording, recording_id)).chain(layout);
         for message in start.chain([LogMsg::BlueprintActivationCommand(activation)]) {
             encoder.append(&message).map_err(RecordError::Encode)?;
@@ -226,13 +232,15 @@ impl<'a> RrdFile<'a> {
         lesson: &Lesson,
         recording_id: &str,
         opening: Opening,
+        pace: Pace,
         path: &Path,
         cancel: Option<&'a AtomicBool>,
     ) -> Result<Self, RecordError> {
         let temp = atomic::temp_beside(path)?;
         let file = temp.as_file().try_clone().map_err(|e| WriteError::write(path, e))?;
         let writer = std::io::BufWriter::new(file);
-        let encoder = RrdEncoder::start(lesson, recording_id, opening, writer, cancel).map_err(|e| on_path(path, e))?;
+        let encoder =
+            RrdEncoder::start(lesson, recording_id, opening, pace, writer, cancel).map_err(|e| on_path(path, e))?;
         Ok(Self { path: path.to_owned(), temp, encoder })
     }
 
@@ -312,14 +320,28 @@ pub(crate) fn send_lesson_to(lesson: &Lesson, out: &dyn Chunks, pace: Pace) -> R
 /// [`RecordError`] if the SDK refuses the data.
 pub(crate) fn send_scene(lesson: &Lesson, out: &dyn Chunks) -> Result<(), RecordError> {
     let info = rerun::RecordingInfo::update_fields().with_name(lesson.title.as_str());
-    let axes = Arrows3D::from_vectors([[1.5, 0.0, 0.0], [0.0, 1.5, 0.0], [0.0, 0.0, 1.5]])
-        .with_colors(WORLD_AXES.map(|(rgb, _)| Color::from_rgb(rgb[0], rgb[1], rgb[2])))
-        .with_labels(WORLD_AXES.map(|(_, label)| format!("world {label}")))
-        .with_radii([0.008]);
-    let rows: [(EntityPath, &dyn AsComponents); 3] = [
+    // Not the axis the view looks straight along, which would be a point under its label.
+    let drawn = crate::output::camera::world_axes_drawn(lesson);
+    let pick =
+        |points: [[f32; 3]; 3]| points.into_iter().zip(drawn).filter(|(_, d)| *d).map(|(p, _)| p).collect::<Vec<_>>();
+    let shown: Vec<[u8; 3]> =
+        WORLD_AXES.into_iter().zip(drawn).filter(|(_, d)| *d).map(|((color, _), _)| color).collect();
+    let colors: Vec<Color> = shown.iter().map(|c| rgb(*c)).collect();
+    let label_colors: Vec<Color> = shown.iter().map(|c| rgb(style::label_color(*c))).collect();
+    let names: Vec<String> =
+        WORLD_AXES.into_iter().zip(drawn).filter(|(_, d)| *d).map(|((_, label), _)| format!("world {label}")).collect();
+    let axes =
+        Arrows3D::from_vectors(pick(axis_points(style::WORLD_AXIS_LENGTH))).with_colors(colors).with_radii([0.008]);
+    // Labelled past their tips, where no frame's or vector's label is.
+    let labels = Points3D::new(pick(axis_points(style::WORLD_LABEL_AT)))
+        .with_labels(names)
+        .with_colors(label_colors)
+        .with_radii([0.001]);
+    let rows: [(EntityPath, &dyn AsComponents); 4] = [
         (EntityPath::properties(), &info),
         ("world".into(), &ViewCoordinates::RIGHT_HAND_Z_UP()),
         ("world/axes".into(), &axes),
+        ("world/axes/labels".into(), &labels),
     ];
     for (path, archetype) in rows {
         out.send(Chunk::builder(path).with_archetype(RowId::new(), TimePoint::default(), archetype).build()?)?;
@@ -359,8 +381,13 @@ pub(crate) struct Writer<'a> {
 impl Writer<'_> {
     /// Sends the window.
     pub(crate) fn send(&self) -> Result<(), RecordError> {
-        for track in &self.lesson.frames {
-            self.frame(track)?;
+        let plotted = &self.lesson.component_plots;
+        for (index, track) in self.lesson.frames.iter().enumerate() {
+            let colors = plotted.iter().position(|&f| f == index).map(|k| style::component_colors(k, plotted.len()));
+            self.frame(track, colors)?;
+        }
+        for (index, label) in self.lesson.labels.iter().enumerate() {
+            self.label(index, label)?;
         }
         for track in &self.lesson.vectors {
             self.vector(track)?;
@@ -426,18 +453,24 @@ impl Writer<'_> {
         self.out.send(chunk)
     }
 
-    fn frame(&self, track: &FrameTrack) -> Result<(), RecordError> {
+    /// A frame: its axes and name, its transform, and, with `colors`, its components plotted.
+    fn frame(&self, track: &FrameTrack, colors: Option<[[u8; 3]; 4]>) -> Result<(), RecordError> {
         let name = &track.name;
         let path = style::frame(name);
         if let Some(tick) = self.appears_at(track.track.first_tick()) {
             self.row(path.as_str(), tick, &TransformAxes3D::new(1.0))?;
-            // The frame's own axes, drawn bolder than `TransformAxes3D` draws them and labelled:
-            // a child entity, so the frame's transform turns them.
-            let axes = Arrows3D::from_vectors([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
-                .with_labels(["x", "y", "z"])
-                .with_colors(BODY_AXIS_COLORS.map(rgb))
-                .with_radii([0.03]);
+            // The frame's own axes, drawn bolder than `TransformAxes3D` draws them, and labelled
+            // just past their tips: child entities, so the frame's transform turns them.
+            let axes =
+                Arrows3D::from_vectors(axis_points(1.0)).with_colors(BODY_AXIS_COLORS.map(rgb)).with_radii([0.03]);
             self.row(format!("{path}/axes"), tick, &axes)?;
+            if !track.drawn.plain {
+                let labels = Points3D::new(axis_points(style::FRAME_LABEL_AT))
+                    .with_labels(["x", "y", "z"])
+                    .with_colors(BODY_AXIS_COLORS.map(|c| rgb(style::label_color(c))))
+                    .with_radii([0.001]);
+                self.row(format!("{path}/axes/labels"), tick, &labels)?;
+            }
             let label = Points3D::new([[0.0, 0.0, 0.0]])
                 .with_labels([name.as_str()])
                 .with_radii([0.05])
@@ -461,12 +494,15 @@ impl Writer<'_> {
         });
         // The components, four series of one entity, so that its timelines are stored once.
         let series = style::components(name);
-        let names = COMPONENTS.map(|component| format!("{name} {component}"));
-        self.static_row(series.as_str(), &SeriesLines::new().with_names(names).with_colors(COMPONENT_COLORS.map(rgb)))?;
+        if let Some(colors) = colors {
+            let names = COMPONENTS.map(|component| format!("{name} {component}"));
+            self.static_row(series.as_str(), &SeriesLines::new().with_names(names).with_colors(colors.map(rgb)))?;
+        }
         let mut components = Column::new(self, series, |quats: &[DQuat]| {
             let scalars = quats.iter().flat_map(|q| [q.w, q.x, q.y, q.z]);
             Ok(Scalars::new(scalars).columns(std::iter::repeat_n(COMPONENTS.len(), quats.len()))?.collect())
         });
+        let plotted = colors.is_some();
         // The plots also get a point at each step's start, so a frame that stands still for a
         // while shows as a flat line rather than nothing.
         let holds: Vec<u64> =
@@ -475,7 +511,7 @@ impl Writer<'_> {
             if !row.held {
                 transforms.push(row.tick, row.value)?;
             }
-            components.push(row.tick, row.value)
+            if plotted { components.push(row.tick, row.value) } else { Ok(()) }
         })?;
         transforms.finish()?;
         components.finish()
@@ -491,19 +527,46 @@ impl Writer<'_> {
                 .columns_of_unit_batches()?
                 .collect())
         });
+        // Labelled just past its tip, off the arrow and clear of its own colour.
+        let label_path = format!("{path}/label");
+        let origin = track.origin;
+        let mut labels = Column::new(self, label_path.clone(), |values: &[DVec3]| {
+            Ok(Points3D::update_fields()
+                .with_positions(values.iter().map(|v| to_f32(style::vector_label_at(origin, *v))))
+                .columns_of_unit_batches()?
+                .collect())
+        });
+        let color = rgb(style::rgb(track.color));
         rows::rows(&track.track, self.window.clone(), self.hold, &[], &mut |row| {
             if styled {
-                return arrows.push(row.tick, row.value);
+                arrows.push(row.tick, row.value)?;
+                return labels.push(row.tick, row.value);
             }
             styled = true;
             let style = Arrows3D::from_vectors([to_f32(row.value)])
-                .with_origins([to_f32(track.origin)])
-                .with_colors([rgb(style::rgb(track.color))])
-                .with_labels([track.name.as_str()])
+                .with_origins([to_f32(origin)])
+                .with_colors([color])
                 .with_radii([0.02]);
-            self.row(path.as_str(), row.tick, &style)
+            self.row(path.as_str(), row.tick, &style)?;
+            let label = Points3D::new([to_f32(style::vector_label_at(origin, row.value))])
+                .with_labels([track.name.as_str()])
+                .with_colors([rgb(style::label_color(style::rgb(track.color)))])
+                .with_radii([0.001]);
+            self.row(label_path.as_str(), row.tick, &label)
         })?;
-        arrows.finish()
+        arrows.finish()?;
+        labels.finish()
+    }
+
+    /// Words in the scene: a point too small to see, labelled.
+    fn label(&self, index: usize, label: &SceneLabel) -> Result<(), RecordError> {
+        let Some(tick) = self.appears_at(label.tick) else { return Ok(()) };
+        let color = label.color.map_or(LABEL_COLOR, style::rgb);
+        let points = Points3D::new([to_f32(label.position)])
+            .with_labels([label.text.as_str()])
+            .with_radii([0.001])
+            .with_colors([rgb(style::label_color(color))]);
+        self.row(style::label(index), tick, &points)
     }
 
     fn path(&self, path: &crate::model::Path) -> Result<(), RecordError> {
@@ -599,6 +662,32 @@ where
     fn finish(mut self) -> Result<(), RecordError> {
         self.flush()
     }
+}
+
+/// The least and the most a plot's points are, as a recording draws them: `None` if it has none.
+pub(crate) fn plot_extent(lesson: &Lesson, plot: &PlotTrack) -> Option<(f64, f64)> {
+    let mut extent: Option<(f64, f64)> = None;
+    let mut take = |value: f64| extent = Some(extent.map_or((value, value), |(lo, hi)| (lo.min(value), hi.max(value))));
+    match &plot.data {
+        PlotData::Series { values, .. } => values.iter().copied().for_each(&mut take),
+        PlotData::Follows { frame, motions } => {
+            let track = &lesson.frames[*frame].track;
+            for &(first, last) in motions {
+                let _ = rows::rows::<_, ()>(track, first..last + 1, false, &[], &mut |row| {
+                    lesson.plot_value(plot, row.tick).into_iter().for_each(&mut take);
+                    Ok(())
+                });
+            }
+        }
+    }
+    extent
+}
+
+/// The points at `length` along X, Y and Z.
+#[expect(clippy::cast_possible_truncation, reason = "Rerun stores positions as f32")]
+fn axis_points(length: f64) -> [[f32; 3]; 3] {
+    let l = length as f32;
+    [[l, 0.0, 0.0], [0.0, l, 0.0], [0.0, 0.0, l]]
 }
 
 /// Seconds → the whole nanoseconds Rerun stores a duration as.

@@ -7,6 +7,24 @@ use crate::model::{Color, DriftSeries, Plot, VectorTrack};
 // here is of middle lightness and saturated, so that it reads on the light theme (the web
 // viewer's, on a browser's first visit) and on the dark one (the native viewer's) alike.
 
+/// How long the world's axes are drawn, and how far out along each its label is: beyond its tip,
+/// away from the frames and vectors drawn along it.
+pub const WORLD_AXIS_LENGTH: f64 = 1.5;
+/// Where along a world axis its label is drawn.
+pub const WORLD_LABEL_AT: f64 = 1.9;
+/// How far along a frame's own axis its label (`x`, `y`, `z`) is drawn: just past the tip of the
+/// unit arrow, where a vector's label (at its middle) is not.
+pub const FRAME_LABEL_AT: f64 = 1.15;
+
+/// How far past a vector's tip its name is drawn.
+pub const VECTOR_LABEL_BEYOND: f64 = 0.18;
+
+/// Where the name of the vector `v` drawn from `origin` is: just past its tip, off the arrow.
+#[must_use]
+pub fn vector_label_at(origin: glam::DVec3, v: glam::DVec3) -> glam::DVec3 {
+    origin + v + v.normalize_or_zero() * VECTOR_LABEL_BEYOND
+}
+
 /// The world axes' colours and labels.
 pub const WORLD_AXES: [([u8; 3], &str); 3] = [([205, 45, 40], "X"), ([35, 145, 55], "Y"), ([35, 95, 215], "Z")];
 /// The colours of a frame's own axes and of the paths their tips trace.
@@ -16,10 +34,48 @@ pub const FRAME_NAME_COLOR: [u8; 3] = [105, 110, 130];
 /// The colours of plotted quantities, in the order they are defined.
 pub const PLOT_COLORS: [[u8; 3]; 6] =
     [[255, 150, 0], [0, 190, 200], [190, 90, 230], [120, 220, 120], [230, 60, 160], [200, 180, 0]];
-/// The colours of a frame's plotted components w, x, y, z.
-pub const COMPONENT_COLORS: [[u8; 3]; 4] = [[160, 160, 160], [220, 50, 47], [40, 170, 60], [38, 110, 230]];
+/// The colours of a frame's plotted components w, x, y, z, when it is the only frame plotted:
+/// x, y and z in the colours of the axes.
+pub const COMPONENT_COLORS: [[u8; 3]; 4] = [[140, 140, 140], [220, 50, 47], [40, 170, 60], [38, 110, 230]];
+/// The colours of frames whose components share the plot, in turn: hues far apart from each
+/// other, each of middle lightness.
+pub const FRAME_COLORS: [[u8; 3]; 6] =
+    [[235, 125, 0], [40, 110, 225], [160, 70, 210], [0, 160, 140], [215, 50, 120], [130, 130, 20]];
+/// The colour of a `label`'s words when none is given.
+pub const LABEL_COLOR: [u8; 3] = [70, 75, 95];
+
+/// The colours of the components w, x, y, z of the `position`-th of `count` frames in the
+/// components plot: the axes' colours for a frame alone; otherwise the frame's own hue, from
+/// dark (w) to light (z), so that each frame's four lines read as one family.
+#[must_use]
+pub fn component_colors(position: usize, count: usize) -> [[u8; 3]; 4] {
+    if count <= 1 {
+        return COMPONENT_COLORS;
+    }
+    let hue = FRAME_COLORS[position % FRAME_COLORS.len()];
+    [0.55, 0.8, 1.0, 1.3].map(|shade: f64| {
+        hue.map(|c| {
+            let c = f64::from(c);
+            let shaded = if shade <= 1.0 { c * shade } else { c + (255.0 - c) * (shade - 1.0) / 0.6 };
+            shaded.round().clamp(0.0, 255.0) as u8
+        })
+    })
+}
 /// The components of a quaternion, in the order they are plotted.
 pub const COMPONENTS: [&str; 4] = ["w", "x", "y", "z"];
+
+/// The colour a label's words are drawn in, for something drawn in `color`: the same hue, darkened
+/// where it is light, so that the words read on the viewer's pale label boxes (over the scene,
+/// and over the lines they may sit on) as well as on its dark ones.
+#[must_use]
+pub fn label_color(color: [u8; 3]) -> [u8; 3] {
+    // Relative luminance, with the display's gamma taken as 2.
+    let luminance = |[r, g, b]: [f64; 3]| 0.2126 * r * r + 0.7152 * g * g + 0.0722 * b * b;
+    let rgb = color.map(|c| f64::from(c) / 255.0);
+    let most = 0.22;
+    let scale = (most / luminance(rgb)).sqrt().min(1.0);
+    rgb.map(|c| (c * scale * 255.0).round() as u8)
+}
 
 /// How a named colour looks.
 #[must_use]
@@ -61,6 +117,12 @@ pub fn path(owner: &str, number: usize) -> String {
     format!("world/paths/{owner}/{number}")
 }
 
+/// Where the `index`-th `label` is.
+#[must_use]
+pub fn label(index: usize) -> String {
+    format!("world/labels/{index}")
+}
+
 /// Where a frame's quaternion components are plotted, as four series.
 #[must_use]
 pub fn components(frame: &str) -> String {
@@ -68,7 +130,7 @@ pub fn components(frame: &str) -> String {
 }
 
 /// The entity roots a live session clears when it shows a step.
-pub const SCENE_ROOTS: [&str; 5] = ["world/frames", "world/vectors", "world/paths", "values", "plots"];
+pub const SCENE_ROOTS: [&str; 6] = ["world/frames", "world/vectors", "world/paths", "world/labels", "values", "plots"];
 
 /// Where a plot is, its group (one view for each) and the group's title, and its legend.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -113,11 +175,12 @@ pub fn plot(plot: &Plot) -> PlotStyle {
 
 fn drift_label(series: DriftSeries) -> &'static str {
     match series {
-        DriftSeries::MatrixOrthogonality => "f32 matrix: orthogonality error max|M^T M − I|",
+        DriftSeries::MatrixOrthogonality => "f32 matrix: orthogonality error max|transpose(M)·M − I|",
         DriftSeries::QuatNorm => "f32 quaternion: norm error ||q| − 1|",
         DriftSeries::MatrixOrthogonalityFixed => "f32 matrix, re-orthonormalised each step",
         DriftSeries::QuatNormFixed => "f32 quaternion, renormalised each step",
         DriftSeries::MatrixFromReference => "f32 matrix: max|M − R| from the f64 matrix R",
         DriftSeries::QuatAngleFromReference => "f32 quaternion: degrees from the f64 reference",
+        DriftSeries::QuatFixedAngleFromReference => "f32 quaternion, renormalised: degrees from the f64 reference",
     }
 }

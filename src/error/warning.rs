@@ -1,0 +1,107 @@
+//! What will look wrong in a lesson's picture, though every value is right: `check`'s warnings.
+//! Each kind's words are here, as errors' are in [`super::ErrorKind::describe`]; what finds them
+//! is [`crate::output::warnings`].
+
+use super::{Description, Earlier};
+use crate::source::Span;
+
+/// One thing that will look wrong, at the statement that draws it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Warning {
+    /// The statement.
+    pub span: Span,
+    /// What.
+    pub kind: WarningKind,
+}
+
+/// What will look wrong.
+#[derive(Debug, Clone, PartialEq)]
+pub enum WarningKind {
+    /// Two frames drawn at one place, turned differently: their axes tangle.
+    SamePlace {
+        /// This frame.
+        frame: String,
+        /// The other.
+        other: String,
+        /// Where the other is defined.
+        other_span: Span,
+        /// The first step at which they differ.
+        step: usize,
+    },
+    /// A vector drawn along another arrow from the same point, about as long: one covers the
+    /// other.
+    AlongArrow {
+        /// This vector.
+        vector: String,
+        /// The arrow it lies along: `world X`, `body's y`, `vector w`.
+        arrow: String,
+        /// Where that arrow is defined, if in the lesson.
+        arrow_span: Option<Span>,
+        /// The first step at which it does.
+        step: usize,
+    },
+    /// Two labels drawn too close to read, at the recording's camera.
+    LabelsTooClose {
+        /// This label.
+        label: String,
+        /// The other.
+        other: String,
+        /// Where the other is defined, if in the lesson.
+        other_span: Option<Span>,
+        /// How far apart their middles are, in pixels of the default view.
+        pixels: f64,
+        /// The first step at which they are.
+        step: usize,
+    },
+    /// A frame at the world origin: its axes and labels lie on the world's.
+    AtOrigin {
+        /// The frame.
+        frame: String,
+    },
+}
+
+const SILENCE: &str = "if it is meant, end the statement with `overlapping`";
+
+impl WarningKind {
+    /// The message, the label under the caret, the hint and a second place to point at.
+    #[must_use]
+    pub fn describe(&self) -> Description {
+        let text =
+            |message: String, label: &str| Description { message, label: label.into(), ..Description::default() };
+        match self {
+            Self::SamePlace { frame, other, other_span, step } => Description {
+                help: Some(format!("place one elsewhere with `at (x, y, z)`; {SILENCE}")),
+                earlier: Some(Earlier { span: *other_span, label: "the other frame" }),
+                ..text(
+                    format!("frames `{frame}` and `{other}` are drawn at one place, turned differently (step {step})"),
+                    "drawn on top of another frame",
+                )
+            },
+            Self::AlongArrow { vector, arrow, arrow_span, step } => Description {
+                help: Some(format!("draw it from another point with `at (x, y, z)`; {SILENCE}")),
+                earlier: arrow_span.map(|span| Earlier { span, label: "the other arrow" }),
+                ..text(
+                    format!("vector `{vector}` lies along {arrow}, about as long (step {step}): one covers the other"),
+                    "drawn along another arrow",
+                )
+            },
+            Self::LabelsTooClose { label, other, other_span, pixels, step } => Description {
+                help: Some(format!("move one of them with `at (x, y, z)`, or choose a `view`; {SILENCE}")),
+                earlier: other_span.map(|span| Earlier { span, label: "the other label's statement" }),
+                ..text(
+                    format!(
+                        "labels `{label}` and `{other}` are {pixels:.0} pixels apart at the recording's camera (step {step}): too close to read"
+                    ),
+                    "its label is drawn over another",
+                )
+            },
+            Self::AtOrigin { frame } => Description {
+                help: Some(format!("place it away from the world axes with `at (x, y, z)`; {SILENCE}")),
+                ..text(
+                    format!("frame `{frame}` is drawn at the world origin, its axes and their labels on the world's"),
+                    "at the world origin",
+                )
+            },
+        }
+    }
+}

@@ -1,0 +1,328 @@
+//! `check`'s warnings: what will look wrong in a lesson's picture, found in its state at the end
+//! of every step, as the recording's camera shows it ([`crate::output::camera`]).
+
+use std::collections::HashSet;
+
+use glam::{DQuat, DVec3};
+
+use crate::error::warning::{Warning, WarningKind};
+use crate::math;
+use crate::model::Lesson;
+use crate::output::camera::{self, VIEW_PIXELS};
+use crate::output::recording::style;
+
+/// How near two points are to count as one place.
+const SAME_PLACE: f64 = 0.05;
+/// How near, in degrees, two orientations or directions are to count as one.
+const SAME_TURN_DEG: f64 = 1.0;
+const SAME_DIRECTION_DEG: f64 = 4.0;
+/// How near in length, as a fraction, an arrow along another must be to cover it.
+const SAME_LENGTH: f64 = 0.25;
+/// How a label's box is sized on screen, in pixels: its height, and its width per character and
+/// beyond them (the box's padding).
+const LABEL_HEIGHT: f64 = 16.0;
+const LABEL_CHAR: f64 = 7.0;
+const LABEL_PADDING: f64 = 10.0;
+
+/// Who draws something: the world's axes, or a statement of the lesson.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+enum Owner {
+    World,
+    Frame(usize),
+    Vector(usize),
+    Label(usize),
+}
+
+/// An arrow as drawn: from `base` along `direction`, its label at `label`.
+struct Arrow {
+    owner: Owner,
+    name: String,
+    base: DVec3,
+    direction: DVec3,
+    label: DVec3,
+}
+
+/// A label as drawn: its words, at `anchor`.
+struct Text {
+    owner: Owner,
+    words: String,
+    anchor: DVec3,
+}
+
+/// Every warning of a lesson, in the order of its text.
+#[must_use]
+pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
+    let camera = camera::camera(lesson);
+    let span = |owner: Owner| match owner {
+        Owner::World => None,
+        Owner::Frame(i) => Some(lesson.frames[i].drawn.span),
+        Owner::Vector(i) => Some(lesson.vectors[i].drawn.span),
+        Owner::Label(i) => Some(lesson.labels[i].span),
+    };
+    let meant = |owner: Owner| match owner {
+        Owner::World | Owner::Label(_) => false,
+        Owner::Frame(i) => lesson.frames[i].drawn.overlapping,
+        Owner::Vector(i) => lesson.vectors[i].drawn.overlapping,
+    };
+    let mut out = Vec::new();
+    // Pairs already warned about, whose labels then collide too: said once.
+    let mut warned: HashSet<(Owner, Owner)> = HashSet::new();
+    // The order things were defined in: the world first.
+    let order = |owner: Owner| span(owner).map_or(0, |s| s.start + 1);
+    let mut pair = |a: Owner, b: Owner| {
+        let key = if order(a) <= order(b) { (a, b) } else { (b, a) };
+        warned.insert(key)
+    };
+
+    for (index, frame) in lesson.frames.iter().enumerate() {
+        if frame.position.length() < SAME_PLACE && !frame.drawn.overlapping {
+            out.push(Warning { span: frame.drawn.span, kind: WarningKind::AtOrigin { frame: frame.name.clone() } });
+            pair(Owner::World, Owner::Frame(index));
+        }
+    }
+    for step in &lesson.steps {
+        let end = lesson.ticks_of_step(step.index).end - 1;
+        let turned: Vec<DQuat> = step.frames.iter().map(|f| math::normalized_or_identity(f.value)).collect();
+        let frames = &lesson.frames[..turned.len()];
+
+        // Frames at one place, turned differently.
+        for j in 0..frames.len() {
+            for i in 0..j {
+                let same_place = frames[i].position.distance(frames[j].position) < SAME_PLACE;
+                let differ = math::rotation_angle_between(turned[i], turned[j]).to_degrees() > SAME_TURN_DEG;
+                if same_place
+                    && differ
+                    && !meant(Owner::Frame(i))
+                    && !meant(Owner::Frame(j))
+                    && pair(Owner::Frame(i), Owner::Frame(j))
+                {
+                    let kind = WarningKind::SamePlace {
+                        frame: frames[j].name.clone(),
+                        other: frames[i].name.clone(),
+                        other_span: frames[i].drawn.span,
+                        step: step.index,
+                    };
+                    out.push(Warning { span: frames[j].drawn.span, kind });
+                }
+            }
+        }
+
+        // Arrows: the world's axes, each frame's, each vector.
+        let mut arrows: Vec<Arrow> = ["X", "Y", "Z"]
+            .iter()
+            .zip([DVec3::X, DVec3::Y, DVec3::Z])
+            .zip(camera::world_axes_drawn(lesson))
+            .filter(|(_, drawn)| *drawn)
+            .map(|((name, axis), _)| Arrow {
+                owner: Owner::World,
+                name: format!("world {name}"),
+                base: DVec3::ZERO,
+                direction: axis * style::WORLD_AXIS_LENGTH,
+                label: axis * style::WORLD_LABEL_AT,
+            })
+            .collect();
+        for (i, frame) in frames.iter().enumerate() {
+            for (axis, name) in math::BODY_AXES.iter().zip(["x", "y", "z"]) {
+                let direction = math::local_to_world(turned[i], *axis);
+                arrows.push(Arrow {
+                    owner: Owner::Frame(i),
+                    name: format!("`{}`'s {name}", frame.name),
+                    base: frame.position,
+                    direction,
+                    label: frame.position + direction * style::FRAME_LABEL_AT,
+                });
+            }
+        }
+        let vector_arrows: Vec<Arrow> = step
+            .vectors
+            .iter()
+            .enumerate()
+            .map(|(j, named)| {
+                let track = &lesson.vectors[j];
+                let (base, direction) =
+                    match track.frame.as_ref().and_then(|f| frames.iter().position(|t| &t.name == f)) {
+                        Some(f) => (
+                            frames[f].position + math::local_to_world(turned[f], track.origin),
+                            math::local_to_world(turned[f], named.value),
+                        ),
+                        None => (track.origin, named.value),
+                    };
+                let label = style::vector_label_at(base, direction);
+                Arrow { owner: Owner::Vector(j), name: format!("vector `{}`", track.name), base, direction, label }
+            })
+            .collect();
+
+        // A vector along another arrow from the same point, about as long: one covers the other.
+        for (j, vector) in vector_arrows.iter().enumerate() {
+            let length = vector.direction.length();
+            if length < 1e-6 || meant(vector.owner) {
+                continue;
+            }
+            let others = arrows.iter().chain(&vector_arrows[..j]);
+            for other in others {
+                let other_length = other.direction.length();
+                let along = vector.base.distance(other.base) < SAME_PLACE
+                    && other_length > 1e-6
+                    && (length / other_length - 1.0).abs() < SAME_LENGTH
+                    && vector.direction.angle_between(other.direction).to_degrees() < SAME_DIRECTION_DEG;
+                if along && !meant(other.owner) && pair(vector.owner, other.owner) {
+                    let kind = WarningKind::AlongArrow {
+                        vector: lesson.vectors[j].name.clone(),
+                        arrow: other.name.clone(),
+                        arrow_span: span(other.owner),
+                        step: step.index,
+                    };
+                    out.push(Warning { span: lesson.vectors[j].drawn.span, kind });
+                }
+            }
+        }
+
+        // Labels, where the recording draws them: an axis's or a vector's past its tip, a
+        // frame's name and a `label`'s words at their point.
+        arrows.extend(vector_arrows);
+        let plain = |owner: Owner| matches!(owner, Owner::Frame(i) if lesson.frames[i].drawn.plain);
+        let mut texts: Vec<Text> = arrows
+            .iter()
+            .filter(|a| a.direction.length() > 1e-6 && !plain(a.owner))
+            .map(|a| Text { owner: a.owner, words: label_words(&a.name), anchor: a.label })
+            .collect();
+        texts.extend(frames.iter().enumerate().map(|(i, f)| Text {
+            owner: Owner::Frame(i),
+            words: f.name.clone(),
+            anchor: f.position,
+        }));
+        texts.extend(lesson.labels.iter().enumerate().filter(|(_, l)| l.tick <= end).map(|(i, l)| Text {
+            owner: Owner::Label(i),
+            words: l.text.clone(),
+            anchor: l.position,
+        }));
+        let placed: Vec<Option<(f64, f64)>> = texts.iter().map(|t| camera.project(t.anchor, VIEW_PIXELS)).collect();
+        for b in 0..texts.len() {
+            for a in 0..b {
+                let (ta, tb) = (&texts[a], &texts[b]);
+                let (Some(pa), Some(pb)) = (placed[a], placed[b]) else { continue };
+                if ta.owner == tb.owner || meant(ta.owner) || meant(tb.owner) {
+                    continue;
+                }
+                let half_widths = (width(&ta.words) + width(&tb.words)) / 2.0;
+                let overlap = (pa.0 - pb.0).abs() < half_widths && (pa.1 - pb.1).abs() < LABEL_HEIGHT;
+                if !overlap {
+                    continue;
+                }
+                // Said of the later statement, pointing at the earlier.
+                let (this, other) = if order(ta.owner) <= order(tb.owner) { (tb, ta) } else { (ta, tb) };
+                if !pair(this.owner, other.owner) {
+                    continue;
+                }
+                let Some(at) = span(this.owner) else { continue };
+                let kind = WarningKind::LabelsTooClose {
+                    label: this.words.clone(),
+                    other: other.words.clone(),
+                    other_span: span(other.owner),
+                    pixels: ((pa.0 - pb.0).powi(2) + (pa.1 - pb.1).powi(2)).sqrt(),
+                    step: step.index,
+                };
+                out.push(Warning { span: at, kind });
+            }
+        }
+    }
+    out.sort_by_key(|w| (w.span.start, w.span.end));
+    out
+}
+
+/// The words an arrow's label shows: `world X`, `x`, `v`.
+fn label_words(name: &str) -> String {
+    match name.rsplit_once("'s ") {
+        Some((_, axis)) => axis.to_owned(),
+        None => name.trim_start_matches("vector ").trim_matches('`').to_owned(),
+    }
+}
+
+/// How wide a label of these words is drawn, in pixels.
+fn width(words: &str) -> f64 {
+    words.chars().count() as f64 * LABEL_CHAR + LABEL_PADDING
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::source::Source;
+
+    fn kinds(text: &str) -> Vec<WarningKind> {
+        let lesson = crate::compile(&Source::new("w.lesson", text)).unwrap_or_else(|e| panic!("{}", e.render(false)));
+        warnings(&lesson).into_iter().map(|w| w.kind).collect()
+    }
+
+    /// Far from the world's axes, and from each other.
+    const APART: &str = "frame a at (0, -4, 0)\nframe b at (0, 4, 0)\n";
+
+    #[test]
+    fn a_lesson_drawn_apart_has_no_warning() {
+        assert_eq!(kinds(APART), []);
+        assert_eq!(
+            kinds(&format!("{APART}vector v = (0.7, 0.3, 0.5) in a\nstep \"s\"\nrotate a global z 40deg\n")),
+            []
+        );
+    }
+
+    #[test]
+    fn a_frame_at_the_world_origin_is_warned_of_unless_meant() {
+        assert!(matches!(&kinds("frame body\n")[..], [WarningKind::AtOrigin { frame }] if frame == "body"));
+        assert_eq!(kinds("frame body overlapping\n"), []);
+    }
+
+    #[test]
+    fn two_frames_at_one_place_turned_differently_are_warned_of_once() {
+        let text = "frame a at (3, 0, 0)\nframe b = q(z, 40deg) at (3, 0, 0)\nstep \"s\"\nrotate b global x 30deg\n";
+        let found = kinds(text);
+        assert!(
+            matches!(&found[..], [WarningKind::SamePlace { frame, other, step: 0, .. }] if frame == "b" && other == "a"),
+            "{found:?}"
+        );
+        assert_eq!(kinds(&text.replace("(3, 0, 0)\nstep", "(3, 0, 0) overlapping\nstep")), []);
+        // Turned alike, the axes are one picture, but the names still fall on each other.
+        let found = kinds("frame a at (3, 0, 0)\nframe b at (3, 0, 0)\n");
+        assert!(matches!(&found[..], [WarningKind::LabelsTooClose { pixels, .. }] if *pixels < 1.0), "{found:?}");
+    }
+
+    #[test]
+    fn a_vector_covering_another_arrow_is_warned_of_unless_meant() {
+        let found = kinds(&format!("{APART}vector v = (0, 1, 0) in a\n"));
+        assert!(
+            matches!(&found[..], [WarningKind::AlongArrow { vector, arrow, .. }] if vector == "v" && arrow == "`a`'s y"),
+            "{found:?}"
+        );
+        assert_eq!(kinds(&format!("{APART}vector v = (0, 1, 0) in a overlapping\n")), []);
+        let found =
+            kinds(&format!("{APART}vector p = (1, 1, 1) at (0, 0, 3)\nvector q = (1.1, 1.1, 1.1) at (0, 0, 3)\n"));
+        assert!(matches!(&found[..], [WarningKind::AlongArrow { vector, .. }] if vector == "q"), "{found:?}");
+        // Shorter than the world's axis it lies along: both are seen.
+        assert_eq!(kinds(&format!("{APART}vector p = (1, 0, 0)\n")), []);
+    }
+
+    #[test]
+    fn labels_too_close_to_read_are_warned_of_at_the_step_they_meet() {
+        let text = format!(
+            "{APART}label \"a heading\" at (0, 0, 4)\nstep \"s\"\nlabel \"another heading\" at (0, 0.2, 4.05)\n"
+        );
+        let found = kinds(&text);
+        assert!(
+            matches!(&found[..], [WarningKind::LabelsTooClose { label, other, step: 1, .. }] if label == "another heading" && other == "a heading"),
+            "{found:?}"
+        );
+        // The same labels, apart.
+        assert_eq!(kinds(&text.replace("(0, 0.2, 4.05)", "(0, 0.2, 6)")), []);
+    }
+
+    #[test]
+    fn the_course_draws_nothing_that_will_look_wrong() {
+        for entry in std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/lessons")).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().is_some_and(|e| e == "lesson") {
+                let text = std::fs::read_to_string(&path).unwrap();
+                let lesson = crate::compile(&Source::new(path.display().to_string(), &text)).unwrap();
+                assert_eq!(warnings(&lesson), [], "{}", path.display());
+            }
+        }
+    }
+}

@@ -1,0 +1,27 @@
+//! `end`: closes [`super::together`].
+
+use super::{Statement, Syntax};
+use crate::error::Error;
+use crate::eval::Evaluator;
+use crate::syntax::parser::Parser;
+use crate::source::Span;
+
+/// `end`
+#[derive(Debug, Clone, PartialEq)]
+pub struct End;
+
+impl Statement for End {
+    const SYNTAX: Syntax = Syntax {
+        keyword: "end",
+        forms: &["end"],
+        summary: "ends `together`: the lesson goes on when its longest motion has",
+    };
+
+    fn parse(_: &mut Parser<'_>) -> Result<Self, Error> {
+        Ok(Self)
+    }
+
+    fn evaluate(&self, ev: &mut Evaluator<'_>, span: Span) -> Result<(), Error> {
+        ev.end_together(span)
+    }
+}
