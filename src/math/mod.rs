@@ -17,7 +17,13 @@ use glam::{DQuat, DVec3};
 
 pub mod drift;
 pub mod euler;
+pub mod logs;
+pub mod matrix;
+pub mod mean;
+pub mod pose;
 pub mod symbolic;
+
+pub use pose::Pose;
 
 /// Below this length a rotation axis has no direction.
 pub const MIN_AXIS_LENGTH: f64 = 1e-12;

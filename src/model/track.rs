@@ -172,7 +172,14 @@ pub enum Movement {
         /// The quaternion.
         g: DQuat,
     },
-    /// A point of the plane multiplied by `r e^{iφ}`, gradually: turned by `φ t`, scaled by `rᵗ`.
+    /// Along a straight line to `end`, at constant speed: a frame's origin moved.
+    Line {
+        /// Where it starts.
+        start: DVec3,
+        /// Where it ends.
+        end: DVec3,
+    },
+    /// A point of the plane multiplied by `r exp(iφ)`, gradually: turned by `φ t`, scaled by `rᵗ`.
     Complex {
         /// Where it starts.
         start: DVec3,
@@ -190,6 +197,7 @@ impl Moving for DVec3 {
         match curve {
             Movement::Rodrigues { start, axis, angle } => math::rodrigues(*axis, angle * t, *start),
             Movement::By { start, g } => math::sandwich(math::slerp(DQuat::IDENTITY, *g, t), *start),
+            Movement::Line { start, end } => start.lerp(*end, t),
             Movement::Complex { start, r, phi } => {
                 let (scale, turn) = (r.powf(t), phi * t);
                 let (sin, cos) = turn.sin_cos();
@@ -212,6 +220,17 @@ impl Moving for DVec3 {
         match curve {
             Movement::Rodrigues { start, angle, .. } => turned(*angle, *start),
             Movement::By { start, g } => turned(math::rotation_angle_between(DQuat::IDENTITY, *g), *start),
+            Movement::Line { start, end } => {
+                // The step's length is fixed; it is divided by the length of the point nearest
+                // the origin, which may lie between the ends.
+                let along = *end - *start;
+                let t = if along == DVec3::ZERO {
+                    0.0
+                } else {
+                    (-start.dot(along) / along.length_squared()).clamp(0.0, 1.0)
+                };
+                along.length() / (*start + along * t).length().max(1.0) / n
+            }
             Movement::Complex { start, r, phi } => {
                 let length = start.length();
                 let rate = r.ln().abs() + phi.abs();
@@ -383,6 +402,7 @@ mod tests {
             Movement::By { start: v, g: goal },
             Movement::Complex { start: v, r: 2.5, phi: 1.2 },
             Movement::Complex { start: v, r: 0.2, phi: -0.4 },
+            Movement::Line { start: v, end: DVec3::new(2.0, 1.0, -3.0) },
         ];
         for movement in movements {
             let last = DVec3::at(&movement, 1.0);
