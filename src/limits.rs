@@ -42,5 +42,12 @@ pub const MAX_EXPAND_POWER: u32 = 8;
 /// The most factors one `expand` writes out, one paragraph each.
 pub const MAX_EXPAND_FACTORS: usize = 64;
 
-/// The largest whole power of a quaternion, `q^n`, either sign.
+/// The largest whole power of a quaternion, either sign, written out as a product; past it, and
+/// for any other real power, `q^t = exp(t log q)`.
 pub const MAX_QUAT_POWER: u32 = 64;
+
+/// The most times a `repeat` repeats.
+pub const MAX_REPEAT: u64 = 10_000;
+
+/// The most statements a lesson carries out in all, counting each time round a `repeat`.
+pub const MAX_EVALUATIONS: u64 = 1_000_000;

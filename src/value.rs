@@ -7,6 +7,7 @@
 use glam::{DMat3, DQuat, DVec3};
 
 use crate::format::{fixed, readable};
+use crate::math::pose::Pose;
 
 /// A value.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -25,6 +26,8 @@ pub enum Value {
     Matrix(DMat3),
     /// What a plot holds: its values, summed up.
     Series(Series),
+    /// An orientation and a position: where a frame is, and how it is turned.
+    Pose(Pose),
 }
 
 /// The values of a plotted quantity (a frame's speed or norm, frame by frame), summed up: what
@@ -81,6 +84,8 @@ pub enum Kind {
     Matrix,
     /// A plotted series.
     Series,
+    /// A pose.
+    Pose,
 }
 
 impl Kind {
@@ -95,6 +100,7 @@ impl Kind {
             Self::Angles => "three angles",
             Self::Matrix => "a matrix",
             Self::Series => "a plotted series",
+            Self::Pose => "a pose",
         }
     }
 
@@ -109,6 +115,7 @@ impl Kind {
             Self::Angles => "sets of three angles",
             Self::Matrix => "matrices",
             Self::Series => "plotted series",
+            Self::Pose => "poses",
         }
     }
 }
@@ -153,6 +160,7 @@ impl Value {
             Self::Angles(_) => Kind::Angles,
             Self::Matrix(_) => Kind::Matrix,
             Self::Series(_) => Kind::Series,
+            Self::Pose(_) => Kind::Pose,
         }
     }
 
@@ -178,6 +186,7 @@ impl Value {
             Self::Angles(a) => a.to_vec(),
             Self::Matrix(m) => m.transpose().to_cols_array().to_vec(),
             Self::Series(s) => vec![s.min, s.max, s.mean],
+            Self::Pose(p) => vec![p.q.w, p.q.x, p.q.y, p.q.z, p.p.x, p.p.y, p.p.z],
         }
     }
 
@@ -189,6 +198,7 @@ impl Value {
             Self::Quat(_) => "(w, x, y, z)",
             Self::Matrix(_) => "(row by row)",
             Self::Series(_) => "(least, greatest, mean)",
+            Self::Pose(_) => "(w, x, y, z) at (x, y, z)",
             Self::Number(_) | Self::Angle(_) | Self::Angles(_) => "",
         }
     }
@@ -197,8 +207,10 @@ impl Value {
     /// be of the same kind. NaN if any component is.
     #[must_use]
     pub fn max_difference(&self, other: &Value, sign: f64) -> f64 {
-        self.components().iter().zip(other.components()).fold(0.0_f64, |worst, (a, b)| {
-            let difference = (a - sign * b).abs();
+        // A pose's sign is its orientation's: −q at p is the same pose as q at p.
+        let signs = |i: usize| if matches!(self, Self::Pose(_)) && i >= 4 { 1.0 } else { sign };
+        self.components().iter().zip(other.components()).enumerate().fold(0.0_f64, |worst, (i, (a, b))| {
+            let difference = (a - signs(i) * b).abs();
             if difference.is_nan() || worst.is_nan() { f64::NAN } else { worst.max(difference) }
         })
     }
@@ -213,6 +225,7 @@ impl Value {
             (Self::Quat(a), Self::Quat(b)) => Self::Quat(a - b),
             (Self::Angles(a), Self::Angles(b)) => Self::Angles([0, 1, 2].map(|i| a[i] - b[i])),
             (Self::Matrix(a), Self::Matrix(b)) => Self::Matrix(a - b),
+            (Self::Pose(a), Self::Pose(b)) => Self::Pose(Pose { q: a.q - b.q, p: a.p - b.p }),
             (a, _) => a,
         }
     }
@@ -238,6 +251,11 @@ impl Value {
     pub fn short(&self) -> String {
         match *self {
             Self::Quat(q) => algebraic(q),
+            Self::Pose(p) => format!(
+                "the pose (w, x, y, z) = {} at (x, y, z) = {}",
+                crate::format::quat_with(p.q, readable),
+                crate::format::vec3_with(p.p, readable)
+            ),
             // Rows and columns cannot be mistaken for each other.
             Self::Matrix(m) => {
                 let rows: Vec<String> = (0..3).map(|r| crate::format::vec3_with(m.row(r), readable)).collect();
@@ -262,6 +280,9 @@ impl Value {
             Self::Series(s) => {
                 let figure = |x: f64| if s.angles { degrees(x) } else { number(x) };
                 format!("{} values from {} to {}, mean {}", s.count, figure(s.min), figure(s.max), figure(s.mean))
+            }
+            Self::Pose(p) => {
+                format!("{} at {}", crate::format::quat_with(p.q, number), crate::format::vec3_with(p.p, number))
             }
         }
     }
@@ -289,6 +310,7 @@ impl Value {
             Self::Angles(a) => Self::Angles(a.map(|x| -x)),
             Self::Matrix(m) => Self::Matrix(-m),
             Self::Series(s) => Self::Series(Series { min: -s.max, max: -s.min, mean: -s.mean, ..s }),
+            Self::Pose(p) => Self::Pose(Pose { q: -p.q, ..p }),
         }
     }
 }

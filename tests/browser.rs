@@ -13,7 +13,7 @@ use headless_chrome::protocol::cdp::{Network, Page};
 use headless_chrome::{Browser, LaunchOptions, Tab};
 
 use crate::site::free_port;
-use crate::support::{folder_with, project};
+use crate::support::{course_size, folder_with, project};
 
 const NEEDS_CHROMIUM: &str = "needs Chromium (apt-get install chromium); .ci/run installs it";
 
@@ -269,7 +269,7 @@ fn the_index_lists_every_lesson_and_a_lesson_page_draws_its_recording() {
     let served = Served::start(project(), &["lessons"]);
     let browser = browser();
     let index = open(&browser, &served.url(""));
-    assert_eq!(index.eval("document.querySelectorAll('.course > li').length"), serde_json::json!(14));
+    assert_eq!(index.eval("document.querySelectorAll('.course > li').length"), serde_json::json!(course_size()));
     let titles =
         index.eval("Array.from(document.querySelectorAll('.course .title')).map(t => t.textContent).join('\\n')");
     assert!(titles.as_str().unwrap().contains("Global X, then the new local Y, then the new local Z"), "{titles}");
@@ -312,7 +312,7 @@ fn the_written_site_works_from_a_subfolder_of_a_plain_host_and_draws_more_than_a
     let browser = browser();
 
     let index = open(&browser, &base);
-    assert_eq!(index.eval("document.querySelectorAll('.course > li').length"), serde_json::json!(14));
+    assert_eq!(index.eval("document.querySelectorAll('.course > li').length"), serde_json::json!(course_size()));
 
     let lesson = open(&browser, &format!("{base}lessons/06-worked-example.html"));
     assert!(lesson.recording().starts_with("06-worked-example-"));

@@ -47,12 +47,12 @@ enum Want {
 /// added later) get any value.
 fn want_of(slot: &str) -> Want {
     match slot {
-        "NUMBER" => Want::Number,
+        "NUMBER" | "SECONDS" => Want::Number,
         "N" | "K" => Want::Count,
         "TOLERANCE" => Want::Tolerance,
         "ANGLE" => Want::Angle,
-        "VECTOR" | "POINT" | "AXIS" | "DIRECTION" => Want::Vector,
-        "QUATERNION" | "PRODUCT" => Want::UnitQuat,
+        "VECTOR" | "POINT" | "AXIS" | "DIRECTION" | "OMEGA" => Want::Vector,
+        "QUATERNION" | "PRODUCT" | "EXACT" => Want::UnitQuat,
         "COMPLEX" => Want::Complex,
         "ANGLES" => Want::Angles,
         _ => Want::Any,

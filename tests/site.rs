@@ -6,7 +6,7 @@ use std::path::Path;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
-use crate::support::{code, project, quatlesson, stderr, stdout};
+use crate::support::{code, course_size, project, quatlesson, stderr, stdout};
 
 /// Writes the course's site into a temporary folder.
 fn course_site() -> tempfile::TempDir {
@@ -14,7 +14,8 @@ fn course_site() -> tempfile::TempDir {
     let out = dir.path().join("site");
     let output = quatlesson(project(), &["site", "lessons", "-o", out.to_str().unwrap()]);
     assert_eq!(code(&output), 0, "{}", stderr(&output));
-    assert!(stdout(&output).contains("wrote the site of 14 lessons"), "{}", stdout(&output));
+    let wrote = format!("wrote the site of {} lessons", course_size());
+    assert!(stdout(&output).contains(&wrote), "{}", stdout(&output));
     dir
 }
 
@@ -47,7 +48,7 @@ fn the_site_holds_every_lesson_its_recording_its_script_and_the_official_viewer(
         .map(|e| e.unwrap().path())
         .filter(|p| p.extension().is_some_and(|e| e == "lesson"))
         .collect();
-    assert_eq!(lessons.len(), 14);
+    assert_eq!(lessons.len(), course_size());
     for lesson in &lessons {
         let stem = lesson.file_stem().unwrap().to_str().unwrap();
         assert!(index.contains(&format!("href=\"lessons/{stem}.html\"")), "{stem} is on the index");
@@ -80,7 +81,7 @@ fn every_page_keeps_to_its_own_origin_and_every_link_is_relative_and_resolves() 
             .map(|e| e.unwrap().path())
             .filter(|p| p.extension().is_some_and(|e| e == "html")),
     );
-    assert_eq!(pages.len(), 15);
+    assert_eq!(pages.len(), course_size() + 1, "the index and a page per lesson");
     for page in pages {
         let html = read(&page);
         assert!(
@@ -208,7 +209,8 @@ fn serve_listens_on_loopback_unless_told_otherwise() {
     let _ = open.child.kill();
     let mut out = String::new();
     open.child.stdout.take().unwrap().read_to_string(&mut out).unwrap();
-    assert!(out.contains("serving 14 lessons at http://"), "it prints the addresses students open: {out}");
+    let serving = format!("serving {} lessons at http://", course_size());
+    assert!(out.contains(&serving), "it prints the addresses students open: {out}");
     assert!(!out.contains("http://0.0.0.0"), "not an address to open: {out}");
 }
 

@@ -187,11 +187,6 @@ pub enum ErrorKind {
         /// The right operand's kind.
         right: Kind,
     },
-    /// `q^2.5`, `q^100`.
-    QuatPower {
-        /// The largest power, either sign.
-        max: u32,
-    },
     /// `dot(1, (1, 0, 0))`.
     DotOf {
         /// The left argument's kind.
@@ -261,6 +256,21 @@ pub enum ErrorKind {
     Axis(AxisError),
     /// `axis(q)` of the identity.
     NoAxis,
+    /// `for 0 seconds`.
+    BadDuration(f64),
+    /// `quat(M)` of a matrix that is not a rotation.
+    NotRotation {
+        /// `max |MᵀM − I|`.
+        orthogonality: f64,
+        /// Its determinant.
+        det: f64,
+    },
+    /// `entry(M, 4, 1)`.
+    NoEntry(f64),
+    /// A negative or infinite weight in `weighted_mean`.
+    BadWeight(f64),
+    /// A mean of no weight at all.
+    NoMean,
     /// `speeds(F)` of a frame whose speed is not plotted.
     NotPlotted {
         /// The frame.
@@ -270,6 +280,15 @@ pub enum ErrorKind {
     },
     /// `swept(X)` of something that never moved.
     NeverMoved(String),
+    /// `v.w`, `q.a`, `(1).x`: a component the value does not have.
+    NoComponent {
+        /// The value's kind.
+        kind: Kind,
+        /// The component asked for.
+        name: String,
+        /// The components it has.
+        components: &'static [&'static str],
+    },
     /// A vector rotated about a local axis.
     LocalAxisOfVector(String),
     /// `frames 0`, `frames 2.5`, `frames 1e9`.
@@ -297,6 +316,25 @@ pub enum ErrorKind {
     StepInTogether {
         /// Where the open one starts.
         open: Span,
+    },
+    /// `repeat 1e6`, `repeat 2.5`.
+    RepeatCount {
+        /// The limit.
+        max: u64,
+        /// What was given.
+        found: f64,
+    },
+    /// `repeat` without its `end`.
+    UnclosedRepeat,
+    /// A name defined between `repeat` and `end`.
+    DefinedInRepeat {
+        /// The name.
+        name: String,
+    },
+    /// Past [`crate::limits::MAX_EVALUATIONS`].
+    TooManyEvaluations {
+        /// The limit.
+        max: u64,
     },
     /// More steps or names than a lesson may have.
     TooMany {
@@ -376,9 +414,7 @@ impl ErrorKind {
             Self::UnexpectedCharacter(c) => Description {
                 help: match c {
                     '\t' => Some("use spaces, not tabs, inside a statement".into()),
-                    '.' => Some(
-                        "a vector's component is `dot(v, x)`; a quaternion's are `scalar(q)` and `vec(q)`".into(),
-                    ),
+                    '.' => Some("a component is written right after its value, with no space: `v.x`, `q.w`, `angles.2`".into()),
                     _ => None,
                 },
                 ..text(format!("unexpected character {}", describe_char(*c)), "not part of the lesson language")
@@ -491,12 +527,6 @@ impl ErrorKind {
                 };
                 text(message, &label)
             }
-            Self::QuatPower { max } => {
-                text(
-                    format!("a quaternion's power must be a whole number from −{max} to {max}"),
-                    &format!("not a whole number from −{max} to {max}"),
-                )
-            }
             Self::DotOf { left, right } => text(
                 format!("cannot take the dot product of {} and {}", left.article(), right.article()),
                 "not two vectors or two quaternions",
@@ -559,6 +589,46 @@ impl ErrorKind {
                 help: Some("the identity turns by 0° about every axis; compare `angle(q)` with 0deg first".into()),
                 ..text("the identity rotation has no axis".into(), "turns by 0°")
             },
+            Self::NotRotation { orthogonality, det } => Description {
+                help: Some(if *orthogonality > crate::math::matrix::ROTATION_TOLERANCE {
+                    format!(
+                        "a rotation matrix has orthonormal columns and determinant 1; these columns are not orthonormal: transpose(M)·M differs from the identity by up to {}",
+                        magnitude(*orthogonality)
+                    )
+                } else {
+                    format!(
+                        "a rotation matrix has orthonormal columns and determinant 1; these are orthonormal, but the determinant is {}, so the matrix is a mirror (a reflection), not a rotation",
+                        short(*det).replace('-', "−")
+                    )
+                }),
+                ..text("this matrix is not a rotation, so it has no quaternion".into(), "not a rotation")
+            },
+            Self::BadDuration(found) => text(
+                format!("a time must be a finite number of seconds, more than 0, not {}", short(*found)),
+                "not a time",
+            ),
+            Self::NoEntry(found) => {
+                text(format!("a 3×3 matrix's rows and columns are 1, 2 and 3, not {}", short(*found)), "not 1, 2 or 3")
+            }
+            Self::BadWeight(found) => {
+                text(format!("a weight must be a finite number, 0 or more, not {}", short(*found)), "not a weight")
+            }
+            Self::NoMean => Description {
+                help: Some("give at least one orientation a positive weight".into()),
+                ..text("these weights add up to nothing: there is no mean".into(), "no weight")
+            },
+            Self::NoComponent { kind, name, components } => Description {
+                help: Some(if components.is_empty() {
+                    match kind {
+                        Kind::Matrix => "a matrix's entries are `entry(M, row, column)`, from 1".into(),
+                        _ => format!("{} has no components", kind.article()),
+                    }
+                } else {
+                    let all: Vec<String> = components.iter().map(|c| format!("`.{c}`")).collect();
+                    format!("{} has {}", kind.article(), all.join(", "))
+                }),
+                ..text(format!("{} has no component `{name}`", kind.article()), "no such component")
+            },
             Self::NotPlotted { frame, what } => Description {
                 help: Some(format!("write `plot {frame} {what}` before the motions it should follow")),
                 ..text(format!("`{frame}`'s {what} is not plotted, or not yet"), "no such plot so far")
@@ -583,8 +653,8 @@ impl ErrorKind {
                 ..text("`together` inside `together`".into(), "already together")
             },
             Self::EndWithoutTogether => Description {
-                help: Some("`end` closes a `together` block: motions between them play at once".into()),
-                ..text("`end` without `together`".into(), "nothing to end")
+                help: Some("`end` closes a `together` or a `repeat` block".into()),
+                ..text("`end` without `together` or `repeat`".into(), "nothing to end")
             },
             Self::UnclosedTogether => Description {
                 help: Some("write `end` after the last motion that plays at once".into()),
@@ -594,6 +664,22 @@ impl ErrorKind {
                 help: Some("end the motions with `end` before the next step".into()),
                 earlier: Some(Earlier { span: *open, label: "together starts here" }),
                 ..text("a step cannot start between `together` and `end`".into(), "inside together")
+            },
+            Self::RepeatCount { max, found } => text(
+                format!("a `repeat` repeats a whole number of times from 0 to {max}, not {}", short(*found)),
+                &format!("not a whole number from 0 to {max}"),
+            ),
+            Self::UnclosedRepeat => Description {
+                help: Some("write `end` after the last statement to repeat".into()),
+                ..text("this `repeat` has no `end`".into(), "never ended")
+            },
+            Self::DefinedInRepeat { name } => Description {
+                help: Some(format!("define `{name}` before the `repeat`; inside, only change what is already defined")),
+                ..text(format!("`{name}` is defined inside a `repeat`, and would be defined again the second time round"), "defined again each time round")
+            },
+            Self::TooManyEvaluations { max } => Description {
+                help: Some("repeat fewer times, or fewer statements".into()),
+                ..text(format!("the lesson carries out more than {max} statements, counting each time round a `repeat`"), "past the limit")
             },
             Self::TooMany { what, max } => text(format!("a lesson may have at most {max} {what}"), "past the limit"),
             Self::ExpansionTooLarge { max } => text(format!("this expansion has more than {max} terms"), "past the limit"),
@@ -722,7 +808,6 @@ mod tests {
             ErrorKind::UnknownConstant { name: "foo".into(), suggestion: None },
             ErrorKind::ArgumentCount { function: "euler", takes: &[3, 5], forms: &["euler(…)"], found: 4 },
             ErrorKind::Incompatible { op: Operator::Add, left: Kind::Vector, right: Kind::Matrix },
-            ErrorKind::QuatPower { max: 64 },
             ErrorKind::DotOf { left: Kind::Angle, right: Kind::Vector },
             ErrorKind::AngleOf { left: Kind::Number, right: Kind::Quat },
             ErrorKind::AngleWithoutUnit,
@@ -740,7 +825,13 @@ mod tests {
             ErrorKind::NotUnit { norm: 1.05 },
             ErrorKind::Axis(AxisError::Zero { length: 0.0 }),
             ErrorKind::NoAxis,
+            ErrorKind::NotRotation { orthogonality: 0.1, det: 1.0 },
+            ErrorKind::NoEntry(4.0),
+            ErrorKind::BadDuration(0.0),
+            ErrorKind::BadWeight(-1.0),
+            ErrorKind::NoMean,
             ErrorKind::NotPlotted { frame: "b".into(), what: "speed" },
+            ErrorKind::NoComponent { kind: Kind::Vector, name: "w".into(), components: &["x", "y", "z"] },
             ErrorKind::NeverMoved("b".into()),
             ErrorKind::LocalAxisOfVector("v".into()),
             ErrorKind::FrameCount { max: 10, found: 0.0 },
@@ -749,6 +840,10 @@ mod tests {
             ErrorKind::EndWithoutTogether,
             ErrorKind::UnclosedTogether,
             ErrorKind::StepInTogether { open: span },
+            ErrorKind::RepeatCount { max: 10, found: 11.0 },
+            ErrorKind::UnclosedRepeat,
+            ErrorKind::DefinedInRepeat { name: "a".into() },
+            ErrorKind::TooManyEvaluations { max: 10 },
             ErrorKind::TooMany { what: "steps", max: 10 },
             ErrorKind::ExpansionTooLarge { max: 400 },
             ErrorKind::TooManyFactors { max: 64 },
@@ -796,7 +891,6 @@ mod tests {
                 | ErrorKind::UnknownConstant { .. }
                 | ErrorKind::ArgumentCount { .. }
                 | ErrorKind::Incompatible { .. }
-                | ErrorKind::QuatPower { .. }
                 | ErrorKind::DotOf { .. }
                 | ErrorKind::AngleOf { .. }
                 | ErrorKind::AngleWithoutUnit
@@ -814,7 +908,13 @@ mod tests {
                 | ErrorKind::NotUnit { .. }
                 | ErrorKind::Axis(_)
                 | ErrorKind::NoAxis
+                | ErrorKind::NotRotation { .. }
+                | ErrorKind::NoEntry(_)
+                | ErrorKind::BadDuration(_)
+                | ErrorKind::BadWeight(_)
+                | ErrorKind::NoMean
                 | ErrorKind::NotPlotted { .. }
+                | ErrorKind::NoComponent { .. }
                 | ErrorKind::NeverMoved(_)
                 | ErrorKind::LocalAxisOfVector(_)
                 | ErrorKind::FrameCount { .. }
@@ -823,6 +923,10 @@ mod tests {
                 | ErrorKind::EndWithoutTogether
                 | ErrorKind::UnclosedTogether
                 | ErrorKind::StepInTogether { .. }
+                | ErrorKind::RepeatCount { .. }
+                | ErrorKind::UnclosedRepeat
+                | ErrorKind::DefinedInRepeat { .. }
+                | ErrorKind::TooManyEvaluations { .. }
                 | ErrorKind::TooMany { .. }
                 | ErrorKind::ExpansionTooLarge { .. }
                 | ErrorKind::TooManyFactors { .. }
@@ -834,7 +938,7 @@ mod tests {
                 | ErrorKind::ExpectFailed { .. } => {}
             }
         }
-        assert_eq!(kinds.len(), 58, "one example of each kind");
+        assert_eq!(kinds.len(), 67, "one example of each kind");
     }
 
     #[test]

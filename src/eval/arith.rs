@@ -12,8 +12,7 @@ use crate::value::{Operator, Value};
 ///
 /// # Errors
 ///
-/// [`ErrorKind::Incompatible`] for kinds that do not combine, [`ErrorKind::QuatPower`] for a
-/// quaternion's power that is not a small whole number.
+/// [`ErrorKind::Incompatible`] for kinds that do not combine.
 pub fn binary(op: Operator, left: Value, right: Value) -> Result<Value, Box<ErrorKind>> {
     use Value::{Angle, Angles, Matrix, Number, Quat, Vector};
     let cannot = || Box::new(ErrorKind::Incompatible { op, left: left.kind(), right: right.kind() });
@@ -44,6 +43,9 @@ pub fn binary(op: Operator, left: Value, right: Value) -> Result<Value, Box<Erro
         (Operator::Mul, Number(s), Matrix(m)) | (Operator::Mul, Matrix(m), Number(s)) => Matrix(m * s),
         (Operator::Mul, Matrix(a), Matrix(b)) => Matrix(a * b),
         (Operator::Mul, Matrix(m), Vector(v)) => Vector(m * v),
+        // One pose after another, the second in the first's coordinates.
+        (Operator::Mul, Value::Pose(a), Value::Pose(b)) => Value::Pose(a.then(b)),
+        (Operator::Mul, Value::Pose(_), _) | (Operator::Mul, _, Value::Pose(_)) => return Err(cannot()),
         (Operator::Mul, _, _) => match (left.as_quat(), right.as_quat()) {
             (Some(a), Some(b)) => Quat(a * b),
             _ => return Err(cannot()),
@@ -62,13 +64,16 @@ pub fn binary(op: Operator, left: Value, right: Value) -> Result<Value, Box<Erro
             _ => return Err(cannot()),
         },
         (Operator::Pow, Number(a), Number(b)) => Number(a.powf(b)),
+        // A small whole power is the product written out; any other real power is
+        // exp(t log q), which for a rotation turns t times as far.
         (Operator::Pow, _, Number(n)) if left.as_quat().is_some() => {
-            if n.fract() != 0.0 || n.abs() > f64::from(MAX_QUAT_POWER) {
-                return Err(Box::new(ErrorKind::QuatPower { max: MAX_QUAT_POWER }));
-            }
             let base = left.as_quat().expect("checked");
-            let base = if n < 0.0 { crate::math::inverse(base) } else { base };
-            Quat((0..n.abs() as u32).fold(DQuat::IDENTITY, |product, _| product * base))
+            if n.fract() == 0.0 && n.abs() <= f64::from(MAX_QUAT_POWER) {
+                let base = if n < 0.0 { crate::math::inverse(base) } else { base };
+                Quat((0..n.abs() as u32).fold(DQuat::IDENTITY, |product, _| product * base))
+            } else {
+                Quat(crate::math::logs::pow(base, n))
+            }
         }
         (Operator::Pow, _, _) => return Err(cannot()),
     })

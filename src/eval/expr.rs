@@ -9,7 +9,7 @@ use crate::limits::MAX_ANGLE_DEG;
 use crate::math;
 use crate::syntax::ast::{Expr, ExprKind, Name, Unit};
 use crate::syntax::suggestion::suggest;
-use crate::value::Value;
+use crate::value::{Kind, Value};
 
 impl Evaluator<'_> {
     /// The value of an expression, which must be finite.
@@ -148,6 +148,7 @@ impl Evaluator<'_> {
                 arith::binary(crate::value::Operator::Pow, b, e).map_err(|kind| Error { span: expr.span, kind })?
             }
             ExprKind::Call(function, args) => self.call(expr, function, args)?,
+            ExprKind::Component(base, name) => component(self.value_unchecked(base)?, name)?,
         })
     }
 
@@ -160,6 +161,9 @@ impl Evaluator<'_> {
     }
 
     fn name_value(&self, name: &Name) -> Result<Value> {
+        if let Some((_, value)) = self.bound.borrow().iter().rev().find(|(bound, _)| *bound == name.text) {
+            return Ok(*value);
+        }
         if let Some(builtin) = builtins::get(&name.text) {
             return Ok(builtin.value);
         }
@@ -209,5 +213,43 @@ impl Evaluator<'_> {
                 }
             }
         }
+    }
+}
+
+/// One component of a value: `v.x`, `q.w`, `angles.2`, `speeds(b).max`.
+fn component(value: Value, name: &Name) -> Result<Value> {
+    let found = match (value, name.text.as_str()) {
+        (Value::Vector(v), "x") => Some(Value::Number(v.x)),
+        (Value::Vector(v), "y") => Some(Value::Number(v.y)),
+        (Value::Vector(v), "z") => Some(Value::Number(v.z)),
+        (Value::Quat(q), "w") => Some(Value::Number(q.w)),
+        (Value::Quat(q), "x") => Some(Value::Number(q.x)),
+        (Value::Quat(q), "y") => Some(Value::Number(q.y)),
+        (Value::Quat(q), "z") => Some(Value::Number(q.z)),
+        (Value::Angles(a), "1") => Some(Value::Angle(a[0])),
+        (Value::Angles(a), "2") => Some(Value::Angle(a[1])),
+        (Value::Angles(a), "3") => Some(Value::Angle(a[2])),
+        (Value::Series(s), "min") => Some(s.figure(s.min)),
+        (Value::Series(s), "max") => Some(s.figure(s.max)),
+        (Value::Series(s), "mean") => Some(s.figure(s.mean)),
+        (Value::Pose(p), "orientation") => Some(Value::Quat(p.q)),
+        (Value::Pose(p), "position") => Some(Value::Vector(p.p)),
+        _ => None,
+    };
+    found.ok_or_else(|| {
+        let kind = value.kind();
+        Error::new(name.span, ErrorKind::NoComponent { kind, name: name.text.clone(), components: components_of(kind) })
+    })
+}
+
+/// The components a kind of value has, as they are written after its `.`.
+fn components_of(kind: Kind) -> &'static [&'static str] {
+    match kind {
+        Kind::Vector => &["x", "y", "z"],
+        Kind::Quat => &["w", "x", "y", "z"],
+        Kind::Angles => &["1", "2", "3"],
+        Kind::Series => &["min", "max", "mean"],
+        Kind::Pose => &["orientation", "position"],
+        Kind::Number | Kind::Angle | Kind::Matrix => &[],
     }
 }

@@ -4,7 +4,7 @@
 
 use glam::{DMat3, DQuat, DVec3};
 
-use super::{Entity, Evaluator, Quantity, Result};
+use super::{Entity, Evaluator, Quantity, Result, geometry};
 use crate::error::{Error, ErrorKind, QUATERNION};
 use crate::math::{self, euler};
 use crate::syntax::ast::{Expr, ExprKind, Name};
@@ -27,50 +27,50 @@ pub struct Function {
 
 /// A call being evaluated: its arguments, read as the function needs them.
 pub struct Call<'a> {
-    ev: &'a Evaluator<'a>,
+    pub(super) ev: &'a Evaluator<'a>,
     /// The whole call.
-    expr: &'a Expr,
-    args: &'a [Expr],
+    pub(super) expr: &'a Expr,
+    pub(super) args: &'a [Expr],
 }
 
 impl Call<'_> {
-    fn value(&self, n: usize) -> Result<Value> {
+    pub(super) fn value(&self, n: usize) -> Result<Value> {
         self.ev.value(&self.args[n])
     }
 
-    fn number(&self, n: usize) -> Result<f64> {
+    pub(super) fn number(&self, n: usize) -> Result<f64> {
         self.ev.number(&self.args[n])
     }
 
     /// An angle, or a plain number of radians: what trigonometric functions take.
-    fn radians(&self, n: usize) -> Result<f64> {
+    pub(super) fn radians(&self, n: usize) -> Result<f64> {
         match self.value(n)? {
             Value::Number(x) | Value::Angle(x) => Ok(x),
             other => Err(type_error(&self.args[n], "an angle", other)),
         }
     }
 
-    fn angle(&self, n: usize) -> Result<f64> {
+    pub(super) fn angle(&self, n: usize) -> Result<f64> {
         self.ev.angle(&self.args[n])
     }
 
-    fn vector(&self, n: usize) -> Result<DVec3> {
+    pub(super) fn vector(&self, n: usize) -> Result<DVec3> {
         self.ev.vector_value(&self.args[n])
     }
 
-    fn quat(&self, n: usize) -> Result<DQuat> {
+    pub(super) fn quat(&self, n: usize) -> Result<DQuat> {
         self.ev.quat_value(&self.args[n])
     }
 
-    fn unit_quat(&self, n: usize) -> Result<DQuat> {
+    pub(super) fn unit_quat(&self, n: usize) -> Result<DQuat> {
         self.ev.unit_quat(&self.args[n])
     }
 
-    fn axis(&self, n: usize) -> Result<DVec3> {
+    pub(super) fn axis(&self, n: usize) -> Result<DVec3> {
         self.ev.axis_value(&self.args[n])
     }
 
-    fn series(&self, n: usize) -> Result<Series> {
+    pub(super) fn series(&self, n: usize) -> Result<Series> {
         match self.value(n)? {
             Value::Series(series) => Ok(series),
             other => Err(type_error(&self.args[n], "a plotted series, such as `speeds(body)`", other)),
@@ -78,7 +78,7 @@ impl Call<'_> {
     }
 
     /// The frame or vector an argument names.
-    fn entity(&self, n: usize, wanted: &'static str) -> Result<Entity> {
+    pub(super) fn entity(&self, n: usize, wanted: &'static str) -> Result<Entity> {
         let expr = &self.args[n];
         let name = match &expr.kind {
             ExprKind::Name(name) => name,
@@ -87,11 +87,18 @@ impl Call<'_> {
         self.ev.lookup(name, wanted)
     }
 
-    fn order(&self, n: usize) -> Result<euler::Order> {
+    pub(super) fn matrix(&self, n: usize) -> Result<DMat3> {
+        match self.value(n)? {
+            Value::Matrix(m) => Ok(m),
+            other => Err(type_error(&self.args[n], "a matrix", other)),
+        }
+    }
+
+    pub(super) fn order(&self, n: usize) -> Result<euler::Order> {
         order_argument(&self.args[n])
     }
 
-    fn sequence(&self, n: usize) -> Result<euler::Sequence> {
+    pub(super) fn sequence(&self, n: usize) -> Result<euler::Sequence> {
         let expr = &self.args[n];
         expr.word()
             .and_then(euler::Sequence::parse)
@@ -329,10 +336,17 @@ pub static FUNCTIONS: &[Function] = &[
     },
     Function {
         name: "mean",
-        forms: &["mean(series)"],
-        summary: "the mean of a plotted series",
-        arity: &[1],
-        eval: |c| c.series(0).map(|s| s.figure(s.mean)),
+        forms: &["mean(series)", "mean(q1, q2, …)"],
+        summary: "the mean of a plotted series; or of orientations, by the eigenvector method, whatever their signs",
+        arity: &MANY,
+        eval: geometry::mean,
+    },
+    Function {
+        name: "weighted_mean",
+        forms: &["weighted_mean(w1, q1, w2, q2, …)"],
+        summary: "the mean of orientations, each counted by its weight",
+        arity: &EVEN,
+        eval: geometry::weighted_mean,
     },
     Function {
         name: "swept",
@@ -341,7 +355,151 @@ pub static FUNCTIONS: &[Function] = &[
         arity: &[1],
         eval: swept,
     },
+    Function {
+        name: "log",
+        forms: &["log(q)"],
+        summary: "the logarithm, ln|q| + v̂ acos(w/|q|): exp(log(q)) = q, and log(q(û, θ)) = û θ/2",
+        arity: &[1],
+        eval: |c| Ok(Value::Quat(math::logs::log(c.quat(0)?))),
+    },
+    Function {
+        name: "rotvec",
+        forms: &["rotvec(q)"],
+        summary: "the rotation vector θ û of a rotation, the short way: from_rotvec(rotvec(q)) = ±q",
+        arity: &[1],
+        eval: |c| Ok(Value::Vector(math::logs::rotvec(c.unit_quat(0)?))),
+    },
+    Function {
+        name: "from_rotvec",
+        forms: &["from_rotvec(v)"],
+        summary: "the rotation by |v| about v: exp(v/2) = q(v, |v|)",
+        arity: &[1],
+        eval: |c| Ok(Value::Quat(math::logs::from_rotvec(c.vector(0)?))),
+    },
+    Function {
+        name: "align",
+        forms: &["align(q, reference)"],
+        summary: "whichever of q and −q is nearer to the reference: the same rotation, on its side",
+        arity: &[2],
+        eval: |c| Ok(Value::Quat(math::nearer(c.quat(1)?, c.quat(0)?))),
+    },
+    Function {
+        name: "sign",
+        forms: &["sign(x)"],
+        summary: "1 for a positive number, −1 for a negative one, 0 for zero",
+        arity: &[1],
+        eval: geometry::sign,
+    },
+    Function {
+        name: "columns",
+        forms: &["columns(a, b, c)"],
+        summary: "the matrix whose columns are the three vectors",
+        arity: &[3],
+        eval: |c| Ok(Value::Matrix(DMat3::from_cols(c.vector(0)?, c.vector(1)?, c.vector(2)?))),
+    },
+    Function {
+        name: "rows",
+        forms: &["rows(a, b, c)"],
+        summary: "the matrix whose rows are the three vectors",
+        arity: &[3],
+        eval: |c| Ok(Value::Matrix(DMat3::from_cols(c.vector(0)?, c.vector(1)?, c.vector(2)?).transpose())),
+    },
+    Function {
+        name: "transpose",
+        forms: &["transpose(M)"],
+        summary: "the matrix with rows and columns swapped: for a rotation, its inverse",
+        arity: &[1],
+        eval: |c| c.matrix(0).map(|m| Value::Matrix(m.transpose())),
+    },
+    Function {
+        name: "det",
+        forms: &["det(M)"],
+        summary: "the determinant: 1 for a rotation, −1 for a reflection",
+        arity: &[1],
+        eval: |c| c.matrix(0).map(|m| Value::Number(m.determinant())),
+    },
+    Function {
+        name: "entry",
+        forms: &["entry(M, row, column)"],
+        summary: "one entry of a matrix, rows and columns counted from 1",
+        arity: &[3],
+        eval: geometry::entry,
+    },
+    Function {
+        name: "quat",
+        forms: &["quat(M)"],
+        summary: "the unit quaternion of a rotation matrix (w ≥ 0), robust near 180°; a matrix that is not a rotation is an error",
+        arity: &[1],
+        eval: geometry::quat_of_matrix,
+    },
+    Function {
+        name: "pose",
+        forms: &["pose(q, p)", "pose(frame)"],
+        summary: "an orientation q and a position p together; or a frame's, in its parent's coordinates. Poses compose by `*`",
+        arity: &[1, 2],
+        eval: geometry::pose,
+    },
+    Function {
+        name: "world_pose",
+        forms: &["world_pose(frame)"],
+        summary: "a frame's pose in the world: its own, carried by its parents'",
+        arity: &[1],
+        eval: |c| geometry::frame_pose(c).map(Value::Pose),
+    },
+    Function {
+        name: "world_orientation",
+        forms: &["world_orientation(frame)"],
+        summary: "a frame's orientation in the world",
+        arity: &[1],
+        eval: |c| geometry::frame_pose(c).map(|p| Value::Quat(p.q)),
+    },
+    Function {
+        name: "world_position",
+        forms: &["world_position(frame)"],
+        summary: "where a frame's origin is in the world",
+        arity: &[1],
+        eval: |c| geometry::frame_pose(c).map(|p| Value::Vector(p.p)),
+    },
+    Function {
+        name: "position",
+        forms: &["position(frame)"],
+        summary: "where a frame's origin is, in its parent's coordinates",
+        arity: &[1],
+        eval: geometry::position,
+    },
+    Function {
+        name: "carry",
+        forms: &["carry(frame, point)", "carry(pose, point)"],
+        summary: "where a point fixed in a frame, given in its coordinates, is in the world (or in the coordinates a pose is given in): q p q⁻¹ + position",
+        arity: &[2],
+        eval: geometry::carry,
+    },
 ];
+
+/// Any number of arguments from 1 up to a generous limit.
+static MANY: [usize; 64] = counts(1);
+/// An even number of arguments, from 2 up.
+static EVEN: [usize; 32] = counts_even();
+
+const fn counts(from: usize) -> [usize; 64] {
+    let mut out = [0; 64];
+    let mut i = 0;
+    while i < 64 {
+        out[i] = from + i;
+        i += 1;
+    }
+    out
+}
+
+const fn counts_even() -> [usize; 32] {
+    let mut out = [0; 32];
+    let mut i = 0;
+    while i < 32 {
+        out[i] = 2 * (i + 1);
+        i += 1;
+    }
+    out
+}
 
 /// The function called `name`.
 #[must_use]
@@ -407,6 +565,9 @@ fn q(c: &Call<'_>) -> Result<Value> {
 }
 
 fn inv(c: &Call<'_>) -> Result<Value> {
+    if let Value::Pose(pose) = c.value(0)? {
+        return Ok(Value::Pose(pose.inverse()));
+    }
     let q = c.quat(0)?;
     if q.length_squared() == 0.0 {
         return Err(Error::new(c.args[0].span, ErrorKind::NotFinite(f64::INFINITY)));

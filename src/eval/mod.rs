@@ -11,6 +11,7 @@ pub mod arith;
 pub mod builtins;
 mod expr;
 pub mod functions;
+mod geometry;
 mod motion;
 
 use std::collections::HashMap;
@@ -43,6 +44,9 @@ pub const UNIT_TOLERANCE: f64 = 1e-6;
 
 /// A rotation without `frames` takes one animation frame per this many degrees.
 pub const DEGREES_PER_FRAME: f64 = 3.0;
+
+/// A `move` without `frames` takes one animation frame per this distance.
+pub const DISTANCE_PER_FRAME: f64 = 0.05;
 
 /// The name step 0 goes by.
 pub const FIRST_STEP_TITLE: &str = "Start";
@@ -98,6 +102,8 @@ pub struct Scene {
     labels: Vec<SceneLabel>,
     /// The frames whose components `plot` asked for, in that order.
     components: Vec<usize>,
+    /// The `let`s marked `quiet`.
+    quiet: Vec<String>,
     /// The `view`, and where it was written.
     view: Option<(View, Span)>,
 }
@@ -137,6 +143,11 @@ pub struct Evaluator<'a> {
     names: Names,
     scene: Scene,
     timeline: Timeline,
+    /// Names bound for a while, newest last: `t` in an `integrate`'s angular velocity, a
+    /// `repeat`'s count. They hide any `let` of the same name meanwhile.
+    bound: std::cell::RefCell<Vec<(String, Value)>>,
+    /// How many `repeat`s are being carried out.
+    repeating: usize,
 }
 
 impl<'a> Evaluator<'a> {
@@ -157,7 +168,45 @@ impl<'a> Evaluator<'a> {
                 motions: Vec::new(),
                 together: None,
             },
+            bound: std::cell::RefCell::default(),
+            repeating: 0,
         }
+    }
+
+    /// Binds `name` to `value` until [`Evaluator::unbind`].
+    pub fn bind(&self, name: &str, value: Value) {
+        self.bound.borrow_mut().push((name.to_owned(), value));
+    }
+
+    /// Gives the newest bound name another value.
+    pub fn rebind(&self, value: Value) {
+        if let Some(last) = self.bound.borrow_mut().last_mut() {
+            last.1 = value;
+        }
+    }
+
+    /// Ends the newest binding.
+    pub fn unbind(&self) {
+        self.bound.borrow_mut().pop();
+    }
+
+    /// Notes that the statements carried out from now on repeat, until [`Evaluator::leave_repeat`]:
+    /// none of them may define a name.
+    pub fn enter_repeat(&mut self) {
+        self.repeating += 1;
+    }
+
+    /// Notes that a `repeat` has ended.
+    pub fn leave_repeat(&mut self) {
+        self.repeating = self.repeating.saturating_sub(1);
+    }
+
+    /// Evaluates `work` with `name` bound to `value`, as the name's meaning there.
+    pub fn with_bound<T>(&self, name: &str, value: Value, work: impl FnOnce(&Self) -> T) -> T {
+        self.bound.borrow_mut().push((name.to_owned(), value));
+        let result = work(self);
+        self.bound.borrow_mut().pop();
+        result
     }
 
     /// The lesson's text.
@@ -201,6 +250,7 @@ impl<'a> Evaluator<'a> {
             motions: self.timeline.motions,
             labels: self.scene.labels,
             component_plots,
+            quiet: self.scene.quiet,
             view: self.scene.view.map(|(view, _)| view),
             cut: false,
             step_count,
@@ -249,6 +299,7 @@ impl<'a> Evaluator<'a> {
     /// Records the state at the end of the current step.
     fn close_step(&mut self) {
         let frames = self.scene.frames.iter().map(|f| Named { name: f.name.clone(), value: f.track.last() }).collect();
+        let positions = self.scene.frames.iter().map(|f| f.position.last()).collect();
         let vectors =
             self.scene.vectors.iter().map(|v| Named { name: v.name.clone(), value: v.track.last() }).collect();
         let lets = self
@@ -263,6 +314,7 @@ impl<'a> Evaluator<'a> {
             .collect();
         let step = self.current_step();
         step.frames = frames;
+        step.positions = positions;
         step.vectors = vectors;
         step.lets = lets;
     }
@@ -313,6 +365,9 @@ impl<'a> Evaluator<'a> {
     ///
     /// If the name is built in, already defined, or one too many.
     pub fn define(&mut self, name: &Name, entity: Entity) -> Result<()> {
+        if self.repeating > 0 {
+            return Err(Error::new(name.span, ErrorKind::DefinedInRepeat { name: name.text.clone() }));
+        }
         if let Some(builtin) = builtins::get(&name.text) {
             let kind = ErrorKind::ReservedName { name: name.text.clone(), meaning: builtin.meaning };
             return Err(Error::new(name.span, kind));
@@ -478,6 +533,11 @@ impl<'a> Evaluator<'a> {
         let track = &self.scene.vectors[vector].track;
         let (start, end) = last_motion(track)?;
         (start..end).map(|t| Some(track.at(t)?.angle_between(track.at(t + 1)?))).sum()
+    }
+
+    /// Leaves a `let` out of the narration's list of what a step changed.
+    pub fn keep_quiet(&mut self, name: &str) {
+        self.scene.quiet.push(name.to_owned());
     }
 
     /// Shows a frame's components in the components plot.

@@ -3,11 +3,11 @@
 
 use glam::{DQuat, DVec3};
 
-use super::{DEGREES_PER_FRAME, Evaluator, Result};
+use super::{DEGREES_PER_FRAME, DISTANCE_PER_FRAME, Evaluator, Result};
 use crate::error::{Error, ErrorKind};
 use crate::limits::{MAX_PATH_POINTS, MAX_TICKS};
 use crate::math;
-use crate::model::{FrameTrack, Movement, Moving, Path, Plot, PlotData, PlotTrack, Strip, Tracer, Track, Turn};
+use crate::model::{FrameTrack, Movement, Moving, Path, Plot, PlotData, PlotTrack, Pose, Strip, Tracer, Track, Turn};
 use crate::source::Span;
 use crate::syntax::ast::Expr;
 
@@ -46,6 +46,15 @@ impl Evaluator<'_> {
         self.frame_count(frames, angle.to_degrees().abs() / DEGREES_PER_FRAME)
     }
 
+    /// Frames for moving by `distance`, by default one per [`DISTANCE_PER_FRAME`].
+    ///
+    /// # Errors
+    ///
+    /// As [`Evaluator::frame_count`].
+    pub fn frames_for_distance(&self, frames: Option<&Expr>, distance: f64) -> Result<u64> {
+        self.frame_count(frames, distance / DISTANCE_PER_FRAME)
+    }
+
     /// Moves a frame along `curve` over the next `count` ticks, ending exactly at `end`, and
     /// records the paths its axis tips trace and what `plot` follows.
     ///
@@ -56,13 +65,16 @@ impl Evaluator<'_> {
         let frame = &self.scene.frames[index];
         let start_tick = self.motion_start(frame.track.last_tick());
         let end_tick = super::ticks_after(start_tick, span, count)?;
+        // The tips are traced in the world, where the frame's parent holds it now.
+        let parent = self.parent_pose(index);
+        let origin = frame.position.last();
         let strips = (0..3)
             .map(|axis| Strip {
                 tracer: Tracer::Axis(axis),
                 points: path_parameters(count)
                     .map(|t| {
-                        let q = if t == 1.0 { end } else { DQuat::at(&curve, t) };
-                        frame.position + math::local_to_world(math::normalized_or_identity(q), math::BODY_AXES[axis])
+                        let q = math::normalized_or_identity(if t == 1.0 { end } else { DQuat::at(&curve, t) });
+                        parent.carry(origin + math::local_to_world(q, math::BODY_AXES[axis]))
                     })
                     .collect(),
             })
@@ -111,16 +123,12 @@ impl Evaluator<'_> {
         let start_tick = self.motion_start(vector.track.last_tick());
         let end_tick = super::ticks_after(start_tick, span, count)?;
         // A vector given in a frame's coordinates traces its path where the frame holds it.
-        let (frame_q, frame_position) =
-            match vector.frame.as_ref().and_then(|f| self.scene.frames.iter().find(|t| &t.name == f)) {
-                Some(frame) => (math::normalized_or_identity(frame.track.last()), frame.position),
-                None => (DQuat::IDENTITY, DVec3::ZERO),
-            };
+        let holder = match vector.frame.as_ref().and_then(|f| self.scene.frames.iter().position(|t| &t.name == f)) {
+            Some(frame) => crate::model::world_pose(&self.scene.frames, frame, None).unwrap_or(Pose::IDENTITY),
+            None => Pose::IDENTITY,
+        };
         let points = path_parameters(count)
-            .map(|t| {
-                frame_position
-                    + math::sandwich(frame_q, vector.origin + if t == 1.0 { end } else { DVec3::at(&curve, t) })
-            })
+            .map(|t| holder.carry(vector.origin + if t == 1.0 { end } else { DVec3::at(&curve, t) }))
             .collect();
         let strips = vec![Strip { tracer: Tracer::Vector(vector.color), points }];
         let owner = vector.name.clone();
@@ -128,6 +136,105 @@ impl Evaluator<'_> {
         self.push_path(owner, start_tick, strips);
         self.take_motion(start_tick, end_tick);
         Ok(())
+    }
+
+    /// Moves a frame's origin along `curve`, in its parent's coordinates, over the next `count`
+    /// ticks, ending exactly at `end`, and records the path it traces.
+    ///
+    /// # Errors
+    ///
+    /// Past the limit on animation frames.
+    pub fn animate_position(
+        &mut self,
+        index: usize,
+        span: Span,
+        count: u64,
+        curve: Movement,
+        end: DVec3,
+    ) -> Result<()> {
+        let frame = &self.scene.frames[index];
+        let start_tick = self.motion_start(frame.position.last_tick());
+        let end_tick = super::ticks_after(start_tick, span, count)?;
+        let parent = self.parent_pose(index);
+        let points =
+            path_parameters(count).map(|t| parent.carry(if t == 1.0 { end } else { DVec3::at(&curve, t) })).collect();
+        let strips = vec![Strip { tracer: Tracer::Origin, points }];
+        let owner = frame.name.clone();
+        self.scene.frames[index].position.push_motion(start_tick, end_tick, curve, end);
+        self.push_path(owner, start_tick, strips);
+        self.take_motion(start_tick, end_tick);
+        Ok(())
+    }
+
+    /// Moves an existing frame through orientations computed elsewhere (an `integrate`), one a
+    /// tick, as one motion. Returns the tick of the first.
+    pub fn animate_computed(&mut self, index: usize, values: Vec<DQuat>) -> u64 {
+        let Some(&last) = values.last() else { return self.timeline.tick };
+        let frame = &self.scene.frames[index];
+        let start = self.motion_start(frame.track.last_tick());
+        let end = start + values.len() as u64;
+        let parent = self.parent_pose(index);
+        let origin = frame.position.last();
+        // The tips' paths, at most as many points as a rotation's.
+        let stride = values.len().div_ceil(usize::try_from(MAX_PATH_POINTS).unwrap_or(usize::MAX)).max(1);
+        let strips = (0..3)
+            .map(|axis| Strip {
+                tracer: Tracer::Axis(axis),
+                points: std::iter::once(frame.track.last())
+                    .chain(values.iter().copied().step_by(stride))
+                    .chain([last])
+                    .map(|q| {
+                        parent.carry(
+                            origin + math::local_to_world(math::normalized_or_identity(q), math::BODY_AXES[axis]),
+                        )
+                    })
+                    .collect(),
+            })
+            .collect();
+        let owner = frame.name.clone();
+        self.scene.frames[index].track.push_motion(start, end, Turn::Samples(values), last);
+        self.push_path(owner, start, strips);
+        self.take_motion(start, end);
+        self.follow_motion(index, (start + 1, end));
+        start + 1
+    }
+
+    /// The world pose of a frame's parent now: the identity for a frame in the world.
+    #[must_use]
+    pub fn parent_pose(&self, index: usize) -> Pose {
+        self.scene.frames[index]
+            .parent
+            .and_then(|parent| crate::model::world_pose(&self.scene.frames, parent, None))
+            .unwrap_or(Pose::IDENTITY)
+    }
+
+    /// A direction given in the world, in the coordinates of a frame's parent: what a turn about
+    /// a world axis is about, for a frame placed in a parent. The same direction for a frame in
+    /// the world.
+    #[must_use]
+    pub fn world_to_parent(&self, index: usize, direction: DVec3) -> DVec3 {
+        math::sandwich(math::inverse(self.parent_pose(index).q), direction)
+    }
+
+    /// A rotation of the world, as the rotation of a frame's parent's coordinates it is:
+    /// `P⁻¹ g P`. The same rotation for a frame in the world.
+    #[must_use]
+    pub fn world_turn_in_parent(&self, index: usize, g: DQuat) -> DQuat {
+        let parent = self.parent_pose(index).q;
+        math::inverse(parent) * g * parent
+    }
+
+    /// Frame `other`'s orientation in the world, in the coordinates of frame `index`'s parent:
+    /// where `index` must turn to, to be turned as `other` is.
+    #[must_use]
+    pub fn orientation_for(&self, index: usize, other: usize) -> DQuat {
+        math::inverse(self.parent_pose(index).q) * self.world_pose_now(other).q
+    }
+
+    /// The world pose of a frame now.
+    #[must_use]
+    pub fn world_pose_now(&self, index: usize) -> Pose {
+        crate::model::world_pose(&self.scene.frames, index, None).unwrap_or(Pose::IDENTITY)
     }
 
     /// Adds a frame whose orientations were computed elsewhere (a `drift`): defined at the current

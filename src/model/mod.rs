@@ -11,6 +11,7 @@
 
 use glam::{DQuat, DVec3};
 
+pub use crate::math::pose::Pose;
 use crate::value::Value;
 
 mod color;
@@ -42,6 +43,8 @@ pub struct Lesson {
     /// The frames whose components the components plot shows, by index, in the order
     /// `plot FRAME components` named them.
     pub component_plots: Vec<usize>,
+    /// The `let`s marked `quiet`: working values, in `values` but not in the narration.
+    pub quiet: Vec<String>,
     /// Words drawn in the scene (`label`).
     pub labels: Vec<SceneLabel>,
     /// Where the class looks from, if the lesson says (`view`).
@@ -110,6 +113,7 @@ impl Lesson {
         self.vectors.retain(|v| v.track.first_tick() < end);
         for frame in &mut self.frames {
             frame.track.truncate(end);
+            frame.position.truncate(end);
         }
         for vector in &mut self.vectors {
             vector.track.truncate(end);
@@ -131,6 +135,12 @@ impl Lesson {
         self
     }
 
+    /// The pose of frame `frame` in the world at `tick`.
+    #[must_use]
+    pub fn world_pose(&self, frame: usize, tick: u64) -> Option<Pose> {
+        world_pose(&self.frames, frame, Some(tick))
+    }
+
     /// The value of a plot at a tick it covers.
     #[must_use]
     pub fn plot_value(&self, plot: &PlotTrack, tick: u64) -> Option<f64> {
@@ -149,8 +159,11 @@ pub struct Step {
     pub narration: String,
     /// The tick at which it starts.
     pub first_tick: u64,
-    /// Every frame defined by the end of the step, with its orientation then.
+    /// Every frame defined by the end of the step, with its orientation then, in its parent's
+    /// coordinates.
     pub frames: Vec<Named<DQuat>>,
+    /// Where each of those frames is then, in its parent's coordinates.
+    pub positions: Vec<DVec3>,
     /// Every vector defined by the end of the step, with its value then (in its frame's
     /// coordinates, for a vector given `in` a frame).
     pub vectors: Vec<Named<DVec3>>,
@@ -172,6 +185,7 @@ impl Step {
             narration: String::new(),
             first_tick,
             frames: Vec::new(),
+            positions: Vec::new(),
             vectors: Vec::new(),
             lets: Vec::new(),
             checks: Vec::new(),
@@ -261,21 +275,44 @@ pub struct Drawn {
     /// `overlapping` was written: no warning about what it is drawn over.
     pub overlapping: bool,
     /// `plain` was written: a frame's axes are drawn without their letters, told apart by
-    /// their colours alone, for a gallery of many frames.
+    /// their colours alone, for a gallery of many frames; a vector without its name.
     pub plain: bool,
 }
 
-/// A frame: an orientation `world_from_body`, drawn as the body's axes.
+/// A frame: an orientation and a position, `parent_from_frame`, drawn as the body's axes. A
+/// frame without a parent is placed in the world.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FrameTrack {
     /// Its name.
     pub name: String,
     /// Where it was defined.
     pub drawn: Drawn,
-    /// Where its axes are drawn.
-    pub position: DVec3,
-    /// Its orientation over time, from its definition on.
+    /// The frame it is placed in, by index (always an earlier one); `None` for the world.
+    pub parent: Option<usize>,
+    /// Where its origin is, in its parent's coordinates, over time.
+    pub position: Track<DVec3>,
+    /// Its orientation, in its parent's coordinates, over time, from its definition on.
     pub track: Track<DQuat>,
+}
+
+/// The pose of frame `frame` in the world: its own, carried by its parents'. At `tick`, or now
+/// (at the end of everything) if `None`; `None` before the frame is defined.
+#[must_use]
+pub fn world_pose(frames: &[FrameTrack], frame: usize, tick: Option<u64>) -> Option<Pose> {
+    let mut pose = Pose::IDENTITY;
+    let mut at = Some(frame);
+    // Parents come before their children, so the chain ends.
+    while let Some(index) = at {
+        let f = &frames[index];
+        // As the lesson holds them, not normalised: a frame in the world is exactly its own.
+        let own = match tick {
+            Some(tick) => Pose { q: f.track.at(tick)?, p: f.position.at(tick)? },
+            None => Pose { q: f.track.last(), p: f.position.last() },
+        };
+        pose = own.then(pose);
+        at = f.parent;
+    }
+    Some(pose)
 }
 
 /// A vector, drawn as an arrow.
@@ -306,6 +343,11 @@ pub enum Plot {
     /// A frame's norm `|q|`.
     Norm {
         /// The frame.
+        frame: String,
+    },
+    /// How far an `integrate` strays from the exact orientation, in degrees.
+    Integration {
+        /// The frame integrated.
         frame: String,
     },
     /// One error measured by a `drift`.
@@ -375,7 +417,9 @@ impl Plot {
     #[must_use]
     pub fn frame(&self) -> &str {
         match self {
-            Self::Speed { frame } | Self::Norm { frame } | Self::Drift { frame, .. } => frame,
+            Self::Speed { frame } | Self::Norm { frame } | Self::Drift { frame, .. } | Self::Integration { frame } => {
+                frame
+            }
         }
     }
 }
@@ -426,7 +470,7 @@ impl PlotTrack {
                         Some(crate::math::rotation_angle_between(before, now).to_degrees())
                     }
                     Plot::Norm { .. } => Some(now.length()),
-                    Plot::Drift { .. } => None,
+                    Plot::Drift { .. } | Plot::Integration { .. } => None,
                 }
             }
         }
@@ -493,4 +537,6 @@ pub enum Tracer {
     Axis(usize),
     /// The tip of a vector, drawn in its colour.
     Vector(Color),
+    /// A frame's origin, moved.
+    Origin,
 }

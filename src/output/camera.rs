@@ -4,7 +4,7 @@
 
 use glam::DVec3;
 
-use crate::model::{Eye, Lesson};
+use crate::model::{Eye, Lesson, Pose};
 use crate::output::recording::style;
 
 /// The viewer's vertical field of view, in radians (the 3D view's default).
@@ -93,29 +93,21 @@ fn drawn_points(lesson: &Lesson) -> Vec<DVec3> {
         .collect();
     points.push(DVec3::ZERO);
     for step in &lesson.steps {
-        for (frame, state) in lesson.frames.iter().zip(&step.frames) {
-            points.push(frame.position);
-            let q = crate::math::normalized_or_identity(state.value);
-            points.extend(
-                crate::math::BODY_AXES
-                    .map(|axis| frame.position + crate::math::local_to_world(q, axis) * style::FRAME_LABEL_AT),
-            );
+        let end = lesson.ticks_of_step(step.index).end - 1;
+        let poses: Vec<Option<Pose>> = (0..step.frames.len()).map(|f| lesson.world_pose(f, end)).collect();
+        for pose in poses.iter().flatten() {
+            points.push(pose.p);
+            points.extend(crate::math::BODY_AXES.map(|axis| pose.carry(axis * style::FRAME_LABEL_AT)));
         }
         for (vector, state) in lesson.vectors.iter().zip(&step.vectors) {
-            let (base, direction) = match vector.frame.as_ref().and_then(|f| {
-                let index = lesson.frames.iter().position(|t| &t.name == f)?;
-                Some((index, step.frames.get(index)?))
-            }) {
-                Some((index, frame)) => {
-                    let q = crate::math::normalized_or_identity(frame.value);
-                    let position = lesson.frames[index].position;
-                    (
-                        position + crate::math::local_to_world(q, vector.origin),
-                        crate::math::local_to_world(q, state.value),
-                    )
-                }
-                None => (vector.origin, state.value),
-            };
+            let holder = vector
+                .frame
+                .as_ref()
+                .and_then(|f| lesson.frames.iter().position(|t| &t.name == f))
+                .and_then(|f| poses.get(f).copied().flatten())
+                .unwrap_or(Pose::IDENTITY);
+            let base = holder.carry(vector.origin);
+            let direction = crate::math::local_to_world(holder.q, state.value);
             points.extend([base, style::vector_label_at(base, direction)]);
         }
     }

@@ -41,7 +41,8 @@ pub fn markdown(lesson: &Lesson, index: usize) -> String {
     }
     // The values this step defined; earlier ones were shown with their steps.
     let earlier = index.checked_sub(1).map_or(0, |previous| lesson.steps[previous].lets.len());
-    let new_lets = &step.lets[earlier.min(step.lets.len())..];
+    let new_lets: Vec<_> =
+        step.lets[earlier.min(step.lets.len())..].iter().filter(|named| !lesson.quiet.contains(&named.name)).collect();
     // What this step moved or made; the rest is as the earlier steps left it.
     let ticks = lesson.ticks_of_step(index);
     // Tracks are in the order of definition, as are a step's values.

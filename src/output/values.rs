@@ -5,7 +5,7 @@
 //! lesson defines them. It leaves out the file's path, so a snapshot does not depend on the
 //! folder it is checked from. [`read`] reads the text back, for comparing snapshots.
 
-use glam::{DQuat, DVec3};
+use glam::DVec3;
 use serde::Serialize;
 use serde::ser::SerializeMap as _;
 
@@ -60,8 +60,15 @@ impl Values {
             .iter()
             .map(|step| {
                 let mut lines = Vec::new();
-                for frame in &step.frames {
-                    lines.push((format!("frame {} {QUAT_LABEL}", frame.name), quat_with(frame.value, fixed)));
+                for (index, (frame, position)) in step.frames.iter().zip(&step.positions).enumerate() {
+                    let parent = lesson.frames[index]
+                        .parent
+                        .map_or_else(String::new, |p| format!(" in {}", lesson.frames[p].name));
+                    lines.push((format!("frame {} {QUAT_LABEL}{parent}", frame.name), quat_with(frame.value, fixed)));
+                    lines.push((
+                        format!("frame {} position {VEC_LABEL}{parent}", frame.name),
+                        vec3_with(*position, fixed),
+                    ));
                 }
                 for vector in &step.vectors {
                     let frame = lesson.frame_of_vector(&vector.name).map_or_else(String::new, |f| format!(" in {f}"));
@@ -172,7 +179,7 @@ struct JsonLesson<'a> {
 struct JsonStep<'a> {
     step: usize,
     title: &'a str,
-    frames: InOrder<'a, DQuat>,
+    frames: Frames<'a>,
     vectors: InOrder<'a, DVec3>,
     values: InOrder<'a, Value>,
     checks: Vec<JsonCheck<'a>>,
@@ -203,11 +210,31 @@ struct Xyz {
 /// Named values as a JSON object whose keys keep the lesson's order.
 struct InOrder<'a, T>(&'a [Named<T>]);
 
-impl Serialize for InOrder<'_, DQuat> {
+/// A step's frames as a JSON object in the lesson's order: each its orientation `w, x, y, z`,
+/// its `position`, and its `parent` if it has one.
+struct Frames<'a> {
+    lesson: &'a Lesson,
+    step: &'a crate::model::Step,
+}
+
+#[derive(Serialize)]
+struct JsonFrame<'a> {
+    w: f64,
+    x: f64,
+    y: f64,
+    z: f64,
+    position: Xyz,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    parent: Option<&'a str>,
+}
+
+impl Serialize for Frames<'_> {
     fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let mut map = serializer.serialize_map(Some(self.0.len()))?;
-        for Named { name, value: q } in self.0 {
-            map.serialize_entry(name, &Wxyz { w: q.w, x: q.x, y: q.y, z: q.z })?;
+        let mut map = serializer.serialize_map(Some(self.step.frames.len()))?;
+        for (index, (Named { name, value: q }, p)) in self.step.frames.iter().zip(&self.step.positions).enumerate() {
+            let parent = self.lesson.frames[index].parent.map(|parent| self.lesson.frames[parent].name.as_str());
+            let frame = JsonFrame { w: q.w, x: q.x, y: q.y, z: q.z, position: Xyz { x: p.x, y: p.y, z: p.z }, parent };
+            map.serialize_entry(name, &frame)?;
         }
         map.end()
     }
@@ -237,6 +264,13 @@ impl Serialize for InOrder<'_, Value> {
                     let rows: Vec<[f64; 3]> = (0..3).map(|r| m.row(r).to_array()).collect();
                     map.serialize_entry(name, &serde_json::json!({ "rows": rows }))?;
                 }
+                Value::Pose(p) => map.serialize_entry(
+                    name,
+                    &serde_json::json!({
+                        "orientation": { "w": p.q.w, "x": p.q.x, "y": p.q.y, "z": p.q.z },
+                        "position": { "x": p.p.x, "y": p.p.y, "z": p.p.z },
+                    }),
+                )?,
                 Value::Series(s) => map.serialize_entry(
                     name,
                     &serde_json::json!({ "count": s.count, "min": s.min, "max": s.max, "mean": s.mean }),
@@ -255,7 +289,7 @@ impl<'a> From<&'a Lesson> for JsonLesson<'a> {
             .map(|step| JsonStep {
                 step: step.index,
                 title: &step.title,
-                frames: InOrder(&step.frames),
+                frames: Frames { lesson, step },
                 vectors: InOrder(&step.vectors),
                 values: InOrder(&step.lets),
                 checks: step

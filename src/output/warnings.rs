@@ -7,7 +7,7 @@ use glam::{DQuat, DVec3};
 
 use crate::error::warning::{Warning, WarningKind};
 use crate::math;
-use crate::model::Lesson;
+use crate::model::{Lesson, Pose};
 use crate::output::camera::{self, VIEW_PIXELS};
 use crate::output::recording::style;
 
@@ -75,20 +75,23 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
     };
 
     for (index, frame) in lesson.frames.iter().enumerate() {
-        if frame.position.length() < SAME_PLACE && !frame.drawn.overlapping {
+        let defined_at = lesson.world_pose(index, frame.track.first_tick()).map_or(DVec3::ZERO, |pose| pose.p);
+        if defined_at.length() < SAME_PLACE && !frame.drawn.overlapping {
             out.push(Warning { span: frame.drawn.span, kind: WarningKind::AtOrigin { frame: frame.name.clone() } });
             pair(Owner::World, Owner::Frame(index));
         }
     }
     for step in &lesson.steps {
         let end = lesson.ticks_of_step(step.index).end - 1;
-        let turned: Vec<DQuat> = step.frames.iter().map(|f| math::normalized_or_identity(f.value)).collect();
-        let frames = &lesson.frames[..turned.len()];
+        let frames = &lesson.frames[..step.frames.len()];
+        let poses: Vec<Pose> = (0..frames.len()).map(|f| lesson.world_pose(f, end).unwrap_or(Pose::IDENTITY)).collect();
+        let turned: Vec<DQuat> = poses.iter().map(|p| p.q).collect();
+        let placed_at: Vec<DVec3> = poses.iter().map(|p| p.p).collect();
 
         // Frames at one place, turned differently.
         for j in 0..frames.len() {
             for i in 0..j {
-                let same_place = frames[i].position.distance(frames[j].position) < SAME_PLACE;
+                let same_place = placed_at[i].distance(placed_at[j]) < SAME_PLACE;
                 let differ = math::rotation_angle_between(turned[i], turned[j]).to_degrees() > SAME_TURN_DEG;
                 if same_place
                     && differ
@@ -127,9 +130,9 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
                 arrows.push(Arrow {
                     owner: Owner::Frame(i),
                     name: format!("`{}`'s {name}", frame.name),
-                    base: frame.position,
+                    base: placed_at[i],
                     direction,
-                    label: frame.position + direction * style::FRAME_LABEL_AT,
+                    label: placed_at[i] + direction * style::FRAME_LABEL_AT,
                 });
             }
         }
@@ -141,10 +144,7 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
                 let track = &lesson.vectors[j];
                 let (base, direction) =
                     match track.frame.as_ref().and_then(|f| frames.iter().position(|t| &t.name == f)) {
-                        Some(f) => (
-                            frames[f].position + math::local_to_world(turned[f], track.origin),
-                            math::local_to_world(turned[f], named.value),
-                        ),
+                        Some(f) => (poses[f].carry(track.origin), math::local_to_world(turned[f], named.value)),
                         None => (track.origin, named.value),
                     };
                 let label = style::vector_label_at(base, direction);
@@ -180,7 +180,11 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
         // Labels, where the recording draws them: an axis's or a vector's past its tip, a
         // frame's name and a `label`'s words at their point.
         arrows.extend(vector_arrows);
-        let plain = |owner: Owner| matches!(owner, Owner::Frame(i) if lesson.frames[i].drawn.plain);
+        let plain = |owner: Owner| match owner {
+            Owner::Frame(i) => lesson.frames[i].drawn.plain,
+            Owner::Vector(i) => lesson.vectors[i].drawn.plain,
+            Owner::World | Owner::Label(_) => false,
+        };
         let mut texts: Vec<Text> = arrows
             .iter()
             .filter(|a| a.direction.length() > 1e-6 && !plain(a.owner))
@@ -189,7 +193,7 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
         texts.extend(frames.iter().enumerate().map(|(i, f)| Text {
             owner: Owner::Frame(i),
             words: f.name.clone(),
-            anchor: f.position,
+            anchor: placed_at[i],
         }));
         texts.extend(lesson.labels.iter().enumerate().filter(|(_, l)| l.tick <= end).map(|(i, l)| Text {
             owner: Owner::Label(i),

@@ -80,7 +80,14 @@ impl Statement for Drift {
         let name = self.name.text.clone();
         let drawn = Drawn { span, overlapping: self.overlapping, plain: false };
         let orientations = samples.iter().map(|s| math::normalized_or_identity(s.quat)).collect();
-        ev.push_computed_frame(FrameTrack { name: name.clone(), drawn, position, track: Track::new(0, DQuat::IDENTITY) }, orientations);
+        let frame = FrameTrack {
+            name: name.clone(),
+            drawn,
+            parent: None,
+            position: Track::new(ev.tick(), position),
+            track: Track::new(0, DQuat::IDENTITY),
+        };
+        ev.push_computed_frame(frame, orientations);
         for series in DriftSeries::ALL {
             let values = samples.iter().map(|s| series.of(s)).collect();
             ev.plot_series(Plot::Drift { frame: name.clone(), series }, start_tick, values);

@@ -14,7 +14,7 @@ impl Statement for End {
     const SYNTAX: Syntax = Syntax {
         keyword: "end",
         forms: &["end"],
-        summary: "ends `together`: the lesson goes on when its longest motion has",
+        summary: "ends a `together` (the lesson goes on when its longest motion has) or a `repeat`",
     };
 
     fn parse(_: &mut Parser<'_>) -> Result<Self, Error> {

@@ -60,7 +60,11 @@ impl Statement for Euler {
         };
         for (&axis, &angle) in sequence.0.iter().zip(&angles) {
             let start = ev.orientation(index);
-            let world_axis = euler::turn_axis(self.order, axis, start);
+            // Extrinsic turns are about the world's axes, in the parent's coordinates.
+            let world_axis = match self.order {
+                euler::Order::Extrinsic => ev.world_to_parent(index, euler::turn_axis(self.order, axis, start)),
+                euler::Order::Intrinsic => euler::turn_axis(self.order, axis, start),
+            };
             let count = ev.frames_for_angle(self.frames.as_ref(), angle)?;
             let end = math::rotate_global(start, world_axis, angle).expect("a basis axis has a direction");
             let turn = Turn::About { start, axis: world_axis, angle };

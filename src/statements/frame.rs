@@ -1,5 +1,6 @@
-//! `frame NAME [= QUATERNION] [at POINT] [plain] [overlapping]`: an orientation state, drawn as the body's
-//! axes.
+//! `frame NAME [in PARENT] [= QUATERNION] [at POINT] [plain] [overlapping]`: an orientation and a
+//! position, drawn as the body's axes; in a parent frame, placed in the parent's coordinates and
+//! carried when the parent turns or moves.
 
 use glam::{DQuat, DVec3};
 
@@ -12,14 +13,16 @@ use crate::syntax::ast::{Expr, Name};
 use crate::syntax::parser::Parser;
 use crate::source::Span;
 
-/// `frame NAME [= QUATERNION] [at POINT] [plain] [overlapping]`
+/// `frame NAME [in PARENT] [= QUATERNION] [at POINT] [plain] [overlapping]`
 #[derive(Debug, Clone, PartialEq)]
 pub struct Frame {
     /// Its name.
     pub name: Name,
-    /// Its starting orientation; the identity if absent.
+    /// The frame it is placed in; the world if absent.
+    pub parent: Option<Name>,
+    /// Its starting orientation, in the parent's coordinates; the identity if absent.
     pub value: Option<Expr>,
-    /// Where it is drawn; the origin if absent.
+    /// Where its origin is, in the parent's coordinates; the parent's origin if absent.
     pub at: Option<Expr>,
     /// Whether its axes are drawn without their letters.
     pub plain: bool,
@@ -30,29 +33,36 @@ pub struct Frame {
 impl Statement for Frame {
     const SYNTAX: Syntax = Syntax {
         keyword: "frame",
-        forms: &["frame NAME [= QUATERNION] [at POINT] [plain] [overlapping]"],
-        summary: "an orientation state, drawn as the body's own axes",
+        forms: &["frame NAME [in PARENT] [= QUATERNION] [at POINT] [plain] [overlapping]"],
+        summary: "an orientation and a position, drawn as the body's own axes; in a parent, it moves with the parent",
     };
 
     fn parse(p: &mut Parser<'_>) -> Result<Self, Error> {
         let name = p.name("the new frame")?;
+        let parent = if p.eat("in") { Some(p.name("the frame it is placed in")?) } else { None };
         let value = if p.eat_kind(&TokenKind::Equals) { Some(p.expr()?) } else { None };
         let at = p.option("at")?;
         let plain = p.eat("plain");
         let overlapping = p.eat("overlapping");
-        Ok(Self { name, value, at, plain, overlapping })
+        Ok(Self { name, parent, value, at, plain, overlapping })
     }
 
     fn evaluate(&self, ev: &mut Evaluator<'_>, span: Span) -> Result<(), Error> {
+        let parent = self.parent.as_ref().map(|parent| ev.frame(parent)).transpose();
         let q = self.value.as_ref().map_or(Ok(DQuat::IDENTITY), |value| ev.unit_quat(value));
         let position = self.at.as_ref().map_or(Ok(DVec3::ZERO), |at| ev.vector_value(at));
         // The name is defined even if its value is wrong, so that later lines using it are not
-        // reported too.
+        // reported too. A parent is always defined before: a chain of parents has no loop.
         ev.define(&self.name, Entity::Frame(ev.frames().len()))?;
-        let track = Track::new(ev.tick(), *q.as_ref().unwrap_or(&DQuat::IDENTITY));
-        let position_value = *position.as_ref().unwrap_or(&DVec3::ZERO);
-        let drawn = Drawn { span, overlapping: self.overlapping, plain: self.plain };
-        ev.push_frame(FrameTrack { name: self.name.text.clone(), drawn, position: position_value, track });
+        let frame = FrameTrack {
+            name: self.name.text.clone(),
+            drawn: Drawn { span, overlapping: self.overlapping, plain: self.plain },
+            parent: *parent.as_ref().unwrap_or(&None),
+            position: Track::new(ev.tick(), *position.as_ref().unwrap_or(&DVec3::ZERO)),
+            track: Track::new(ev.tick(), *q.as_ref().unwrap_or(&DQuat::IDENTITY)),
+        };
+        ev.push_frame(frame);
+        parent?;
         q?;
         position?;
         Ok(())

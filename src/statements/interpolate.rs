@@ -58,7 +58,8 @@ impl Statement for Interpolate {
         let index = ev.frame(&self.frame)?;
         let target_index = ev.frame(&self.target)?;
         let start = ev.orientation(index);
-        let goal = ev.orientation(target_index);
+        // Turned as the other is in the world, in this frame's parent's coordinates.
+        let goal = ev.orientation_for(index, target_index);
         let long = self.long;
         // Head for whichever of ±goal is nearer (or farther, the long way).
         let end = if long { -math::nearer(start, goal) } else { math::nearer(start, goal) };

@@ -51,10 +51,11 @@ impl Statement for Map {
 
     fn evaluate(&self, ev: &mut Evaluator<'_>, span: Span) -> Result<(), Error> {
         let mapped = ev.frame(&self.frame).and_then(|index| {
-            let world_from_body = ev.orientation(index);
+            let pose = ev.world_pose_now(index);
+            let world_from_body = pose.q;
             let origin = match &self.at {
                 Some(at) => ev.vector_value(at)?,
-                None => ev.frames()[index].position,
+                None => pose.p,
             };
             Ok((math::local_to_world(world_from_body, ev.vector_value(&self.axis)?), origin))
         });

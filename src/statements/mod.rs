@@ -8,12 +8,13 @@ use std::sync::LazyLock;
 
 use crate::error::{Error, ErrorKind};
 use crate::eval::Evaluator;
-use crate::limits::MAX_ERRORS;
+use crate::limits::{MAX_ERRORS, MAX_EVALUATIONS, MAX_REPEAT};
 use crate::model::Lesson;
 use crate::source::{Source, Span};
 use crate::syntax::form;
 use crate::syntax::parser::Parser;
 use crate::syntax::suggestion::suggest;
+use crate::value::Value;
 
 /// How a statement is written: what help shows, and what the grammar is derived from.
 #[derive(Debug, Clone, Copy)]
@@ -100,6 +101,7 @@ statements! {
     let_value::Let,
     symbol::Symbol,
     rotate::Rotate,
+    move_frame::Move,
     multiply::Multiply,
     map::Map,
     euler::Euler,
@@ -109,9 +111,11 @@ statements! {
     view::View,
     label::Label,
     together::Together,
+    repeat::Repeat,
     end::End,
     expand::Expand,
     drift::Drift,
+    integrate::Integrate,
     ask::Ask,
     expect::Expect,
 }
@@ -234,17 +238,88 @@ fn statement(p: &mut Parser<'_>) -> Result<StatementLine, Error> {
 pub fn evaluate(source: &Source, script: &Script, parse_failed: bool) -> Result<Lesson, Vec<Error>> {
     let mut ev = Evaluator::new(source, stop_words(), parse_failed);
     let mut errors: Vec<Error> = Vec::new();
-    for statement in &script.statements {
+    let statements = &script.statements;
+    // The `repeat`s and `together`s open, innermost last: an `end` closes the innermost.
+    let mut blocks: Vec<Block> = Vec::new();
+    let mut evaluated = 0_u64;
+    let mut at = 0;
+    while at < statements.len() {
         if errors.len() >= MAX_ERRORS {
             break;
         }
-        if let Err(error) = statement.kind.evaluate(&mut ev, statement.span) {
+        let statement = &statements[at];
+        evaluated += 1;
+        if evaluated > MAX_EVALUATIONS {
+            errors.push(Error::new(statement.span, ErrorKind::TooManyEvaluations { max: MAX_EVALUATIONS }));
+            break;
+        }
+        let result = match &statement.kind {
+            StatementKind::Repeat(repeat) => {
+                let count = repeat_count(&ev, repeat);
+                if count == Ok(0) {
+                    // Never: on after its `end`.
+                    if let Some(end) = matching_end(statements, at) {
+                        at = end + 1;
+                        continue;
+                    }
+                    Err(Error::new(statement.span, ErrorKind::UnclosedRepeat))
+                } else {
+                    // A count that is wrong still opens the block, once, so that what is
+                    // inside is checked and its `end` closes it.
+                    let counter = repeat.counter.as_ref().map(|name| name.text.clone());
+                    if let Some(name) = &counter {
+                        ev.bind(name, Value::Number(1.0));
+                    }
+                    ev.enter_repeat();
+                    let times = *count.as_ref().unwrap_or(&1);
+                    blocks.push(Block::Repeat { start: at, count: times, done: 1, counter, span: statement.span });
+                    count.map(|_| ())
+                }
+            }
+            StatementKind::End(_) => match blocks.last_mut() {
+                Some(Block::Repeat { start, count, done, counter, .. }) => {
+                    if *done < *count {
+                        *done += 1;
+                        if counter.is_some() {
+                            ev.rebind(Value::Number(*done as f64));
+                        }
+                        at = *start + 1;
+                        continue;
+                    }
+                    if counter.is_some() {
+                        ev.unbind();
+                    }
+                    ev.leave_repeat();
+                    blocks.pop();
+                    Ok(())
+                }
+                Some(Block::Together) => {
+                    blocks.pop();
+                    statement.kind.evaluate(&mut ev, statement.span)
+                }
+                None => statement.kind.evaluate(&mut ev, statement.span),
+            },
+            StatementKind::Together(_) => {
+                blocks.push(Block::Together);
+                statement.kind.evaluate(&mut ev, statement.span)
+            }
+            kind => kind.evaluate(&mut ev, statement.span),
+        };
+        if let Err(error) = result {
             // A failed check changes nothing; any other error leaves the state unlike the
             // teacher meant it.
             if !matches!(*error.kind, ErrorKind::ExpectFailed { .. }) {
                 ev.mark_unreliable();
             }
             errors.push(error);
+        }
+        at += 1;
+    }
+    // Past the limits the blocks are left open, and are not the teacher's mistake.
+    let stopped = errors.len() >= MAX_ERRORS || evaluated > MAX_EVALUATIONS;
+    for block in blocks.iter().filter(|_| !stopped) {
+        if let Block::Repeat { span, .. } = block {
+            errors.push(Error::new(*span, ErrorKind::UnclosedRepeat));
         }
     }
     if let Some(error) = ev.unclosed_together() {
@@ -255,8 +330,41 @@ pub fn evaluate(source: &Source, script: &Script, parse_failed: bool) -> Result<
         Ok(lesson)
     } else {
         errors.sort_by_key(|error| error.span.start);
+        errors.dedup();
         Err(errors)
     }
+}
+
+/// A block of statements open while a lesson is carried out.
+enum Block {
+    /// A `repeat`: where it starts, how many times, how many begun.
+    Repeat { start: usize, count: u64, done: u64, counter: Option<String>, span: Span },
+    /// A `together`.
+    Together,
+}
+
+/// How many times a `repeat` repeats.
+fn repeat_count(ev: &Evaluator<'_>, repeat: &repeat::Repeat) -> Result<u64, Error> {
+    let found = ev.number(&repeat.count)?;
+    if found.fract() != 0.0 || !(0.0..=MAX_REPEAT as f64).contains(&found) {
+        return Err(Error::new(repeat.count.span, ErrorKind::RepeatCount { max: MAX_REPEAT, found }));
+    }
+    #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "a whole number, checked")]
+    Ok(found as u64)
+}
+
+/// The `end` that closes the block opened at `open`.
+fn matching_end(statements: &[StatementLine], open: usize) -> Option<usize> {
+    let mut depth = 0_usize;
+    for (at, statement) in statements.iter().enumerate().skip(open + 1) {
+        match statement.kind {
+            StatementKind::Repeat(_) | StatementKind::Together(_) => depth += 1,
+            StatementKind::End(_) if depth == 0 => return Some(at),
+            StatementKind::End(_) => depth -= 1,
+            _ => {}
+        }
+    }
+    None
 }
 
 #[cfg(test)]

@@ -96,12 +96,14 @@ impl Statement for Rotate {
                 let angle_rad = ev.angle(angle)?;
                 let count = ev.frames_for_angle(frames, angle_rad)?;
                 let start = ev.orientation(index);
+                // In the coordinates of the frame's parent (the world's, for a frame in the world).
+                let global = ev.world_to_parent(index, axis_value);
                 let axis_in_world = match space {
-                    Space::Global => axis_value,
+                    Space::Global => global,
                     Space::Local | Space::LocalRight => math::local_to_world(start, axis_value),
                 };
                 let end = match space {
-                    Space::Global => math::rotate_global(start, axis_value, angle_rad),
+                    Space::Global => math::rotate_global(start, global, angle_rad),
                     Space::Local => math::rotate_local(start, axis_value, angle_rad),
                     Space::LocalRight => math::rotate_local_right(start, axis_value, angle_rad),
                 }
@@ -113,6 +115,8 @@ impl Statement for Rotate {
                 let g = ev.unit_quat(quaternion)?;
                 let count = ev.frames_for_angle(frames, math::rotation_angle_between(DQuat::IDENTITY, g))?;
                 let start = ev.orientation(index);
+                // On the left, a rotation of the world, in the parent's coordinates.
+                let g = if *right { g } else { ev.world_turn_in_parent(index, g) };
                 let end = if *right { start * g } else { g * start };
                 ev.animate_frame(index, quaternion.span, count, Turn::By { start, g, right: *right }, end)
             }

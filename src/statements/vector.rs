@@ -1,4 +1,4 @@
-//! `vector NAME = VECTOR [in FRAME] [at POINT] [color COLOR] [overlapping]`: an arrow.
+//! `vector NAME = VECTOR [in FRAME] [at POINT] [color COLOR] [plain] [overlapping]`: an arrow.
 
 use glam::DVec3;
 
@@ -11,7 +11,7 @@ use crate::syntax::parser::Parser;
 use crate::source::Span;
 use crate::syntax::suggestion::suggest;
 
-/// `vector NAME = VECTOR [in FRAME] [at POINT] [color COLOR] [overlapping]`
+/// `vector NAME = VECTOR [in FRAME] [at POINT] [color COLOR] [plain] [overlapping]`
 #[derive(Debug, Clone, PartialEq)]
 pub struct Vector {
     /// Its name.
@@ -24,6 +24,8 @@ pub struct Vector {
     pub at: Option<Expr>,
     /// Its colour; the next in turn if absent.
     pub color: Option<Name>,
+    /// Whether it is drawn without its name.
+    pub plain: bool,
     /// Whether it is meant to be drawn over what else is there: no warning about it.
     pub overlapping: bool,
 }
@@ -31,7 +33,7 @@ pub struct Vector {
 impl Statement for Vector {
     const SYNTAX: Syntax = Syntax {
         keyword: "vector",
-        forms: &["vector NAME = VECTOR [in FRAME] [at POINT] [color COLOR] [overlapping]"],
+        forms: &["vector NAME = VECTOR [in FRAME] [at POINT] [color COLOR] [plain] [overlapping]"],
         summary: "a vector, drawn as an arrow labelled with its name",
     };
 
@@ -39,7 +41,7 @@ impl Statement for Vector {
         let name = p.name("the new vector")?;
         p.equals("the vector's value")?;
         let value = p.expr()?;
-        let (mut frame, mut at, mut color, mut overlapping) = (None, None, None, false);
+        let (mut frame, mut at, mut color, mut plain, mut overlapping) = (None, None, None, false, false);
         loop {
             if frame.is_none() && p.eat("in") {
                 frame = Some(p.name("the frame whose coordinates these are")?);
@@ -47,13 +49,15 @@ impl Statement for Vector {
                 at = Some(p.expr()?);
             } else if color.is_none() && p.eat("color") {
                 color = Some(p.name("a colour")?);
+            } else if !plain && p.eat("plain") {
+                plain = true;
             } else if !overlapping && p.eat("overlapping") {
                 overlapping = true;
             } else {
                 break;
             }
         }
-        Ok(Self { name, value, frame, at, color, overlapping })
+        Ok(Self { name, value, frame, at, color, plain, overlapping })
     }
 
     fn evaluate(&self, ev: &mut Evaluator<'_>, span: Span) -> Result<(), Error> {
@@ -66,7 +70,7 @@ impl Statement for Vector {
         let frame_name = in_frame.as_ref().ok().copied().flatten().map(|i| ev.frames()[i].name.clone());
         let track = VectorTrack {
             name: self.name.text.clone(),
-            drawn: Drawn { span, overlapping: self.overlapping, plain: false },
+            drawn: Drawn { span, overlapping: self.overlapping, plain: self.plain },
             frame: frame_name,
             origin: *origin.as_ref().unwrap_or(&DVec3::ZERO),
             color: color.as_ref().ok().copied().flatten().unwrap_or_else(|| Color::in_turn(index)),

@@ -58,6 +58,8 @@ pub enum ExprKind {
     Name(Name),
     /// `(a, b, c)` or `(w, x, y, z)`.
     Tuple(Vec<Expr>),
+    /// `v.x`, `q.w`, `angles.2`, `pose.position`: one component of a value.
+    Component(Box<Expr>, Name),
     /// `-e`.
     Negate(Box<Expr>),
     /// Terms combined left to right: `a + b − c` (with [`Operator::Add`] and [`Operator::Sub`])

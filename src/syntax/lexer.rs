@@ -46,6 +46,8 @@ pub enum TokenKind {
     Less,
     /// `>`
     Greater,
+    /// `.` right after a name or `)`, before a component: `v.x`, `q.w`, `a.2`.
+    Dot,
     /// The end of a line.
     Newline,
     /// Text that could not be read; an [`Error`] was reported for it already.
@@ -73,6 +75,7 @@ impl TokenKind {
             Self::Caret => "`^`".into(),
             Self::Less => "`<`".into(),
             Self::Greater => "`>`".into(),
+            Self::Dot => "`.`".into(),
             Self::Newline | Self::Eof => "the end of the line".into(),
             Self::Invalid => "unreadable text".into(),
         }
@@ -144,6 +147,13 @@ impl Lexer<'_> {
                 '>' => TokenKind::Greater,
                 '°' => TokenKind::Word("°".into()),
                 '"' => self.string(start),
+                // Touching a name or `)`, a component follows: `v.x`, `angles.2`, `f(a).w`.
+                '.' if self.tokens.last().is_some_and(|t| {
+                    t.span.end == start && matches!(t.kind, TokenKind::Word(_) | TokenKind::RParen)
+                }) =>
+                {
+                    TokenKind::Dot
+                }
                 c if c.is_ascii_digit() || (c == '.' && self.peek().is_some_and(|d| d.is_ascii_digit())) => {
                     self.number(start)
                 }

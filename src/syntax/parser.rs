@@ -366,6 +366,27 @@ impl<'a> Parser<'a> {
     /// A number (with a unit written against it, `90deg`), a name, a call `f(…)` (the
     /// parenthesis against the name), `( … )` or a tuple `(a, b, …)`.
     fn atom(&mut self, depth: usize) -> Result<Expr> {
+        let mut expr = self.bare_atom(depth)?;
+        // `v.x`, `euler_angles(q, intrinsic, zyx).2`: a component of what precedes, each one a
+        // level deeper, so that a run of them cannot nest past the limit.
+        let mut depth = depth;
+        while self.eat_kind(&TokenKind::Dot) {
+            depth = self.deeper(depth)?;
+            let token = self.peek().clone();
+            let text = match &token.kind {
+                TokenKind::Word(word) => word.clone(),
+                #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "a whole number, checked")]
+                TokenKind::Number(n) if n.fract() == 0.0 && *n >= 0.0 && *n < 1e6 => (*n as u64).to_string(),
+                _ => return Err(self.expected("a component after `.`, such as `x`, `w` or `2`", &[])),
+            };
+            self.advance();
+            let name = Name { text, span: token.span };
+            expr = Expr { span: expr.span.to(token.span), kind: ExprKind::Component(Box::new(expr), name) };
+        }
+        Ok(expr)
+    }
+
+    fn bare_atom(&mut self, depth: usize) -> Result<Expr> {
         let token = self.peek().clone();
         match token.kind {
             TokenKind::Number(value) => {

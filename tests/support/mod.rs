@@ -78,6 +78,14 @@ pub fn project_path(relative: &str) -> PathBuf {
     project().join(relative)
 }
 
+/// How many lessons the course has: the `.lesson` files in `lessons/`.
+pub fn course_size() -> usize {
+    std::fs::read_dir(project_path("lessons"))
+        .unwrap()
+        .filter(|entry| entry.as_ref().unwrap().path().extension().is_some_and(|e| e == "lesson"))
+        .count()
+}
+
 /// Runs the real `quatlesson` binary in `dir`.
 pub fn quatlesson(dir: &Path, args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_quatlesson"))

@@ -209,6 +209,18 @@ fn plot_groups(lesson: &Lesson) -> Vec<PlotGroup> {
             }
             Plot::Norm { .. } => Some((0.0, 1.1)),
             // Errors span orders of magnitude as they grow: the view follows them.
+            // From zero, to a little above the worst, but never finer than a thousandth of a
+            // degree: an error of rounding alone is the flat line at zero it is.
+            Plot::Integration { .. } => {
+                let worst = lesson
+                    .plots
+                    .iter()
+                    .filter(|p| matches!(p.plot, Plot::Integration { .. }))
+                    .filter_map(|p| super::plot_extent(lesson, p))
+                    .map(|(_, max)| max)
+                    .fold(0.0, f64::max);
+                Some((0.0, (1.15 * worst).max(1e-3)))
+            }
             Plot::Drift { .. } => None,
         };
         groups.push((style.group, style.title, range, ticks));

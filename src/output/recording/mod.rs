@@ -52,7 +52,7 @@ pub mod style;
 pub use blueprint::Opening;
 
 use self::style::{BODY_AXIS_COLORS, COMPONENTS, FRAME_NAME_COLOR, LABEL_COLOR, PLOT_COLORS, WORLD_AXES};
-use crate::model::{FrameTrack, Lesson, PlotData, PlotTrack, SceneLabel, Tracer, VectorTrack};
+use crate::model::{Lesson, PlotData, PlotTrack, SceneLabel, Tracer, VectorTrack};
 use crate::output::atomic::{self, WriteError};
 use crate::output::timing::Pace;
 
@@ -382,9 +382,9 @@ impl Writer<'_> {
     /// Sends the window.
     pub(crate) fn send(&self) -> Result<(), RecordError> {
         let plotted = &self.lesson.component_plots;
-        for (index, track) in self.lesson.frames.iter().enumerate() {
+        for index in 0..self.lesson.frames.len() {
             let colors = plotted.iter().position(|&f| f == index).map(|k| style::component_colors(k, plotted.len()));
-            self.frame(track, colors)?;
+            self.frame(index, colors)?;
         }
         for (index, label) in self.lesson.labels.iter().enumerate() {
             self.label(index, label)?;
@@ -454,9 +454,10 @@ impl Writer<'_> {
     }
 
     /// A frame: its axes and name, its transform, and, with `colors`, its components plotted.
-    fn frame(&self, track: &FrameTrack, colors: Option<[[u8; 3]; 4]>) -> Result<(), RecordError> {
+    fn frame(&self, index: usize, colors: Option<[[u8; 3]; 4]>) -> Result<(), RecordError> {
+        let track = &self.lesson.frames[index];
         let name = &track.name;
-        let path = style::frame(name);
+        let path = style::frame(&self.lesson.frames, index);
         if let Some(tick) = self.appears_at(track.track.first_tick()) {
             self.row(path.as_str(), tick, &TransformAxes3D::new(1.0))?;
             // The frame's own axes, drawn bolder than `TransformAxes3D` draws them, and labelled
@@ -478,17 +479,19 @@ impl Writer<'_> {
             self.row(format!("{path}/name"), tick, &label)?;
         }
         // The viewer reads a transform's components as one: a row without a translation stands
-        // for none. A frame at the origin needs none; one placed elsewhere repeats it in every
-        // row (constant, it compresses to almost nothing). A quaternion off the unit sphere
-        // (plain LERP) is drawn as the rotation it stands for.
-        let position = (track.position != DVec3::ZERO).then(|| to_f32(track.position));
-        let mut transforms = Column::new(self, path, |quats: &[DQuat]| {
-            let quats = quats
-                .iter()
-                .map(|q| rerun::Quaternion::from_xyzw(crate::math::normalized_or_identity(*q).as_quat().to_array()));
-            let mut transforms = Transform3D::update_fields().with_many_quaternion(quats.clone());
-            if let Some(position) = position {
-                transforms = transforms.with_many_translation(std::iter::repeat_n(position, quats.len()));
+        // for none. A frame at its parent's origin that never moves needs none; one placed
+        // elsewhere repeats it in every row (constant, it compresses to almost nothing). A
+        // quaternion off the unit sphere (plain LERP) is drawn as the rotation it stands for.
+        let moves = track.position.segments().len() > 1;
+        let fixed = track.position.last();
+        let position = (moves || fixed != DVec3::ZERO).then_some(&track.position);
+        let mut transforms = Column::new(self, path, |rows: &[(DQuat, DVec3)]| {
+            let quats = rows.iter().map(|(q, _)| {
+                rerun::Quaternion::from_xyzw(crate::math::normalized_or_identity(*q).as_quat().to_array())
+            });
+            let mut transforms = Transform3D::update_fields().with_many_quaternion(quats);
+            if position.is_some() {
+                transforms = transforms.with_many_translation(rows.iter().map(|(_, p)| to_f32(*p)));
             }
             Ok(transforms.columns_of_unit_batches()?.collect())
         });
@@ -508,18 +511,36 @@ impl Writer<'_> {
         let holds: Vec<u64> =
             self.lesson.steps.iter().map(|step| step.first_tick).chain([self.lesson.ticks - 1]).collect();
         rows::rows(&track.track, self.window.clone(), self.hold, &holds, &mut |row| {
-            if !row.held {
-                transforms.push(row.tick, row.value)?;
+            if !row.held && !moves {
+                transforms.push(row.tick, (row.value, fixed))?;
             }
             if plotted { components.push(row.tick, row.value) } else { Ok(()) }
         })?;
+        if moves {
+            // The ticks either the orientation or the position has a row at, each row both.
+            let mut ticks: Vec<u64> = Vec::new();
+            rows::rows::<_, RecordError>(&track.track, self.window.clone(), self.hold, &[], &mut |row| {
+                ticks.push(row.tick);
+                Ok(())
+            })?;
+            rows::rows::<_, RecordError>(&track.position, self.window.clone(), self.hold, &[], &mut |row| {
+                ticks.push(row.tick);
+                Ok(())
+            })?;
+            ticks.sort_unstable();
+            ticks.dedup();
+            for tick in ticks {
+                let (Some(q), Some(p)) = (track.track.at(tick), track.position.at(tick)) else { continue };
+                transforms.push(tick, (q, p))?;
+            }
+        }
         transforms.finish()?;
         components.finish()
     }
 
     fn vector(&self, track: &VectorTrack) -> Result<(), RecordError> {
         // A vector given in a frame's coordinates is the frame's child: its transform carries it.
-        let path = style::vector(track);
+        let path = style::vector(&self.lesson.frames, track);
         let mut styled = self.appears_at(track.track.first_tick()).is_none();
         let mut arrows = Column::new(self, path.clone(), |values: &[DVec3]| {
             Ok(Arrows3D::update_fields()
@@ -537,10 +558,11 @@ impl Writer<'_> {
                 .collect())
         });
         let color = rgb(style::rgb(track.color));
+        let named = !track.drawn.plain;
         rows::rows(&track.track, self.window.clone(), self.hold, &[], &mut |row| {
             if styled {
                 arrows.push(row.tick, row.value)?;
-                return labels.push(row.tick, row.value);
+                return if named { labels.push(row.tick, row.value) } else { Ok(()) };
             }
             styled = true;
             let style = Arrows3D::from_vectors([to_f32(row.value)])
@@ -548,6 +570,9 @@ impl Writer<'_> {
                 .with_colors([color])
                 .with_radii([0.02]);
             self.row(path.as_str(), row.tick, &style)?;
+            if !named {
+                return Ok(());
+            }
             let label = Points3D::new([to_f32(style::vector_label_at(origin, row.value))])
                 .with_labels([track.name.as_str()])
                 .with_colors([rgb(style::label_color(style::rgb(track.color)))])
@@ -574,6 +599,7 @@ impl Writer<'_> {
         let colors = path.strips.iter().map(|strip| match strip.tracer {
             Tracer::Axis(axis) => rgb(BODY_AXIS_COLORS[axis]),
             Tracer::Vector(color) => rgb(style::rgb(color)),
+            Tracer::Origin => rgb(FRAME_NAME_COLOR),
         });
         let strips = path.strips.iter().map(|strip| strip.points.iter().copied().map(to_f32).collect::<Vec<_>>());
         let lines = LineStrips3D::new(strips).with_colors(colors).with_radii([0.006]);

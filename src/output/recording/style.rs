@@ -1,7 +1,7 @@
 //! How a lesson looks in the viewer: the entity path of everything drawn, the colours, the
 //! labels and the titles of the plots. The only place that decides them.
 
-use crate::model::{Color, DriftSeries, Plot, VectorTrack};
+use crate::model::{Color, DriftSeries, FrameTrack, Plot, VectorTrack};
 
 // Labels are drawn in their entity's colour on a box of the viewer's background: every colour
 // here is of middle lightness and saturated, so that it reads on the light theme (the web
@@ -96,17 +96,26 @@ pub fn rgb(color: Color) -> [u8; 3] {
     }
 }
 
-/// Where a frame's transform is.
+/// Where frame `index`'s transform is: `world/frames/NAME` for a frame in the world, and under its
+/// parent's, `…/PARENT/frames/NAME`, for one placed in a parent, so that the viewer carries it
+/// with the parent's transform.
 #[must_use]
-pub fn frame(name: &str) -> String {
-    format!("world/frames/{name}")
+pub fn frame(frames: &[FrameTrack], index: usize) -> String {
+    let mut names = vec![frames[index].name.as_str()];
+    let mut at = frames[index].parent;
+    while let Some(parent) = at {
+        names.push(&frames[parent].name);
+        at = frames[parent].parent;
+    }
+    let chain: Vec<String> = names.iter().rev().map(|name| format!("frames/{name}")).collect();
+    format!("world/{}", chain.join("/"))
 }
 
 /// Where a vector's arrow is: under its frame, whose transform carries it, or in the world.
 #[must_use]
-pub fn vector(track: &VectorTrack) -> String {
-    match &track.frame {
-        Some(frame) => format!("world/frames/{frame}/vectors/{}", track.name),
+pub fn vector(frames: &[FrameTrack], track: &VectorTrack) -> String {
+    match track.frame.as_ref().and_then(|f| frames.iter().position(|t| &t.name == f)) {
+        Some(frame) => format!("{}/vectors/{}", self::frame(frames, frame), track.name),
         None => format!("world/vectors/{}", track.name),
     }
 }
@@ -160,6 +169,12 @@ pub fn plot(plot: &Plot) -> PlotStyle {
             group: "norm".into(),
             title: "Quaternion norm |q|".into(),
             label: format!("{frame}: norm |q|"),
+        },
+        Plot::Integration { frame } => PlotStyle {
+            path: format!("plots/integration/{frame}"),
+            group: "integration".into(),
+            title: "Degrees from the exact orientation".into(),
+            label: format!("{frame}: degrees from the exact orientation"),
         },
         Plot::Drift { frame, series } => {
             let index = DriftSeries::ALL.iter().position(|s| s == series).unwrap_or(0);
