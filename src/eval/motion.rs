@@ -65,8 +65,8 @@ impl Evaluator<'_> {
         let frame = &self.scene.frames[index];
         let start_tick = self.motion_start(frame.track.last_tick());
         let end_tick = super::ticks_after(start_tick, span, count)?;
-        // The tips are traced in the world, where the frame's parent holds it now.
-        let parent = self.parent_pose(index);
+        // The tips are traced in the parent's coordinates, so that the path goes where the
+        // parent later carries the frame.
         let origin = frame.position.last();
         let strips = (0..3)
             .map(|axis| Strip {
@@ -74,14 +74,14 @@ impl Evaluator<'_> {
                 points: path_parameters(count)
                     .map(|t| {
                         let q = math::normalized_or_identity(if t == 1.0 { end } else { DQuat::at(&curve, t) });
-                        parent.carry(origin + math::local_to_world(q, math::BODY_AXES[axis]))
+                        origin + math::local_to_world(q, math::BODY_AXES[axis])
                     })
                     .collect(),
             })
             .collect();
-        let owner = frame.name.clone();
+        let (owner, parent) = (frame.name.clone(), frame.parent);
         self.scene.frames[index].track.push_motion(start_tick, end_tick, curve, end);
-        self.push_path(owner, start_tick, strips);
+        self.push_path(owner, parent, start_tick, strips);
         self.take_motion(start_tick, end_tick);
         self.follow_motion(index, (start_tick + 1, end_tick));
         Ok(())
@@ -123,17 +123,14 @@ impl Evaluator<'_> {
         let start_tick = self.motion_start(vector.track.last_tick());
         let end_tick = super::ticks_after(start_tick, span, count)?;
         // A vector given in a frame's coordinates traces its path where the frame holds it.
-        let holder = match vector.frame.as_ref().and_then(|f| self.scene.frames.iter().position(|t| &t.name == f)) {
-            Some(frame) => crate::model::world_pose(&self.scene.frames, frame, None).unwrap_or(Pose::IDENTITY),
-            None => Pose::IDENTITY,
-        };
-        let points = path_parameters(count)
-            .map(|t| holder.carry(vector.origin + if t == 1.0 { end } else { DVec3::at(&curve, t) }))
-            .collect();
+        // A vector given in a frame's coordinates traces its path in them, where the frame holds it.
+        let holder = vector.frame.as_ref().and_then(|f| self.scene.frames.iter().position(|t| &t.name == f));
+        let points =
+            path_parameters(count).map(|t| vector.origin + if t == 1.0 { end } else { DVec3::at(&curve, t) }).collect();
         let strips = vec![Strip { tracer: Tracer::Vector(vector.color), points }];
         let owner = vector.name.clone();
         self.scene.vectors[index].track.push_motion(start_tick, end_tick, curve, end);
-        self.push_path(owner, start_tick, strips);
+        self.push_path(owner, holder, start_tick, strips);
         self.take_motion(start_tick, end_tick);
         Ok(())
     }
@@ -155,13 +152,11 @@ impl Evaluator<'_> {
         let frame = &self.scene.frames[index];
         let start_tick = self.motion_start(frame.position.last_tick());
         let end_tick = super::ticks_after(start_tick, span, count)?;
-        let parent = self.parent_pose(index);
-        let points =
-            path_parameters(count).map(|t| parent.carry(if t == 1.0 { end } else { DVec3::at(&curve, t) })).collect();
+        let points = path_parameters(count).map(|t| if t == 1.0 { end } else { DVec3::at(&curve, t) }).collect();
         let strips = vec![Strip { tracer: Tracer::Origin, points }];
-        let owner = frame.name.clone();
+        let (owner, parent) = (frame.name.clone(), frame.parent);
         self.scene.frames[index].position.push_motion(start_tick, end_tick, curve, end);
-        self.push_path(owner, start_tick, strips);
+        self.push_path(owner, parent, start_tick, strips);
         self.take_motion(start_tick, end_tick);
         Ok(())
     }
@@ -173,7 +168,6 @@ impl Evaluator<'_> {
         let frame = &self.scene.frames[index];
         let start = self.motion_start(frame.track.last_tick());
         let end = start + values.len() as u64;
-        let parent = self.parent_pose(index);
         let origin = frame.position.last();
         // The tips' paths, at most as many points as a rotation's.
         let stride = values.len().div_ceil(usize::try_from(MAX_PATH_POINTS).unwrap_or(usize::MAX)).max(1);
@@ -183,17 +177,13 @@ impl Evaluator<'_> {
                 points: std::iter::once(frame.track.last())
                     .chain(values.iter().copied().step_by(stride))
                     .chain([last])
-                    .map(|q| {
-                        parent.carry(
-                            origin + math::local_to_world(math::normalized_or_identity(q), math::BODY_AXES[axis]),
-                        )
-                    })
+                    .map(|q| origin + math::local_to_world(math::normalized_or_identity(q), math::BODY_AXES[axis]))
                     .collect(),
             })
             .collect();
-        let owner = frame.name.clone();
+        let (owner, parent) = (frame.name.clone(), frame.parent);
         self.scene.frames[index].track.push_motion(start, end, Turn::Samples(values), last);
-        self.push_path(owner, start, strips);
+        self.push_path(owner, parent, start, strips);
         self.take_motion(start, end);
         self.follow_motion(index, (start + 1, end));
         start + 1
@@ -253,11 +243,11 @@ impl Evaluator<'_> {
         self.scene.frames.push(frame);
     }
 
-    fn push_path(&mut self, owner: String, tick: u64, strips: Vec<Strip>) {
+    fn push_path(&mut self, owner: String, frame: Option<usize>, tick: u64, strips: Vec<Strip>) {
         let count = self.scene.path_counts.entry(owner.clone()).or_insert(0);
         *count += 1;
         let number = *count;
-        self.scene.paths.push(Path { owner, number, tick, strips });
+        self.scene.paths.push(Path { owner, frame, number, tick, strips });
     }
 }
 

@@ -513,11 +513,14 @@ impl PlotData {
 pub struct Path {
     /// The frame or vector that moved.
     pub owner: String,
+    /// The frame in whose coordinates the strips are, and which carries them when it moves;
+    /// `None` for the world's.
+    pub frame: Option<usize>,
     /// Counts the owner's motions, from 1.
     pub number: usize,
     /// The tick at which the motion starts; the path is shown from then on.
     pub tick: u64,
-    /// The curves, in world coordinates.
+    /// The curves, in the coordinates of [`Path::frame`].
     pub strips: Vec<Strip>,
 }
 
@@ -526,7 +529,7 @@ pub struct Path {
 pub struct Strip {
     /// What traced it.
     pub tracer: Tracer,
-    /// Its points, in world coordinates.
+    /// Its points, in the coordinates of its path's frame.
     pub points: Vec<DVec3>,
 }
 

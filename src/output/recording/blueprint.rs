@@ -195,32 +195,30 @@ fn plot_groups(lesson: &Lesson) -> Vec<PlotGroup> {
             .filter(|p| super::style::plot(&p.plot).group == style.group)
             .filter_map(|p| p.data.span())
             .reduce(|(a, b), (c, d)| (a.min(c), b.max(d)));
+        // The greatest value any plot of this kind shows.
+        let largest = |kind: fn(&Plot) -> bool| {
+            lesson
+                .plots
+                .iter()
+                .filter(|p| kind(&p.plot))
+                .filter_map(|p| super::plot_extent(lesson, p))
+                .map(|(_, max)| max)
+                .fold(0.0, f64::max)
+        };
         let range = match plot.plot {
             // From zero, so a speed reads as a speed, to a little above the fastest of the group.
             Plot::Speed { .. } => {
-                let fastest = lesson
-                    .plots
-                    .iter()
-                    .filter(|p| matches!(p.plot, Plot::Speed { .. }))
-                    .filter_map(|p| super::plot_extent(lesson, p))
-                    .map(|(_, max)| max)
-                    .fold(0.0, f64::max);
+                let fastest = largest(|p| matches!(p, Plot::Speed { .. }));
                 Some((0.0, if fastest > 0.0 { 1.15 * fastest } else { 1.0 }))
             }
-            Plot::Norm { .. } => Some((0.0, 1.1)),
-            // Errors span orders of magnitude as they grow: the view follows them.
+            // From zero, so that a norm of 1 reads as 1, to a little above 1 or the longest.
+            Plot::Norm { .. } => Some((0.0, (1.05 * largest(|p| matches!(p, Plot::Norm { .. }))).max(1.1))),
             // From zero, to a little above the worst, but never finer than a thousandth of a
             // degree: an error of rounding alone is the flat line at zero it is.
             Plot::Integration { .. } => {
-                let worst = lesson
-                    .plots
-                    .iter()
-                    .filter(|p| matches!(p.plot, Plot::Integration { .. }))
-                    .filter_map(|p| super::plot_extent(lesson, p))
-                    .map(|(_, max)| max)
-                    .fold(0.0, f64::max);
-                Some((0.0, (1.15 * worst).max(1e-3)))
+                Some((0.0, (1.15 * largest(|p| matches!(p, Plot::Integration { .. }))).max(1e-3)))
             }
+            // Errors span orders of magnitude as they grow: the view follows them.
             Plot::Drift { .. } => None,
         };
         groups.push((style.group, style.title, range, ticks));

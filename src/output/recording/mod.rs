@@ -603,7 +603,7 @@ impl Writer<'_> {
         });
         let strips = path.strips.iter().map(|strip| strip.points.iter().copied().map(to_f32).collect::<Vec<_>>());
         let lines = LineStrips3D::new(strips).with_colors(colors).with_radii([0.006]);
-        self.row(style::path(&path.owner, path.number), tick, &lines)
+        self.row(style::path(&self.lesson.frames, path), tick, &lines)
     }
 
     fn plot(&self, index: usize, plot: &PlotTrack) -> Result<(), RecordError> {

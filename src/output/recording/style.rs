@@ -120,10 +120,15 @@ pub fn vector(frames: &[FrameTrack], track: &VectorTrack) -> String {
     }
 }
 
-/// Where the curves of `owner`'s `number`-th motion are.
+/// Where the curves of `owner`'s `number`-th motion are: under the frame whose coordinates they
+/// are in, which carries them, or in the world.
 #[must_use]
-pub fn path(owner: &str, number: usize) -> String {
-    format!("world/paths/{owner}/{number}")
+pub fn path(frames: &[FrameTrack], path: &crate::model::Path) -> String {
+    let (owner, number) = (&path.owner, path.number);
+    match path.frame {
+        Some(frame) => format!("{}/paths/{owner}/{number}", self::frame(frames, frame)),
+        None => format!("world/paths/{owner}/{number}"),
+    }
 }
 
 /// Where the `index`-th `label` is.
@@ -150,7 +155,8 @@ pub struct PlotStyle {
     pub group: String,
     /// The title of its group's view.
     pub title: String,
-    /// Its name in the legend.
+    /// Its name in the legend: the frame's alone where the view's title says what is plotted,
+    /// so that the legend covers little of the plot.
     pub label: String,
 }
 
@@ -162,19 +168,19 @@ pub fn plot(plot: &Plot) -> PlotStyle {
             path: format!("plots/speed/{frame}"),
             group: "speed".into(),
             title: "Degrees turned per frame".into(),
-            label: format!("{frame}: degrees turned per frame"),
+            label: frame.clone(),
         },
         Plot::Norm { frame } => PlotStyle {
             path: format!("plots/norm/{frame}"),
             group: "norm".into(),
             title: "Quaternion norm |q|".into(),
-            label: format!("{frame}: norm |q|"),
+            label: frame.clone(),
         },
         Plot::Integration { frame } => PlotStyle {
             path: format!("plots/integration/{frame}"),
             group: "integration".into(),
             title: "Degrees from the exact orientation".into(),
-            label: format!("{frame}: degrees from the exact orientation"),
+            label: frame.clone(),
         },
         Plot::Drift { frame, series } => {
             let index = DriftSeries::ALL.iter().position(|s| s == series).unwrap_or(0);
