@@ -238,7 +238,7 @@ fn check_warns_like_a_compiler_and_deny_warnings_fails() {
 #[test]
 fn the_lessons_use_only_characters_the_viewer_draws_and_no_raw_tex() {
     // Rendered together on one page of the web viewer 0.36.3 and looked at: every one is drawn.
-    const DRAWN: &str = "°±²³·¹×âûαβγθπφψ–—…′″⁻₀₁₂₃←→−√≈≠✔";
+    const DRAWN: &str = "°±²³·¹½×âûαβγθπφψω–—…′″⁻₀₁₂₃←→−√≈≠✔\u{307}";
     for entry in std::fs::read_dir(project().join("lessons")).unwrap() {
         let path = entry.unwrap().path();
         if path.extension().is_none_or(|e| e != "lesson") {

@@ -4,7 +4,10 @@
 //! Where nalgebra has no equivalent, the identity that defines the function is tested instead.
 
 use glam::{DQuat, DVec3};
-use nalgebra::{Quaternion, Unit, UnitQuaternion, Vector3};
+use nalgebra::{
+    Isometry3, Matrix3, Matrix4, Point3, Quaternion, Rotation3, SymmetricEigen, Translation3, Unit, UnitQuaternion,
+    Vector3, Vector4,
+};
 use proptest::prelude::*;
 use quatlesson::math::euler::{Order, SEQUENCES, Sequence};
 use quatlesson::source::Source;
@@ -19,7 +22,7 @@ fn values(text: &str) -> serde_json::Value {
 }
 
 /// A value's components, as the JSON writes them: a number, `{"rad": …}`, `{x, y, z}`,
-/// `{w, x, y, z}` or `{"rows": …}`.
+/// `{w, x, y, z}`, `{"rows": …}` or a pose's `{orientation, position}` (its seven, in that order).
 fn components(value: &serde_json::Value) -> Vec<f64> {
     if let Some(x) = value.as_f64() {
         return vec![x];
@@ -36,6 +39,9 @@ fn components(value: &serde_json::Value) -> Vec<f64> {
             .iter()
             .flat_map(|r| r.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()))
             .collect();
+    }
+    if let (Some(orientation), Some(position)) = (value.get("orientation"), value.get("position")) {
+        return [components(orientation), components(position)].concat();
     }
     let keys: &[&str] = if value.get("w").is_some() { &["w", "x", "y", "z"] } else { &["x", "y", "z"] };
     keys.iter().map(|k| value[k].as_f64().unwrap()).collect()
@@ -235,4 +241,230 @@ fn euler_angles_match_nalgebra_s_roll_pitch_yaw_where_it_has_one() {
     let angles = quatlesson::math::euler::from_quat(order, sequence, DQuat::from_xyzw(q.i, q.j, q.k, q.w));
     let (roll, pitch, yaw) = q.euler_angles();
     assert_components("euler_angles", &angles, &[roll, pitch, yaw], 1e-12);
+}
+
+/// An isometry's seven components as a pose's: `w, x, y, z` of its rotation, then its translation.
+fn pose_components(iso: &Isometry3<f64>) -> Vec<f64> {
+    let q = iso.rotation.into_inner();
+    vec![q.w, q.i, q.j, q.k, iso.translation.x, iso.translation.y, iso.translation.z]
+}
+
+/// `q` or `−q`, whichever has `w ≥ 0`: the sign `quat(M)` and `mean` choose.
+fn with_w_positive(q: Quaternion<f64>) -> Vec<f64> {
+    wxyz(&if q.w < 0.0 { -q } else { q })
+}
+
+fn matrix_text(m: &Matrix3<f64>) -> String {
+    let column = |c: usize| format!("({}, {}, {})", n(m[(0, c)]), n(m[(1, c)]), n(m[(2, c)]));
+    format!("columns({}, {}, {})", column(0), column(1), column(2))
+}
+
+fn rows_of(m: &Matrix3<f64>) -> Vec<f64> {
+    (0..3).flat_map(|r| (0..3).map(move |c| m[(r, c)])).collect()
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(150))]
+
+    /// Poses and frame chains, matrices, logarithms and powers, rotation vectors and means,
+    /// through the language, against nalgebra's Isometry3, Rotation3, Quaternion::ln, powf,
+    /// scaled_axis and SymmetricEigen.
+    #[test]
+    fn poses_matrices_logs_and_means_agree_with_nalgebra(
+        a in unit_quaternion(),
+        b in unit_quaternion(),
+        c in unit_quaternion(),
+        p in quaternion(),
+        p1 in vector(),
+        p2 in vector(),
+        p3 in vector(),
+        v in vector(),
+        m in (vector(), vector(), vector()),
+        weights in (0.1..3.0f64, 0.1..3.0f64, 0.1..3.0f64),
+        t in -3.0..3.0f64,
+        near_half_turn in axis(),
+    ) {
+        let (w1, w2, w3) = weights;
+        // A general matrix, for the arithmetic of matrices.
+        let general = Matrix3::from_columns(&[m.0, m.1, m.2]);
+        // A rotation a hair from a half turn, where the trace alone loses its digits.
+        let half = UnitQuaternion::from_axis_angle(&Unit::new_normalize(near_half_turn), std::f64::consts::PI - 1e-7);
+        let text = format!(
+            "frame shoulder = {a} at {p1}\nframe elbow in shoulder = {b} at {p2}\nframe tool in elbow = {c} at {p3}\n\
+             let r_world_pose = world_pose(tool)\nlet r_world_orientation = world_orientation(tool)\n\
+             let r_world_position = world_position(tool)\nlet r_carry = carry(tool, {v})\n\
+             let r_compose = pose({a}, {p1}) * pose({b}, {p2})\nlet r_inverse = inv(pose({a}, {p1}))\n\
+             let r_position = position(elbow)\nlet r_pose = pose(elbow)\n\
+             let r_quat = quat(matrix({a}))\nlet r_quat_half = quat({half_m})\n\
+             let r_columns = {general}\nlet r_rows = rows({r0}, {r1}, {r2})\n\
+             let r_transpose = transpose({general})\nlet r_det = det({general})\nlet r_entry = entry({general}, 2, 3)\n\
+             let r_log = log({p})\nlet r_pow = align({a}, (1, 0, 0, 0))^{t}\nlet r_rotvec = rotvec({a})\n\
+             let r_from_rotvec = from_rotvec({v})\n\
+             let r_mean = weighted_mean({w1}, {a}, {w2}, -{b}, {w3}, {c})\nlet r_mean_plain = mean({a}, {b}, -{c})\n\
+             let r_w = {a}.w\nlet r_vz = {v}.z\nlet r_pose_position_y = world_pose(tool).position.y\n",
+            a = quat_text(&a), b = quat_text(&b), c = quat_text(&c), p = quat_text(&p),
+            p1 = vec_text(&p1), p2 = vec_text(&p2), p3 = vec_text(&p3), v = vec_text(&v),
+            half_m = matrix_text(half.to_rotation_matrix().matrix()), general = matrix_text(&general),
+            r0 = vec_text(&general.row(0).transpose()), r1 = vec_text(&general.row(1).transpose()),
+            r2 = vec_text(&general.row(2).transpose()),
+            t = n(t), w1 = n(w1), w2 = n(w2), w3 = n(w3),
+        );
+        let got = values(&text);
+        let check = |name: &str, expected: Vec<f64>, tolerance: f64| {
+            assert_components(name, &components(&got[name]), &expected, tolerance);
+        };
+        // serde_json reads a number back to within a unit in the last place.
+        let exact = 1e-15;
+        let iso = |q: &UnitQuaternion<f64>, p: &Vector3<f64>| Isometry3::from_parts(Translation3::from(*p), *q);
+        let (s_iso, e_iso, t_iso) = (iso(&a, &p1), iso(&b, &p2), iso(&c, &p3));
+        let chain = s_iso * e_iso * t_iso;
+        check("r_world_pose", pose_components(&chain), 1e-12);
+        check("r_world_orientation", wxyz(&chain.rotation.into_inner()), 1e-12);
+        check("r_world_position", chain.translation.vector.iter().copied().collect(), 1e-12);
+        check("r_carry", chain.transform_point(&Point3::from(v)).coords.iter().copied().collect(), 1e-12);
+        check("r_compose", pose_components(&(s_iso * e_iso)), 1e-12);
+        check("r_inverse", pose_components(&s_iso.inverse()), 1e-12);
+        check("r_position", p2.iter().copied().collect(), exact);
+        check("r_pose", pose_components(&e_iso), exact);
+
+        let from_matrix = |r: &UnitQuaternion<f64>| {
+            UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(*r.to_rotation_matrix().matrix()))
+        };
+        check("r_quat", with_w_positive(from_matrix(&a).into_inner()), 1e-12);
+        check("r_quat_half", with_w_positive(from_matrix(&half).into_inner()), 1e-9);
+        check("r_columns", rows_of(&general), exact);
+        check("r_rows", rows_of(&general), exact);
+        check("r_transpose", rows_of(&general.transpose()), exact);
+        check("r_det", vec![general.determinant()], 1e-12);
+        check("r_entry", vec![general[(1, 2)]], exact);
+
+        check("r_log", wxyz(&p.ln()), 1e-12);
+        let aligned = if a.w < 0.0 { UnitQuaternion::new_unchecked(-a.into_inner()) } else { a };
+        check("r_pow", wxyz(&aligned.powf(t).into_inner()), 1e-9);
+        check("r_rotvec", a.scaled_axis().iter().copied().collect(), 1e-9);
+        check("r_from_rotvec", wxyz(&UnitQuaternion::from_scaled_axis(v).into_inner()), 1e-12);
+
+        // Markley: the top eigenvector of Σ wᵢ qᵢ qᵢᵀ, whatever the signs.
+        let markley = |weighted: &[(f64, &UnitQuaternion<f64>)]| {
+            let sum: Matrix4<f64> = weighted.iter().map(|(w, q)| {
+                let v = Vector4::new(q.w, q.i, q.j, q.k);
+                v * v.transpose() * *w
+            }).sum();
+            let eigen = SymmetricEigen::new(sum);
+            let top = eigen.eigenvalues.imax();
+            let e = eigen.eigenvectors.column(top);
+            with_w_positive(Quaternion::new(e[0], e[1], e[2], e[3]))
+        };
+        check("r_mean", markley(&[(w1, &a), (w2, &b), (w3, &c)]), 1e-9);
+        check("r_mean_plain", markley(&[(1.0, &a), (1.0, &b), (1.0, &c)]), 1e-9);
+
+        check("r_w", vec![a.w], exact);
+        check("r_vz", vec![v.z], exact);
+        check("r_pose_position_y", vec![chain.translation.y], 1e-12);
+    }
+
+    /// The same, in Rust, at the math module the language evaluates with.
+    #[test]
+    fn the_math_of_poses_logs_and_means_agrees_with_nalgebra(
+        a in unit_quaternion(),
+        b in unit_quaternion(),
+        p1 in vector(),
+        p2 in vector(),
+        v in vector(),
+        t in -3.0..3.0f64,
+    ) {
+        use quatlesson::math::{self, Pose};
+        let glam = |q: &UnitQuaternion<f64>| DQuat::from_xyzw(q.i, q.j, q.k, q.w);
+        let dvec = |v: &Vector3<f64>| DVec3::new(v.x, v.y, v.z);
+        let quat_parts = |q: DQuat| vec![q.w, q.x, q.y, q.z];
+        let pose_parts = |pose: Pose| [quat_parts(pose.q), pose.p.to_array().to_vec()].concat();
+        let (pa, pb) = (Pose { q: glam(&a), p: dvec(&p1) }, Pose { q: glam(&b), p: dvec(&p2) });
+        let (ia, ib) = (Isometry3::from_parts(Translation3::from(p1), a), Isometry3::from_parts(Translation3::from(p2), b));
+        assert_components("then", &pose_parts(pa.then(pb)), &pose_components(&(ia * ib)), 1e-12);
+        assert_components("inverse", &pose_parts(pa.inverse()), &pose_components(&ia.inverse()), 1e-12);
+        assert_components("carry", &pa.carry(dvec(&v)).to_array(), ia.transform_point(&Point3::from(v)).coords.as_slice(), 1e-12);
+        let matrix = glam::DMat3::from_quat(glam(&a));
+        let back = math::matrix::quat_from_matrix(matrix).unwrap();
+        assert_components("quat(M)", &quat_parts(back), &with_w_positive(a.into_inner()), 1e-12);
+        assert_components("log", &quat_parts(math::logs::log(glam(&a))), &wxyz(&a.into_inner().ln()), 1e-12);
+        let aligned = if a.w < 0.0 { UnitQuaternion::new_unchecked(-a.into_inner()) } else { a };
+        assert_components("pow", &quat_parts(math::logs::pow(glam(&aligned), t)), &wxyz(&aligned.powf(t).into_inner()), 1e-9);
+        assert_components("rotvec", &math::logs::rotvec(glam(&a)).to_array(), a.scaled_axis().as_slice(), 1e-9);
+        let from = math::logs::from_rotvec(dvec(&v));
+        assert_components("from_rotvec", &quat_parts(from), &wxyz(&UnitQuaternion::from_scaled_axis(v).into_inner()), 1e-12);
+        let sum = [a, b].iter().map(|q| { let c = Vector4::new(q.w, q.i, q.j, q.k); c * c.transpose() }).sum::<Matrix4<f64>>();
+        let mut array = [[0.0; 4]; 4];
+        for (r, row) in array.iter_mut().enumerate() {
+            for (c, x) in row.iter_mut().enumerate() {
+                *x = sum[(r, c)];
+            }
+        }
+        let (mut ours, mut theirs) = (math::mean::symmetric_eigen(array).0.to_vec(), SymmetricEigen::new(sum).eigenvalues.as_slice().to_vec());
+        ours.sort_by(f64::total_cmp);
+        theirs.sort_by(f64::total_cmp);
+        assert_components("eigenvalues", &ours, &theirs, 1e-12);
+    }
+}
+
+#[test]
+fn a_matrix_that_is_not_a_rotation_has_no_quaternion() {
+    use quatlesson::math::matrix::quat_from_matrix;
+    let skewed = glam::DMat3::from_cols(DVec3::X, DVec3::new(1.0, 1.0, 0.0), DVec3::Z);
+    let mirror = glam::DMat3::from_cols(DVec3::X, DVec3::Y, -DVec3::Z);
+    let scaled = glam::DMat3::from_diagonal(DVec3::splat(1.001));
+    for m in [skewed, mirror, scaled] {
+        assert_eq!(quat_from_matrix(m), None, "{m}");
+        // nalgebra agrees that none of these is a rotation: it is not orthonormal with det 1.
+        let n = Matrix3::from_column_slice(&m.to_cols_array());
+        assert!((n.transpose() * n - Matrix3::identity()).abs().max() > 1e-6 || (n.determinant() - 1.0).abs() > 1e-6);
+    }
+}
+
+/// `integrate`, every method in body and world axes, with an ω that turns as it goes, against
+/// the same steps taken with nalgebra's quaternions; and its error against the exact answer.
+#[test]
+fn integrating_an_angular_velocity_agrees_with_nalgebra_step_by_step() {
+    let (a, b, seconds, steps) = (1.5, 0.8, 4.0, 20);
+    let omega = |t: f64| Vector3::new(b, a * (b * t).sin(), a * (b * t).cos());
+    let exact = |t: f64| {
+        UnitQuaternion::from_axis_angle(&Vector3::z_axis(), a * t)
+            * UnitQuaternion::from_axis_angle(&Vector3::x_axis(), b * t)
+    };
+    for axes in ["body", "world"] {
+        let mut text = String::new();
+        for method in ["euler", "renormalised", "exponential"] {
+            text.push_str(&format!(
+                "frame by_{method}\nintegrate by_{method} with (0.8, 1.5 sin(0.8 t), 1.5 cos(0.8 t)) in {axes} by {method} \
+                 for 4 seconds in 20 steps against q(z, (1.5 t) rad) * q(x, (0.8 t) rad)\n"
+            ));
+        }
+        let lesson = quatlesson::compile(&Source::new("integrate.lesson", &text)).unwrap_or_else(|e| panic!("{e}"));
+        let json: serde_json::Value = serde_json::from_str(&quatlesson::output::values::json(&lesson)).unwrap();
+        let last = json["steps"].as_array().unwrap().last().unwrap().clone();
+        let dt = seconds / f64::from(steps);
+        for method in ["euler", "renormalised", "exponential"] {
+            let mut q = Quaternion::identity();
+            for k in 0..steps {
+                let t = f64::from(k) * dt;
+                let sampled = if method == "exponential" { t + dt / 2.0 } else { t };
+                let w = Quaternion::from_imag(omega(sampled));
+                q = match (method, axes) {
+                    ("exponential", "body") => q * (w * (dt / 2.0)).exp(),
+                    ("exponential", _) => (w * (dt / 2.0)).exp() * q,
+                    (_, "body") => q + q * w * (dt / 2.0),
+                    _ => q + w * q * (dt / 2.0),
+                };
+                if method == "renormalised" {
+                    q = q.normalize();
+                }
+            }
+            let name = format!("by_{method}");
+            assert_components(&format!("{axes} {method}"), &components(&last["frames"][&name]), &wxyz(&q), 1e-12);
+            let error = UnitQuaternion::from_quaternion(q).angle_to(&exact(seconds));
+            let reported = components(&last["values"][&format!("{name}_error")])[0];
+            if axes == "body" {
+                assert!((reported - error).abs() < 1e-9, "{axes} {method}: error {reported} against {error}");
+            }
+        }
+    }
 }

@@ -614,8 +614,8 @@ impl ErrorKind {
                 text(format!("a weight must be a finite number, 0 or more, not {}", short(*found)), "not a weight")
             }
             Self::NoMean => Description {
-                help: Some("give at least one orientation a positive weight".into()),
-                ..text("these weights add up to nothing: there is no mean".into(), "no weight")
+                help: Some("give at least one orientation a positive weight; orientations spread evenly, such as 1 and i (no turn, and a half turn about x), have no one mean".into()),
+                ..text("these orientations have no mean: no weight, or no orientation nearer to all of them than another".into(), "no mean")
             },
             Self::NoComponent { kind, name, components } => Description {
                 help: Some(if components.is_empty() {
@@ -630,7 +630,11 @@ impl ErrorKind {
                 ..text(format!("{} has no component `{name}`", kind.article()), "no such component")
             },
             Self::NotPlotted { frame, what } => Description {
-                help: Some(format!("write `plot {frame} {what}` before the motions it should follow")),
+                help: Some(if *what == "error" {
+                    format!("an error is plotted by `integrate {frame} … against EXACT`, and only after it")
+                } else {
+                    format!("write `plot {frame} {what}` before the motions it should follow")
+                }),
                 ..text(format!("`{frame}`'s {what} is not plotted, or not yet"), "no such plot so far")
             },
             Self::NeverMoved(name) => text(format!("`{name}` has not moved yet: it swept no angle"), "never moved"),

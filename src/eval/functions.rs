@@ -314,6 +314,13 @@ pub static FUNCTIONS: &[Function] = &[
         eval: |c| plotted(c, Quantity::Norm),
     },
     Function {
+        name: "errors",
+        forms: &["errors(frame)"],
+        summary: "what an `integrate … against` plots so far, the frame's angle from the exact orientation step by step",
+        arity: &[1],
+        eval: integration_errors,
+    },
+    Function {
         name: "spread",
         forms: &["spread(series)"],
         summary: "the greatest value of a plotted series less the least: 0 for a flat line",
@@ -656,6 +663,17 @@ fn plotted(c: &Call<'_>, quantity: Quantity) -> Result<Value> {
         Entity::Frame(index) => c.ev.plotted(index, quantity).map(Value::Series).ok_or_else(|| {
             let frame = c.ev.frames()[index].name.clone();
             Error::new(c.args[0].span, ErrorKind::NotPlotted { frame, what })
+        }),
+        other => Err(super::wrong_kind(c.args[0].word_name().expect("a name"), other, "frame")),
+    }
+}
+
+/// `errors(frame)`.
+fn integration_errors(c: &Call<'_>) -> Result<Value> {
+    match c.entity(0, "frame")? {
+        Entity::Frame(index) => c.ev.integration_errors(index).map(Value::Series).ok_or_else(|| {
+            let frame = c.ev.frames()[index].name.clone();
+            Error::new(c.args[0].span, ErrorKind::NotPlotted { frame, what: "error" })
         }),
         other => Err(super::wrong_kind(c.args[0].word_name().expect("a name"), other, "frame")),
     }

@@ -501,6 +501,15 @@ impl<'a> Evaluator<'a> {
         Ok(())
     }
 
+    /// What the error plot of a frame's `integrate … against` shows so far, in radians, summed
+    /// up; `None` if there is none.
+    #[must_use]
+    pub fn integration_errors(&self, frame: usize) -> Option<Series> {
+        let name = &self.scene.frames[frame].name;
+        let plot = self.scene.plots.iter().find(|p| matches!(&p.plot, Plot::Integration { frame } if frame == name))?;
+        Series::of(plot.values(&self.scene.frames).map(f64::to_radians), true)
+    }
+
     /// What the plot of a frame's `quantity` shows so far, summed up; `None` if it is not
     /// plotted or has no value yet.
     #[must_use]

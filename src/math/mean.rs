@@ -6,7 +6,8 @@
 use glam::DQuat;
 
 /// The weighted mean of orientations, with `w ≥ 0` (the sign no input can decide). `None` for no
-/// input, or weights that sum to nothing.
+/// input, weights that sum to nothing, or inputs spread so evenly that no orientation is nearest
+/// to all of them.
 #[must_use]
 pub fn mean(weighted: &[(f64, DQuat)]) -> Option<DQuat> {
     let mut m = [[0.0; 4]; 4];
@@ -24,7 +25,10 @@ pub fn mean(weighted: &[(f64, DQuat)]) -> Option<DQuat> {
     }
     let (values, vectors) = symmetric_eigen(m);
     let largest = (0..4).fold(0, |best, i| if values[i] > values[best] { i } else { best });
-    if values[largest] <= 0.0 {
+    let second = (0..4).filter(|&i| i != largest).map(|i| values[i]).fold(f64::NEG_INFINITY, f64::max);
+    // Two largest alike: every orientation between their eigenvectors is as near, and none is
+    // the mean (`mean(1, i)`: 0° and 180° about x, whose halfway is any quarter turn).
+    if values[largest] <= 0.0 || values[largest] - second <= 1e-9 * values[largest] {
         return None;
     }
     let v = [0, 1, 2, 3].map(|r| vectors[r][largest]);
