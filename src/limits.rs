@@ -49,5 +49,12 @@ pub const MAX_QUAT_POWER: u32 = 64;
 /// The most times a `repeat` repeats.
 pub const MAX_REPEAT: u64 = 10_000;
 
-/// The most statements a lesson carries out in all, counting each time round a `repeat`.
+/// The most statements a lesson carries out in all, counting each time round a `repeat`: about
+/// as many as a file within [`MAX_LESSON_BYTES`] can hold written out (a million motions keep
+/// about 300 MB, and take half a second).
 pub const MAX_EVALUATIONS: u64 = 1_000_000;
+
+/// The most motions that leave a traced path. Each path is an entity, a chunk of its own, which
+/// the recording's footer indexes (about 16 kB each until the file is written), so past this a
+/// motion still plays, but is not traced.
+pub const MAX_PATHS: usize = 2_000;

@@ -96,16 +96,41 @@ impl Writer {
             _ => 1 + self.rng.below(16),
         };
         let mut titled = false;
+        // The blocks open, innermost last: `repeat` or `together`. A valid lesson closes each,
+        // defines nothing inside a `repeat`, and starts no step inside a block.
+        let mut open: Vec<&str> = Vec::new();
         for _ in 0..statements {
             let syntax = self.rng.pick(SYNTAXES);
-            if syntax.keyword == "lesson" && std::mem::replace(&mut titled, true) && !self.hostile {
-                continue;
+            let keyword = syntax.keyword;
+            if !self.hostile {
+                let repeating = open.contains(&"repeat");
+                let defines =
+                    matches!(keyword, "frame" | "vector" | "let" | "symbol" | "map" | "drift" | "expand" | "integrate");
+                if (keyword == "lesson" && std::mem::replace(&mut titled, true))
+                    || (keyword == "end" && open.is_empty())
+                    || (repeating && defines)
+                    || (!open.is_empty() && matches!(keyword, "step" | "lesson"))
+                {
+                    continue;
+                }
             }
             let form = *self.rng.pick(syntax.forms);
-            out.push_str(&self.statement(syntax.keyword, &form::read(form)));
+            out.push_str(&self.statement(keyword, &form::read(form)));
             out.push('\n');
+            match keyword {
+                "repeat" | "together" => open.push(keyword),
+                "end" => {
+                    open.pop();
+                }
+                _ => {}
+            }
             if out.len() > 4 << 20 {
                 break;
+            }
+        }
+        if !self.hostile {
+            for _ in open {
+                out.push_str("end\n");
             }
         }
         out
@@ -228,6 +253,7 @@ impl Writer {
             }
             // A point of the plane, kept for `multiply` alone.
             ("TARGET", _) if keyword == "multiply" && !self.hostile => "p0".into(),
+            ("NAME", _) if keyword == "set" && !self.values.is_empty() => self.rng.pick(&self.values).clone(),
             ("TARGET", _) if !self.vectors.is_empty() && self.rng.one_in(2) => self.rng.pick(&self.vectors).clone(),
             _ if !self.frames.is_empty() => self.rng.pick(&self.frames).clone(),
             _ => self.fresh(),

@@ -374,3 +374,37 @@ fn a_pipe_is_read_like_a_file_within_the_size_limit() {
     assert_eq!(code(&output), 2);
     assert!(stderr(&output).contains("has more than 16777216 bytes"), "{}", stderr(&output));
 }
+
+#[test]
+fn repetitions_in_every_shape_stop_at_the_limits() {
+    // Deep: 100 000 `repeat`s, one inside the other, each once: carried out without recursion.
+    let deep = format!("frame f\n{}rotate f global z 1deg\n{}", "repeat 1\n".repeat(100_000), "end\n".repeat(100_000));
+    let output = check(deep.as_bytes());
+    assert_eq!(code(&output), 0, "{}", stderr(&output));
+    // Deep and doubling: would be 2^30 times round, stopped at the limit.
+    let doubling = format!("let n = 0\n{}set n = n + 1\n{}", "repeat 2\n".repeat(30), "end\n".repeat(30));
+    rejected(doubling.as_bytes(), "", "more than 1000000 statements");
+    // A block skipped many times over, with a long body: skipping costs nothing.
+    let skipped = format!("frame f\nrepeat 10000\nrepeat 0\n{}end\nend\n", "rotate f global z 1deg\n".repeat(200_000));
+    let output = check(skipped.as_bytes());
+    assert_eq!(code(&output), 0, "{}", stderr(&output));
+    // Flat: the most times round, and past it.
+    let flat = "frame f\nrepeat 10000\nrotate f global z 1deg\nend\n";
+    assert_eq!(code(&check(flat.as_bytes())), 0);
+    rejected(b"frame f\nrepeat 10001\nrotate f global z 1deg\nend\n", "2:8", "from 0 to 10000, not 10001");
+    rejected(b"repeat 1e300\nend\n", "1:8", "not a whole number");
+    rejected(b"repeat -1\nend\n", "1:8", "not a whole number");
+    rejected(b"repeat 2\nlet a = 1\n", "1:1", "has no `end`");
+    rejected(b"end\n", "1:1", "`end` without `together` or `repeat`");
+}
+
+#[test]
+fn many_motions_trace_at_most_the_limit_of_paths() {
+    let text = "frame f\nrepeat 5000\nrotate f global z 1deg\nend\n";
+    let lesson = quatlesson::compile(&quatlesson::source::Source::new("many.lesson", text)).unwrap();
+    assert_eq!(lesson.paths.len(), quatlesson::limits::MAX_PATHS);
+    // Every motion still plays: the frame turned 5 000 times by 1°.
+    let turned = quatlesson::math::quat_from_axis_angle(glam::DVec3::Z, 5000_f64.to_radians()).unwrap();
+    let last = lesson.steps.last().unwrap().frames[0].value;
+    assert!(quatlesson::math::rotation_angle_between(last, turned) < 1e-9);
+}

@@ -333,6 +333,9 @@ impl Run {
                     let _ = std::io::stderr().write_all(text.as_bytes());
                     if deny_warnings {
                         run.worst = run.worst.max(Outcome::LessonWrong);
+                        let denied = count(warnings.len(), "warning", "warnings");
+                        let _ = writeln!(std::io::stderr(), "{}: {denied}, denied by --deny-warnings", file.display());
+                        return Ok(());
                     }
                 }
                 let warned = if warnings.is_empty() {

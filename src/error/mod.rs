@@ -460,6 +460,9 @@ impl ErrorKind {
             }
             Self::Duplicate { name, first } => Description {
                 earlier: Some(Earlier { span: *first, label: "first defined here" }),
+                help: Some(format!(
+                    "choose another name; a name is defined once (a `let` takes a new value with `set {name} = …`, a frame or vector changes by a motion)"
+                )),
                 ..text(format!("`{name}` is already defined"), "defined again")
             },
             Self::ReservedName { name, meaning } => Description {
@@ -678,7 +681,7 @@ impl ErrorKind {
                 ..text("this `repeat` has no `end`".into(), "never ended")
             },
             Self::DefinedInRepeat { name } => Description {
-                help: Some(format!("define `{name}` before the `repeat`; inside, only change what is already defined")),
+                help: Some(format!("define `{name}` before the `repeat`, and change it inside with `set {name} = …` (a `let`) or a motion (a frame or vector)")),
                 ..text(format!("`{name}` is defined inside a `repeat`, and would be defined again the second time round"), "defined again each time round")
             },
             Self::TooManyEvaluations { max } => Description {
@@ -714,6 +717,11 @@ impl ErrorKind {
                 if *up_to_sign {
                     notes.push("the sign was free: this is the nearer of the two".into());
                 }
+                // An angle's difference in the degrees its notes are written in.
+                let amount = |x: f64| match expected {
+                    Value::Angle(_) => format!("{}°", magnitude(x.to_degrees())),
+                    _ => magnitude(x),
+                };
                 Description {
                     help: negative_matches.then(|| {
                         "the negative of the expected value matches: −q is the same rotation as q, so add `up to sign` if either will do"
@@ -721,11 +729,8 @@ impl ErrorKind {
                     }),
                     notes,
                     ..text(
-                        format!(
-                            "expectation failed: `{name}` differs from the expected value by {}",
-                            magnitude(*max_difference)
-                        ),
-                        &format!("not within {}", magnitude(*tolerance)),
+                        format!("expectation failed: `{name}` differs from the expected value by {}", amount(*max_difference)),
+                        &format!("not within {}", amount(*tolerance)),
                     )
                 }
             }

@@ -77,7 +77,8 @@ impl Evaluator<'_> {
     }
 
     /// A unit quaternion; within [`UNIT_TOLERANCE`] of unit length it is normalised. It must be
-    /// written as a quaternion: a vector `(x, y, z)` here is a mistake, not the pure quaternion.
+    /// written as a quaternion, or as the number `1` or `-1`: a vector `(x, y, z)` here is a
+    /// mistake, not the pure quaternion.
     ///
     /// # Errors
     ///
@@ -85,6 +86,8 @@ impl Evaluator<'_> {
     pub fn unit_quat(&self, expr: &Expr) -> Result<DQuat> {
         let q = match self.value(expr)? {
             Value::Quat(q) => q,
+            // A number is the scalar quaternion (n, 0, 0, 0): `1` is the identity.
+            Value::Number(n) => DQuat::from_xyzw(0.0, 0.0, 0.0, n),
             other => return Err(not_a_quaternion(expr, other)),
         };
         let norm = q.length();

@@ -365,15 +365,15 @@ impl<'a> Evaluator<'a> {
     ///
     /// If the name is built in, already defined, or one too many.
     pub fn define(&mut self, name: &Name, entity: Entity) -> Result<()> {
-        if self.repeating > 0 {
-            return Err(Error::new(name.span, ErrorKind::DefinedInRepeat { name: name.text.clone() }));
-        }
         if let Some(builtin) = builtins::get(&name.text) {
             let kind = ErrorKind::ReservedName { name: name.text.clone(), meaning: builtin.meaning };
             return Err(Error::new(name.span, kind));
         }
         if let Some((_, first)) = self.names.entities.get(&name.text) {
             return Err(Error::new(name.span, ErrorKind::Duplicate { name: name.text.clone(), first: *first }));
+        }
+        if self.repeating > 0 {
+            return Err(Error::new(name.span, ErrorKind::DefinedInRepeat { name: name.text.clone() }));
         }
         if self.names.entities.len() >= MAX_NAMES {
             let what = "frames, vectors, values and symbols";
@@ -392,6 +392,25 @@ impl<'a> Evaluator<'a> {
         self.define(name, entity)?;
         self.names.values.push((name.text.clone(), definition.to_owned()));
         Ok(())
+    }
+
+    /// The value of a `let`.
+    ///
+    /// # Errors
+    ///
+    /// If the name is not defined, or not by a `let`.
+    pub fn let_value(&self, name: &Name) -> Result<Value> {
+        match self.lookup(name, "value")? {
+            Entity::Let(value) => Ok(value),
+            other => Err(wrong_kind(name, other, "value")),
+        }
+    }
+
+    /// Gives the `let` `name` a new value; it must be one, checked by [`Evaluator::let_value`].
+    pub fn set_value(&mut self, name: &Name, value: Value) {
+        if let Some((entity @ Entity::Let(_), _)) = self.names.entities.get_mut(&name.text) {
+            *entity = Entity::Let(value);
+        }
     }
 
     /// The `symbol`s defined so far, with their values and definitions, in order.

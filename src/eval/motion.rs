@@ -5,7 +5,7 @@ use glam::{DQuat, DVec3};
 
 use super::{DEGREES_PER_FRAME, DISTANCE_PER_FRAME, Evaluator, Result};
 use crate::error::{Error, ErrorKind};
-use crate::limits::{MAX_PATH_POINTS, MAX_TICKS};
+use crate::limits::{MAX_PATH_POINTS, MAX_PATHS, MAX_TICKS};
 use crate::math;
 use crate::model::{FrameTrack, Movement, Moving, Path, Plot, PlotData, PlotTrack, Pose, Strip, Tracer, Track, Turn};
 use crate::source::Span;
@@ -244,6 +244,9 @@ impl Evaluator<'_> {
     }
 
     fn push_path(&mut self, owner: String, frame: Option<usize>, tick: u64, strips: Vec<Strip>) {
+        if self.scene.paths.len() >= MAX_PATHS {
+            return;
+        }
         let count = self.scene.path_counts.entry(owner.clone()).or_insert(0);
         *count += 1;
         let number = *count;

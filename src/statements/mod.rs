@@ -99,6 +99,7 @@ statements! {
     frame::Frame,
     vector::Vector,
     let_value::Let,
+    set::Set,
     symbol::Symbol,
     rotate::Rotate,
     move_frame::Move,
@@ -241,6 +242,7 @@ pub fn evaluate(source: &Source, script: &Script, parse_failed: bool) -> Result<
     let statements = &script.statements;
     // The `repeat`s and `together`s open, innermost last: an `end` closes the innermost.
     let mut blocks: Vec<Block> = Vec::new();
+    let ends = matching_ends(statements);
     let mut evaluated = 0_u64;
     let mut at = 0;
     while at < statements.len() {
@@ -258,7 +260,7 @@ pub fn evaluate(source: &Source, script: &Script, parse_failed: bool) -> Result<
                 let count = repeat_count(&ev, repeat);
                 if count == Ok(0) {
                     // Never: on after its `end`.
-                    if let Some(end) = matching_end(statements, at) {
+                    if let Some(end) = ends[at] {
                         at = end + 1;
                         continue;
                     }
@@ -353,18 +355,23 @@ fn repeat_count(ev: &Evaluator<'_>, repeat: &repeat::Repeat) -> Result<u64, Erro
     Ok(found as u64)
 }
 
-/// The `end` that closes the block opened at `open`.
-fn matching_end(statements: &[StatementLine], open: usize) -> Option<usize> {
-    let mut depth = 0_usize;
-    for (at, statement) in statements.iter().enumerate().skip(open + 1) {
+/// For each statement that opens a block, the `end` that closes it, found in one pass, so
+/// that skipping a block (`repeat 0`) costs nothing however often it is skipped.
+fn matching_ends(statements: &[StatementLine]) -> Vec<Option<usize>> {
+    let mut ends = vec![None; statements.len()];
+    let mut open = Vec::new();
+    for (at, statement) in statements.iter().enumerate() {
         match statement.kind {
-            StatementKind::Repeat(_) | StatementKind::Together(_) => depth += 1,
-            StatementKind::End(_) if depth == 0 => return Some(at),
-            StatementKind::End(_) => depth -= 1,
+            StatementKind::Repeat(_) | StatementKind::Together(_) => open.push(at),
+            StatementKind::End(_) => {
+                if let Some(start) = open.pop() {
+                    ends[start] = Some(at);
+                }
+            }
             _ => {}
         }
     }
-    None
+    ends
 }
 
 #[cfg(test)]

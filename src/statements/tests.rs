@@ -238,3 +238,22 @@ fn the_components_plot_shows_the_frames_named_in_order() {
     assert_eq!(lesson.component_plots, [2, 0]);
     assert_eq!(compiled("frame a\n").component_plots, [] as [usize; 0]);
 }
+
+#[test]
+fn set_carries_a_value_round_a_repeat_and_the_step_ends_with_it() {
+    let text =
+        "let total = 0\nlet m = q(z, 0deg)\nstep \"sum\"\nrepeat 4 as n\nset total = total + n\nset m = m q(z, 10deg)\nend\n";
+    let lesson = crate::compile(&Source::new("t", text)).unwrap();
+    let lets = &lesson.steps[1].lets;
+    let value = |name: &str| lets.iter().find(|l| l.name == name).unwrap().value;
+    assert_eq!(value("total"), Value::Number(10.0));
+    let Value::Quat(m) = value("m") else { panic!("{:?}", value("m")) };
+    assert!(
+        crate::math::rotation_angle_between(
+            m,
+            crate::math::quat_from_axis_angle(glam::DVec3::Z, 40_f64.to_radians()).unwrap()
+        ) < 1e-12
+    );
+    // The first step still shows what it ended with.
+    assert_eq!(lesson.steps[0].lets.iter().find(|l| l.name == "total").unwrap().value, Value::Number(0.0));
+}
