@@ -246,9 +246,14 @@ impl Value {
     }
 
     /// Written for narration: few decimals, small values such as `1.4e−7` rather than `0`,
-    /// angles in degrees, quaternions as the note writes them, `0.707107 + 0.707107 i`.
+    /// angles in degrees, quaternions as the note writes them, `0.707107 + 0.707107 i`, and
+    /// every minus sign `−`, as the rest of the narration writes it.
     #[must_use]
     pub fn short(&self) -> String {
+        self.narrated().replace('-', "−")
+    }
+
+    fn narrated(&self) -> String {
         match *self {
             Self::Quat(q) => algebraic(q),
             Self::Pose(p) => format!(

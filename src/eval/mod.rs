@@ -394,6 +394,25 @@ impl<'a> Evaluator<'a> {
         Ok(())
     }
 
+    /// Defines a value that a statement makes for itself (`FRAME_error`), inside a `repeat`
+    /// too: the statement gives it its new value when it runs again.
+    ///
+    /// # Errors
+    ///
+    /// As [`Evaluator::define`], but for being inside a `repeat`.
+    pub fn define_value_anywhere(&mut self, name: &Name, entity: Entity, definition: &str) -> Result<()> {
+        let repeating = std::mem::take(&mut self.repeating);
+        let result = self.define_value(name, entity, definition);
+        self.repeating = repeating;
+        result
+    }
+
+    /// What defined a `let` or `symbol`: the text of its definition.
+    #[must_use]
+    pub fn defined_by(&self, name: &str) -> Option<&String> {
+        self.names.values.iter().find(|(value, _)| value == name).map(|(_, definition)| definition)
+    }
+
     /// The value of a `let`.
     ///
     /// # Errors

@@ -8,7 +8,9 @@ use crate::value::Value;
 /// An answer as the class reads it; a quaternion both as (w, x, y, z) and as the note writes it.
 fn answer_text(question: &Question) -> String {
     match question.answer {
-        Value::Quat(q) => format!("(w, x, y, z) = {} = {}", quat_with(q, short), question.answer.short()),
+        Value::Quat(q) => {
+            format!("(w, x, y, z) = {} = {}", quat_with(q, short).replace('-', "−"), question.answer.short())
+        }
         answer => answer.short(),
     }
 }
@@ -39,10 +41,16 @@ pub fn markdown(lesson: &Lesson, index: usize) -> String {
         out.push_str(&step.narration);
         out.push_str("\n\n");
     }
-    // The values this step defined; earlier ones were shown with their steps.
-    let earlier = index.checked_sub(1).map_or(0, |previous| lesson.steps[previous].lets.len());
-    let new_lets: Vec<_> =
-        step.lets[earlier.min(step.lets.len())..].iter().filter(|named| !lesson.quiet.contains(&named.name)).collect();
+    // The values this step defined or `set`; the others were shown with their steps.
+    let earlier: &[_] = index.checked_sub(1).map_or(&[], |previous| &lesson.steps[previous].lets);
+    let new_lets: Vec<_> = step
+        .lets
+        .iter()
+        .enumerate()
+        .filter(|(i, named)| earlier.get(*i).is_none_or(|before| before.value != named.value))
+        .map(|(_, named)| named)
+        .filter(|named| !lesson.quiet.contains(&named.name))
+        .collect();
     // What this step moved or made; the rest is as the earlier steps left it.
     let ticks = lesson.ticks_of_step(index);
     // Tracks are in the order of definition, as are a step's values.
@@ -53,15 +61,13 @@ pub fn markdown(lesson: &Lesson, index: usize) -> String {
     if !frames.is_empty() || !vectors.is_empty() || !new_lets.is_empty() {
         out.push_str("**What this step changed**\n\n");
         for frame in frames {
-            out.push_str(&format!("- frame `{}`: (w, x, y, z) = {}\n", frame.name, quat_with(frame.value, short)));
+            let value = quat_with(frame.value, short).replace('-', "−");
+            out.push_str(&format!("- frame `{}`: (w, x, y, z) = {value}\n", frame.name));
         }
         for vector in vectors {
             let frame = lesson.frame_of_vector(&vector.name).map_or_else(String::new, |f| format!(" in {f}"));
-            out.push_str(&format!(
-                "- vector `{}`: (x, y, z){frame} = {}\n",
-                vector.name,
-                vec3_with(vector.value, short)
-            ));
+            let value = vec3_with(vector.value, short).replace('-', "−");
+            out.push_str(&format!("- vector `{}`: (x, y, z){frame} = {value}\n", vector.name));
         }
         for named in new_lets {
             out.push_str(&format!("- `{}` = {}\n", named.name, named.value.short()));

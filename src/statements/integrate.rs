@@ -151,8 +151,14 @@ impl Statement for Integrate {
         if let Some(&last) = errors.last() {
             ev.plot_series(Plot::Integration { frame: name.clone() }, first_tick, errors);
             let error_name = Name { text: format!("{name}_error"), span: self.frame.span };
-            let definition = format!("integrate {name}");
-            ev.define_value(&error_name, Entity::Let(Value::Angle(last.to_radians())), &definition)?;
+            let error = Value::Angle(last.to_radians());
+            // Defined by the first `integrate … against` of the frame; a later one, or the same
+            // one the next time round a `repeat`, gives it its new value.
+            if ev.defined_by(&error_name.text) == Some(&format!("integrate {name}")) {
+                ev.set_value(&error_name, error);
+            } else {
+                ev.define_value_anywhere(&error_name, Entity::Let(error), &format!("integrate {name}"))?;
+            }
         }
         Ok(())
     }

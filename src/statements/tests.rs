@@ -241,8 +241,7 @@ fn the_components_plot_shows_the_frames_named_in_order() {
 
 #[test]
 fn set_carries_a_value_round_a_repeat_and_the_step_ends_with_it() {
-    let text =
-        "let total = 0\nlet m = q(z, 0deg)\nstep \"sum\"\nrepeat 4 as n\nset total = total + n\nset m = m q(z, 10deg)\nend\n";
+    let text = "let total = 0\nlet m = q(z, 0deg)\nstep \"sum\"\nrepeat 4 as n\nset total = total + n\nset m = m q(z, 10deg)\nend\n";
     let lesson = crate::compile(&Source::new("t", text)).unwrap();
     let lets = &lesson.steps[1].lets;
     let value = |name: &str| lets.iter().find(|l| l.name == name).unwrap().value;
@@ -256,4 +255,18 @@ fn set_carries_a_value_round_a_repeat_and_the_step_ends_with_it() {
     );
     // The first step still shows what it ended with.
     assert_eq!(lesson.steps[0].lets.iter().find(|l| l.name == "total").unwrap().value, Value::Number(0.0));
+}
+
+#[test]
+fn an_integration_error_is_given_its_new_value_by_a_later_integration_and_in_a_repeat() {
+    let integrate = "integrate body with (0, 0, 1) in body by euler for 1 seconds in 10 steps against q(z, (t) rad)";
+    let text = format!("frame body\n{integrate}\nlet first = body_error\nstep \"again\"\nrepeat 3\n{integrate}\nend\n");
+    let lesson = crate::compile(&Source::new("t", &text)).unwrap();
+    let value = |step: usize, name: &str| lesson.steps[step].lets.iter().find(|l| l.name == name).unwrap().value;
+    let (Value::Angle(first), Value::Angle(last)) = (value(0, "body_error"), value(1, "body_error")) else { panic!() };
+    assert!(first > 0.0 && last != first, "{first} {last}");
+    // The narration lists what `set` (here, the integration) changed in the step.
+    let narration = crate::output::narration::markdown(&lesson, 1);
+    assert!(narration.contains("`body_error` ="), "{narration}");
+    assert!(!narration.contains("`first` ="), "{narration}");
 }
