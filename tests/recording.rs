@@ -273,3 +273,23 @@ fn last_static<C: rerun::Component + Clone>(
         .last()
         .unwrap_or_else(|| panic!("{entity} has no static value"))
 }
+
+#[test]
+fn a_frame_has_one_colour_in_every_plot_and_a_chain_is_the_viewer_s_hierarchy() {
+    let text = "frame a at (3, 0, 0)\nframe b at (-3, 0, 0)\nframe c in b at (0, 2, 0)\nplot a speed\nplot b speed\n\
+                plot b norm\nstep \"turn\"\nrotate b global z 90deg\nrotate a global x 90deg\n";
+    let chunks = record_text(text);
+    let colors = |entity: &str| -> Vec<rerun::components::Color> {
+        last_static(&chunks, entity, rerun::SeriesLines::descriptor_colors().component)
+    };
+    assert_eq!(colors("/plots/speed/b"), colors("/plots/norm/b"), "b in the speed plot and the norm plot");
+    assert_ne!(colors("/plots/speed/a"), colors("/plots/speed/b"));
+    // The legend names the frame alone: the view's title says what is plotted.
+    let names: Vec<rerun::components::Name> =
+        last_static(&chunks, "/plots/norm/b", rerun::SeriesLines::descriptor_names().component);
+    assert_eq!(names.iter().map(|n| n.as_str()).collect::<Vec<_>>(), ["b"]);
+    // c is drawn under b, at its position in b; b's turn carries it in the viewer.
+    let translation = Transform3D::descriptor_translation().component;
+    let c = rows_of::<rerun::components::Translation3D>(&chunks, "/world/frames/b/frames/c", translation);
+    assert!(!c.is_empty() && c.iter().all(|(_, t)| t[0].0.0 == [0.0, 2.0, 0.0]), "{c:?}");
+}

@@ -122,8 +122,9 @@ pub(crate) fn messages(
         scalar_range(&mut bp, PLOTS, (-1.05, 1.05))?;
         plots.push(view_path(PLOTS));
     }
-    // The narration keeps half the column at least; without plots it takes all of it.
-    let narration_share = (plots.len() as f32).max(1.4);
+    // The narration keeps three fifths of the column at least (two thirds beside one plot), as
+    // a step's text is what a student reads first; without plots it takes all of it.
+    let narration_share = (1.5 * plots.len() as f32).max(2.0);
     let shares = std::iter::once(narration_share).chain(std::iter::repeat_n(1.0, plots.len()));
     let right = ContainerBlueprint::new(ContainerKind::Vertical)
         .with_contents(std::iter::once(view_path(NARRATION)).chain(plots))

@@ -608,7 +608,20 @@ impl Writer<'_> {
 
     fn plot(&self, index: usize, plot: &PlotTrack) -> Result<(), RecordError> {
         let style = style::plot(&plot.plot);
-        let color = rgb(PLOT_COLORS[index % PLOT_COLORS.len()]);
+        // A frame has one colour in every plot it is in; a drift's series are told apart.
+        let color_index = match &plot.plot {
+            crate::model::Plot::Drift { .. } => index,
+            shown => {
+                let mut frames: Vec<&str> = Vec::new();
+                for p in self.lesson.plots.iter().filter(|p| !matches!(p.plot, crate::model::Plot::Drift { .. })) {
+                    if !frames.contains(&p.plot.frame()) {
+                        frames.push(p.plot.frame());
+                    }
+                }
+                frames.iter().position(|f| *f == shown.frame()).unwrap_or(index)
+            }
+        };
+        let color = rgb(PLOT_COLORS[color_index % PLOT_COLORS.len()]);
         self.static_row(
             style.path.as_str(),
             &SeriesLines::new().with_names([style.label.as_str()]).with_colors([color]),

@@ -31,9 +31,10 @@ pub const WORLD_AXES: [([u8; 3], &str); 3] = [([205, 45, 40], "X"), ([35, 145, 5
 pub const BODY_AXIS_COLORS: [[u8; 3]; 3] = [[230, 85, 75], [50, 165, 75], [65, 125, 235]];
 /// The colour of the dot and label at a frame's origin.
 pub const FRAME_NAME_COLOR: [u8; 3] = [105, 110, 130];
-/// The colours of plotted quantities, in the order they are defined.
+/// The colours of plotted frames, in the order they are first plotted (one colour a frame in
+/// every plot), and of a drift's series; hues far apart, none two of a kind.
 pub const PLOT_COLORS: [[u8; 3]; 6] =
-    [[255, 150, 0], [0, 190, 200], [190, 90, 230], [120, 220, 120], [230, 60, 160], [200, 180, 0]];
+    [[255, 150, 0], [0, 190, 200], [190, 90, 230], [120, 220, 120], [60, 80, 200], [200, 180, 0]];
 /// The colours of a frame's plotted components w, x, y, z, when it is the only frame plotted:
 /// x, y and z in the colours of the axes.
 pub const COMPONENT_COLORS: [[u8; 3]; 4] = [[140, 140, 140], [220, 50, 47], [40, 170, 60], [38, 110, 230]];
