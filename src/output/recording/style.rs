@@ -185,24 +185,32 @@ pub fn plot(plot: &Plot) -> PlotStyle {
         },
         Plot::Drift { frame, series } => {
             let index = DriftSeries::ALL.iter().position(|s| s == series).unwrap_or(0);
+            // One unit a plot: a matrix's entries and a quaternion's degrees are not drawn on
+            // one axis.
             let (group, title) = if series.is_rotation_error() {
                 (format!("drift/{frame}/errors"), format!("Drift of {frame}: how far from a rotation"))
+            } else if *series == DriftSeries::MatrixFromReference {
+                (
+                    format!("drift/{frame}/matrix"),
+                    format!("Drift of {frame}: the f32 matrix's entries from the f64 one"),
+                )
             } else {
-                (format!("drift/{frame}/reference"), format!("Drift of {frame}: distance from the f64 result"))
+                (format!("drift/{frame}/reference"), format!("Drift of {frame}: degrees from the f64 result"))
             };
             PlotStyle { path: format!("plots/{group}/{index}"), group, title, label: drift_label(*series).into() }
         }
     }
 }
 
+/// A drift series's name in the legend: short, as its view's title says what is measured.
 fn drift_label(series: DriftSeries) -> &'static str {
     match series {
-        DriftSeries::MatrixOrthogonality => "f32 matrix: orthogonality error max|transpose(M)·M − I|",
-        DriftSeries::QuatNorm => "f32 quaternion: norm error ||q| − 1|",
-        DriftSeries::MatrixOrthogonalityFixed => "f32 matrix, re-orthonormalised each step",
-        DriftSeries::QuatNormFixed => "f32 quaternion, renormalised each step",
-        DriftSeries::MatrixFromReference => "f32 matrix: max|M − R| from the f64 matrix R",
-        DriftSeries::QuatAngleFromReference => "f32 quaternion: degrees from the f64 reference",
-        DriftSeries::QuatFixedAngleFromReference => "f32 quaternion, renormalised: degrees from the f64 reference",
+        DriftSeries::MatrixOrthogonality => "f32 matrix: max|transpose(M)·M − I|",
+        DriftSeries::QuatNorm => "f32 quaternion: ||q| − 1|",
+        DriftSeries::MatrixOrthogonalityFixed => "f32 matrix, re-orthonormalised",
+        DriftSeries::QuatNormFixed => "f32 quaternion, renormalised",
+        DriftSeries::MatrixFromReference => "f32 matrix: max|M − R|",
+        DriftSeries::QuatAngleFromReference => "f32 quaternion",
+        DriftSeries::QuatFixedAngleFromReference => "f32 quaternion, renormalised",
     }
 }
