@@ -42,6 +42,10 @@ impl Statement for Frame {
         let parent = if p.eat("in") { Some(p.name("the frame it is placed in")?) } else { None };
         let value = if p.eat_kind(&TokenKind::Equals) { Some(p.expr()?) } else { None };
         let at = p.option("at")?;
+        if at.is_some() && value.is_none() && *p.peek_kind() == TokenKind::Equals {
+            // `frame imu in body at (…) = q(…)`: the clauses in another order than the form's.
+            return Err(p.expected("the orientation `= QUATERNION` before `at`, not after it", &[]));
+        }
         let plain = p.eat("plain");
         let overlapping = p.eat("overlapping");
         Ok(Self { name, parent, value, at, plain, overlapping })
