@@ -42,8 +42,9 @@ pub const COMPONENT_COLORS: [[u8; 3]; 4] = [[140, 140, 140], [220, 50, 47], [40,
 /// other, each of middle lightness.
 pub const FRAME_COLORS: [[u8; 3]; 6] =
     [[235, 125, 0], [40, 110, 225], [160, 70, 210], [0, 160, 140], [215, 50, 120], [130, 130, 20]];
-/// The colour of a `label`'s words when none is given.
-pub const LABEL_COLOR: [u8; 3] = [70, 75, 95];
+/// The colour of a `label`'s words when none is given: of middle lightness, like the frames'
+/// names, so that it reads on the web viewer's light theme and on the native viewer's dark one.
+pub const LABEL_COLOR: [u8; 3] = [100, 110, 155];
 
 /// The colours of the components w, x, y, z of the `position`-th of `count` frames in the
 /// components plot: the axes' colours for a frame alone; otherwise the frame's own hue, from
