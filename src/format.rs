@@ -24,6 +24,12 @@ pub fn short(x: f64) -> String {
     fold_negative_zero(text.to_owned())
 }
 
+/// Like [`short`], with the minus sign a reader sees, `−`: for narration and messages.
+#[must_use]
+pub fn signed(x: f64) -> String {
+    short(x).replace('-', "−")
+}
+
 /// A number for a student to read: like [`short`], but a small error such as `1.4e-7` is written
 /// in scientific notation rather than rounded to `0`; below 1e-12 it is rounding noise, `0`.
 #[must_use]

@@ -601,7 +601,7 @@ impl ErrorKind {
                 } else {
                     format!(
                         "a rotation matrix has orthonormal columns and determinant 1; these are orthonormal, but the determinant is {}, so the matrix is a mirror (a reflection), not a rotation",
-                        short(*det).replace('-', "−")
+                        crate::format::signed(*det)
                     )
                 }),
                 ..text("this matrix is not a rotation, so it has no quaternion".into(), "not a rotation")

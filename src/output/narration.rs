@@ -1,7 +1,7 @@
 //! The text of each step, in markdown: what the viewer's narration panel shows and what `play`
 //! renders in the terminal. It is built from the lesson alone.
 
-use crate::format::{quat_with, short, vec3_with};
+use crate::format::{quat_with, signed, vec3_with};
 use crate::model::{Lesson, Question};
 use crate::value::Value;
 
@@ -9,7 +9,7 @@ use crate::value::Value;
 fn answer_text(question: &Question) -> String {
     match question.answer {
         Value::Quat(q) => {
-            format!("(w, x, y, z) = {} = {}", quat_with(q, short).replace('-', "−"), question.answer.short())
+            format!("(w, x, y, z) = {} = {}", quat_with(q, signed), question.answer.short())
         }
         answer => answer.short(),
     }
@@ -61,13 +61,15 @@ pub fn markdown(lesson: &Lesson, index: usize) -> String {
     if !frames.is_empty() || !vectors.is_empty() || !new_lets.is_empty() {
         out.push_str("**What this step changed**\n\n");
         for frame in frames {
-            let value = quat_with(frame.value, short).replace('-', "−");
-            out.push_str(&format!("- frame `{}`: (w, x, y, z) = {value}\n", frame.name));
+            out.push_str(&format!("- frame `{}`: (w, x, y, z) = {}\n", frame.name, quat_with(frame.value, signed)));
         }
         for vector in vectors {
             let frame = lesson.frame_of_vector(&vector.name).map_or_else(String::new, |f| format!(" in {f}"));
-            let value = vec3_with(vector.value, short).replace('-', "−");
-            out.push_str(&format!("- vector `{}`: (x, y, z){frame} = {value}\n", vector.name));
+            out.push_str(&format!(
+                "- vector `{}`: (x, y, z){frame} = {}\n",
+                vector.name,
+                vec3_with(vector.value, signed)
+            ));
         }
         for named in new_lets {
             out.push_str(&format!("- `{}` = {}\n", named.name, named.value.short()));
