@@ -362,14 +362,26 @@ impl Run {
                 let started = std::time::Instant::now();
                 let pace = pace(seconds_per_rotation)?;
                 let files = lesson_files(&lessons)?;
-                self.each_course(&files, pace, |_, course| course::site(&course, &out, title.clone(), started));
+                course::check_pages(&files)?;
+                let stop = on_interrupt()?;
+                self.each_course(&files, pace, |_, course| {
+                    course::site(&course, &files, &out, title.clone(), started, &stop)
+                });
+                if stop.load(Ordering::Relaxed) {
+                    self.worst = self.worst.max(Outcome::Interrupted);
+                }
             }
             Command::Serve { lessons, bind, port, watch, title, seconds_per_rotation } => {
                 let pace = pace(seconds_per_rotation)?;
                 let files = lesson_files(&lessons)?;
+                course::check_pages(&files)?;
+                let folders = files::lesson_folders(&lessons);
+                for file in &files {
+                    files::read_served_lesson(file, &folders)?;
+                }
                 let stop = on_interrupt()?;
                 let options = course::ServeOptions { bind, port, watch, title, pace, color: self.color };
-                self.each_course(&files, pace, |_, course| course::serve(course, &files, &options, &stop));
+                self.each_course(&files, pace, |_, course| course::serve(course, &lessons, &options, &stop));
                 if stop.load(Ordering::Relaxed) {
                     self.worst = self.worst.max(Outcome::Interrupted);
                 }

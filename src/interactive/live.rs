@@ -20,7 +20,7 @@ use rerun::{Clear, RecordingStream, RecordingStreamBuilder, TimePoint, Timeline}
 
 use rerun::external::re_grpc_server::{MemoryLimit, PlaybackBehavior, ServerOptions};
 
-use crate::interactive::server::{ListenError, Served, Server, addresses};
+use crate::interactive::server::{ServeError, Served, Server, addresses};
 use crate::model::Lesson;
 use crate::output::recording::style::SCENE_ROOTS;
 use crate::output::recording::{
@@ -39,8 +39,9 @@ pub enum Viewer {
     Connect(String),
     /// A new viewer, started from the `rerun` on the `PATH`.
     Spawn,
-    /// Every browser in the room: a page with the web viewer at `bind`:`port`, which connects
-    /// to this session's own gRPC server on the port after it.
+    /// Every browser in the room: a page with the web viewer at `bind`:`port`, which follows
+    /// this session's stream through the same server: the SDK's gRPC server listens on
+    /// 127.0.0.1 only, and the page's server forwards to it the one call that reads.
     Web {
         /// The address to listen at.
         bind: std::net::IpAddr,
@@ -69,7 +70,7 @@ pub enum LiveError {
     },
     /// The page of `play --web` cannot be served.
     #[error(transparent)]
-    Listen(#[from] crate::interactive::server::ListenError),
+    Serve(#[from] ServeError),
     /// The SDK refused.
     #[error(transparent)]
     Record(#[from] RecordError),
@@ -212,20 +213,27 @@ impl<'a> Live<'a> {
                 Some(builder().spawn()?)
             }
             Some(Viewer::Web { bind, port }) => {
-                let grpc = port.checked_add(1).ok_or_else(|| ListenError {
+                // The page's address first: a port that is taken is an error before anything
+                // is printed or streamed.
+                let listen_error = |reason: std::io::Error| ServeError::Listen {
                     address: std::net::SocketAddr::new(*bind, *port),
-                    reason: "the live stream needs the port after it".into(),
-                })?;
+                    reason: reason.to_string(),
+                };
+                let loopback = std::net::TcpListener::bind((std::net::Ipv4Addr::LOCALHOST, 0))
+                    .and_then(|listener| listener.local_addr())
+                    .map_err(listen_error)?;
+                let site = Site::live(lesson);
+                let served = Served::new(site, Some(loopback)).map_err(ServeError::Files)?;
+                let server = Server::start(Arc::new(RwLock::new(served)), *bind, *port)?;
                 let options = ServerOptions {
                     playback_behavior: PlaybackBehavior::OldestFirst,
                     memory_limit: MemoryLimit::from_bytes(LIVE_HISTORY_BYTES),
-                    // The page is served from this machine on `port`, whatever host it is reached by.
-                    cors_allowed_origins: vec![format!("http://*:{port}")],
+                    // No browser talks to it: its reads reach it through the page's server.
+                    cors_allowed_origins: Vec::new(),
                 };
-                let stream = builder().serve_grpc_opts(bind.to_string(), grpc, options)?;
-                let served =
-                    Served { site: Site::live(lesson, grpc), watched: Default::default(), connect_port: Some(grpc) };
-                let server = Server::start(Arc::new(RwLock::new(served)), *bind, *port)?;
+                let stream = builder().serve_grpc_opts(loopback.ip().to_string(), loopback.port(), options)?;
+                let url = format!("rerun+http://{loopback}/proxy");
+                wait_listening(&url)?;
                 web = Some((server, addresses(*bind, *port)));
                 Some(stream)
             }
@@ -373,6 +381,18 @@ fn check_listening(url: &str) -> Result<(), LiveError> {
         }
     }
     Err(not_listening(last))
+}
+
+/// Waits, a few seconds at most, for the gRPC server just started at `url` to listen.
+fn wait_listening(url: &str) -> Result<(), LiveError> {
+    let deadline = Instant::now() + Duration::from_secs(5);
+    loop {
+        match check_listening(url) {
+            Ok(()) => return Ok(()),
+            Err(error) if Instant::now() > deadline => return Err(error),
+            Err(_) => std::thread::sleep(Duration::from_millis(10)),
+        }
+    }
 }
 
 /// Whether an executable of this name is on the `PATH`.

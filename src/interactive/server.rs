@@ -1,22 +1,57 @@
-//! Serving a site to a class: its files and nothing else, over HTTP, by tiny_http.
+//! Serving a site to a class: its files and nothing else, over HTTP, on the web stack the Rerun
+//! SDK already builds (tokio, hyper, tower-http, axum), so that no client can stall another.
 //!
-//! A request names a file of the site by its exact path, or gets 404: no path is ever joined
-//! onto a folder of the disk, so nothing outside the site can be reached, however the path is
-//! written (`/../`, `%2e%2e`, `%2f`, `\`). Every page goes with the Content-Security-Policy that
-//! keeps the browser to this origin.
+//! - **Only the site.** A request names a file of the site by its exact path, or gets 404:
+//!   the path is checked against the site's own list before anything reads the disk, so nothing
+//!   outside the site can be reached, however the path is written (`/../`, `%2e%2e`, `%2f`,
+//!   `\`). The files are served from a private folder the server writes them to.
+//! - **No client stalls another.** Each connection is a task of its own. A client that sends
+//!   its headers too slowly is dropped after [`HEADER_TIMEOUT`], one that stops reading after
+//!   [`WRITE_TIMEOUT`] without taking a byte; at most [`MAX_CONNECTIONS`] connections are open
+//!   at once, and at most [`MAX_CONNECTIONS_PER_CLIENT`] from one address.
+//! - **Fast for a class.** tower-http's `ServeDir` answers: with the precompressed file a
+//!   browser accepts (zstd, gzip), a `Content-Length`, `Range` and `If-Modified-Since`. Every
+//!   file also has an `ETag`, answered with 304. The viewer's files are in a folder named by
+//!   their hash and cached for good; pages and recordings are checked again each time.
+//! - **Its own origin only.** Every answer carries the Content-Security-Policy that keeps the
+//!   browser to this origin. A server that listens on loopback answers only requests addressed
+//!   to a loopback name (`127.0.0.1`, `localhost`, `[::1]`), so a web page elsewhere cannot
+//!   reach it by rebinding a name of its own to 127.0.0.1.
+//! - **A live stream that only reads.** `play --web` keeps the SDK's gRPC server on 127.0.0.1,
+//!   and this server forwards to it the one call a viewer makes to read the stream,
+//!   `ReadMessages`: a student's browser can follow the session but never write to it.
 
-use std::borrow::Cow;
 use std::collections::HashMap;
-use std::io::Cursor;
 use std::net::{IpAddr, SocketAddr};
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::{Arc, RwLock};
+use std::path::Path;
+use std::sync::{Arc, Mutex, RwLock};
 use std::time::Duration;
 
-use crate::output::site::{CONTENT_SECURITY_POLICY, Site, SiteFile};
+use axum::body::Body;
+use axum::extract::Request;
+use axum::http::{HeaderMap, HeaderValue, Method, StatusCode, header};
+use axum::response::{IntoResponse as _, Response};
+use tower::ServiceExt as _;
 
-/// How many requests are answered at once: enough for a class fetching the viewer together.
-const WORKERS: usize = 4;
+use crate::output::site::{CONTENT_SECURITY_POLICY, Site, SiteFile, VIEWER_DIR, content_type};
+
+/// How long a client may take to send a request's headers, from when it connects or its last
+/// answer was sent.
+pub const HEADER_TIMEOUT: Duration = Duration::from_secs(10);
+
+/// How long a write to a client may wait for the client to take a byte. A browser on slow
+/// Wi-Fi takes some every second; a client that never reads is dropped.
+pub const WRITE_TIMEOUT: Duration = Duration::from_secs(20);
+
+/// The most connections open at once; more wait until one closes.
+pub const MAX_CONNECTIONS: usize = 1024;
+
+/// The most connections one address may hold open; more are closed at once. A browser opens
+/// six; a quarter of the server is far more than any class needs.
+pub const MAX_CONNECTIONS_PER_CLIENT: usize = MAX_CONNECTIONS / 4;
+
+/// The one call a web viewer makes to follow a live stream.
+pub const LIVE_READ_PATH: &str = "/rerun.sdk_comms.v1alpha1.MessageProxyService/ReadMessages";
 
 /// What a watched lesson's page asks the server for: its version, and the errors of its last
 /// edit, if it no longer checks.
@@ -26,35 +61,120 @@ pub struct Watched {
     pub version: u64,
     /// The errors of the lesson as it is now, rendered; `None` if it checks.
     pub errors: Option<String>,
+    /// Whether its file was deleted: its page says so.
+    pub removed: bool,
+}
+
+/// Why a server could not start, or a file could not be published.
+#[derive(Debug, thiserror::Error)]
+pub enum ServeError {
+    /// The address cannot be listened at: taken, say.
+    #[error("cannot listen at {address}: {reason}")]
+    Listen {
+        /// The address.
+        address: SocketAddr,
+        /// Why not.
+        reason: String,
+    },
+    /// The private folder of the files served cannot be written.
+    #[error("cannot write the files to serve: {0}")]
+    Files(#[from] std::io::Error),
 }
 
 /// A site being served, which `--watch` may change while it is.
-#[derive(Debug, Default)]
+#[derive(Debug)]
 pub struct Served {
     /// The files.
-    pub site: Site,
+    site: Site,
+    /// Each file's entity tag, by path.
+    etags: HashMap<String, String>,
+    /// The private folder the files are served from.
+    root: tempfile::TempDir,
     /// Each watched lesson's state, by its file stem.
     pub watched: HashMap<String, Watched>,
-    /// Other origins a page may connect to (the gRPC server of a live session), as a port:
-    /// allowed on whatever host the browser used to reach this one.
-    pub connect_port: Option<u16>,
+    /// The loopback gRPC server of a live session, whose reads are forwarded.
+    live: Option<SocketAddr>,
 }
 
-/// Why a server could not start.
-#[derive(Debug, thiserror::Error)]
-#[error("cannot listen at {address}: {reason}")]
-pub struct ListenError {
-    /// The address.
-    pub address: SocketAddr,
-    /// Why not.
-    pub reason: String,
+impl Served {
+    /// The files of `site`, written to a private folder to be served from; `live` is the
+    /// loopback address of a live session's gRPC server.
+    ///
+    /// # Errors
+    ///
+    /// If the folder cannot be made or written.
+    pub fn new(site: Site, live: Option<SocketAddr>) -> std::io::Result<Self> {
+        let root = tempfile::Builder::new().prefix("quatlesson-serve-").tempdir()?;
+        site.write_to(root.path()).map_err(std::io::Error::other)?;
+        let etags = site.files.iter().map(|file| (file.path.clone(), etag(&file.bytes))).collect();
+        Ok(Self { site, etags, root, watched: HashMap::new(), live })
+    }
+
+    /// The site served.
+    #[must_use]
+    pub fn site(&self) -> &Site {
+        &self.site
+    }
+
+    /// Puts `new` in place of the files of the same paths, or adds them; each is written whole
+    /// before it is served.
+    ///
+    /// # Errors
+    ///
+    /// If a file cannot be written.
+    pub fn replace(&mut self, new: Vec<SiteFile>) -> std::io::Result<()> {
+        let changed = Site { files: new };
+        // A file written again without a compressed copy must not be served its old one.
+        let stale: Vec<String> = changed
+            .files
+            .iter()
+            .flat_map(|file| [format!("{}.gz", file.path), format!("{}.zst", file.path)])
+            .filter(|copy| changed.get(copy).is_none() && self.etags.contains_key(copy))
+            .collect();
+        self.remove(&stale);
+        changed.write_to(self.root.path()).map_err(std::io::Error::other)?;
+        for file in &changed.files {
+            self.etags.insert(file.path.clone(), etag(&file.bytes));
+        }
+        self.site.replace(changed.files);
+        Ok(())
+    }
+
+    /// Stops serving the files at `paths`.
+    pub fn remove(&mut self, paths: &[String]) {
+        self.site.files.retain(|file| !paths.contains(&file.path));
+        for path in paths {
+            self.etags.remove(path);
+            let _ = std::fs::remove_file(self.root.path().join(path));
+        }
+    }
 }
 
-/// A server running on threads of its own until it is dropped.
+/// A file's entity tag: a hash of its bytes, so that an unchanged file keeps its tag when it is
+/// written again.
+fn etag(bytes: &[u8]) -> String {
+    use std::hash::{Hash as _, Hasher as _};
+    let mut hasher = std::hash::DefaultHasher::new();
+    bytes.hash(&mut hasher);
+    // Weak: one tag stands for the file in every encoding it is sent in.
+    format!("W/\"{:016x}-{:x}\"", hasher.finish(), bytes.len())
+}
+
+/// A server running on threads of its own until it is dropped; dropping it stops accepting,
+/// gives the answers under way a moment to finish, and closes every connection.
 pub struct Server {
-    http: Arc<tiny_http::Server>,
-    stop: Arc<AtomicBool>,
-    workers: Vec<std::thread::JoinHandle<()>>,
+    address: SocketAddr,
+    shutdown: Option<tokio::sync::watch::Sender<bool>>,
+    runtime: Option<tokio::runtime::Runtime>,
+}
+
+/// What every request's answer is made from.
+#[derive(Clone)]
+struct Shared {
+    served: Arc<RwLock<Served>>,
+    /// Whether only loopback names may be asked for.
+    loopback: bool,
+    client: hyper_util::client::legacy::Client<hyper_util::client::legacy::connect::HttpConnector, Body>,
 }
 
 impl Server {
@@ -62,44 +182,277 @@ impl Server {
     ///
     /// # Errors
     ///
-    /// If the address cannot be listened at.
-    pub fn start(served: Arc<RwLock<Served>>, bind: IpAddr, port: u16) -> Result<Self, ListenError> {
-        let address = SocketAddr::new(bind, port);
-        let http = tiny_http::Server::http(address)
-            .map(Arc::new)
-            .map_err(|e| ListenError { address, reason: e.to_string() })?;
-        let stop = Arc::new(AtomicBool::new(false));
-        let workers = (0..WORKERS)
-            .map(|_| {
-                let (http, stop, served) = (Arc::clone(&http), Arc::clone(&stop), Arc::clone(&served));
-                std::thread::spawn(move || {
-                    while !stop.load(Ordering::Relaxed) {
-                        match http.recv_timeout(Duration::from_millis(100)) {
-                            Ok(Some(request)) => answer(request, &served),
-                            Ok(None) => {}
-                            Err(_) => std::thread::sleep(Duration::from_millis(10)),
-                        }
-                    }
-                })
-            })
-            .collect();
-        Ok(Self { http, stop, workers })
+    /// If the address cannot be listened at, before anything is served.
+    pub fn start(served: Arc<RwLock<Served>>, bind: IpAddr, port: u16) -> Result<Self, ServeError> {
+        let requested = SocketAddr::new(bind, port);
+        let listen_error = |reason: std::io::Error| ServeError::Listen { address: requested, reason: reason.to_string() };
+        let listener = std::net::TcpListener::bind(requested).map_err(listen_error)?;
+        listener.set_nonblocking(true).map_err(listen_error)?;
+        let address = listener.local_addr().map_err(listen_error)?;
+        let runtime = tokio::runtime::Builder::new_multi_thread()
+            .worker_threads(2)
+            .thread_name("quatlesson-serve")
+            .enable_all()
+            .build()
+            .map_err(listen_error)?;
+        let listener = {
+            let _entered = runtime.enter();
+            tokio::net::TcpListener::from_std(listener).map_err(listen_error)?
+        };
+        let client = hyper_util::client::legacy::Client::builder(hyper_util::rt::TokioExecutor::new()).build_http();
+        let shared = Shared { served, loopback: bind.is_loopback(), client };
+        let (shutdown, stopping) = tokio::sync::watch::channel(false);
+        runtime.spawn(accept(listener, shared, stopping));
+        Ok(Self { address, shutdown: Some(shutdown), runtime: Some(runtime) })
     }
 
     /// The port it listens at.
     #[must_use]
     pub fn port(&self) -> u16 {
-        self.http.server_addr().to_ip().map_or(0, |a| a.port())
+        self.address.port()
     }
 }
 
 impl Drop for Server {
     fn drop(&mut self) {
-        self.stop.store(true, Ordering::Relaxed);
-        self.http.unblock();
-        for worker in self.workers.drain(..) {
-            let _ = worker.join();
+        if let Some(shutdown) = self.shutdown.take() {
+            let _ = shutdown.send(true);
         }
+        if let Some(runtime) = self.runtime.take() {
+            // The answers under way get a moment; a long download is cut.
+            runtime.shutdown_timeout(Duration::from_millis(500));
+        }
+    }
+}
+
+/// Accepts connections until told to stop, each served by a task of its own within the bounds.
+async fn accept(listener: tokio::net::TcpListener, shared: Shared, mut stopping: tokio::sync::watch::Receiver<bool>) {
+    let permits = Arc::new(tokio::sync::Semaphore::new(MAX_CONNECTIONS));
+    let per_client: Arc<Mutex<HashMap<IpAddr, usize>>> = Arc::default();
+    let graceful = hyper_util::server::graceful::GracefulShutdown::new();
+    loop {
+        let permit = tokio::select! {
+            permit = Arc::clone(&permits).acquire_owned() => permit,
+            _ = stopping.changed() => break,
+        };
+        let Ok(permit) = permit else { break };
+        let (stream, peer) = tokio::select! {
+            accepted = listener.accept() => match accepted {
+                Ok(accepted) => accepted,
+                // Out of file descriptors, say: a moment, then on.
+                Err(_) => {
+                    tokio::time::sleep(Duration::from_millis(50)).await;
+                    continue;
+                }
+            },
+            _ = stopping.changed() => break,
+        };
+        let Some(slot) = ClientSlot::take(&per_client, peer.ip()) else { continue };
+        let _ = stream.set_nodelay(true);
+        let mut timed = tokio_io_timeout::TimeoutStream::new(stream);
+        timed.set_write_timeout(Some(WRITE_TIMEOUT));
+        let io = hyper_util::rt::TokioIo::new(Box::pin(timed));
+        let shared = shared.clone();
+        let service = hyper::service::service_fn(move |request: hyper::Request<hyper::body::Incoming>| {
+            let shared = shared.clone();
+            async move { Ok::<_, std::convert::Infallible>(answer(shared, request.map(Body::new)).await) }
+        });
+        let connection = hyper::server::conn::http1::Builder::new()
+            .timer(hyper_util::rt::TokioTimer::new())
+            .header_read_timeout(HEADER_TIMEOUT)
+            .serve_connection(io, service);
+        let connection = graceful.watch(connection);
+        tokio::spawn(async move {
+            let _ = connection.await;
+            drop((permit, slot));
+        });
+    }
+    drop(listener);
+    let _ = tokio::time::timeout(Duration::from_millis(400), graceful.shutdown()).await;
+}
+
+/// One of the connections an address may hold, given back when dropped.
+struct ClientSlot {
+    counts: Arc<Mutex<HashMap<IpAddr, usize>>>,
+    ip: IpAddr,
+}
+
+impl ClientSlot {
+    fn take(counts: &Arc<Mutex<HashMap<IpAddr, usize>>>, ip: IpAddr) -> Option<Self> {
+        let mut map = counts.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+        let count = map.entry(ip).or_default();
+        if *count >= MAX_CONNECTIONS_PER_CLIENT {
+            return None;
+        }
+        *count += 1;
+        Some(Self { counts: Arc::clone(counts), ip })
+    }
+}
+
+impl Drop for ClientSlot {
+    fn drop(&mut self) {
+        let mut map = self.counts.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
+        if let Some(count) = map.get_mut(&self.ip) {
+            *count -= 1;
+            if *count == 0 {
+                map.remove(&self.ip);
+            }
+        }
+    }
+}
+
+/// A short plain-text answer.
+fn plain(status: StatusCode, text: &'static str) -> Response {
+    let mut response = (status, text).into_response();
+    response.headers_mut().insert(header::CONTENT_TYPE, HeaderValue::from_static("text/plain; charset=utf-8"));
+    response
+}
+
+/// The answer to one request.
+async fn answer(shared: Shared, request: Request) -> Response {
+    if shared.loopback && !is_loopback_host(request.headers()) {
+        return plain(StatusCode::MISDIRECTED_REQUEST, "this server answers only at a loopback address\n");
+    }
+    let mut response = if request.uri().path() == LIVE_READ_PATH && request.method() == Method::POST {
+        forward_live_read(&shared, request).await
+    } else if matches!(*request.method(), Method::GET | Method::HEAD) {
+        file(&shared, request).await
+    } else {
+        let mut response = plain(StatusCode::METHOD_NOT_ALLOWED, "only GET and HEAD\n");
+        response.headers_mut().insert(header::ALLOW, HeaderValue::from_static("GET, HEAD"));
+        response
+    };
+    let headers = response.headers_mut();
+    headers.insert(header::CONTENT_SECURITY_POLICY, HeaderValue::from_static(CONTENT_SECURITY_POLICY));
+    headers.insert(header::X_CONTENT_TYPE_OPTIONS, HeaderValue::from_static("nosniff"));
+    headers.insert(header::REFERRER_POLICY, HeaderValue::from_static("no-referrer"));
+    response
+}
+
+/// Whether a request's `Host` names this machine's loopback: `127.x.x.x`, `[::1]` or
+/// `localhost`, with any port.
+fn is_loopback_host(headers: &HeaderMap) -> bool {
+    let Some(host) = headers.get(header::HOST).and_then(|h| h.to_str().ok()) else { return false };
+    let name = match host.strip_prefix('[') {
+        Some(rest) => rest.split_once(']').map_or("", |(inside, _)| inside),
+        None => host.rsplit_once(':').map_or(host, |(name, _)| name),
+    };
+    let name = name.trim_end_matches('.').to_ascii_lowercase();
+    name == "localhost" || name.ends_with(".localhost") || name.parse::<IpAddr>().is_ok_and(|ip| ip.is_loopback())
+}
+
+/// A file of the site, a watched lesson's state, or 404.
+async fn file(shared: &Shared, request: Request) -> Response {
+    let Some(path) = site_path(&request.uri().to_string()) else {
+        return plain(StatusCode::NOT_FOUND, "not found\n");
+    };
+    let (root, tag) = {
+        let served = shared.served.read().unwrap_or_else(std::sync::PoisonError::into_inner);
+        if let Some(stem) = path.strip_prefix("__watch/").and_then(|p| p.strip_suffix(".json")) {
+            return watch_state(served.watched.get(stem));
+        }
+        match served.etags.get(&path) {
+            Some(tag) => (served.root.path().to_owned(), tag.clone()),
+            None => return plain(StatusCode::NOT_FOUND, "not found\n"),
+        }
+    };
+    let immutable = path.starts_with(VIEWER_DIR);
+    let matches_tag = request
+        .headers()
+        .get(header::IF_NONE_MATCH)
+        .and_then(|v| v.to_str().ok())
+        .is_some_and(|wanted| wanted.split(',').any(|t| weakly_equal(t.trim(), &tag) || t.trim() == "*"));
+    let mut response = if matches_tag {
+        StatusCode::NOT_MODIFIED.into_response()
+    } else {
+        serve_from(&root, &path, request).await
+    };
+    let carries_file = matches!(response.status(), StatusCode::OK | StatusCode::PARTIAL_CONTENT);
+    let headers = response.headers_mut();
+    if carries_file {
+        headers.insert(header::CONTENT_TYPE, HeaderValue::from_static(content_type(&path)));
+    }
+    if let Ok(value) = HeaderValue::from_str(&tag) {
+        headers.insert(header::ETAG, value);
+    }
+    // The viewer's folder is named by its files' hash: new files, a new name.
+    let cache = if immutable { "public, max-age=31536000, immutable" } else { "no-cache" };
+    headers.insert(header::CACHE_CONTROL, HeaderValue::from_static(cache));
+    headers.insert(header::VARY, HeaderValue::from_static("accept-encoding"));
+    response
+}
+
+/// Whether two entity tags are the same, weakly (RFC 9110, 8.8.3.2).
+fn weakly_equal(a: &str, b: &str) -> bool {
+    a.trim_start_matches("W/") == b.trim_start_matches("W/")
+}
+
+/// `path` of the folder `root`, by tower-http's `ServeDir`: precompressed, ranges, conditions.
+async fn serve_from(root: &Path, path: &str, mut request: Request) -> Response {
+    // The path checked, percent-encoded again, is all ServeDir is given.
+    let encoded: String = path
+        .split('/')
+        .map(|segment| percent_encoding::utf8_percent_encode(segment, percent_encoding::NON_ALPHANUMERIC).to_string())
+        .collect::<Vec<_>>()
+        .join("/");
+    let Ok(uri) = format!("/{encoded}").parse() else { return plain(StatusCode::NOT_FOUND, "not found\n") };
+    *request.uri_mut() = uri;
+    let service = tower_http::services::ServeDir::new(root)
+        .precompressed_zstd()
+        .precompressed_gzip()
+        .append_index_html_on_directories(false);
+    match service.oneshot(request).await {
+        Ok(response) => response.map(Body::new),
+        Err(never) => match never {},
+    }
+}
+
+/// A watched lesson's state, as its page asks for it.
+fn watch_state(watched: Option<&Watched>) -> Response {
+    let Some(watched) = watched else { return plain(StatusCode::NOT_FOUND, "not found\n") };
+    let json = serde_json::json!({
+        "version": watched.version,
+        "errors": watched.errors,
+        "removed": watched.removed,
+    });
+    let mut response = json.to_string().into_response();
+    let headers = response.headers_mut();
+    headers.insert(header::CONTENT_TYPE, HeaderValue::from_static("application/json"));
+    headers.insert(header::CACHE_CONTROL, HeaderValue::from_static("no-store"));
+    response
+}
+
+/// A viewer's read of the live stream, forwarded to the session's gRPC server on loopback;
+/// its answer streams back as it comes.
+async fn forward_live_read(shared: &Shared, request: Request) -> Response {
+    let Some(live) = shared.served.read().unwrap_or_else(std::sync::PoisonError::into_inner).live else {
+        return plain(StatusCode::NOT_FOUND, "not found\n");
+    };
+    let (parts, body) = request.into_parts();
+    let Ok(uri) = format!("http://{live}{LIVE_READ_PATH}").parse::<axum::http::Uri>() else {
+        return plain(StatusCode::BAD_GATEWAY, "no live stream\n");
+    };
+    let mut forwarded = hyper::Request::builder().method(Method::POST).uri(uri);
+    // Only what gRPC-web needs goes on: no cookie, no origin, no host of the browser's.
+    for name in [header::CONTENT_TYPE, header::ACCEPT, header::HeaderName::from_static("x-grpc-web")] {
+        if let Some(value) = parts.headers.get(&name) {
+            forwarded = forwarded.header(name, value);
+        }
+    }
+    for (name, value) in &parts.headers {
+        if name.as_str().starts_with("grpc-") {
+            forwarded = forwarded.header(name, value);
+        }
+    }
+    let Ok(forwarded) = forwarded.body(body) else { return plain(StatusCode::BAD_REQUEST, "bad request\n") };
+    match shared.client.request(forwarded).await {
+        Ok(response) => {
+            let (mut parts, body) = response.into_parts();
+            // The gRPC server's own CORS answers are not this origin's.
+            parts.headers.retain(|name, _| !name.as_str().starts_with("access-control-"));
+            Response::from_parts(parts, Body::new(body))
+        }
+        Err(_) => plain(StatusCode::BAD_GATEWAY, "the live stream is not running\n"),
     }
 }
 
@@ -150,69 +503,6 @@ pub fn site_path(url: &str) -> Option<String> {
     segments_ok.then_some(relative)
 }
 
-fn header(name: &str, value: &str) -> tiny_http::Header {
-    tiny_http::Header::from_bytes(name.as_bytes(), value.as_bytes()).expect("a valid header")
-}
-
-fn answer(request: tiny_http::Request, served: &RwLock<Served>) {
-    let method = request.method().clone();
-    if !matches!(method, tiny_http::Method::Get | tiny_http::Method::Head) {
-        let _ = request.respond(tiny_http::Response::empty(405).with_header(header("Allow", "GET, HEAD")));
-        return;
-    }
-    let host = request
-        .headers()
-        .iter()
-        .find(|h| h.field.equiv("Host"))
-        .map(|h| h.value.as_str().to_owned())
-        .unwrap_or_default();
-    let found = {
-        let served = served.read().unwrap_or_else(std::sync::PoisonError::into_inner);
-        site_path(request.url()).and_then(|path| find(&served, &path, &host))
-    };
-    let Some((file, policy)) = found else {
-        let body = Cursor::new(Cow::Borrowed(&b"not found\n"[..]));
-        let response =
-            tiny_http::Response::new(404.into(), vec![header("Content-Type", "text/plain")], body, Some(10), None);
-        let _ = request.respond(response);
-        return;
-    };
-    let length = file.bytes.len();
-    let mut headers = vec![
-        header("Content-Type", file.content_type()),
-        header("Content-Security-Policy", &policy),
-        header("X-Content-Type-Options", "nosniff"),
-        header("Referrer-Policy", "no-referrer"),
-    ];
-    // The pages and recordings change under `--watch`; the viewer's files do not.
-    if !file.path.starts_with("viewer/") {
-        headers.push(header("Cache-Control", "no-cache"));
-    }
-    // tiny_http sends no body for HEAD, but the length of the one GET would get.
-    let body = Cursor::new(file.bytes);
-    let response = tiny_http::Response::new(200.into(), headers, body, Some(length), None);
-    let _ = request.respond(response);
-}
-
-/// The file at `path`, and the policy it goes with; the watch state of a lesson as JSON.
-fn find(served: &Served, path: &str, host: &str) -> Option<(SiteFile, String)> {
-    let mut policy = CONTENT_SECURITY_POLICY.to_owned();
-    if let Some(port) = served.connect_port {
-        // A live page connects to the gRPC server beside this one, on the host it came from.
-        let hostname = host.rsplit_once(':').map_or(host, |(name, _)| name);
-        if !hostname.is_empty() && hostname.chars().all(|c| c.is_ascii_alphanumeric() || ".-[]:".contains(c)) {
-            policy = policy.replace("connect-src 'self'", &format!("connect-src 'self' http://{hostname}:{port}"));
-        }
-    }
-    if let Some(stem) = path.strip_prefix("__watch/").and_then(|p| p.strip_suffix(".json")) {
-        let watched = served.watched.get(stem)?;
-        let json = serde_json::json!({ "version": watched.version, "errors": watched.errors });
-        let file = SiteFile { path: path.to_owned(), bytes: Cow::Owned(json.to_string().into_bytes()) };
-        return Some((file, policy));
-    }
-    served.site.get(path).map(|file| (file.clone(), policy))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -239,5 +529,21 @@ mod tests {
         ] {
             assert_eq!(site_path(bad), None, "{bad}");
         }
+    }
+
+    #[test]
+    fn a_loopback_server_answers_only_loopback_names() {
+        let host = |value: &str| {
+            let mut headers = HeaderMap::new();
+            headers.insert(header::HOST, HeaderValue::from_str(value).unwrap());
+            is_loopback_host(&headers)
+        };
+        for good in ["127.0.0.1", "127.0.0.1:8000", "127.1.2.3:80", "localhost", "LOCALHOST:8000", "[::1]:8000", "a.localhost"] {
+            assert!(host(good), "{good}");
+        }
+        for bad in ["evil.example", "evil.example:8000", "127.0.0.1.evil.example", "[::2]:80", "10.0.0.1", "localhost.evil", ""] {
+            assert!(!host(bad), "{bad}");
+        }
+        assert!(!is_loopback_host(&HeaderMap::new()), "no Host at all");
     }
 }

@@ -16,21 +16,54 @@ fn escaped(text: &str) -> String {
 }
 
 /// The start of every page, up to its `<body>`: `base` leads back to the site's root. The page
-/// carries its policy itself, for a host that sends none; a page only a quatlesson server
-/// serves (`play --web`) has it from the server, which names the live stream's origin in it.
-fn head(title: &str, base: &str, policy_in_page: bool) -> String {
-    let policy = if policy_in_page {
-        format!("<meta http-equiv=\"Content-Security-Policy\" content=\"{CONTENT_SECURITY_POLICY}\">\n")
-    } else {
-        String::new()
-    };
+/// carries its Content-Security-Policy itself, for a host that sends none.
+fn head(title: &str, base: &str) -> String {
     format!(
         "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
-         <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n{policy}\
+         <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n\
+         <meta http-equiv=\"Content-Security-Policy\" content=\"{CONTENT_SECURITY_POLICY}\">\n\
          <title>{}</title>\n<link rel=\"stylesheet\" href=\"{base}site.css\">\n\
          <link rel=\"icon\" href=\"{base}favicon.ico\">\n</head>\n",
         escaped(title)
     )
+}
+
+/// A lesson's file stem as it goes in a URL: percent-encoded, so that no name (`a?b`, `#1`,
+/// `%25`, `javascript:x`) can change what the link means.
+pub(crate) fn url_stem(stem: &str) -> String {
+    /// Everything but the unreserved characters of RFC 3986.
+    const SET: &percent_encoding::AsciiSet =
+        &percent_encoding::NON_ALPHANUMERIC.remove(b'-').remove(b'.').remove(b'_').remove(b'~');
+    percent_encoding::utf8_percent_encode(stem, SET).to_string()
+}
+
+/// A URL as a browser reads it: without the spaces and controls around it and the tabs and
+/// line breaks in it.
+fn as_browser_reads(url: &str) -> String {
+    url.trim_matches(|c: char| c <= ' ').chars().filter(|c| !matches!(c, '\t' | '\n' | '\r')).collect()
+}
+
+/// The scheme a URL names, in lower case, if it names one (`javascript:`, `HTTPS:`).
+fn scheme(url: &str) -> Option<String> {
+    let url = as_browser_reads(url);
+    let (before, _) = url.split_once(':')?;
+    let mut chars = before.chars();
+    let first = chars.next()?;
+    let is_scheme = first.is_ascii_alphabetic() && chars.all(|c| c.is_ascii_alphanumeric() || "+-.".contains(c));
+    is_scheme.then(|| before.to_ascii_lowercase())
+}
+
+/// Whether narration may link to `url`: a page on the web, a mail address, or a path relative
+/// to the page. `javascript:`, `data:`, `vbscript:` and every other scheme are shown as text.
+fn safe_link(url: &str) -> bool {
+    scheme(url).is_none_or(|s| matches!(s.as_str(), "http" | "https" | "mailto"))
+}
+
+/// Whether narration may show the image at `url`: only one of the site's own, by a relative
+/// path; any other is shown as its text.
+fn safe_image(url: &str) -> bool {
+    let url = as_browser_reads(url);
+    scheme(&url).is_none() && !url.starts_with("//") && !url.starts_with("/\\") && !url.starts_with("\\")
 }
 
 /// A lesson's number: the digits its file name starts with, or its place in the course.
@@ -48,14 +81,27 @@ pub(crate) fn markdown(text: &str) -> String {
         HeadingLevel::H4 => HeadingLevel::H5,
         _ => HeadingLevel::H6,
     };
-    let events = Parser::new_ext(text, Options::ENABLE_TABLES).map(|event| match event {
+    // Whether each link or image open is kept; one left out is shown as its text.
+    let mut kept: Vec<bool> = Vec::new();
+    let events = Parser::new_ext(text, Options::ENABLE_TABLES).filter_map(|event| match event {
         Event::Start(Tag::Heading { level, id, classes, attrs }) => {
-            Event::Start(Tag::Heading { level: deeper(level), id, classes, attrs })
+            Some(Event::Start(Tag::Heading { level: deeper(level), id, classes, attrs }))
         }
-        Event::End(TagEnd::Heading(level)) => Event::End(TagEnd::Heading(deeper(level))),
+        Event::End(TagEnd::Heading(level)) => Some(Event::End(TagEnd::Heading(deeper(level)))),
         // Narration is the teacher's: raw HTML in it is shown as text, never run.
-        Event::Html(html) | Event::InlineHtml(html) => Event::Text(html),
-        other => other,
+        Event::Html(html) | Event::InlineHtml(html) => Some(Event::Text(html)),
+        Event::Start(Tag::Link { ref dest_url, .. }) => {
+            let keep = safe_link(dest_url);
+            kept.push(keep);
+            keep.then_some(event)
+        }
+        Event::Start(Tag::Image { ref dest_url, .. }) => {
+            let keep = safe_image(dest_url);
+            kept.push(keep);
+            keep.then_some(event)
+        }
+        Event::End(TagEnd::Link | TagEnd::Image) => kept.pop().unwrap_or(true).then_some(event),
+        other => Some(other),
     });
     let mut out = String::new();
     pulldown_cmark::html::push_html(&mut out, events);
@@ -85,7 +131,7 @@ fn first_sentence(text: &str) -> String {
 
 /// The index of the course, in teaching order.
 pub(crate) fn index(lessons: &[CourseLesson], title: &str) -> String {
-    let mut out = head(title, "", true);
+    let mut out = head(title, "");
     let _ = write!(
         out,
         "<body class=\"index\">\n<header>\n<h1>{}</h1>\n<p>{}, in teaching order. Each opens in the Rerun \
@@ -100,7 +146,7 @@ pub(crate) fn index(lessons: &[CourseLesson], title: &str) -> String {
             out,
             "<li>\n<a href=\"lessons/{stem}.html\"><span class=\"number\">{number}</span> \
              <span class=\"title\">{title}</span></a> <span class=\"steps\">{steps}</span>\n",
-            stem = escaped(&lesson.stem),
+            stem = url_stem(&lesson.stem),
             number = number(lesson, index),
             title = escaped(&model.title),
             steps = count(model.last_step(), "step", "steps"),
@@ -132,7 +178,7 @@ fn neighbours(lessons: &[CourseLesson], index: usize) -> String {
         let lesson = &lessons[i];
         let text = format!("{} {}", number(lesson, i), escaped(&lesson.lesson.title));
         let text = if arrow_before { format!("← {text}") } else { format!("{text} →") };
-        format!("<a rel=\"{rel}\" href=\"{}.html\">{text}</a>", escaped(&lesson.stem))
+        format!("<a rel=\"{rel}\" href=\"{}.html\">{text}</a>", url_stem(&lesson.stem))
     };
     let mut parts = vec!["<a href=\"../index.html\">All lessons</a>".to_owned()];
     if index > 0 {
@@ -148,17 +194,19 @@ fn neighbours(lessons: &[CourseLesson], index: usize) -> String {
 pub(crate) fn lesson(lessons: &[CourseLesson], index: usize, options: &SiteOptions) -> String {
     let lesson = &lessons[index];
     let model = &lesson.lesson;
-    let stem = escaped(&lesson.stem);
-    let mut out = head(&model.title, "../", true);
+    let stem = url_stem(&lesson.stem);
+    let name = escaped(&lesson.stem);
+    let viewer = super::viewer_dir();
+    let mut out = head(&model.title, "../");
     let watch = if options.watch { format!(" data-watch=\"/__watch/{stem}.json\"") } else { String::new() };
     let _ = write!(
         out,
         "<body class=\"lesson\">\n<header>\n{nav}<h1><span class=\"number\">Lesson {number}</span> {title}</h1>\n\
          <p class=\"downloads\">{steps}. Download the <a href=\"{stem}.rrd\" download>recording</a> \
-         (for the Rerun viewer, <code>rerun {stem}.rrd</code>) or the \
+         (for the Rerun viewer, <code>rerun {name}.rrd</code>) or the \
          <a href=\"{stem}.lesson\" download>lesson script</a>.</p>\n</header>\n\
          <section class=\"viewer\" aria-label=\"The lesson in the Rerun viewer\">\n\
-         <canvas id=\"viewer\" data-recording=\"{stem}.rrd\" data-wasm=\"../viewer/re_viewer_bg.wasm\"{watch}></canvas>\n\
+         <canvas id=\"viewer\" data-recording=\"{stem}.rrd\" data-wasm=\"../{viewer}/re_viewer_bg.wasm\"{watch}></canvas>\n\
          <p id=\"viewer-status\" role=\"status\">Starting the viewer…</p>\n\
          <noscript><p>The viewer needs JavaScript. The lesson's text is below.</p></noscript>\n\
          </section>\n<p id=\"watch-errors\" role=\"alert\" hidden></p>\n\
@@ -177,25 +225,40 @@ pub(crate) fn lesson(lessons: &[CourseLesson], index: usize, options: &SiteOptio
     }
     let _ = write!(
         out,
-        "</article>\n<footer>{}</footer>\n<script src=\"../viewer/re_viewer.js\"></script>\n\
+        "</article>\n<footer>{}</footer>\n<script src=\"../{viewer}/re_viewer.js\"></script>\n\
          <script src=\"../site.js\"></script>\n</body>\n</html>\n",
-        neighbours(lessons, index)
+        neighbours(lessons, index),
+        viewer = super::viewer_dir(),
     );
     out
 }
 
-/// The one page of a live session: the viewer, following the presenter.
-pub(crate) fn live(lesson: &crate::model::Lesson, grpc_port: u16) -> String {
-    let mut out = head(&lesson.title, "", false);
+/// The page of a lesson whose file was deleted while the course was served.
+pub(crate) fn removed(title: &str) -> String {
+    let mut out = head(title, "../");
+    let _ = write!(
+        out,
+        "<body class=\"lesson\">\n<header>\n<h1>{title}</h1>\n<p role=\"alert\">This lesson was removed: its file \
+         was deleted. See <a href=\"../index.html\">all lessons</a>.</p>\n</header>\n</body>\n</html>\n",
+        title = escaped(title)
+    );
+    out
+}
+
+/// The one page of a live session: the viewer, following the presenter through the server the
+/// page came from.
+pub(crate) fn live(lesson: &crate::model::Lesson) -> String {
+    let viewer = super::viewer_dir();
+    let mut out = head(&lesson.title, "");
     let _ = write!(
         out,
         "<body class=\"lesson live\">\n<header>\n<h1><span class=\"number\">Live</span> {title}</h1>\n\
          <p>The viewer follows the presenter: each step appears here as it is shown.</p>\n</header>\n\
          <section class=\"viewer\" aria-label=\"The lesson in the Rerun viewer\">\n\
-         <canvas id=\"viewer\" data-live=\"{grpc_port}\" data-wasm=\"viewer/re_viewer_bg.wasm\"></canvas>\n\
+         <canvas id=\"viewer\" data-live=\"proxy\" data-wasm=\"{viewer}/re_viewer_bg.wasm\"></canvas>\n\
          <p id=\"viewer-status\" role=\"status\">Starting the viewer…</p>\n\
          <noscript><p>The viewer needs JavaScript.</p></noscript>\n</section>\n\
-         <script src=\"viewer/re_viewer.js\"></script>\n<script src=\"site.js\"></script>\n</body>\n</html>\n",
+         <script src=\"{viewer}/re_viewer.js\"></script>\n<script src=\"site.js\"></script>\n</body>\n</html>\n",
         title = escaped(&lesson.title),
     );
     out
@@ -244,9 +307,9 @@ pub(crate) const SCRIPT: &str = r#"// quatlesson: starts the official Rerun web 
   }
   const status = document.getElementById("viewer-status");
   // The viewer needs the recording's absolute address; the page's own gives it. A live page
-  // connects to the session's stream, on the host the page came from.
+  // follows the session's stream through the server it came from, which only reads it.
   let recording = canvas.dataset.live
-    ? "rerun+http://" + window.location.hostname + ":" + canvas.dataset.live + "/proxy"
+    ? "rerun+http://" + window.location.host + "/proxy"
     : new URL(canvas.dataset.recording, window.location.href).href;
   const wasm = new URL(canvas.dataset.wasm, window.location.href);
   const query = new URLSearchParams(window.location.search);

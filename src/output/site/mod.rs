@@ -8,6 +8,7 @@
 //! viewer's usage analytics, which the web build cannot turn off, are blocked, and so is any
 //! font or script from elsewhere.
 
+mod compress;
 mod html;
 
 use std::borrow::Cow;
@@ -46,16 +47,22 @@ impl SiteFile {
     /// The media type a server sends it with.
     #[must_use]
     pub fn content_type(&self) -> &'static str {
-        match self.path.rsplit('.').next() {
-            Some("html") => "text/html; charset=utf-8",
-            Some("css") => "text/css; charset=utf-8",
-            Some("js") => "text/javascript; charset=utf-8",
-            Some("wasm") => "application/wasm",
-            Some("json") => "application/json",
-            Some("ico") => "image/x-icon",
-            Some("lesson") => "text/plain; charset=utf-8",
-            _ => "application/octet-stream",
-        }
+        content_type(&self.path)
+    }
+}
+
+/// The media type a file of the site at `path` is sent with.
+#[must_use]
+pub fn content_type(path: &str) -> &'static str {
+    match path.rsplit('.').next() {
+        Some("html") => "text/html; charset=utf-8",
+        Some("css") => "text/css; charset=utf-8",
+        Some("js") => "text/javascript; charset=utf-8",
+        Some("wasm") => "application/wasm",
+        Some("json") => "application/json",
+        Some("ico") => "image/x-icon",
+        Some("lesson") => "text/plain; charset=utf-8",
+        _ => "application/octet-stream",
     }
 }
 
@@ -75,6 +82,10 @@ pub const CONTENT_SECURITY_POLICY: &str = "default-src 'self'; script-src 'self'
      style-src 'self'; img-src 'self' data: blob:; font-src 'self'; connect-src 'self'; \
      worker-src 'self' blob:; object-src 'none'; base-uri 'none'; form-action 'none'";
 
+/// The folder of the viewer's files. Inside it, they sit in a folder named by their hash
+/// ([`viewer_dir`]), so that a browser may keep them for good: new files, a new name.
+pub const VIEWER_DIR: &str = "viewer/";
+
 /// A whole site, in memory.
 #[derive(Debug, Clone, Default)]
 pub struct Site {
@@ -86,11 +97,11 @@ impl Site {
     /// The site of `lessons`, in the order given (teaching order).
     #[must_use]
     pub fn build(lessons: &[CourseLesson], options: &SiteOptions) -> Self {
-        let mut files = vec![
-            Self::index(lessons, options),
+        let mut files = Self::index(lessons, options);
+        files.extend(compress::with_gzip(vec![
             file("site.css", html::STYLE.as_bytes().to_vec()),
             file("site.js", html::SCRIPT.as_bytes().to_vec()),
-        ];
+        ]));
         files.extend(viewer_files());
         for (index, lesson) in lessons.iter().enumerate() {
             files.extend(lesson_files(lessons, index, lesson, options));
@@ -98,23 +109,23 @@ impl Site {
         Self { files }
     }
 
-    /// The site of a live session, `play --web`: one page, whose viewer connects to the
-    /// session's gRPC server on `grpc_port` of the host the page came from.
+    /// The site of a live session, `play --web`: one page, whose viewer follows the session's
+    /// stream through the server the page came from.
     #[must_use]
-    pub fn live(lesson: &Lesson, grpc_port: u16) -> Self {
-        let mut files = vec![
-            file("index.html", html::live(lesson, grpc_port).into_bytes()),
+    pub fn live(lesson: &Lesson) -> Self {
+        let mut files = compress::with_gzip(vec![
+            file("index.html", html::live(lesson).into_bytes()),
             file("site.css", html::STYLE.as_bytes().to_vec()),
             file("site.js", html::SCRIPT.as_bytes().to_vec()),
-        ];
+        ]);
         files.extend(viewer_files());
         Self { files }
     }
 
-    /// The index of the course.
+    /// The index of the course, and its compressed copy.
     #[must_use]
-    pub fn index(lessons: &[CourseLesson], options: &SiteOptions) -> SiteFile {
-        file("index.html", html::index(lessons, &options.title).into_bytes())
+    pub fn index(lessons: &[CourseLesson], options: &SiteOptions) -> Vec<SiteFile> {
+        compress::with_gzip(vec![file("index.html", html::index(lessons, &options.title).into_bytes())])
     }
 
     /// The page of one lesson, its recording and its download: what changes when the lesson
@@ -122,6 +133,19 @@ impl Site {
     #[must_use]
     pub fn lesson(lessons: &[CourseLesson], index: usize, options: &SiteOptions) -> Vec<SiteFile> {
         lesson_files(lessons, index, &lessons[index], options)
+    }
+
+    /// The paths of a lesson's files that go when its file is deleted; its page stays, saying so
+    /// ([`Site::removed_page`]).
+    #[must_use]
+    pub fn removed_paths(stem: &str) -> Vec<String> {
+        ["rrd", "rrd.gz", "lesson", "lesson.gz"].iter().map(|ext| format!("lessons/{stem}.{ext}")).collect()
+    }
+
+    /// The page of a lesson whose file was deleted: it says so, and leads to the index.
+    #[must_use]
+    pub fn removed_page(title: &str, stem: &str) -> Vec<SiteFile> {
+        compress::with_gzip(vec![file(&format!("lessons/{stem}.html"), html::removed(title).into_bytes())])
     }
 
     /// The file at `path`, if the site has one.
@@ -167,25 +191,51 @@ fn file(path: &str, bytes: Vec<u8>) -> SiteFile {
     SiteFile { path: path.to_owned(), bytes: Cow::Owned(bytes) }
 }
 
+/// The official web viewer as the rerun crate ships it, if it does.
+fn viewer() -> Option<&'static WebViewerData> {
+    static VIEWER: LazyLock<Option<WebViewerData>> = LazyLock::new(|| WebViewerData::load(None).ok());
+    VIEWER.as_ref()
+}
+
+/// The folder the viewer's files are in, named by their hash: `viewer/0123456789ab`.
+#[must_use]
+pub fn viewer_dir() -> &'static str {
+    static DIR: LazyLock<String> = LazyLock::new(|| {
+        use std::hash::{Hash as _, Hasher as _};
+        let mut hasher = std::hash::DefaultHasher::new();
+        if let Some(viewer) = viewer() {
+            viewer.viewer_js().hash(&mut hasher);
+            viewer.viewer_wasm().hash(&mut hasher);
+        }
+        format!("{VIEWER_DIR}{:012x}", hasher.finish() >> 16)
+    });
+    &DIR
+}
+
 /// The official web viewer, byte for byte as the rerun crate ships it: its script, its
-/// WebAssembly and its icon. Its stock `index.html` is not used, for it loads fonts and a
+/// WebAssembly and its icon, and the script and WebAssembly compressed (zstd and gzip) for
+/// the browsers that accept them. Its stock `index.html` is not used, for it loads fonts and a
 /// script from other origins; the lesson pages start the viewer themselves.
 fn viewer_files() -> Vec<SiteFile> {
-    static VIEWER: LazyLock<Option<WebViewerData>> = LazyLock::new(|| WebViewerData::load(None).ok());
-    let Some(viewer) = VIEWER.as_ref() else { return Vec::new() };
-    let borrowed = |path: &str, bytes: &'static [u8]| SiteFile { path: path.to_owned(), bytes: Cow::Borrowed(bytes) };
-    vec![
-        borrowed("viewer/re_viewer.js", viewer.viewer_js()),
-        borrowed("viewer/re_viewer_bg.wasm", viewer.viewer_wasm()),
-        borrowed("favicon.ico", viewer.favicon()),
-    ]
+    let Some(viewer) = viewer() else { return Vec::new() };
+    let borrowed = |path: String, bytes: &'static [u8]| SiteFile { path, bytes: Cow::Borrowed(bytes) };
+    let dir = viewer_dir();
+    let mut files = vec![
+        borrowed(format!("{dir}/re_viewer.js"), viewer.viewer_js()),
+        borrowed(format!("{dir}/re_viewer_bg.wasm"), viewer.viewer_wasm()),
+        borrowed("favicon.ico".to_owned(), viewer.favicon()),
+    ];
+    files.extend(compress::viewer(viewer.viewer_js(), viewer.viewer_wasm()).iter().map(|(name, bytes)| {
+        borrowed(format!("{dir}/{name}"), bytes)
+    }));
+    files
 }
 
 fn lesson_files(lessons: &[CourseLesson], index: usize, lesson: &CourseLesson, options: &SiteOptions) -> Vec<SiteFile> {
     let stem = &lesson.stem;
-    vec![
+    compress::with_gzip(vec![
         file(&format!("lessons/{stem}.html"), html::lesson(lessons, index, options).into_bytes()),
         file(&format!("lessons/{stem}.rrd"), lesson.recording.clone()),
         file(&format!("lessons/{stem}.lesson"), lesson.source.text().as_bytes().to_vec()),
-    ]
+    ])
 }
