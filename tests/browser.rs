@@ -371,7 +371,6 @@ fn play_web_delivers_step_1_then_step_2_and_a_late_browser_sees_the_current_step
     std::thread::spawn(move || std::io::copy(&mut reader, &mut std::io::sink()));
     let mut keys = pair.master.take_writer().unwrap();
     wait_for_port(port);
-    wait_for_port(port + 1);
     let browser = browser();
     let page = open(&browser, &format!("http://127.0.0.1:{port}/"));
     let recording = page.recording();

@@ -14,5 +14,6 @@ mod math_properties;
 mod mutations;
 mod presenting;
 mod recording;
+mod serving;
 mod site;
 mod symbolic_products;

@@ -64,10 +64,20 @@ fn the_site_holds_every_lesson_its_recording_its_script_and_the_official_viewer(
         quatlesson(project(), &["record", "lessons/06-worked-example.lesson", "-o", recorded.to_str().unwrap()]);
     assert_eq!(code(&output), 0);
     crate::recording::assert_same_recording(&recorded, &site.join("lessons/06-worked-example.rrd"));
-    // The viewer, byte for byte as the rerun crate ships it.
+    // The viewer, byte for byte as the rerun crate ships it, in a folder named by its hash, and
+    // compressed copies that decompress to it.
     let viewer = re_web_viewer_server::WebViewerData::load(None).unwrap();
-    assert_eq!(std::fs::read(site.join("viewer/re_viewer.js")).unwrap(), viewer.viewer_js());
-    assert_eq!(std::fs::read(site.join("viewer/re_viewer_bg.wasm")).unwrap(), viewer.viewer_wasm());
+    let folders: Vec<_> = std::fs::read_dir(site.join("viewer")).unwrap().map(|e| e.unwrap().path()).collect();
+    assert_eq!(folders.len(), 1, "{folders:?}");
+    let folder = &folders[0];
+    assert_eq!(std::fs::read(folder.join("re_viewer.js")).unwrap(), viewer.viewer_js());
+    assert_eq!(std::fs::read(folder.join("re_viewer_bg.wasm")).unwrap(), viewer.viewer_wasm());
+    let zst = std::fs::read(folder.join("re_viewer_bg.wasm.zst")).unwrap();
+    assert_eq!(zstd::stream::decode_all(&zst[..]).unwrap(), viewer.viewer_wasm());
+    let mut gunzipped = Vec::new();
+    let gz = std::fs::read(folder.join("re_viewer_bg.wasm.gz")).unwrap();
+    std::io::Read::read_to_end(&mut flate2::read::GzDecoder::new(&gz[..]), &mut gunzipped).unwrap();
+    assert_eq!(gunzipped, viewer.viewer_wasm());
 }
 
 #[test]
@@ -103,12 +113,12 @@ fn every_page_keeps_to_its_own_origin_and_every_link_is_relative_and_resolves() 
         }
     }
     let script = read(&site.join("site.js"));
-    // site.js names no origin but the page's own: its one address is the live stream's, on the
-    // host the page came from.
+    // site.js names no origin but the page's own: its one address is the live stream's,
+    // through the server the page came from.
     assert!(!script.contains("https://"));
     assert_eq!(
         script.matches("http://").count(),
-        script.matches("\"rerun+http://\" + window.location.hostname").count()
+        script.matches("\"rerun+http://\" + window.location.host + ").count()
     );
 }
 

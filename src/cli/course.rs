@@ -111,7 +111,11 @@ pub(crate) fn site(
 fn write_whole(site: &Site, files: &[PathBuf], out: &Path, stop: &AtomicBool) -> Result<(), Failure> {
     let name = out.file_name().filter(|n| *n != "." && *n != "..").map(|n| n.to_string_lossy().into_owned());
     let Some(name) = name else {
-        return Err(anyhow::anyhow!("cannot write the site to {}: name a folder of its own, such as site", out.display()).into())
+        return Err(anyhow::anyhow!(
+            "cannot write the site to {}: name a folder of its own, such as site",
+            out.display()
+        )
+        .into());
     };
     let parent = out.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
     super::files::create_dir(parent)?;
@@ -126,7 +130,8 @@ fn write_whole(site: &Site, files: &[PathBuf], out: &Path, stop: &AtomicBool) ->
                      choose another folder",
                     out.display(),
                     file.display()
-                ).into());
+                )
+                .into());
             }
         }
         let metadata = std::fs::symlink_metadata(out).with_context(|| format!("cannot read {}", out.display()))?;
@@ -146,7 +151,8 @@ fn write_whole(site: &Site, files: &[PathBuf], out: &Path, stop: &AtomicBool) ->
                 out.display(),
                 count(foreign.len(), "entry", "entries"),
                 foreign.iter().take(3).cloned().collect::<Vec<_>>().join(", ")
-            ).into());
+            )
+            .into());
         }
     }
     let staging = tempfile::Builder::new()
@@ -218,7 +224,8 @@ pub(crate) fn serve(
     let site_options = SiteOptions { title: options.title.clone(), watch: options.watch };
     let site = Site::build(&course, &site_options);
     let mut served = Served::new(site, None).context("cannot write the files to serve")?;
-    served.watched = course.iter().map(|lesson| (lesson.stem.clone(), Watched { version: 1, ..Watched::default() })).collect();
+    served.watched =
+        course.iter().map(|lesson| (lesson.stem.clone(), Watched { version: 1, ..Watched::default() })).collect();
     let served = Arc::new(RwLock::new(served));
     let server = Server::start(Arc::clone(&served), options.bind, options.port).map_err(anyhow::Error::new)?;
     let addresses = server::addresses(options.bind, server.port());
@@ -292,7 +299,11 @@ impl Watch {
                 .with_context(|| format!("cannot watch the folder {}", dir.display()))?;
         }
         let files = lesson_files(inputs)?;
-        let seen = course.iter().zip(&files).map(|(lesson, file)| (file.clone(), Seen::Text(lesson.source.text().as_bytes().to_vec()))).collect();
+        let seen = course
+            .iter()
+            .zip(&files)
+            .map(|(lesson, file)| (file.clone(), Seen::Text(lesson.source.text().as_bytes().to_vec())))
+            .collect();
         Ok(Self {
             course,
             files,
@@ -351,12 +362,18 @@ impl Watch {
                 Err(Failure::Stop) => return Err(Failure::Stop),
                 Err(failure) => {
                     let (plain, shown) = match &failure {
-                        Failure::Lesson(lesson_errors) => (lesson_errors.render(false), lesson_errors.render(self.color)),
+                        Failure::Lesson(lesson_errors) => {
+                            (lesson_errors.render(false), lesson_errors.render(self.color))
+                        }
                         Failure::Command(error) => (format!("error: {error:#}\n"), format!("error: {error:#}\n")),
                         Failure::Stop => unreachable!("handled above"),
                     };
                     let _ = std::io::stderr().write_all(shown.as_bytes());
-                    let kept = if old.is_some() { "kept the last recording that checked" } else { "not served until it checks" };
+                    let kept = if old.is_some() {
+                        "kept the last recording that checked"
+                    } else {
+                        "not served until it checks"
+                    };
                     let _ = writeln!(std::io::stderr(), "{}: {kept}", file.display());
                     errors.push((stem, Some(plain)));
                     course.extend(old);
@@ -364,12 +381,8 @@ impl Watch {
             }
         }
         let kept: Vec<&PathBuf> = now.iter().filter(|f| course.iter().any(|l| l.stem == stem(f))).collect();
-        let removed: Vec<CourseLesson> = self
-            .course
-            .iter()
-            .filter(|lesson| !course.iter().any(|l| l.stem == lesson.stem))
-            .cloned()
-            .collect();
+        let removed: Vec<CourseLesson> =
+            self.course.iter().filter(|lesson| !course.iter().any(|l| l.stem == lesson.stem)).cloned().collect();
         for lesson in &removed {
             say!("removed {}", lesson.source.name())?;
         }

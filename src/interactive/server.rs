@@ -185,7 +185,8 @@ impl Server {
     /// If the address cannot be listened at, before anything is served.
     pub fn start(served: Arc<RwLock<Served>>, bind: IpAddr, port: u16) -> Result<Self, ServeError> {
         let requested = SocketAddr::new(bind, port);
-        let listen_error = |reason: std::io::Error| ServeError::Listen { address: requested, reason: reason.to_string() };
+        let listen_error =
+            |reason: std::io::Error| ServeError::Listen { address: requested, reason: reason.to_string() };
         let listener = std::net::TcpListener::bind(requested).map_err(listen_error)?;
         listener.set_nonblocking(true).map_err(listen_error)?;
         let address = listener.local_addr().map_err(listen_error)?;
@@ -362,11 +363,8 @@ async fn file(shared: &Shared, request: Request) -> Response {
         .get(header::IF_NONE_MATCH)
         .and_then(|v| v.to_str().ok())
         .is_some_and(|wanted| wanted.split(',').any(|t| weakly_equal(t.trim(), &tag) || t.trim() == "*"));
-    let mut response = if matches_tag {
-        StatusCode::NOT_MODIFIED.into_response()
-    } else {
-        serve_from(&root, &path, request).await
-    };
+    let mut response =
+        if matches_tag { StatusCode::NOT_MODIFIED.into_response() } else { serve_from(&root, &path, request).await };
     let carries_file = matches!(response.status(), StatusCode::OK | StatusCode::PARTIAL_CONTENT);
     let headers = response.headers_mut();
     if carries_file {
@@ -538,10 +536,20 @@ mod tests {
             headers.insert(header::HOST, HeaderValue::from_str(value).unwrap());
             is_loopback_host(&headers)
         };
-        for good in ["127.0.0.1", "127.0.0.1:8000", "127.1.2.3:80", "localhost", "LOCALHOST:8000", "[::1]:8000", "a.localhost"] {
+        for good in
+            ["127.0.0.1", "127.0.0.1:8000", "127.1.2.3:80", "localhost", "LOCALHOST:8000", "[::1]:8000", "a.localhost"]
+        {
             assert!(host(good), "{good}");
         }
-        for bad in ["evil.example", "evil.example:8000", "127.0.0.1.evil.example", "[::2]:80", "10.0.0.1", "localhost.evil", ""] {
+        for bad in [
+            "evil.example",
+            "evil.example:8000",
+            "127.0.0.1.evil.example",
+            "[::2]:80",
+            "10.0.0.1",
+            "localhost.evil",
+            "",
+        ] {
             assert!(!host(bad), "{bad}");
         }
         assert!(!is_loopback_host(&HeaderMap::new()), "no Host at all");

@@ -379,3 +379,58 @@ pub(crate) const SCRIPT: &str = r#"// quatlesson: starts the official Rerun web 
   }
 })();
 "#;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn narration_links_only_to_the_web_mail_and_relative_paths() {
+        for (text, kept) in [
+            ("[a](https://example.org/q)", true),
+            ("[a](http://example.org/q)", true),
+            ("[a](mailto:teacher@example.org)", true),
+            ("[a](06-worked-example.html#step-3)", true),
+            ("[a](../index.html)", true),
+            ("[a](javascript:alert(1))", false),
+            ("[a](JaVaScRiPt:alert(1))", false),
+            ("[a]( javascript:alert(1))", false),
+            ("[a](<java\tscript:alert(1)>)", false),
+            ("[a](vbscript:msgbox)", false),
+            ("[a](data:text/html,<script>alert(1)</script>)", false),
+            ("<javascript:alert(1)>", false),
+            ("[a][r]\n\n[r]: javascript:alert(1)", false),
+            ("[a](file:///etc/passwd)", false),
+        ] {
+            let html = markdown(text);
+            assert_eq!(html.contains("<a "), kept, "{text} gave {html}");
+            assert!(!html.to_ascii_lowercase().contains("href=\"javascript"), "{html}");
+        }
+    }
+
+    #[test]
+    fn narration_shows_only_the_sites_own_images_and_others_as_their_text() {
+        for (text, kept) in [
+            ("![the axes](axes.png)", true),
+            ("![the axes](../img/axes.png)", true),
+            ("![the axes](https://tracker.example/pixel.png)", false),
+            ("![the axes](//tracker.example/pixel.png)", false),
+            ("![the axes](/\\tracker.example/pixel.png)", false),
+            ("![the axes](data:image/svg+xml,<svg onload=alert(1)>)", false),
+            ("![the axes](javascript:alert(1))", false),
+        ] {
+            let html = markdown(text);
+            assert_eq!(html.contains("<img"), kept, "{text} gave {html}");
+            assert!(html.contains("the axes"), "the text is kept: {html}");
+        }
+    }
+
+    #[test]
+    fn a_stem_in_a_url_is_percent_encoded() {
+        assert_eq!(url_stem("06-worked-example"), "06-worked-example");
+        assert_eq!(url_stem("a?b#c"), "a%3Fb%23c");
+        assert_eq!(url_stem("%2e%2e"), "%252e%252e");
+        assert_eq!(url_stem("javascript:alert(1)"), "javascript%3Aalert%281%29");
+        assert_eq!(url_stem("x\"y"), "x%22y");
+    }
+}

@@ -225,9 +225,11 @@ fn viewer_files() -> Vec<SiteFile> {
         borrowed(format!("{dir}/re_viewer_bg.wasm"), viewer.viewer_wasm()),
         borrowed("favicon.ico".to_owned(), viewer.favicon()),
     ];
-    files.extend(compress::viewer(viewer.viewer_js(), viewer.viewer_wasm()).iter().map(|(name, bytes)| {
-        borrowed(format!("{dir}/{name}"), bytes)
-    }));
+    files.extend(
+        compress::viewer(viewer.viewer_js(), viewer.viewer_wasm())
+            .iter()
+            .map(|(name, bytes)| borrowed(format!("{dir}/{name}"), bytes)),
+    );
     files
 }
 
