@@ -167,7 +167,7 @@ pub enum Command {
         /// With --web, the address to listen at: 0.0.0.0 for every network of the machine.
         #[arg(long, default_value = "127.0.0.1", requires = "web")]
         bind: IpAddr,
-        /// With --web, the port of the page; the live stream takes the next one.
+        /// With --web, the port of the page and of the live stream it follows (read-only).
         #[arg(long, default_value_t = 9090, requires = "web")]
         port: u16,
         /// Also save the session, as presented, to this recording.

@@ -3,8 +3,11 @@
 //! serves such copies (nginx's `gzip_static`, say).
 //!
 //! The viewer's WebAssembly is 42 MB; zstd at level 9 makes it 11 MB and gzip at level 6
-//! 13.7 MB. It is compressed once per process, on two threads, and only the small files of
-//! the pages are compressed again when they change.
+//! 13.9 MB, in about 4 s on two threads. The viewer is the same for every site a machine writes,
+//! so its compressed copies are kept in the user's cache folder (`$XDG_CACHE_HOME/quatlesson`,
+//! or `~/.cache/quatlesson`), each named by its own hash, which is checked when it is read
+//! again: a copy that does not match is made anew. Without a cache folder, each run compresses.
+//! Only the small files of the pages are compressed again when they change.
 
 use std::borrow::Cow;
 use std::io::Write as _;
@@ -34,13 +37,19 @@ fn zstd(bytes: &[u8]) -> Vec<u8> {
     zstd::bulk::compress(bytes, ZSTD_LEVEL).expect("compressing in memory")
 }
 
-/// The viewer's script and WebAssembly compressed, by file name: computed once, on two threads.
-pub(super) fn viewer(js: &'static [u8], wasm: &'static [u8]) -> &'static [(String, Vec<u8>)] {
+/// The viewer's script and WebAssembly compressed, by file name: from the cache, or computed on
+/// two threads; once per process.
+pub(super) fn viewer(js: &'static [u8], wasm: &'static [u8], key: &str) -> &'static [(String, Vec<u8>)] {
     static VIEWER: OnceLock<Vec<(String, Vec<u8>)>> = OnceLock::new();
     VIEWER.get_or_init(|| {
+        let cache = cache_folder(key);
         let (wasm_zst, rest) = std::thread::scope(|scope| {
-            let zst = scope.spawn(|| zstd(wasm));
-            let rest = (gzip(wasm), zstd(js), gzip(js));
+            let zst = scope.spawn(|| cached(cache.as_deref(), "re_viewer_bg.wasm.zst", || zstd(wasm)));
+            let rest = (
+                cached(cache.as_deref(), "re_viewer_bg.wasm.gz", || gzip(wasm)),
+                cached(cache.as_deref(), "re_viewer.js.zst", || zstd(js)),
+                cached(cache.as_deref(), "re_viewer.js.gz", || gzip(js)),
+            );
             (zst.join().expect("zstd does not panic"), rest)
         });
         let (wasm_gz, js_zst, js_gz) = rest;
@@ -51,6 +60,49 @@ pub(super) fn viewer(js: &'static [u8], wasm: &'static [u8]) -> &'static [(Strin
             ("re_viewer_bg.wasm.zst".to_owned(), wasm_zst),
         ]
     })
+}
+
+/// The cache folder of this viewer's compressed copies, named by `key` (the viewer's hash) and
+/// the levels, if the user has a cache folder.
+fn cache_folder(key: &str) -> Option<std::path::PathBuf> {
+    let base = std::env::var_os("XDG_CACHE_HOME")
+        .map(std::path::PathBuf::from)
+        .filter(|dir| dir.is_absolute())
+        .or_else(|| std::env::var_os("HOME").map(|home| std::path::PathBuf::from(home).join(".cache")))?;
+    Some(base.join("quatlesson").join(format!("viewer-{key}-zstd{ZSTD_LEVEL}-gzip{GZIP_LEVEL}")))
+}
+
+/// A hash of `bytes`, in hex, to name and check a cached copy by.
+fn hash(bytes: &[u8]) -> String {
+    use std::hash::{Hash as _, Hasher as _};
+    let mut hasher = std::hash::DefaultHasher::new();
+    bytes.hash(&mut hasher);
+    format!("{:016x}", hasher.finish())
+}
+
+/// The copy `name` from the cache folder, if it is there and its hash is its name's; or made by
+/// `make` and kept there, if it can be.
+fn cached(folder: Option<&std::path::Path>, name: &str, make: impl FnOnce() -> Vec<u8>) -> Vec<u8> {
+    let Some(folder) = folder else { return make() };
+    let found = std::fs::read_dir(folder).into_iter().flatten().flatten().find_map(|entry| {
+        let file = entry.file_name().to_string_lossy().into_owned();
+        let tag = file.strip_prefix(name)?.strip_prefix('.')?.to_owned();
+        let bytes = std::fs::read(entry.path()).ok()?;
+        if hash(&bytes) == tag {
+            return Some(bytes);
+        }
+        // A copy cut short or changed: made anew.
+        let _ = std::fs::remove_file(entry.path());
+        None
+    });
+    if let Some(bytes) = found {
+        return bytes;
+    }
+    let bytes = make();
+    if std::fs::create_dir_all(folder).is_ok() {
+        let _ = crate::output::atomic::write(&folder.join(format!("{name}.{}", hash(&bytes))), &bytes);
+    }
+    bytes
 }
 
 /// `files`, each followed by its gzip copy where that is worth sending: the file is larger than
@@ -73,6 +125,20 @@ pub(super) fn with_gzip(files: Vec<SiteFile>) -> Vec<SiteFile> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_cached_copy_is_used_only_if_its_hash_matches_its_name() {
+        let dir = tempfile::tempdir().unwrap();
+        let made = cached(Some(dir.path()), "a.gz", || b"compressed".to_vec());
+        assert_eq!(made, b"compressed");
+        assert_eq!(cached(Some(dir.path()), "a.gz", || unreachable!("taken from the cache")), b"compressed");
+        // Corrupted: made anew, and the bad copy replaced.
+        let file = std::fs::read_dir(dir.path()).unwrap().next().unwrap().unwrap().path();
+        std::fs::write(&file, b"compresse").unwrap();
+        assert_eq!(cached(Some(dir.path()), "a.gz", || b"compressed".to_vec()), b"compressed");
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+        assert_eq!(cached(None, "a.gz", || b"made".to_vec()), b"made");
+    }
 
     #[test]
     fn a_compressed_copy_decompresses_to_its_original() {

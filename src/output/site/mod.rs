@@ -226,7 +226,7 @@ fn viewer_files() -> Vec<SiteFile> {
         borrowed("favicon.ico".to_owned(), viewer.favicon()),
     ];
     files.extend(
-        compress::viewer(viewer.viewer_js(), viewer.viewer_wasm())
+        compress::viewer(viewer.viewer_js(), viewer.viewer_wasm(), dir.trim_start_matches(VIEWER_DIR))
             .iter()
             .map(|(name, bytes)| borrowed(format!("{dir}/{name}"), bytes)),
     );
