@@ -3,7 +3,7 @@
 //! serves such copies (nginx's `gzip_static`, say).
 //!
 //! The viewer's WebAssembly is 42 MB; zstd at level 9 makes it 11 MB and gzip at level 6
-//! 13.9 MB, in about 4 s on two threads. The viewer is the same for every site a machine writes,
+//! 13.9 MB, in about 1.5 s on two threads. The viewer is the same for every site a machine writes,
 //! so its compressed copies are kept in the user's cache folder (`$XDG_CACHE_HOME/quatlesson`,
 //! or `~/.cache/quatlesson`), each named by its own hash, which is checked when it is read
 //! again: a copy that does not match is made anew. Without a cache folder, each run compresses.
