@@ -39,7 +39,10 @@ fn free_port() -> u16 {
 fn get(port: u16, path: &str, encoding: &str) -> std::io::Result<usize> {
     let mut stream = TcpStream::connect(("127.0.0.1", port))?;
     stream.set_read_timeout(Some(Duration::from_secs(120)))?;
-    write!(stream, "GET {path} HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nAccept-Encoding: {encoding}\r\nConnection: close\r\n\r\n")?;
+    write!(
+        stream,
+        "GET {path} HTTP/1.1\r\nHost: 127.0.0.1:{port}\r\nAccept-Encoding: {encoding}\r\nConnection: close\r\n\r\n"
+    )?;
     let mut response = Vec::new();
     stream.read_to_end(&mut response)?;
     if !response.starts_with(b"HTTP/1.1 200") {
@@ -87,7 +90,8 @@ fn main() {
     }
     let mut page = Vec::new();
     let mut stream = TcpStream::connect(("127.0.0.1", port)).unwrap();
-    write!(stream, "GET /lessons/06-worked-example.html HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n").unwrap();
+    write!(stream, "GET /lessons/06-worked-example.html HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n")
+        .unwrap();
     stream.read_to_end(&mut page).unwrap();
     let page = String::from_utf8_lossy(&page).into_owned();
     let at = page.find("data-wasm=\"../").unwrap() + "data-wasm=\"..".len();

@@ -18,7 +18,7 @@ use crate::support::{course_size, folder_with, project};
 const NEEDS_CHROMIUM: &str = "needs Chromium (apt-get install chromium); .ci/run installs it";
 
 /// Chromium, headless, drawing on the CPU.
-fn browser() -> Browser {
+pub(crate) fn browser() -> Browser {
     let path = std::env::var_os("CHROMIUM").map_or_else(|| PathBuf::from("/usr/bin/chromium"), PathBuf::from);
     assert!(path.is_file(), "{NEEDS_CHROMIUM}: no {}", path.display());
     let args = [
@@ -44,14 +44,14 @@ fn browser() -> Browser {
 }
 
 /// A page open in a tab, with every request it made and every console message it logged.
-struct Opened {
-    tab: Arc<Tab>,
+pub(crate) struct Opened {
+    pub(crate) tab: Arc<Tab>,
     requests: Arc<Mutex<Vec<(String, String)>>>,
     blocked: Arc<Mutex<Vec<String>>>,
-    console: Arc<Mutex<Vec<String>>>,
+    pub(crate) console: Arc<Mutex<Vec<String>>>,
 }
 
-fn open(browser: &Browser, url: &str) -> Opened {
+pub(crate) fn open(browser: &Browser, url: &str) -> Opened {
     let tab = browser.new_tab().unwrap();
     tab.set_default_timeout(Duration::from_secs(60));
     let requests = Arc::new(Mutex::new(Vec::new()));
@@ -100,12 +100,12 @@ fn open(browser: &Browser, url: &str) -> Opened {
 
 impl Opened {
     /// Evaluates `expression` in the page.
-    fn eval(&self, expression: &str) -> serde_json::Value {
+    pub(crate) fn eval(&self, expression: &str) -> serde_json::Value {
         self.tab.evaluate(expression, true).ok().and_then(|o| o.value).unwrap_or(serde_json::Value::Null)
     }
 
     /// Waits until `expression` is true in the page.
-    fn wait(&self, expression: &str, within: Duration) {
+    pub(crate) fn wait(&self, expression: &str, within: Duration) {
         let deadline = Instant::now() + within;
         while self.eval(expression) != serde_json::Value::Bool(true) {
             assert!(
@@ -118,7 +118,7 @@ impl Opened {
     }
 
     /// Waits until the viewer has started and opened a recording; returns its id.
-    fn recording(&self) -> String {
+    pub(crate) fn recording(&self) -> String {
         self.wait(
             "!!(window.quatlesson && window.quatlesson.handle.get_active_recording_id())",
             Duration::from_secs(120),
@@ -127,7 +127,7 @@ impl Opened {
     }
 
     /// The viewer's canvas, as pixels.
-    fn canvas_pixels(&self) -> Vec<u8> {
+    pub(crate) fn canvas_pixels(&self) -> Vec<u8> {
         let png = self.tab.capture_screenshot(Page::CaptureScreenshotFormatOption::Png, None, None, true).unwrap();
         let decoder = png::Decoder::new(std::io::Cursor::new(png));
         let mut reader = decoder.read_info().unwrap();
@@ -138,7 +138,7 @@ impl Opened {
     }
 
     /// The requests that reached the network: all but those the page's policy blocked.
-    fn sent(&self) -> Vec<String> {
+    pub(crate) fn sent(&self) -> Vec<String> {
         let blocked = self.blocked.lock().unwrap().clone();
         self.requests
             .lock()
@@ -151,19 +151,19 @@ impl Opened {
 }
 
 /// How different two pictures of the same size are: the mean absolute difference of a channel.
-fn difference(a: &[u8], b: &[u8]) -> f64 {
+pub(crate) fn difference(a: &[u8], b: &[u8]) -> f64 {
     assert_eq!(a.len(), b.len());
     a.iter().zip(b).map(|(x, y)| f64::from(x.abs_diff(*y))).sum::<f64>() / a.len() as f64
 }
 
 /// `quatlesson serve`, on a free port, until dropped.
-struct Served {
+pub(crate) struct Served {
     child: Child,
     port: u16,
 }
 
 impl Served {
-    fn start(dir: &Path, args: &[&str]) -> Self {
+    pub(crate) fn start(dir: &Path, args: &[&str]) -> Self {
         let port = free_port();
         let child = Command::new(env!("CARGO_BIN_EXE_quatlesson"))
             .args(["serve"])
@@ -179,7 +179,7 @@ impl Served {
         Self { child, port }
     }
 
-    fn url(&self, path: &str) -> String {
+    pub(crate) fn url(&self, path: &str) -> String {
         format!("http://127.0.0.1:{}/{path}", self.port)
     }
 }
@@ -249,7 +249,7 @@ impl Drop for StaticHost {
 
 /// Console errors of the page's own: not those of the viewer's usage analytics, which the
 /// page's policy blocks (the browser reports each block, and the viewer each fetch that failed).
-fn own_errors(console: &[String]) -> Vec<String> {
+pub(crate) fn own_errors(console: &[String]) -> Vec<String> {
     let blocked = console.iter().filter(|m| m.starts_with("Fetch API cannot load https://tel.rerun.io/")).count();
     let failed_fetches = console.iter().filter(|m| m.starts_with("TypeError: Failed to fetch")).count();
     let mut own: Vec<String> = console

@@ -9,6 +9,7 @@ mod generated;
 mod hostile;
 mod independent;
 mod keys;
+mod lesson_page;
 mod lesson_snapshots;
 mod math_properties;
 mod mutations;

@@ -35,7 +35,7 @@ fn record_source(file: &Path, source: Source, pace: Pace) -> Result<CourseLesson
     let options = RecordOptions { opening: Opening::AtStart, pace, cancel: &AtomicBool::new(false) };
     let recording =
         recording::rrd_bytes(&lesson, &id, options).with_context(|| format!("cannot record {}", file.display()))?;
-    Ok(CourseLesson { lesson, source, stem: stem(file), recording })
+    Ok(CourseLesson { lesson, source, stem: stem(file), recording, pace })
 }
 
 /// Refuses lessons that would share a page (`a/intro.lesson` and `b/intro.lesson`), and names a

@@ -204,32 +204,84 @@ pub(crate) fn lesson(lessons: &[CourseLesson], index: usize, options: &SiteOptio
         "<body class=\"lesson\">\n<header>\n{nav}<h1><span class=\"number\">Lesson {number}</span> {title}</h1>\n\
          <p class=\"downloads\">{steps}. Download the <a href=\"{stem}.rrd\" download>recording</a> \
          (for the Rerun viewer, <code>rerun {name}.rrd</code>) or the \
-         <a href=\"{stem}.lesson\" download>lesson script</a>.</p>\n</header>\n\
+         <a href=\"{stem}.lesson\" download>lesson script</a>.</p>\n</header>\n{bar}\
+         <p id=\"watch-errors\" role=\"alert\" hidden></p>\n<div class=\"stage\">\n\
          <section class=\"viewer\" aria-label=\"The lesson in the Rerun viewer\">\n\
          <canvas id=\"viewer\" data-recording=\"{stem}.rrd\" data-wasm=\"../{viewer}/re_viewer_bg.wasm\"{watch}></canvas>\n\
          <p id=\"viewer-status\" role=\"status\">Starting the viewer…</p>\n\
-         <noscript><p>The viewer needs JavaScript. The lesson's text is below.</p></noscript>\n\
-         </section>\n<p id=\"watch-errors\" role=\"alert\" hidden></p>\n\
-         <article id=\"text\" class=\"text\">\n",
+         <noscript><p>The viewer needs JavaScript. The lesson's text is beside it.</p></noscript>\n\
+         </section>\n<article id=\"text\" class=\"text\" aria-label=\"The lesson, step by step\">\n",
         nav = neighbours(lessons, index),
         number = number(lesson, index),
         title = escaped(&model.title),
         steps = count(model.last_step(), "step", "steps"),
+        bar = step_bar(model),
     );
-    for step in 0..model.steps.len() {
+    for (step, (start, end)) in lesson.spans().into_iter().enumerate() {
         let _ = write!(
             out,
-            "<section class=\"step\" id=\"step-{step}\">\n{}</section>\n",
-            markdown(&crate::output::narration::markdown(model, step))
+            "<section class=\"step\" id=\"step-{step}\" data-start=\"{start}\" data-end=\"{end}\">\n{}{}</section>\n",
+            markdown(&crate::output::narration::markdown(model, step)),
+            questions(model, step),
         );
     }
     let _ = write!(
         out,
-        "</article>\n<footer>{}</footer>\n<script src=\"../{viewer}/re_viewer.js\"></script>\n\
+        "</article>\n</div>\n<footer>{}</footer>\n<script src=\"../{viewer}/re_viewer.js\"></script>\n\
          <script src=\"../site.js\"></script>\n</body>\n</html>\n",
         neighbours(lessons, index),
         viewer = super::viewer_dir(),
     );
+    out
+}
+
+/// The bar of a lesson's steps: each step's number and title, previous and next, and the
+/// controls of the viewer. Without the script, each step is a link to its text.
+fn step_bar(lesson: &crate::model::Lesson) -> String {
+    let mut out = String::from(
+        "<nav class=\"stepbar\" aria-label=\"Steps\">\n\
+         <button type=\"button\" id=\"step-prev\" aria-label=\"The step before\" title=\"The step before (←)\">←</button>\n<ol>\n",
+    );
+    for (index, step) in lesson.steps.iter().enumerate() {
+        let title = if index == 0 { "Start" } else { step.title.as_str() };
+        let _ = writeln!(
+            out,
+            "<li><a href=\"#step-{index}\" data-step=\"{index}\" title=\"Step {index}: {title}\">\
+             <span class=\"n\">{index}</span> <span class=\"t\">{title}</span></a></li>",
+            title = escaped(title)
+        );
+    }
+    out.push_str(
+        "</ol>\n<button type=\"button\" id=\"step-next\" aria-label=\"The next step\" title=\"The next step (→)\">→</button>\n\
+         <span class=\"tools\"><button type=\"button\" id=\"full-viewer\" aria-pressed=\"false\" \
+         title=\"Show the viewer's own panels: its timeline, blueprint and selection\">Full viewer</button> \
+         <button type=\"button\" id=\"present\" aria-pressed=\"false\" title=\"Full screen, for a class (Esc leaves)\">Present</button></span>\n\
+         </nav>\n",
+    );
+    out
+}
+
+/// The answer boxes of a step's questions, each checked in the page as `quatlesson quiz` checks
+/// it: the answer's kind and components, its tolerance, its hint and how it is written.
+fn questions(lesson: &crate::model::Lesson, step: usize) -> String {
+    let mut out = String::new();
+    for (index, question) in lesson.steps[step].questions.iter().enumerate() {
+        let components: Vec<String> = question.answer.components().iter().map(|x| format!("{x}")).collect();
+        let degrees = matches!(question.answer, crate::value::Value::Angle(_) | crate::value::Value::Angles(_));
+        let _ = write!(
+            out,
+            "<form class=\"question\" id=\"question-{step}-{index}\" data-kind=\"{kind}\" data-answer=\"{answer}\" \
+             data-tolerance=\"{tolerance}\" data-degrees=\"{degrees}\" data-short=\"{short}\" data-hint=\"{hint}\">\n\
+             <label>Your answer: <input name=\"answer\" autocomplete=\"off\" spellcheck=\"false\" \
+             placeholder=\"a number, 90deg, (x, y, z) or (w, x, y, z)\"></label> <button type=\"submit\">Check</button>\n\
+             <output class=\"verdict\" aria-live=\"polite\"></output>\n</form>\n",
+            kind = question.answer.kind().article(),
+            answer = components.join(" "),
+            tolerance = question.tolerance,
+            short = escaped(&question.answer.short()),
+            hint = escaped(question.hint.as_deref().unwrap_or("")),
+        );
+    }
     out
 }
 
@@ -266,15 +318,20 @@ pub(crate) fn live(lesson: &crate::model::Lesson) -> String {
 
 /// How the pages look: readable text, and a dark viewer, whose theme the labels read on.
 pub(crate) const STYLE: &str = r#"/* quatlesson: the course's pages. */
-:root { color-scheme: light; --ink: #1b1f24; --soft: #59636e; --line: #d0d7de; --accent: #0b63c5; }
+:root { color-scheme: light; --ink: #1b1f24; --soft: #59636e; --line: #d0d7de; --accent: #0b63c5; --now: #fff6d6; }
 * { box-sizing: border-box; }
 body { margin: 0; font: 17px/1.55 system-ui, -apple-system, "Segoe UI", Roboto, sans-serif; color: var(--ink); background: #fbfbfc; }
-header, main, article, footer, .neighbours, #watch-errors { max-width: 60rem; margin: 0 auto; padding: 0 1.25rem; }
-header { padding-top: 1.25rem; }
-h1 { font-size: 1.7rem; line-height: 1.25; margin: 0.6rem 0; }
+header, main, footer, .neighbours, #watch-errors { max-width: 60rem; margin: 0 auto; padding: 0 1.25rem; }
+body.lesson header, body.lesson footer { max-width: none; padding: 0 1.25rem; }
+header { padding-top: 1rem; }
+h1 { font-size: 1.6rem; line-height: 1.25; margin: 0.5rem 0; }
 h1 .number { display: block; font-size: 0.95rem; color: var(--soft); font-weight: 600; }
 a { color: var(--accent); }
 code { font: 0.92em ui-monospace, "SFMono-Regular", Menlo, Consolas, monospace; background: #eef1f4; padding: 0.05em 0.3em; border-radius: 4px; }
+button { font: inherit; font-size: 0.95rem; border: 1px solid var(--line); background: white; color: var(--ink); border-radius: 6px; padding: 0.25rem 0.7rem; cursor: pointer; }
+button:hover:not(:disabled) { border-color: var(--accent); }
+button:disabled { color: #a0a7ae; cursor: default; }
+button[aria-pressed="true"] { background: var(--accent); color: white; border-color: var(--accent); }
 .course { list-style: none; padding: 0; }
 .course > li { border-top: 1px solid var(--line); padding: 0.9rem 0; }
 .course .number { color: var(--soft); font-variant-numeric: tabular-nums; margin-right: 0.4rem; }
@@ -283,26 +340,470 @@ code { font: 0.92em ui-monospace, "SFMono-Regular", Menlo, Consolas, monospace; 
 .course .summary { margin: 0.3rem 0; }
 .course .asks { margin: 0.3rem 0 0; color: var(--soft); }
 .course .questions { margin: 0.1rem 0; }
-.viewer { position: relative; height: 72vh; min-height: 26rem; margin: 0.75rem 0; background: #0d1011; }
+.stepbar { display: flex; align-items: center; gap: 0.5rem; padding: 0.4rem 1.25rem; border-top: 1px solid var(--line); border-bottom: 1px solid var(--line); background: white; position: sticky; top: 0; z-index: 2; }
+.stepbar ol { display: flex; gap: 0.3rem; list-style: none; margin: 0; padding: 0.1rem 0; overflow-x: auto; flex: 1; scrollbar-width: thin; }
+.stepbar li a { display: flex; gap: 0.35rem; align-items: baseline; white-space: nowrap; text-decoration: none; color: var(--ink); border: 1px solid var(--line); border-radius: 6px; padding: 0.15rem 0.55rem; font-size: 0.92rem; }
+.stepbar li a .n { font-weight: 700; font-variant-numeric: tabular-nums; color: var(--soft); }
+.stepbar li a .t { max-width: 9rem; overflow: hidden; text-overflow: ellipsis; }
+.stepbar li a[aria-current] { background: var(--accent); border-color: var(--accent); color: white; }
+.stepbar li a[aria-current] .n { color: white; }
+.stepbar li a[aria-current] .t { max-width: 22rem; }
+.stepbar .tools { display: flex; gap: 0.3rem; white-space: nowrap; }
+.stage { display: grid; grid-template-columns: minmax(0, 3fr) minmax(20rem, 2fr); gap: 0; height: calc(100vh - 9.5rem); min-height: 28rem; }
+.viewer { position: relative; min-height: 26rem; background: #0d1011; }
 .viewer canvas { position: absolute; inset: 0; width: 100%; height: 100%; }
 #viewer-status { position: absolute; top: 45%; width: 100%; text-align: center; color: #cad8de; margin: 0; }
-#watch-errors { white-space: pre-wrap; font: 0.9rem ui-monospace, monospace; background: #fff1f0; border: 1px solid #f0b5b0; padding: 0.75rem; }
-.text .step { border-top: 1px solid var(--line); padding-top: 0.25rem; }
+#watch-errors { white-space: pre-wrap; font: 0.9rem ui-monospace, monospace; background: #fff1f0; border: 1px solid #f0b5b0; padding: 0.75rem; max-width: none; margin: 0.5rem 1.25rem; }
+.text { overflow-y: auto; padding: 0 1.25rem 2rem; border-left: 1px solid var(--line); background: #fbfbfc; }
+.text .step { border-top: 1px solid var(--line); padding: 0.25rem 0.75rem 0.5rem; margin: 0 -0.75rem; }
+.text .step.current { background: var(--now); border-left: 4px solid #d9a400; }
 .text blockquote { border-left: 4px solid var(--accent); margin: 0.75rem 0; padding: 0.1rem 0.9rem; background: #f1f6fd; }
 .text table { border-collapse: collapse; margin: 0.75rem 0; }
 .text th, .text td { border: 1px solid var(--line); padding: 0.25rem 0.6rem; text-align: left; }
-footer { color: var(--soft); font-size: 0.9rem; padding-top: 1.5rem; padding-bottom: 2rem; }
-@media print { .viewer, .neighbours, #watch-errors { display: none; } body { background: white; } }
+.question { margin: 0.5rem 0 0.9rem; padding: 0.6rem 0.75rem; border: 1px solid var(--line); border-radius: 8px; background: white; }
+.question input { font: 1rem ui-monospace, monospace; width: min(100%, 17rem); padding: 0.25rem 0.4rem; border: 1px solid var(--line); border-radius: 5px; }
+.question .verdict { display: block; margin-top: 0.4rem; }
+.question.right { border-color: #2f9e44; background: #effaf1; }
+.question.wrong { border-color: #d9480f; background: #fff4ee; }
+footer { color: var(--soft); font-size: 0.9rem; padding-top: 1rem; padding-bottom: 2rem; }
+body.presenting header, body.presenting footer, body.presenting .neighbours { display: none; }
+body.presenting .stage { height: calc(100vh - 3rem); grid-template-columns: minmax(0, 7fr) minmax(22rem, 3fr); }
+body.presenting .text { font-size: 1.25rem; }
+@media (max-width: 60rem) {
+  .stage, body.presenting .stage { display: block; height: auto; }
+  .viewer { height: 62vh; }
+  .text { border-left: none; overflow: visible; }
+  .stepbar .t { display: none; }
+  .stepbar li a[aria-current] .t { display: inline; }
+}
+@media print { .viewer, .neighbours, .stepbar, #watch-errors, .question { display: none; } .stage { display: block; height: auto; } .text { overflow: visible; } body { background: white; } }
 "#;
 
-/// The pages' one script: it starts the official web viewer on the lesson's recording and, when
-/// the server watches the lesson, loads each new recording as it is made. It asks nothing of
-/// any origin but its own.
-pub(crate) const SCRIPT: &str = r#"// quatlesson: starts the official Rerun web viewer on this page's recording.
+/// The pages' one script: it starts the official web viewer on the lesson's recording and
+/// teaches with it: the step bar, `#step-K` in the address, each step's motion played on the
+/// `time` timeline when it is entered, the text following the viewer's own time cursor, the
+/// viewer's panels folded away, a presenter mode, and the questions checked in the page as
+/// `quatlesson quiz` checks them. When the server watches the lesson, it loads each new
+/// recording as it is made. It asks nothing of any origin but its own.
+pub(crate) const SCRIPT: &str = r##"// quatlesson: a lesson in the official Rerun web viewer, step by step.
 "use strict";
 (function () {
   const canvas = document.getElementById("viewer");
+  let text = document.getElementById("text");
+  let steps = readSteps();
+  function readSteps() {
+    return Array.from(document.querySelectorAll("#text > .step")).map(function (section, index) {
+      return { index: index, section: section, start: Number(section.dataset.start), end: Number(section.dataset.end) };
+    });
+  }
+  function links() { return Array.from(document.querySelectorAll(".stepbar a[data-step]")); }
+  const NS = 1e9; // the `time` timeline counts nanoseconds
+
+  // ---- Answers, checked as `quatlesson quiz` checks them. ----
+
+  // The answer forms `quiz` names: numbers, angles (90deg, 90°, pi/2 rad), vectors (x, y, z),
+  // quaternions (w, x, y, z) and complex numbers (a, b), with + − · / ^, sqrt, sin, cos, tan,
+  // pi and tau. Anything else is not read.
+  function readAnswer(source) {
+    const tokens = [];
+    const re = /\s*(?:(\d+(?:\.\d*)?(?:[eE][+-]?\d+)?|\.\d+(?:[eE][+-]?\d+)?)|([A-Za-z_]\w*|°)|(\S))/gy;
+    let m;
+    re.lastIndex = 0;
+    while (re.lastIndex < source.length && (m = re.exec(source)) !== null) {
+      if (m[0].trim() === "") break;
+      const at = m.index + m[0].length - m[0].trimStart().length;
+      if (m[1] !== undefined) tokens.push({ kind: "number", value: Number(m[1]), start: at, end: re.lastIndex });
+      else if (m[2] !== undefined) tokens.push({ kind: "word", value: m[2], start: at, end: re.lastIndex });
+      else tokens.push({ kind: "symbol", value: m[3], start: at, end: re.lastIndex });
+    }
+    let position = 0;
+    const UNITS = { deg: Math.PI / 180, "°": Math.PI / 180, degrees: Math.PI / 180, rad: 1, radians: 1 };
+    function fail(message) { throw new Error(message); }
+    function peek() { return tokens[position]; }
+    function eat(symbol) {
+      const token = peek();
+      if (token && token.kind === "symbol" && token.value === symbol) { position += 1; return true; }
+      return false;
+    }
+    function unitOf(value) {
+      const token = peek();
+      if (!token || token.kind !== "word" || !(token.value in UNITS)) return value;
+      position += 1;
+      if (value.kind === "an angle") fail("a unit twice");
+      if (value.kind !== "a number") fail("a unit on something that is not a number");
+      return { kind: "an angle", c: [value.c[0] * UNITS[token.value]] };
+    }
+    function withUnit() { return unitOf(sum()); }
+    function sum() {
+      let value = product();
+      for (;;) {
+        if (eat("+")) value = arith("+", value, product());
+        else if (eat("-") || eat("−")) value = arith("-", value, product());
+        else return value;
+      }
+    }
+    function product() {
+      let value = unary();
+      for (;;) {
+        if (eat("*") || eat("·")) value = arith("*", value, unary());
+        else if (eat("/")) value = arith("/", value, unary());
+        else return value;
+      }
+    }
+    function unary() {
+      if (eat("-") || eat("−")) return arith("*", { kind: "a number", c: [-1] }, unary());
+      if (eat("+")) return unary();
+      return power();
+    }
+    function power() {
+      const base = atom();
+      if (eat("^")) return arith("^", base, unary());
+      return base;
+    }
+    function atom() {
+      const token = peek();
+      if (!token) fail("an answer that ends too soon");
+      if (token.kind === "number") {
+        position += 1;
+        const value = { kind: "a number", c: [token.value] };
+        const next = peek();
+        if (next && next.kind === "word" && next.start === token.end && next.value in UNITS) return unitOf(value);
+        if (next && next.kind === "word" && next.start === token.end) fail("a number run into a word");
+        return value;
+      }
+      if (eat("(")) {
+        const items = [withUnit()];
+        while (eat(",")) items.push(withUnit());
+        if (!eat(")")) fail("a bracket not closed");
+        return tuple(items);
+      }
+      if (token.kind === "word") {
+        position += 1;
+        if (token.value === "pi") return { kind: "a number", c: [Math.PI] };
+        if (token.value === "tau") return { kind: "a number", c: [2 * Math.PI] };
+        const functions = { sqrt: Math.sqrt, sin: Math.sin, cos: Math.cos, tan: Math.tan };
+        if (token.value in functions && eat("(")) {
+          const argument = withUnit();
+          if (!eat(")")) fail("a bracket not closed");
+          if (argument.kind !== "a number" && !(argument.kind === "an angle" && token.value !== "sqrt")) {
+            fail(token.value + " of " + argument.kind);
+          }
+          return { kind: "a number", c: [functions[token.value](argument.c[0])] };
+        }
+        fail("a name this page does not know: " + token.value);
+      }
+      fail("an answer it cannot read at “" + token.value + "”");
+    }
+    function tuple(items) {
+      if (items.length === 1) return items[0];
+      const numbers = items.every(function (v) { return v.kind === "a number"; });
+      const angles = items.every(function (v) { return v.kind === "an angle"; });
+      const c = items.map(function (v) { return v.c[0]; });
+      if (numbers && items.length === 2) return { kind: "a quaternion", c: [c[0], c[1], 0, 0] };
+      if (numbers && items.length === 3) return { kind: "a vector", c: c };
+      if (numbers && items.length === 4) return { kind: "a quaternion", c: c };
+      if (angles && items.length === 3) return { kind: "three angles", c: c };
+      fail("a list of values this page does not read");
+    }
+    function arith(op, a, b) {
+      const n = function (x) { return { kind: "a number", c: [x] }; };
+      const same = a.kind === b.kind;
+      const scalar = function (v) { return v.kind === "a number"; };
+      if (scalar(a) && scalar(b)) {
+        const x = a.c[0], y = b.c[0];
+        return n(op === "+" ? x + y : op === "-" ? x - y : op === "*" ? x * y : op === "/" ? x / y : Math.pow(x, y));
+      }
+      if (op === "^") fail("a power of " + a.kind);
+      if ((op === "+" || op === "-") && same && a.kind !== "a number") {
+        return { kind: a.kind, c: a.c.map(function (x, i) { return op === "+" ? x + b.c[i] : x - b.c[i]; }) };
+      }
+      if (op === "*" && scalar(a) && b.kind !== "a quaternion") return { kind: b.kind, c: b.c.map(function (x) { return a.c[0] * x; }) };
+      if (op === "*" && scalar(b) && a.kind !== "a quaternion") return { kind: a.kind, c: a.c.map(function (x) { return x * b.c[0]; }) };
+      if (op === "/" && scalar(b) && a.kind !== "a quaternion") return { kind: a.kind, c: a.c.map(function (x) { return x / b.c[0]; }) };
+      if (op === "/" && a.kind === "an angle" && b.kind === "an angle") return n(a.c[0] / b.c[0]);
+      fail("this page cannot work out " + a.kind + " " + op + " " + b.kind);
+    }
+    if (tokens.length === 0) fail("no answer");
+    const value = withUnit();
+    if (position < tokens.length) fail("more after the answer, at “" + tokens[position].value + "”");
+    return value;
+  }
+
+  // `quatlesson quiz`'s verdict on `given` (its text) for the question of `form`.
+  function judge(question, given) {
+    let value;
+    try {
+      value = readAnswer(given);
+    } catch (error) {
+      return { verdict: "unreadable", reason: error.message };
+    }
+    const answer = { kind: question.kind, c: question.answer };
+    if (answer.kind === "an angle" && value.kind === "a number") value = { kind: "an angle", c: [value.c[0] * Math.PI / 180] };
+    if (answer.kind === "three angles" && value.kind === "a vector") {
+      value = { kind: "three angles", c: value.c.map(function (x) { return x * Math.PI / 180; }) };
+    }
+    if (answer.kind === "a quaternion" && value.kind === "a number") value = { kind: "a quaternion", c: [value.c[0], 0, 0, 0] };
+    if (answer.kind !== value.kind) return { verdict: "wrong kind", given: value.kind, expected: answer.kind };
+    const difference = function (sign) {
+      let worst = 0;
+      for (let i = 0; i < answer.c.length; i += 1) {
+        const d = Math.abs(answer.c[i] - sign * value.c[i]);
+        if (Number.isNaN(d) || Number.isNaN(worst)) return NaN;
+        worst = Math.max(worst, d);
+      }
+      return worst;
+    };
+    if (difference(1) <= question.tolerance) return { verdict: "right" };
+    if (answer.kind === "a quaternion" && difference(-1) <= question.tolerance) return { verdict: "other sign" };
+    return { verdict: "wrong", by: difference(1) };
+  }
+
+  // A number as `quatlesson` writes a magnitude: six decimals at most, or 1.4e-7.
+  function magnitude(x) {
+    if (x === 0 || (Math.abs(x) >= 1e-3 && Math.abs(x) < 1e6)) {
+      return x.toFixed(6).replace(/0+$/, "").replace(/\.$/, "").replace(/^-(0(\.0*)?)$/, "$1");
+    }
+    return x.toExponential(1).replace(".0e", "e").replace("e+", "e");
+  }
+
+  function questionOf(form) {
+    return {
+      kind: form.dataset.kind,
+      answer: form.dataset.answer.split(" ").map(Number),
+      tolerance: Number(form.dataset.tolerance),
+      degrees: form.dataset.degrees === "true",
+      short: form.dataset.short,
+      hint: form.dataset.hint,
+    };
+  }
+
+  function inUnits(question, x) {
+    return question.degrees ? magnitude(x * 180 / Math.PI) + "°" : magnitude(x);
+  }
+
+  // What the page says to an answer: the words of `quiz`.
+  function say(question, result, tries) {
+    const last = tries >= 3;
+    const hint = last ? "The answer is " + question.short + "." : question.hint ? "Hint: " + question.hint + " Try again." : "Try again.";
+    switch (result.verdict) {
+      case "right": return { right: true, text: "Right." };
+      case "other sign": return { right: true, text: "Right. You gave −q: it is the same rotation, because the sandwich (−q) v (−q)⁻¹ equals q v q⁻¹, so q and −q turn every vector alike. The lesson's answer is " + question.short + "." };
+      case "wrong": return { right: false, text: "Not quite: that is off by " + inUnits(question, result.by) + " (within " + inUnits(question, question.tolerance) + " counts). " + hint };
+      case "wrong kind": return { right: false, text: "That is " + result.given + ", but the answer is " + result.expected + ". " + hint };
+      default: return { right: false, text: "That is not a value I can read (" + result.reason + "); try again." };
+    }
+  }
+
+  // Answers are checked wherever their form is: the text may be replaced by a new version.
+  document.addEventListener("submit", function (event) {
+    const form = event.target.closest ? event.target.closest("form.question") : null;
+    if (!form) return;
+    event.preventDefault();
+    const input = form.elements.answer;
+    const given = input.value.trim();
+    if (given === "") return;
+    const question = questionOf(form);
+    const result = judge(question, given);
+    const tries = Number(form.dataset.tries || 0) + (result.verdict === "unreadable" ? 0 : 1);
+    form.dataset.tries = String(tries);
+    const said = say(question, result, tries);
+    form.querySelector(".verdict").textContent = said.text;
+    form.classList.toggle("right", said.right);
+    form.classList.toggle("wrong", !said.right);
+    form.dataset.verdict = result.verdict;
+  });
+
+  // ---- Steps. ----
+
+  let current = -1;
+  let handle = null;
+  let recordingId = null;
+  let playing = null; // the step whose motion plays, while it does
+  let pending = null; // what to show once the viewer has the recording
+
+  function stepFromHash() {
+    const match = /^#step-(\d+)$/.exec(window.location.hash);
+    return match ? Math.min(Number(match[1]), steps.length - 1) : null;
+  }
+
+  // Shows step `k` in the bar and the text; `how` is "play" (its motion from its start),
+  // "jump" (its end state at once) or "follow" (the viewer is already there).
+  function show(k, how, push) {
+    if (steps.length === 0) return;
+    k = Math.max(0, Math.min(steps.length - 1, k));
+    if (push && k !== current) window.history.pushState({ step: k }, "", "#step-" + k);
+    current = k;
+    links().forEach(function (link, i) {
+      if (i !== k) {
+        link.removeAttribute("aria-current");
+        return;
+      }
+      link.setAttribute("aria-current", "step");
+      // The current step in sight in the bar, which scrolls sideways when the steps are many.
+      const bar = link.closest("ol");
+      const left = link.offsetLeft - bar.offsetLeft;
+      if (left < bar.scrollLeft || left + link.offsetWidth > bar.scrollLeft + bar.clientWidth) {
+        bar.scrollLeft = Math.max(0, left - bar.clientWidth / 3);
+      }
+    });
+    steps.forEach(function (step, i) { step.section.classList.toggle("current", i === k); });
+    const section = steps[k].section;
+    if (text && how !== "follow") {
+      text.scrollTo({ top: section.offsetTop - text.offsetTop, behavior: "smooth" });
+    }
+    const prev = document.getElementById("step-prev");
+    const next = document.getElementById("step-next");
+    if (prev) prev.disabled = k === 0;
+    if (next) next.disabled = k === steps.length - 1;
+    if (how !== "follow") drive(k, how);
+  }
+
+  // Moves the viewer's time to step `k`: plays its motion, or shows its end at once.
+  function drive(k, how) {
+    if (!ready()) {
+      pending = { k: k, how: how };
+      return;
+    }
+    const step = steps[k];
+    handle.set_active_timeline(recordingId, "time");
+    if (how === "play" && step.end > step.start) {
+      handle.set_time_for_timeline(recordingId, "time", step.start * NS);
+      handle.set_playing(recordingId, true);
+      playing = k;
+      window.requestAnimationFrame(watchPlay);
+    } else {
+      playing = null;
+      handle.set_playing(recordingId, false);
+      handle.set_time_for_timeline(recordingId, "time", step.end * NS);
+    }
+  }
+
+  // Stops the motion at its step's end.
+  function watchPlay() {
+    if (playing === null || !ready()) return;
+    const step = steps[playing];
+    const time = handle.get_time_for_timeline(recordingId, "time");
+    if (time === undefined || time === null || time >= step.end * NS || !handle.get_playing(recordingId)) {
+      handle.set_playing(recordingId, false);
+      handle.set_time_for_timeline(recordingId, "time", step.end * NS);
+      playing = null;
+      return;
+    }
+    window.requestAnimationFrame(watchPlay);
+  }
+
+  function ready() {
+    if (!handle) return false;
+    if (!recordingId) recordingId = handle.get_active_recording_id() || null;
+    if (!recordingId) return false;
+    const range = handle.get_timeline_time_range(recordingId, "time");
+    return Boolean(range);
+  }
+
+  // The step the viewer's own cursor is in, when a student drags it.
+  function stepAtCursor() {
+    const timeline = handle.get_active_timeline(recordingId);
+    const time = handle.get_time_for_timeline(recordingId, timeline || "time");
+    if (time === undefined || time === null) return null;
+    if (timeline === "step") return Math.round(time);
+    if (timeline !== "time") return null;
+    let k = 0;
+    while (k + 1 < steps.length && steps[k + 1].start * NS <= time + 1) k += 1;
+    return k;
+  }
+
+  function follow() {
+    if (ready()) {
+      if (pending) {
+        const asked = pending;
+        pending = null;
+        drive(asked.k, asked.how);
+      } else if (playing === null) {
+        const k = stepAtCursor();
+        if (k !== null && k !== current && k < steps.length) {
+          show(k, "follow", false);
+          window.history.replaceState({ step: k }, "", "#step-" + k);
+        }
+      }
+    }
+    window.setTimeout(follow, 200);
+  }
+
+  function go(k) {
+    if (k === current) return show(k, "play", false);
+    show(k, k > current ? "play" : "jump", true);
+  }
+
+  if (steps.length > 0) {
+    document.addEventListener("click", function (event) {
+      const link = event.target.closest ? event.target.closest(".stepbar a[data-step]") : null;
+      if (!link) return;
+      event.preventDefault();
+      go(Number(link.dataset.step));
+    });
+    const prev = document.getElementById("step-prev");
+    const next = document.getElementById("step-next");
+    if (prev) prev.addEventListener("click", function () { go(current - 1); });
+    if (next) next.addEventListener("click", function () { go(current + 1); });
+    window.addEventListener("popstate", function () {
+      const k = stepFromHash();
+      show(k === null ? 0 : k, k === current + 1 ? "play" : "jump", false);
+    });
+    let typed = "";
+    let typedAt = 0;
+    // On the window, before the viewer's canvas takes them: the arrows and numbers are the
+    // lesson's, wherever the focus is but in a box being typed in.
+    window.addEventListener("keydown", function (event) {
+      const target = event.target;
+      if (target && (target.tagName === "INPUT" || target.tagName === "TEXTAREA" || target.isContentEditable)) return;
+      if (event.ctrlKey || event.metaKey || event.altKey) return;
+      let k = null;
+      if (event.key === "ArrowRight") k = current + 1;
+      else if (event.key === "ArrowLeft") k = current - 1;
+      else if (/^[0-9]$/.test(event.key)) {
+        const now = Date.now();
+        typed = now - typedAt < 800 ? typed + event.key : event.key;
+        typedAt = now;
+        if (Number(typed) < steps.length) k = Number(typed);
+      } else if (event.key === "Escape" && document.body.classList.contains("presenting")) {
+        document.getElementById("present").click();
+      }
+      if (k === null) return;
+      event.preventDefault();
+      event.stopPropagation();
+      go(k);
+    }, true);
+    const first = stepFromHash();
+    // `#step-K` names the step, not a place to scroll the page to: the text scrolls instead.
+    if ("scrollRestoration" in window.history) window.history.scrollRestoration = "manual";
+    if (first !== null) {
+      window.scrollTo(0, 0);
+      window.addEventListener("load", function () { window.scrollTo(0, 0); });
+    }
+    show(first === null ? 0 : first, first === null ? "jump" : "play", false);
+  }
+
+  // ---- The viewer. ----
+
+  const present = document.getElementById("present");
+  if (present) {
+    present.addEventListener("click", function () {
+      const on = !document.body.classList.contains("presenting");
+      document.body.classList.toggle("presenting", on);
+      present.setAttribute("aria-pressed", String(on));
+      if (on && document.documentElement.requestFullscreen) document.documentElement.requestFullscreen().catch(function () {});
+      if (!on && document.fullscreenElement) document.exitFullscreen().catch(function () {});
+    });
+    document.addEventListener("fullscreenchange", function () {
+      if (!document.fullscreenElement && document.body.classList.contains("presenting")) {
+        document.body.classList.remove("presenting");
+        present.setAttribute("aria-pressed", "false");
+      }
+    });
+  }
+
   if (!canvas) {
+    window.quatlesson = { judge: function (form, given) { return judge(questionOf(form), given); } };
     return;
   }
   const status = document.getElementById("viewer-status");
@@ -316,7 +817,7 @@ pub(crate) const SCRIPT: &str = r#"// quatlesson: starts the official Rerun web 
 
   wasm_bindgen({ module_or_path: wasm })
     .then(function () {
-      const handle = new wasm_bindgen.WebHandle({
+      const viewer = new wasm_bindgen.WebHandle({
         url: [recording],
         hide_welcome_screen: true,
         enable_history: false,
@@ -325,35 +826,62 @@ pub(crate) const SCRIPT: &str = r#"// quatlesson: starts the official Rerun web 
         theme: query.get("theme") || "light",
         render_backend: query.get("renderer") || undefined,
       });
-      return handle.start(canvas).then(function () {
-        window.quatlesson = { handle: handle, recording: function () { return recording; } };
+      return viewer.start(canvas).then(function () {
+        handle = viewer;
+        window.quatlesson = {
+          handle: viewer,
+          recording: function () { return recording; },
+          step: function () { return current; },
+          spans: steps.map(function (s) { return [s.start, s.end]; }),
+          judge: function (form, given) { return judge(questionOf(form), given); },
+        };
         status.hidden = true;
+        // A student's view: the 3D view, the narration and the plots, without the viewer's own
+        // panels; "Full viewer" shows them.
+        if (steps.length > 0) {
+          viewer.override_panel_state("top", "hidden");
+          viewer.override_panel_state("blueprint", "hidden");
+          viewer.override_panel_state("selection", "hidden");
+          viewer.override_panel_state("time", "collapsed");
+          viewer.toggle_panel_overrides(true);
+          const full = document.getElementById("full-viewer");
+          if (full) {
+            full.addEventListener("click", function () {
+              const on = full.getAttribute("aria-pressed") !== "true";
+              viewer.toggle_panel_overrides(!on);
+              full.setAttribute("aria-pressed", String(on));
+            });
+          }
+          follow();
+        }
         if (canvas.dataset.watch) {
-          watch(handle, canvas.dataset.watch);
+          watch(viewer, canvas.dataset.watch);
         }
       });
     })
     .catch(function (error) {
-      status.textContent = "The viewer could not start (" + error + "). The lesson's text is below.";
+      status.textContent = "The viewer could not start (" + error + "). The lesson's text is beside it.";
     });
 
   // Asks the server, every half second, which version of the lesson it has; shows a new one
-  // as soon as it is made, or the errors of a lesson that no longer checks.
-  function watch(handle, path) {
+  // as soon as it is made, the errors of a lesson that no longer checks, or that it was removed.
+  function watch(viewer, path) {
     let version = null;
     const errors = document.getElementById("watch-errors");
     function ask() {
       fetch(path, { cache: "no-store" })
         .then(function (response) { return response.json(); })
         .then(function (state) {
-          errors.hidden = !state.errors;
-          errors.textContent = state.errors || "";
-          if (version !== null && state.version !== version) {
+          const message = state.removed ? "This lesson was removed: its file was deleted." : state.errors;
+          errors.hidden = !message;
+          errors.textContent = message || "";
+          if (version !== null && state.version !== version && !state.removed) {
             const next = new URL(canvas.dataset.recording, window.location.href);
             next.searchParams.set("v", state.version);
-            handle.remove_receiver(recording);
+            viewer.remove_receiver(recording);
             recording = next.href;
-            handle.add_receiver(recording);
+            recordingId = null;
+            viewer.add_receiver(recording);
             refreshText();
           }
           version = state.version;
@@ -370,15 +898,19 @@ pub(crate) const SCRIPT: &str = r#"// quatlesson: starts the official Rerun web 
       .then(function (response) { return response.text(); })
       .then(function (html) {
         const page = new DOMParser().parseFromString(html, "text/html");
-        const text = page.getElementById("text");
-        if (text) {
-          document.getElementById("text").replaceWith(text);
+        for (const selector of ["#text", ".stepbar ol"]) {
+          const fresh = page.querySelector(selector);
+          const old = document.querySelector(selector);
+          if (fresh && old) old.replaceWith(fresh);
         }
+        text = document.getElementById("text");
+        steps = readSteps();
+        show(Math.min(Math.max(current, 0), steps.length - 1), "follow", false);
       })
       .catch(function () {});
   }
 })();
-"#;
+"##;
 
 #[cfg(test)]
 mod tests {

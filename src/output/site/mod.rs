@@ -32,6 +32,30 @@ pub struct CourseLesson {
     pub stem: String,
     /// Its recording, the bytes `record` writes.
     pub recording: Vec<u8>,
+    /// The pace it was recorded at: when each step plays on the recording's `time` timeline.
+    pub pace: crate::output::timing::Pace,
+}
+
+impl CourseLesson {
+    /// Each step's span on the recording's `time` timeline, in seconds: when it is shown, and
+    /// when its last motion ends (its start, if it has none). The page plays a step from one to
+    /// the other.
+    #[must_use]
+    pub fn spans(&self) -> Vec<(f64, f64)> {
+        let clock = self.pace.clock(&self.lesson);
+        (0..self.lesson.steps.len())
+            .map(|step| {
+                let ticks = self.lesson.ticks_of_step(step);
+                let start = clock.seconds(ticks.start);
+                let end = ticks
+                    .end
+                    .checked_sub(1)
+                    .filter(|last| *last >= ticks.start)
+                    .map_or(start, |last| clock.seconds(last));
+                (start, end.max(start))
+            })
+            .collect()
+    }
 }
 
 /// One file of the site.

@@ -1,0 +1,288 @@
+//! A lesson page as a student uses it, in Chromium: the step bar, the keys and the address move
+//! the viewer's time into the step; dragging the viewer's cursor moves the bar and the text;
+//! answers are checked in the page with the verdicts of `quatlesson quiz`; the viewer's panels
+//! fold away and come back; and a class downloads the viewer once.
+
+use std::process::{Command, Stdio};
+use std::time::Duration;
+
+use crate::browser::{Served, browser, difference, open};
+use crate::support::project;
+
+/// Seconds on the `time` timeline, as the viewer counts them.
+const NS: f64 = 1e9;
+
+/// The viewer's time on the `time` timeline, in seconds, and whether it plays.
+fn viewer_time(page: &crate::browser::Opened, id: &str) -> (f64, bool) {
+    let time = page.eval(&format!("window.quatlesson.handle.get_time_for_timeline({id:?}, 'time')"));
+    let playing = page.eval(&format!("window.quatlesson.handle.get_playing({id:?})"));
+    (time.as_f64().unwrap_or(f64::NAN) / NS, playing == serde_json::Value::Bool(true))
+}
+
+#[test]
+#[ignore = "needs Chromium (apt-get install chromium); .ci/run installs it"]
+fn the_step_bar_the_keys_and_the_address_move_the_viewer_into_the_step_and_back() {
+    let served = Served::start(project(), &["lessons"]);
+    let browser = browser();
+    let page = open(&browser, &served.url("lessons/06-worked-example.html#step-2"));
+    let id = page.recording();
+    let spans = page.eval("JSON.stringify(window.quatlesson.spans)");
+    let spans: Vec<(f64, f64)> = serde_json::from_str(spans.as_str().unwrap()).unwrap();
+    assert_eq!(spans.len(), 8, "step 0 and seven steps");
+    let inside = |step: usize, time: f64| {
+        let next = spans.get(step + 1).map_or(f64::INFINITY, |s| s.0);
+        time >= spans[step].0 - 1e-6 && time < next
+    };
+    // `#step-2` opens at step 2 and plays its motion to its end, then stops there.
+    page.wait("window.quatlesson.step() === 2", Duration::from_secs(30));
+    let ended = format!(
+        "!window.quatlesson.handle.get_playing({id:?}) && \
+         Math.abs(window.quatlesson.handle.get_time_for_timeline({id:?}, 'time') - {} * 1e9) < 1e6",
+        spans[2].1
+    );
+    page.wait(&ended, Duration::from_secs(30));
+
+    // A click on step 3 moves the viewer's time into step 3.
+    page.eval("document.querySelector('.stepbar a[data-step=\"3\"]').click()");
+    page.wait("window.quatlesson.step() === 3 && window.location.hash === '#step-3'", Duration::from_secs(10));
+    std::thread::sleep(Duration::from_millis(500));
+    let (time, _) = viewer_time(&page, &id);
+    assert!(inside(3, time), "step 3 is {:?}, the viewer is at {time} s", spans[3]);
+    assert!(page.eval("document.getElementById('step-3').classList.contains('current')").as_bool().unwrap());
+
+    // → enters step 4 and plays it to its end; ← shows step 3 again at once.
+    page.tab.press_key("ArrowRight").unwrap();
+    page.wait("window.quatlesson.step() === 4 && window.location.hash === '#step-4'", Duration::from_secs(10));
+    let ended4 = format!(
+        "!window.quatlesson.handle.get_playing({id:?}) && \
+         Math.abs(window.quatlesson.handle.get_time_for_timeline({id:?}, 'time') - {} * 1e9) < 1e6",
+        spans[4].1
+    );
+    page.wait(&ended4, Duration::from_secs(30));
+    page.tab.press_key("ArrowLeft").unwrap();
+    page.wait("window.quatlesson.step() === 3", Duration::from_secs(10));
+    let (time, playing) = viewer_time(&page, &id);
+    assert!((time - spans[3].1).abs() < 1e-3 && !playing, "back at step 3's end at once, not {time} s");
+
+    // The browser's back button goes back a step: to #step-4, as it was entered.
+    page.eval("window.history.back()");
+    page.wait("window.quatlesson.step() === 4 && window.location.hash === '#step-4'", Duration::from_secs(10));
+
+    // A number key jumps to that step.
+    page.tab.press_key("6").unwrap();
+    page.wait("window.quatlesson.step() === 6", Duration::from_secs(10));
+    std::thread::sleep(Duration::from_millis(500));
+    assert!(inside(6, viewer_time(&page, &id).0));
+
+    // A student drags the viewer's own cursor into step 1: the bar and the text follow.
+    page.eval(&format!("window.quatlesson.handle.set_time_for_timeline({id:?}, 'time', {} * 1e9)", spans[1].0 + 0.5));
+    page.wait(
+        "window.quatlesson.step() === 1 && document.getElementById('step-1').classList.contains('current') && \
+         document.querySelector('.stepbar a[aria-current]').dataset.step === '1'",
+        Duration::from_secs(10),
+    );
+}
+
+/// A lesson asking one question of each kind `quiz` names.
+const QUESTIONS: &str = r#"frame body
+step "Questions"
+ask "A vector?" answer (0, 0, 1) hint "It points up."
+ask "An angle?" answer 90deg within 0.5deg hint "A right angle."
+ask "A quaternion?" answer (0.5, 0.5, 0.5, 0.5)
+ask "A number?" answer sqrt(2)/2
+step "Answers"
+"#;
+
+/// Right, wrong and malformed answers to each question, with the verdict both must give.
+const ANSWERS: &[(usize, &str, &str)] = &[
+    (0, "(0, 0, 1)", "right"),
+    (0, "(0,0,1.005)", "right"),
+    (0, "2*(0, 0, 0.5)", "right"),
+    (0, "-(0, 0, -1)", "right"),
+    (0, "(0, 1, 0)", "wrong"),
+    (0, "(1/2, 0, sqrt(3)/2)", "wrong"),
+    (0, "(0, 0, 1) + (0, 0, 0.5)", "wrong"),
+    (0, "90deg", "wrong kind"),
+    (0, "(0, 0", "unreadable"),
+    (0, "(0, 0, 1))", "unreadable"),
+    (1, "90", "right"),
+    (1, "90deg", "right"),
+    (1, "90°", "right"),
+    (1, "pi/2 rad", "right"),
+    (1, "2*45deg", "right"),
+    (1, "180deg/2", "right"),
+    (1, "90.4deg", "right"),
+    (1, "91", "wrong"),
+    (1, "(1+1)deg", "wrong"),
+    (1, "sin(30deg)", "wrong"),
+    (1, "(0, 0, 1)", "wrong kind"),
+    (1, "90 deg deg", "unreadable"),
+    (1, "90degs", "unreadable"),
+    (2, "(0.5, 0.5, 0.5, 0.5)", "right"),
+    (2, "(1/2, 1/2, 1/2, 1/2)", "right"),
+    (2, "(-0.5, -0.5, -0.5, -0.5)", "other sign"),
+    (2, "(1, 0, 0, 0)", "wrong"),
+    (2, "1", "wrong"),
+    (2, "(0.5, 0.5)", "wrong"),
+    (2, "(0, 0, 1)", "wrong kind"),
+    (2, "abc", "unreadable"),
+    (3, "sqrt(2)/2", "right"),
+    (3, "0.7071", "right"),
+    (3, "1/sqrt(2)", "right"),
+    (3, "cos(45deg)", "right"),
+    (3, "2^-0.5", "right"),
+    (3, "0.8", "wrong"),
+    (3, "pi", "wrong"),
+    (3, "1e", "unreadable"),
+    (3, "1 +", "unreadable"),
+];
+
+/// The right answers, to get past the questions before the one asked.
+const RIGHT: [&str; 4] = ["(0, 0, 1)", "90deg", "(0.5, 0.5, 0.5, 0.5)", "sqrt(2)/2"];
+
+/// `quiz`'s verdict on `answer` to question `index`, and the difference it names.
+fn quiz_verdict(lesson: &std::path::Path, index: usize, answer: &str) -> (String, Option<f64>) {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_quatlesson"))
+        .args(["quiz"])
+        .arg(lesson)
+        .env("NO_COLOR", "1")
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let input: String = RIGHT[..index].iter().map(|a| format!("{a}\n")).collect::<String>() + answer + "\n";
+    std::io::Write::write_all(child.stdin.as_mut().unwrap(), input.as_bytes()).unwrap();
+    let output = child.wait_with_output().unwrap();
+    let text = String::from_utf8_lossy(&output.stdout).into_owned();
+    let question = text.split(&format!("Question {} of", index + 1)).nth(1).expect("the question was asked").to_owned();
+    let said = question.split(&format!("> {answer}\n")).nth(1).expect("the answer was echoed").to_owned();
+    let verdict = if said.starts_with("Right. You gave −q") {
+        "other sign"
+    } else if said.starts_with("Right.") {
+        "right"
+    } else if said.starts_with("Not quite") {
+        "wrong"
+    } else if said.starts_with("That is a") || said.starts_with("That is an") || said.starts_with("That is three") {
+        "wrong kind"
+    } else if said.contains("That is not a value I can read") {
+        "unreadable"
+    } else {
+        panic!("an answer quiz said nothing known to: {said}")
+    };
+    let by = said
+        .strip_prefix("Not quite: that is off by ")
+        .and_then(|rest| rest.split([' ', '°']).next())
+        .and_then(|number| number.parse().ok());
+    (verdict.to_owned(), by)
+}
+
+#[test]
+#[ignore = "needs Chromium (apt-get install chromium); .ci/run installs it"]
+fn the_page_checks_answers_as_quiz_does_right_wrong_and_malformed_alike() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir(dir.path().join("lessons")).unwrap();
+    let lesson = dir.path().join("lessons/questions.lesson");
+    std::fs::write(&lesson, QUESTIONS).unwrap();
+    let served = Served::start(dir.path(), &["lessons"]);
+    let browser = browser();
+    let page = open(&browser, &served.url("lessons/questions.html"));
+    page.wait("!!window.quatlesson && !!window.quatlesson.judge", Duration::from_secs(120));
+    let mut disagreements = Vec::new();
+    for &(index, answer, expected) in ANSWERS {
+        let (quiz, quiz_by) = quiz_verdict(&lesson, index, answer);
+        let judged = page.eval(&format!(
+            "JSON.stringify(window.quatlesson.judge(document.getElementById('question-1-{index}'), {answer:?}))"
+        ));
+        let judged: serde_json::Value = serde_json::from_str(judged.as_str().unwrap()).unwrap();
+        let page_verdict = judged["verdict"].as_str().unwrap().to_owned();
+        let page_by = judged["by"].as_f64();
+        let by_agrees = match (quiz_by, page_by) {
+            // quiz writes six decimals, or two figures below 1e-3; and degrees for an angle.
+            (Some(q), Some(p)) => {
+                let p = if index == 1 { p.to_degrees() } else { p };
+                (q - p).abs() <= 1e-6_f64.max(q.abs() * 0.05)
+            }
+            (None, None) => true,
+            _ => false,
+        };
+        if quiz != expected || page_verdict != expected || !by_agrees {
+            disagreements.push(format!(
+                "question {index}, {answer:?}: expected {expected}, quiz {quiz} ({quiz_by:?}), page {page_verdict} ({page_by:?})"
+            ));
+        }
+    }
+    assert!(disagreements.is_empty(), "{disagreements:#?}");
+
+    // And as a student sees it: a wrong answer with its hint, a malformed one, then the right one.
+    let submit = |answer: &str| {
+        page.eval(&format!(
+            "(() => {{ const f = document.getElementById('question-1-0'); f.elements.answer.value = {answer:?}; \
+             f.requestSubmit(); return f.querySelector('.verdict').textContent; }})()"
+        ))
+        .as_str()
+        .unwrap()
+        .to_owned()
+    };
+    let wrong = submit("(0, 1, 0)");
+    assert!(
+        wrong.starts_with("Not quite: that is off by 1 (within 0.01 counts).") && wrong.contains("Hint: It points up."),
+        "{wrong}"
+    );
+    let malformed = submit("(0, 0");
+    assert!(malformed.starts_with("That is not a value I can read"), "{malformed}");
+    assert_eq!(submit("(0, 0, 1)"), "Right.");
+    let angle = page.eval(
+        "(() => { const f = document.getElementById('question-1-1'); f.elements.answer.value = '91'; f.requestSubmit(); \
+         return f.querySelector('.verdict').textContent; })()",
+    );
+    assert!(angle.as_str().unwrap().starts_with("Not quite: that is off by 1° (within 0.5° counts)."), "{angle}");
+}
+
+#[test]
+#[ignore = "needs Chromium (apt-get install chromium); .ci/run installs it"]
+fn the_viewers_panels_fold_away_and_come_back_with_one_control() {
+    let served = Served::start(project(), &["lessons"]);
+    let browser = browser();
+    // Step 3 has no motion: the picture holds still.
+    let page = open(&browser, &served.url("lessons/06-worked-example.html#step-3"));
+    page.recording();
+    page.wait("window.quatlesson.step() === 3", Duration::from_secs(30));
+    std::thread::sleep(Duration::from_secs(4));
+    let folded = page.canvas_pixels();
+    page.eval("document.getElementById('full-viewer').click()");
+    std::thread::sleep(Duration::from_secs(3));
+    let full = page.canvas_pixels();
+    assert_eq!(page.eval("document.getElementById('full-viewer').getAttribute('aria-pressed')"), "true");
+    page.eval("document.getElementById('full-viewer').click()");
+    std::thread::sleep(Duration::from_secs(3));
+    let again = page.canvas_pixels();
+    let (opened, closed) = (difference(&folded, &full), difference(&folded, &again));
+    assert!(
+        opened > 4.0 * closed.max(0.25),
+        "the panels changed the picture by {opened}, folding them back left {closed}"
+    );
+}
+
+#[test]
+#[ignore = "needs Chromium (apt-get install chromium); .ci/run installs it"]
+fn a_first_lesson_costs_at_most_12_mb_and_a_second_at_most_300_kb() {
+    let served = Served::start(project(), &["lessons"]);
+    let browser = browser();
+    // What the browser itself says it transferred, page and resources.
+    let transferred = "performance.getEntriesByType('navigation').concat(performance.getEntriesByType('resource'))\
+                       .reduce((sum, e) => sum + e.transferSize, 0)";
+    let first = open(&browser, &served.url("lessons/06-worked-example.html"));
+    first.recording();
+    std::thread::sleep(Duration::from_secs(2));
+    let first_bytes = first.eval(transferred).as_f64().unwrap();
+    first.tab.navigate_to(&served.url("lessons/07-composition.html")).unwrap().wait_until_navigated().unwrap();
+    first.wait(
+        "!!(window.quatlesson && window.quatlesson.handle && window.quatlesson.handle.get_active_recording_id())",
+        Duration::from_secs(120),
+    );
+    std::thread::sleep(Duration::from_secs(2));
+    let second_bytes = first.eval(transferred).as_f64().unwrap();
+    println!("first lesson view: {first_bytes} bytes; second: {second_bytes} bytes");
+    assert!(first_bytes <= 12e6, "the first lesson view transferred {first_bytes} bytes");
+    assert!(second_bytes <= 300e3, "the second lesson view transferred {second_bytes} bytes");
+}
