@@ -349,7 +349,10 @@ button[aria-pressed="true"] { background: var(--accent); color: white; border-co
 .stepbar li a[aria-current] .n { color: white; }
 .stepbar li a[aria-current] .t { max-width: 22rem; }
 .stepbar .tools { display: flex; gap: 0.3rem; white-space: nowrap; }
-.stage { display: grid; grid-template-columns: minmax(0, 3fr) minmax(20rem, 2fr); gap: 0; height: calc(100vh - 9.5rem); min-height: 28rem; }
+body.lesson { height: 100vh; display: flex; flex-direction: column; }
+body.lesson > header, body.lesson > footer, .stepbar, #watch-errors { flex: none; }
+body.lesson > header, body.lesson > footer { margin: 0; width: 100%; }
+.stage { display: grid; grid-template-columns: minmax(0, 3fr) minmax(20rem, 2fr); flex: 1 1 auto; min-height: 24rem; }
 .viewer { position: relative; min-height: 26rem; background: #0d1011; }
 .viewer canvas { position: absolute; inset: 0; width: 100%; height: 100%; }
 #viewer-status { position: absolute; top: 45%; width: 100%; text-align: center; color: #cad8de; margin: 0; }
@@ -367,16 +370,18 @@ button[aria-pressed="true"] { background: var(--accent); color: white; border-co
 .question.wrong { border-color: #d9480f; background: #fff4ee; }
 footer { color: var(--soft); font-size: 0.9rem; padding-top: 1rem; padding-bottom: 2rem; }
 body.presenting header, body.presenting footer, body.presenting .neighbours { display: none; }
-body.presenting .stage { height: calc(100vh - 3rem); grid-template-columns: minmax(0, 7fr) minmax(22rem, 3fr); }
+body.presenting .stage { grid-template-columns: minmax(0, 7fr) minmax(22rem, 3fr); }
 body.presenting .text { font-size: 1.25rem; }
 @media (max-width: 60rem) {
+  body.lesson { height: auto; display: block; }
   .stage, body.presenting .stage { display: block; height: auto; }
   .viewer { height: 62vh; }
   .text { border-left: none; overflow: visible; }
   .stepbar .t { display: none; }
   .stepbar li a[aria-current] .t { display: inline; }
+  body.stepping .text .step:not(.current) { display: none; }
 }
-@media print { .viewer, .neighbours, .stepbar, #watch-errors, .question { display: none; } .stage { display: block; height: auto; } .text { overflow: visible; } body { background: white; } }
+@media print { body.lesson { height: auto; display: block; } .viewer, .neighbours, .stepbar, #watch-errors, .question { display: none; } .stage { display: block; height: auto; } .text { overflow: visible; } body { background: white; } }
 "#;
 
 /// The pages' one script: it starts the official web viewer on the lesson's recording and
@@ -607,7 +612,9 @@ pub(crate) const SCRIPT: &str = r##"// quatlesson: a lesson in the official Reru
     const tries = Number(form.dataset.tries || 0) + (result.verdict === "unreadable" ? 0 : 1);
     form.dataset.tries = String(tries);
     const said = say(question, result, tries);
-    form.querySelector(".verdict").textContent = said.text;
+    const verdict = form.querySelector(".verdict");
+    verdict.textContent = said.text;
+    verdict.scrollIntoView({ block: "nearest" });
     form.classList.toggle("right", said.right);
     form.classList.toggle("wrong", !said.right);
     form.dataset.verdict = result.verdict;
@@ -647,16 +654,20 @@ pub(crate) const SCRIPT: &str = r##"// quatlesson: a lesson in the official Reru
       }
     });
     steps.forEach(function (step, i) { step.section.classList.toggle("current", i === k); });
-    const section = steps[k].section;
-    if (text && how !== "follow") {
-      text.scrollTo({ top: section.offsetTop - text.offsetTop, behavior: "smooth" });
-    }
+    if (how !== "follow") reveal("smooth");
     const prev = document.getElementById("step-prev");
     const next = document.getElementById("step-next");
     if (prev) prev.disabled = k === 0;
     if (next) next.disabled = k === steps.length - 1;
     if (how !== "follow") drive(k, how);
   }
+
+  // The current step's text in sight, at the top of the text beside the viewer.
+  function reveal(behavior) {
+    if (!text || current < 0) return;
+    text.scrollTo({ top: steps[current].section.offsetTop - text.offsetTop, behavior: behavior });
+  }
+  window.addEventListener("resize", function () { reveal("auto"); });
 
   // Moves the viewer's time to step `k`: plays its motion, or shows its end at once.
   function drive(k, how) {
@@ -774,11 +785,17 @@ pub(crate) const SCRIPT: &str = r##"// quatlesson: a lesson in the official Reru
       go(k);
     }, true);
     const first = stepFromHash();
-    // `#step-K` names the step, not a place to scroll the page to: the text scrolls instead.
+    document.body.classList.add("stepping");
+    // `#step-K` names the step, not a place to scroll the page to: the text scrolls instead. The
+    // address loses it until the page has loaded, so that the browser does not scroll to it.
     if ("scrollRestoration" in window.history) window.history.scrollRestoration = "manual";
     if (first !== null) {
-      window.scrollTo(0, 0);
-      window.addEventListener("load", function () { window.scrollTo(0, 0); });
+      const address = window.location.pathname + window.location.search;
+      window.history.replaceState({ step: first }, "", address);
+      window.addEventListener("load", function () {
+        window.history.replaceState({ step: first }, "", address + "#step-" + current);
+        window.scrollTo(0, 0);
+      });
     }
     show(first === null ? 0 : first, first === null ? "jump" : "play", false);
   }
@@ -791,6 +808,7 @@ pub(crate) const SCRIPT: &str = r##"// quatlesson: a lesson in the official Reru
       const on = !document.body.classList.contains("presenting");
       document.body.classList.toggle("presenting", on);
       present.setAttribute("aria-pressed", String(on));
+      window.requestAnimationFrame(function () { reveal("auto"); });
       if (on && document.documentElement.requestFullscreen) document.documentElement.requestFullscreen().catch(function () {});
       if (!on && document.fullscreenElement) document.exitFullscreen().catch(function () {});
     });
