@@ -191,6 +191,21 @@ fn the_viewer_is_sent_compressed_with_its_length_and_cached_for_good_and_pages_a
     let part = get(server.port, "/lessons/01-complex-numbers.rrd", &["Range: bytes=0-99"]);
     assert_eq!((part.status, part.body.len()), (206, 100));
     assert_eq!(part.body, whole.body[..100]);
+    // Of the file itself, even for a browser that takes gzip; and only of this version of it.
+    let gzip = get(server.port, "/lessons/01-complex-numbers.rrd", &["Range: bytes=0-99", "Accept-Encoding: gzip"]);
+    assert_eq!((gzip.status, gzip.header("content-encoding")), (206, None));
+    assert_eq!(gzip.body, whole.body[..100]);
+    let tag = whole.header("etag").unwrap().to_owned();
+    let strong = tag.trim_start_matches("W/");
+    let resumed =
+        get(server.port, "/lessons/01-complex-numbers.rrd", &["Range: bytes=0-99", &format!("If-Range: {strong}")]);
+    assert_eq!(resumed.status, 206, "the same version resumes");
+    let older =
+        get(server.port, "/lessons/01-complex-numbers.rrd", &["Range: bytes=0-99", "If-Range: \"an-older-one\""]);
+    assert_eq!((older.status, older.body.len()), (200, whole.body.len()), "another version starts again");
+    let changed = get(server.port, "/lessons/01-complex-numbers.rrd", &["If-Match: \"an-older-one\""]);
+    assert_eq!(changed.status, 412);
+    assert_eq!(get(server.port, "/lessons/01-complex-numbers.rrd", &[&format!("If-Match: {tag}")]).status, 200);
 }
 
 #[test]
@@ -205,6 +220,7 @@ fn a_loopback_server_answers_only_requests_addressed_to_loopback() {
     assert_eq!(ask(&format!("localhost:{}", server.port)), 200);
     // A name of an attacker's own, rebound to 127.0.0.1, is not answered.
     assert_eq!(ask("rebind.attacker.example"), 421);
+    assert_eq!(ask(&format!("127.0.0.1:{}@rebind.attacker.example", server.port)), 421);
     assert_eq!(ask(&format!("rebind.attacker.example:{}", server.port)), 421);
 }
 
@@ -228,6 +244,12 @@ fn malformed_requests_are_answered_or_closed_at_once() {
         );
         drop(answered);
     }
+    // A request in absolute form is a request for the same path.
+    let absolute = format!(
+        "GET http://127.0.0.1:{}/site.css HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n",
+        server.port
+    );
+    assert_eq!(parse(&raw(server.port, absolute.as_bytes(), Duration::from_secs(10)).unwrap()).status, 200);
     // The line-feed-only request is a request like any other.
     let answer = raw(server.port, b"GET / HTTP/1.1\nHost: 127.0.0.1\nConnection: close\n\n", Duration::from_secs(10));
     assert!(String::from_utf8_lossy(&answer.unwrap()).starts_with("HTTP/1.1 200"));
@@ -260,6 +282,24 @@ fn serve_watch_refuses_what_record_refuses_shows_every_failure_and_goes_on() {
     let lessons = dir.path().join("lessons");
     let server = Serving::start(dir.path(), &["lessons", "--watch"]);
     let port = server.port;
+
+    // Left alone, it reads nothing: looking at the files is no change to look again for.
+    let reads = || -> u64 {
+        let io = std::fs::read_to_string(format!("/proc/{}/io", server.child.id())).unwrap();
+        io.lines().find_map(|l| l.strip_prefix("syscr: ")).unwrap().trim().parse().unwrap()
+    };
+    std::thread::sleep(Duration::from_secs(2));
+    let before = reads();
+    std::thread::sleep(Duration::from_secs(3));
+    let idle = reads() - before;
+    assert!(idle < 100, "an idle serve --watch made {idle} reads in 3 s");
+
+    // A draft that never checked is in nobody's page: nothing of it is published.
+    std::fs::write(lessons.join("99-friday-quiz.lesson"), "step \"one\nask \"SECRET-HINT\" answer (1,0,0,0\n").unwrap();
+    std::thread::sleep(Duration::from_secs(3));
+    assert_eq!(get(port, "/__watch/99-friday-quiz.json", &[]).status, 404);
+    assert!(!get(port, "/", &[]).text().contains("99-friday-quiz"));
+    std::fs::remove_file(lessons.join("99-friday-quiz.lesson")).unwrap();
 
     // A lesson over 16 MiB, renamed over one: its page says so; the server goes on.
     let huge = dir.path().join("huge.lesson");
@@ -576,6 +616,14 @@ fn site_is_written_whole_or_not_at_all() {
     assert_eq!(refused.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&refused.stderr).contains("todo.txt"));
     assert_eq!(std::fs::read_to_string(dir.path().join("notes/todo.txt")).unwrap(), "mine");
+    // Nor one whose entries only look like a site's, with the teacher's files inside them.
+    std::fs::create_dir_all(dir.path().join("homepage/lessons")).unwrap();
+    std::fs::write(dir.path().join("homepage/lessons/answers.txt"), "mine").unwrap();
+    std::fs::write(dir.path().join("homepage/index.html"), "<h1>My homepage</h1>").unwrap();
+    let refused = site_command(dir.path(), "homepage", "Homepage").output().unwrap();
+    assert_eq!(refused.status.code(), Some(2), "{}", String::from_utf8_lossy(&refused.stderr));
+    assert_eq!(std::fs::read_to_string(dir.path().join("homepage/lessons/answers.txt")).unwrap(), "mine");
+    assert_eq!(std::fs::read_to_string(dir.path().join("homepage/index.html")).unwrap(), "<h1>My homepage</h1>");
 
     use std::os::unix::fs::PermissionsExt as _;
     let lesson = dir.path().join("lessons/01-complex-numbers.lesson");

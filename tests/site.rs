@@ -107,6 +107,12 @@ fn every_page_keeps_to_its_own_origin_and_every_link_is_relative_and_resolves() 
             page.display()
         );
         for link in links(&html) {
+            // A step's link names a place in its own page.
+            if link.starts_with("#step-") {
+                let id = format!("id=\"{}\"", &link[1..]);
+                assert!(html.contains(&id), "{link} in {} names no step", page.display());
+                continue;
+            }
             assert!(!link.starts_with('/') && !link.contains("://"), "{link} in {}", page.display());
             let target = page.parent().unwrap().join(&link);
             assert!(target.is_file(), "{link} in {} names no file", page.display());

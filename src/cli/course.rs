@@ -68,20 +68,6 @@ pub(crate) fn check_pages(files: &[PathBuf]) -> anyhow::Result<()> {
 /// The file that marks a folder as a site quatlesson wrote, which `site` may replace.
 const SITE_MARK: &str = ".quatlesson-site";
 
-/// What a folder of a site holds, and nothing else.
-const SITE_ENTRIES: &[&str] = &[
-    SITE_MARK,
-    "index.html",
-    "index.html.gz",
-    "site.css",
-    "site.css.gz",
-    "site.js",
-    "site.js.gz",
-    "favicon.ico",
-    "lessons",
-    "viewer",
-];
-
 /// `quatlesson site`: writes the course's site into `out`, whole or not at all; `started` is
 /// when the command began, for the time it reports. A Ctrl-C (`stop`) removes what was begun.
 pub(crate) fn site(
@@ -138,19 +124,19 @@ fn write_whole(site: &Site, files: &[PathBuf], out: &Path, stop: &AtomicBool) ->
         if !metadata.is_dir() {
             return Err(anyhow::anyhow!("cannot write the site to {}: it is not a folder", out.display()).into());
         }
-        let foreign: Vec<String> = std::fs::read_dir(out)
+        let entries: Vec<String> = std::fs::read_dir(out)
             .with_context(|| format!("cannot read the folder {}", out.display()))?
             .filter_map(Result::ok)
             .map(|entry| entry.file_name().to_string_lossy().into_owned())
-            .filter(|entry| !SITE_ENTRIES.contains(&entry.as_str()))
             .collect();
-        if !foreign.is_empty() {
+        if !entries.is_empty() && !entries.iter().any(|entry| entry == SITE_MARK) {
+            let shown: Vec<String> = entries.iter().take(3).cloned().collect();
             return Err(anyhow::anyhow!(
-                "cannot write the site to {}: it holds {} that no site of quatlesson's has ({}); the site replaces the \
-                 folder whole, so choose a new or empty folder",
+                "cannot write the site to {}: it is not empty ({}{}) and no site of quatlesson's (it has no {SITE_MARK}); \
+                 the site replaces the folder whole, so choose a new or empty folder",
                 out.display(),
-                count(foreign.len(), "entry", "entries"),
-                foreign.iter().take(3).cloned().collect::<Vec<_>>().join(", ")
+                shown.join(", "),
+                if entries.len() > 3 { ", …" } else { "" }
             )
             .into());
         }
@@ -287,7 +273,12 @@ impl Watch {
         options: &ServeOptions,
     ) -> Result<Self, Failure> {
         let (tx, events) = std::sync::mpsc::channel();
-        let mut watcher = notify::recommended_watcher(move |event| {
+        let mut watcher = notify::recommended_watcher(move |event: notify::Result<notify::Event>| {
+            // Reading a lesson is an event too (an access): only a change is one to act on, or
+            // every look at the files would start another.
+            if event.as_ref().is_ok_and(|e| matches!(e.kind, notify::EventKind::Access(_))) {
+                return;
+            }
             let _ = tx.send(event);
         })
         .context("cannot watch the lessons' files")?;
@@ -421,9 +412,13 @@ impl Watch {
             let watched = served.watched.entry(stem.clone()).or_default();
             watched.version += 1;
             watched.removed = false;
+            watched.errors = None;
         }
+        // A draft that never checked is nobody's page: its errors stay in the terminal.
         for (stem, error) in errors {
-            served.watched.entry(stem).or_default().errors = error;
+            if let Some(watched) = served.watched.get_mut(&stem) {
+                watched.errors = error;
+            }
         }
         for lesson in removed {
             let watched = served.watched.entry(lesson.stem.clone()).or_default();

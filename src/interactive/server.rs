@@ -104,7 +104,15 @@ impl Served {
     ///
     /// If the folder cannot be made or written.
     pub fn new(site: Site, live: Option<SocketAddr>) -> std::io::Result<Self> {
-        let root = tempfile::Builder::new().prefix("quatlesson-serve-").tempdir()?;
+        let mut builder = tempfile::Builder::new();
+        builder.prefix("quatlesson-serve-");
+        #[cfg(unix)]
+        {
+            // The teacher's alone: the folder of lessons not yet shown.
+            use std::os::unix::fs::PermissionsExt as _;
+            builder.permissions(std::fs::Permissions::from_mode(0o700));
+        }
+        let root = builder.tempdir()?;
         site.write_to(root.path()).map_err(std::io::Error::other)?;
         let etags = site.files.iter().map(|file| (file.path.clone(), etag(&file.bytes))).collect();
         Ok(Self { site, etags, root, watched: HashMap::new(), live })
@@ -333,18 +341,31 @@ async fn answer(shared: Shared, request: Request) -> Response {
 /// Whether a request's `Host` names this machine's loopback: `127.x.x.x`, `[::1]` or
 /// `localhost`, with any port.
 fn is_loopback_host(headers: &HeaderMap) -> bool {
-    let Some(host) = headers.get(header::HOST).and_then(|h| h.to_str().ok()) else { return false };
-    let name = match host.strip_prefix('[') {
-        Some(rest) => rest.split_once(']').map_or("", |(inside, _)| inside),
-        None => host.rsplit_once(':').map_or(host, |(name, _)| name),
+    let mut hosts = headers.get_all(header::HOST).iter();
+    let (Some(host), None) = (hosts.next(), hosts.next()) else { return false };
+    let Ok(host) = host.to_str() else { return false };
+    let (name, port) = match host.strip_prefix('[') {
+        Some(rest) => {
+            let Some((inside, after)) = rest.split_once(']') else { return false };
+            let port = if after.is_empty() { Some("") } else { after.strip_prefix(':') };
+            (inside, port)
+        }
+        None => host.rsplit_once(':').map_or((host, Some("")), |(name, port)| (name, Some(port))),
     };
+    // Nothing after the name but a port: `127.0.0.1:8000@evil.example` names no loopback.
+    let port_ok =
+        port.is_some_and(|p| p.is_empty() || (p.bytes().all(|b| b.is_ascii_digit()) && p.parse::<u16>().is_ok()));
+    if !port_ok {
+        return false;
+    }
     let name = name.trim_end_matches('.').to_ascii_lowercase();
     name == "localhost" || name.ends_with(".localhost") || name.parse::<IpAddr>().is_ok_and(|ip| ip.is_loopback())
 }
 
 /// A file of the site, a watched lesson's state, or 404.
 async fn file(shared: &Shared, request: Request) -> Response {
-    let Some(path) = site_path(&request.uri().to_string()) else {
+    let target = request.uri().path_and_query().map_or("/", |p| p.as_str()).to_owned();
+    let Some(path) = site_path(&target) else {
         return plain(StatusCode::NOT_FOUND, "not found\n");
     };
     let (root, tag) = {
@@ -363,6 +384,28 @@ async fn file(shared: &Shared, request: Request) -> Response {
         .get(header::IF_NONE_MATCH)
         .and_then(|v| v.to_str().ok())
         .is_some_and(|wanted| wanted.split(',').any(|t| weakly_equal(t.trim(), &tag) || t.trim() == "*"));
+    let header_text = |request: &Request, name: header::HeaderName| {
+        request.headers().get(name).and_then(|v| v.to_str().ok()).map(str::to_owned)
+    };
+    // If-Match that names another version: 412, not this one.
+    if let Some(wanted) = header_text(&request, header::IF_MATCH)
+        && !wanted.split(',').any(|t| t.trim() == "*" || weakly_equal(t.trim(), &tag))
+    {
+        return plain(StatusCode::PRECONDITION_FAILED, "the file has changed\n");
+    }
+    let mut request = request;
+    if request.headers().contains_key(header::RANGE) {
+        // A range is of the file as it is, never of a compressed copy (without the header, any
+        // coding would do); and only of this version of it: a resumed download of an older one
+        // starts again. A weak tag never matches here (RFC 9110, 13.1.5).
+        request.headers_mut().insert(header::ACCEPT_ENCODING, HeaderValue::from_static("identity"));
+        if let Some(condition) = header_text(&request, header::IF_RANGE)
+            && (condition.starts_with('"') || condition.starts_with("W/"))
+            && condition.trim() != tag.trim_start_matches("W/")
+        {
+            request.headers_mut().remove(header::RANGE);
+        }
+    }
     let mut response =
         if matches_tag { StatusCode::NOT_MODIFIED.into_response() } else { serve_from(&root, &path, request).await };
     let carries_file = matches!(response.status(), StatusCode::OK | StatusCode::PARTIAL_CONTENT);
@@ -553,5 +596,9 @@ mod tests {
             assert!(!host(bad), "{bad}");
         }
         assert!(!is_loopback_host(&HeaderMap::new()), "no Host at all");
+        let mut two = HeaderMap::new();
+        two.append(header::HOST, HeaderValue::from_static("localhost"));
+        two.append(header::HOST, HeaderValue::from_static("evil.example"));
+        assert!(!is_loopback_host(&two), "two Hosts");
     }
 }
