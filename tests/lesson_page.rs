@@ -286,3 +286,54 @@ fn a_first_lesson_costs_at_most_12_mb_and_a_second_at_most_300_kb() {
     assert!(first_bytes <= 12e6, "the first lesson view transferred {first_bytes} bytes");
     assert!(second_bytes <= 300e3, "the second lesson view transferred {second_bytes} bytes");
 }
+
+/// How many pixels of the viewer's 3D view (the left half of its canvas) differ between two
+/// screenshots of the page, by more than a shade.
+fn changed_in_scene(page: &crate::browser::Opened, a: &[u8], b: &[u8]) -> usize {
+    let rect = page.eval(
+        "JSON.stringify((() => { const r = document.getElementById('viewer').getBoundingClientRect(); \
+         return [Math.round(r.left), Math.round(r.top), Math.round(r.width / 2), Math.round(r.height), window.innerWidth]; })())",
+    );
+    let [left, top, width, height, page_width]: [usize; 5] = serde_json::from_str(rect.as_str().unwrap()).unwrap();
+    let mut changed = 0;
+    for y in top..top + height {
+        for x in left..left + width {
+            let at = (y * page_width + x) * 4;
+            let (Some(p), Some(q)) = (a.get(at..at + 3), b.get(at..at + 3)) else { continue };
+            let d: u32 = p.iter().zip(q).map(|(u, v)| u32::from(u.abs_diff(*v))).sum();
+            if d > 60 {
+                changed += 1;
+            }
+        }
+    }
+    changed
+}
+
+#[test]
+#[ignore = "needs Chromium (apt-get install chromium); .ci/run installs it"]
+fn with_serve_a_wrong_answer_is_drawn_in_the_scene_beside_the_truth() {
+    let served = Served::start(project(), &["lessons"]);
+    let browser = browser();
+    // Step 0 asks where v = (0, 1, 0) points after 90° about X, and holds still.
+    let page = open(&browser, &served.url("lessons/06-worked-example.html#step-0"));
+    page.recording();
+    page.wait("window.quatlesson.step() === 0", Duration::from_secs(30));
+    std::thread::sleep(Duration::from_secs(4));
+    let before = page.canvas_pixels();
+    std::thread::sleep(Duration::from_secs(2));
+    let still = page.canvas_pixels();
+    let noise = changed_in_scene(&page, &before, &still);
+    let verdict = page.eval(
+        "(() => { const f = document.getElementById('question-0-0'); f.elements.answer.value = '(1, 1, 0)'; \
+         f.requestSubmit(); return f.querySelector('.verdict').textContent; })()",
+    );
+    assert!(verdict.as_str().unwrap().starts_with("Not quite"), "{verdict}");
+    std::thread::sleep(Duration::from_secs(5));
+    let after = page.canvas_pixels();
+    let drawn = changed_in_scene(&page, &still, &after);
+    assert!(drawn > 200 && drawn > 5 * noise, "the scene changed in {drawn} pixels with the answer, {noise} without");
+    // The lesson is still open, at the same step.
+    assert_eq!(page.eval("window.quatlesson.step()"), serde_json::json!(0));
+    let id = page.eval("window.quatlesson.handle.get_active_recording_id()");
+    assert!(id.as_str().is_some_and(|id| id.starts_with("06-worked-example-")), "{id}");
+}

@@ -12,7 +12,7 @@ use crate::assert_close;
 use crate::support::{code, quatlesson, stderr};
 
 /// Every data chunk of a recording, in file order, and its application and recording ids.
-fn read_rrd(path: &Path) -> (String, String, Vec<Chunk>) {
+pub(crate) fn read_rrd(path: &Path) -> (String, String, Vec<Chunk>) {
     let file = std::io::BufReader::new(std::fs::File::open(path).expect("the recording exists"));
     let mut ids = None;
     let mut chunks = Vec::new();

@@ -645,3 +645,44 @@ fn site_is_written_whole_or_not_at_all() {
     assert_eq!(std::fs::metadata(&moved).unwrap().permissions().mode() & 0o777, 0o600, "the lesson untouched");
     assert!(hidden(dir.path()).is_empty(), "left behind: {:?}", hidden(dir.path()));
 }
+
+#[test]
+fn serve_draws_a_students_answer_as_a_small_recording_of_the_lessons_own() {
+    let dir = lessons_copy(&["06-worked-example.lesson"]);
+    let server = Serving::start(dir.path(), &["lessons"]);
+    let port = server.port;
+    let fetch = |answer: &str, question: &str| {
+        let query: String =
+            percent_encoding::utf8_percent_encode(answer, percent_encoding::NON_ALPHANUMERIC).to_string();
+        get(port, &format!("/__answer/06-worked-example/{question}.rrd?answer={query}"), &[])
+    };
+    let lesson = dir.path().join("lesson.rrd");
+    std::fs::write(&lesson, get(port, "/lessons/06-worked-example.rrd", &[]).body).unwrap();
+    let (_, lesson_id, _) = crate::recording::read_rrd(&lesson);
+
+    // A vector: one arrow, where the student said, in the lesson's own recording.
+    let drawn = fetch("(1, 1, 0)", "question-0-0");
+    assert_eq!((drawn.status, drawn.header("cache-control")), (200, Some("no-store")));
+    let file = dir.path().join("answer.rrd");
+    std::fs::write(&file, &drawn.body).unwrap();
+    let (application, id, chunks) = crate::recording::read_rrd(&file);
+    assert_eq!((application.as_str(), id.as_str()), ("quatlesson", lesson_id.as_str()));
+    let arrows: rerun::components::Vector3D = crate::recording::last_value(
+        &chunks,
+        "/world/answers/your_answer",
+        rerun::Arrows3D::descriptor_vectors().component,
+    );
+    assert_eq!(arrows.0.0, [1.0, 1.0, 0.0]);
+    let labels = chunks.iter().filter(|c| c.entity_path().to_string() == "/world/answers/your_answer/label").count();
+    assert_eq!(labels, 1, "labelled");
+
+    // A quaternion: a frame's three axes.
+    let frame = fetch("(0.5, 0.5, 0.5, 0.5)", "question-3-0");
+    assert_eq!(frame.status, 200);
+    // What cannot be read, is too long, or asks for no question, is refused.
+    assert_eq!(fetch("(1, 1", "question-0-0").status, 400);
+    assert_eq!(fetch(&"1+".repeat(600), "question-0-0").status, 400);
+    assert_eq!(fetch("(1, 1, 0)", "question-9-0").status, 404);
+    assert_eq!(get(port, "/__answer/nothing/question-0-0.rrd?answer=1", &[]).status, 404);
+    assert_eq!(get(port, "/__answer/06-worked-example/question-0-0.rrd", &[]).status, 400);
+}

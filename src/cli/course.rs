@@ -78,7 +78,7 @@ pub(crate) fn site(
     started: Instant,
     stop: &AtomicBool,
 ) -> Result<(), Failure> {
-    let site = Site::build(course, &SiteOptions { title, watch: false });
+    let site = Site::build(course, &SiteOptions { title, watch: false, served: false });
     write_whole(&site, files, out, stop)?;
     say!(
         "wrote the site of {} to {} ({:.1} MB, {:.2} s): open {}",
@@ -207,11 +207,12 @@ pub(crate) fn serve(
     options: &ServeOptions,
     stop: &AtomicBool,
 ) -> Result<(), Failure> {
-    let site_options = SiteOptions { title: options.title.clone(), watch: options.watch };
+    let site_options = SiteOptions { title: options.title.clone(), watch: options.watch, served: true };
     let site = Site::build(&course, &site_options);
     let mut served = Served::new(site, None).context("cannot write the files to serve")?;
     served.watched =
         course.iter().map(|lesson| (lesson.stem.clone(), Watched { version: 1, ..Watched::default() })).collect();
+    served.lessons = course.iter().map(|lesson| (lesson.stem.clone(), lesson.clone())).collect();
     let served = Arc::new(RwLock::new(served));
     let server = Server::start(Arc::clone(&served), options.bind, options.port).map_err(anyhow::Error::new)?;
     let addresses = server::addresses(options.bind, server.port());
@@ -403,6 +404,7 @@ impl Watch {
         files.extend(removed.iter().flat_map(|lesson| Site::removed_page(&lesson.lesson.title, &lesson.stem)));
         let mut served = served.write().unwrap_or_else(std::sync::PoisonError::into_inner);
         served.remove(&gone);
+        served.lessons = self.course.iter().map(|lesson| (lesson.stem.clone(), lesson.clone())).collect();
         if let Err(error) = served.replace(files) {
             drop(served);
             self.report(&format!("cannot write the files to serve: {error}"));

@@ -94,6 +94,8 @@ pub struct Served {
     pub watched: HashMap<String, Watched>,
     /// The loopback gRPC server of a live session, whose reads are forwarded.
     live: Option<SocketAddr>,
+    /// The lessons served, by stem: a student's answer is drawn into its lesson's recording.
+    pub lessons: HashMap<String, crate::output::site::CourseLesson>,
 }
 
 impl Served {
@@ -115,7 +117,7 @@ impl Served {
         let root = builder.tempdir()?;
         site.write_to(root.path()).map_err(std::io::Error::other)?;
         let etags = site.files.iter().map(|file| (file.path.clone(), etag(&file.bytes))).collect();
-        Ok(Self { site, etags, root, watched: HashMap::new(), live })
+        Ok(Self { site, etags, root, watched: HashMap::new(), live, lessons: HashMap::new() })
     }
 
     /// The site served.
@@ -373,6 +375,9 @@ async fn file(shared: &Shared, request: Request) -> Response {
         if let Some(stem) = path.strip_prefix("__watch/").and_then(|p| p.strip_suffix(".json")) {
             return watch_state(served.watched.get(stem));
         }
+        if let Some(rest) = path.strip_prefix("__answer/") {
+            return drawn_answer(&served, rest, &target);
+        }
         match served.etags.get(&path) {
             Some(tag) => (served.root.path().to_owned(), tag.clone()),
             None => return plain(StatusCode::NOT_FOUND, "not found\n"),
@@ -445,6 +450,49 @@ async fn serve_from(root: &Path, path: &str, mut request: Request) -> Response {
     match service.oneshot(request).await {
         Ok(response) => response.map(Body::new),
         Err(never) => match never {},
+    }
+}
+
+/// The longest answer drawn: a student's answer is a few numbers.
+const MAX_ANSWER_BYTES: usize = 1024;
+
+/// A student's answer to question `STEP-INDEX` of lesson `STEM` (`rest` is `STEM/question-STEP-INDEX.rrd`,
+/// the answer the query's `answer`), as a small recording of that lesson's to add to the open
+/// one: read as `quiz` reads it, and drawn as a vector or a frame's axes. 204 for an answer with
+/// nothing to draw, 400 for one that cannot be read.
+fn drawn_answer(served: &Served, rest: &str, target: &str) -> Response {
+    let not_found = || plain(StatusCode::NOT_FOUND, "not found\n");
+    let Some((stem, question)) = rest.rsplit_once('/') else { return not_found() };
+    let Some((step, index)) =
+        question.strip_prefix("question-").and_then(|q| q.strip_suffix(".rrd")).and_then(|q| q.split_once('-'))
+    else {
+        return not_found();
+    };
+    let (Ok(step), Ok(index)) = (step.parse::<usize>(), index.parse::<usize>()) else { return not_found() };
+    let Some(lesson) = served.lessons.get(stem) else { return not_found() };
+    if lesson.lesson.steps.get(step).is_none_or(|s| index >= s.questions.len()) {
+        return not_found();
+    }
+    let query = target.split_once('?').map_or("", |(_, q)| q);
+    let Some(answer) = query.split('&').find_map(|pair| pair.strip_prefix("answer=")) else {
+        return plain(StatusCode::BAD_REQUEST, "no answer\n");
+    };
+    let answer = percent_encoding::percent_decode_str(&answer.replace('+', " ")).decode_utf8_lossy().into_owned();
+    if answer.len() > MAX_ANSWER_BYTES {
+        return plain(StatusCode::BAD_REQUEST, "an answer is a few numbers\n");
+    }
+    let Ok(value) = crate::evaluate_answer(&answer) else { return plain(StatusCode::BAD_REQUEST, "not an answer\n") };
+    let id = crate::output::recording::recording_id(&lesson.lesson, lesson.source.text());
+    match crate::output::recording::answer_rrd(&lesson.lesson, &id, lesson.pace, step, &value) {
+        Ok(Some(bytes)) => {
+            let mut response = bytes.into_response();
+            let headers = response.headers_mut();
+            headers.insert(header::CONTENT_TYPE, HeaderValue::from_static("application/octet-stream"));
+            headers.insert(header::CACHE_CONTROL, HeaderValue::from_static("no-store"));
+            response
+        }
+        Ok(None) => StatusCode::NO_CONTENT.into_response(),
+        Err(_) => plain(StatusCode::INTERNAL_SERVER_ERROR, "cannot draw the answer\n"),
     }
 }
 

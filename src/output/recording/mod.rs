@@ -313,6 +313,74 @@ pub(crate) fn send_lesson_to(lesson: &Lesson, out: &dyn Chunks, pace: Pace) -> R
     Writer { lesson, out, stamp: &stamp, window: 0..lesson.ticks, hold: false }.send()
 }
 
+/// Where a student's answer is drawn, beside the lesson's own scene.
+pub const ANSWER_PATH: &str = "world/answers/your_answer";
+
+/// A student's answer as a small recording of the lesson's own (`recording_id`), to be added to
+/// the open one: a ghost of the vector, or of a frame's axes for a quaternion, in its own colour
+/// and labelled "your answer", from the start of the question's `step` to the start of the next.
+/// `None` for an answer that is no vector or quaternion (a number, an angle: nothing to draw).
+///
+/// # Errors
+///
+/// [`RecordError`] if the SDK or the encoder fails.
+pub fn answer_rrd(
+    lesson: &Lesson,
+    recording_id: &str,
+    pace: Pace,
+    step: usize,
+    answer: &crate::value::Value,
+) -> Result<Option<Vec<u8>>, RecordError> {
+    use crate::value::Value;
+    let axes: Vec<[f32; 3]> = match *answer {
+        Value::Vector(v) => vec![v.as_vec3().to_array()],
+        // A rotation's axes; a quaternion far from unit length is drawn as its unit one.
+        Value::Quat(q) if q.length() > 1e-9 => {
+            let q = q.normalize();
+            [glam::DVec3::X, glam::DVec3::Y, glam::DVec3::Z]
+                .iter()
+                .map(|axis| (q * *axis).as_vec3().to_array())
+                .collect()
+        }
+        _ => return Ok(None),
+    };
+    let clock = pace.clock(lesson);
+    let stamp = |tick: u64| {
+        TimePoint::default()
+            .with(Timeline::new_sequence(STEP_TIMELINE), lesson.step_of_tick(tick) as i64)
+            .with(Timeline::new_sequence(FRAME_TIMELINE), tick as i64)
+            .with(Timeline::new_duration(TIME_TIMELINE), seconds_to_nanos(clock.seconds(tick)))
+    };
+    let ticks = lesson.ticks_of_step(step);
+    let ghost = style::ANSWER_COLOR;
+    let tips: Vec<[f32; 3]> = axes.iter().map(|v| v.map(|x| x * 1.08)).collect();
+    let arrows = Arrows3D::from_vectors(axes.clone()).with_colors([rgb(ghost)]).with_radii([0.02]);
+    let label = Points3D::new([tips[0]])
+        .with_labels(["your answer"])
+        .with_colors([rgb(style::label_color(ghost))])
+        .with_radii([0.001]);
+    let store_id = StoreId::new(StoreKind::Recording, APPLICATION_ID, recording_id);
+    let mut encoder = Encoder::new_eager(CrateVersion::LOCAL, EncodingOptions::PROTOBUF_COMPRESSED, Vec::new())
+        .map_err(RecordError::Encode)?;
+    encoder.append(&blueprint::store_info(StoreKind::Recording, recording_id)).map_err(RecordError::Encode)?;
+    let mut chunks = vec![
+        Chunk::builder(ANSWER_PATH).with_archetype(RowId::new(), stamp(ticks.start), &arrows).build()?,
+        Chunk::builder(format!("{ANSWER_PATH}/label"))
+            .with_archetype(RowId::new(), stamp(ticks.start), &label)
+            .build()?,
+    ];
+    if ticks.end < lesson.ticks {
+        let clear = rerun::Clear::recursive();
+        chunks.push(Chunk::builder(ANSWER_PATH).with_archetype(RowId::new(), stamp(ticks.end), &clear).build()?);
+    }
+    for chunk in chunks {
+        let message = LogMsg::ArrowMsg(store_id.clone(), chunk.to_arrow_msg()?);
+        encoder.append(&message).map_err(RecordError::Encode)?;
+    }
+    encoder.finish().map_err(RecordError::Encode)?;
+    Ok(Some(encoder.into_inner().map_err(RecordError::Encode)?))
+}
+
 /// The static part of the scene: the recording's name, the view coordinates, the world axes.
 ///
 /// # Errors

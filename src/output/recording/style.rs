@@ -46,6 +46,9 @@ pub const FRAME_COLORS: [[u8; 3]; 6] =
 /// names, so that it reads on the web viewer's light theme and on the native viewer's dark one.
 pub const LABEL_COLOR: [u8; 3] = [100, 110, 155];
 
+/// A student's answer, drawn beside the lesson's: a magenta no axis, frame or vector has.
+pub const ANSWER_COLOR: [u8; 3] = [205, 60, 185];
+
 /// The colours of the components w, x, y, z of the `position`-th of `count` frames in the
 /// components plot: the axes' colours for a frame alone; otherwise the frame's own hue, from
 /// dark (w) to light (z), so that each frame's four lines read as one family.

@@ -198,7 +198,10 @@ pub(crate) fn lesson(lessons: &[CourseLesson], index: usize, options: &SiteOptio
     let name = escaped(&lesson.stem);
     let viewer = super::viewer_dir();
     let mut out = head(&model.title, "../");
-    let watch = if options.watch { format!(" data-watch=\"/__watch/{stem}.json\"") } else { String::new() };
+    let mut watch = if options.watch { format!(" data-watch=\"/__watch/{stem}.json\"") } else { String::new() };
+    if options.served {
+        let _ = write!(watch, " data-answers=\"/__answer/{stem}/\"");
+    }
     let _ = write!(
         out,
         "<body class=\"lesson\">\n<header>\n{nav}<h1><span class=\"number\">Lesson {number}</span> {title}</h1>\n\
@@ -618,7 +621,31 @@ pub(crate) const SCRIPT: &str = r##"// quatlesson: a lesson in the official Reru
     form.classList.toggle("right", said.right);
     form.classList.toggle("wrong", !said.right);
     form.dataset.verdict = result.verdict;
+    draw(form, given, result);
   });
+
+  let answersOpen = false;
+  // With a quatlesson server, a vector or quaternion answer is drawn in the scene beside the
+  // lesson's own, labelled "your answer": the server records it into the lesson's recording.
+  function draw(form, given, result) {
+    if (!canvas || !canvas.dataset.answers || !handle || result.verdict === "unreadable") return;
+    const kind = form.dataset.kind;
+    if (kind !== "a vector" && kind !== "a quaternion") return;
+    const url = new URL(canvas.dataset.answers + form.id + ".rrd?answer=" + encodeURIComponent(given), window.location.href);
+    fetch(url, { cache: "no-store" })
+      .then(function (response) { return response.status === 200 ? response.arrayBuffer() : null; })
+      .then(function (bytes) {
+        if (!bytes) return;
+        if (!answersOpen) {
+          handle.open_channel("answers", "your answers");
+          answersOpen = true;
+        }
+        handle.send_rrd_to_channel("answers", new Uint8Array(bytes));
+      })
+      .catch(function () {});
+    // Through a channel of the page's into the open recording: a receiver of its own would
+    // close the lesson (the viewer 0.36.3 takes a second source of one recording for a new one).
+  }
 
   // ---- Steps. ----
 

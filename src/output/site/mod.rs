@@ -98,6 +98,9 @@ pub struct SiteOptions {
     /// Whether the pages watch for new recordings (`serve --watch`): they ask the server for
     /// each lesson's version and load a new recording when it changes.
     pub watch: bool,
+    /// Whether a quatlesson server serves the pages (`serve`): it draws a student's answer into
+    /// the scene.
+    pub served: bool,
 }
 
 /// The Content-Security-Policy of every page: its own origin, and nothing else. WebAssembly
