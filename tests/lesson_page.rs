@@ -170,8 +170,8 @@ fn quiz_verdict(lesson: &std::path::Path, index: usize, answer: &str) -> (String
         panic!("an answer quiz said nothing known to: {said}")
     };
     let by = said
-        .strip_prefix("Not quite: that is off by ")
-        .and_then(|rest| rest.split([' ', '°']).next())
+        .split_once(" is off by ")
+        .and_then(|(_, rest)| rest.split([';', '°']).next())
         .and_then(|number| number.parse().ok());
     (verdict.to_owned(), by)
 }
@@ -225,7 +225,9 @@ fn the_page_checks_answers_as_quiz_does_right_wrong_and_malformed_alike() {
     };
     let wrong = submit("(0, 1, 0)");
     assert!(
-        wrong.starts_with("Not quite: that is off by 1 (within 0.01 counts).") && wrong.contains("Hint: It points up."),
+        wrong.starts_with(
+            "Not quite: its y component is off by 1; an answer within 0.01 of the lesson's counts as right."
+        ) && wrong.contains("Hint: It points up."),
         "{wrong}"
     );
     let malformed = submit("(0, 0");
@@ -235,7 +237,13 @@ fn the_page_checks_answers_as_quiz_does_right_wrong_and_malformed_alike() {
         "(() => { const f = document.getElementById('question-1-1'); f.elements.answer.value = '91'; f.requestSubmit(); \
          return f.querySelector('.verdict').textContent; })()",
     );
-    assert!(angle.as_str().unwrap().starts_with("Not quite: that is off by 1° (within 0.5° counts)."), "{angle}");
+    assert!(
+        angle
+            .as_str()
+            .unwrap()
+            .starts_with("Not quite: it is off by 1°; an answer within 0.5° of the lesson's counts as right."),
+        "{angle}"
+    );
 }
 
 #[test]

@@ -56,7 +56,7 @@ fn quiz_checks_piped_answers_gives_hints_and_scores() {
     for expected in [
         "Question 1 of 3",
         "> (0, 0, 1)\nRight.",
-        "Not quite: that is off by 0.1 (within 0.01 counts).",
+        "Not quite: its z component is off by 0.1; an answer within 0.01 of the lesson's counts as right.",
         "Hint: Turn about the world axis the local y points along, (0, 0, 1)",
         "Right. You gave −q: it is the same rotation",
         "expected `,` or `)`",
@@ -339,7 +339,11 @@ fn an_angle_s_tolerance_is_in_degrees_with_or_without_a_unit() {
     let output = in_folder(&["quiz", "angles.lesson"], "20\n31.8\n20\n31.3deg\n", &[("NO_COLOR", "1")]);
     assert_eq!(code(&output), 0, "{}", stderr(&output));
     let text = stdout(&output);
-    assert_eq!(text.matches("Not quite: that is off by 11.5° (within 0.5° counts).").count(), 2, "{text}");
+    assert_eq!(
+        text.matches("Not quite: it is off by 11.5°; an answer within 0.5° of the lesson's counts as right.").count(),
+        2,
+        "{text}"
+    );
     assert!(text.contains("Score: 2 of 2 right (0 on the first try)."), "{text}");
 }
 

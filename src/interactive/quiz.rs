@@ -42,21 +42,22 @@ pub enum Verdict {
     },
 }
 
+/// `given` read as the question asks: a plain number where an angle is asked for is degrees, a
+/// number where a quaternion is asked for is that real quaternion (`-1` for i²).
+#[must_use]
+pub fn as_asked(question: &Question, given: Value) -> Value {
+    match (question.answer, given) {
+        (Value::Angle(_), Value::Number(degrees)) => Value::Angle(degrees.to_radians()),
+        (Value::Angles(_), Value::Vector(degrees)) => Value::Angles(degrees.to_array().map(f64::to_radians)),
+        (Value::Quat(_), Value::Number(n)) => Value::Quat(glam::DQuat::from_xyzw(0.0, 0.0, 0.0, n)),
+        _ => given,
+    }
+}
+
 /// Judges `given` against the question's answer.
 #[must_use]
 pub fn judge(question: &Question, given: Value) -> Verdict {
-    // Plain numbers where angles are asked for are read as degrees.
-    let given = match (question.answer, given) {
-        (Value::Angle(_), Value::Number(degrees)) => Value::Angle(degrees.to_radians()),
-        (Value::Angles(_), Value::Vector(degrees)) => Value::Angles(degrees.to_array().map(f64::to_radians)),
-        _ => given,
-    };
-    // A number may stand for a quaternion (`-1` for i²); a vector for a quaternion is a mistake
-    // worth naming rather than a pure quaternion.
-    let given = match (question.answer, given) {
-        (Value::Quat(_), Value::Number(n)) => Value::Quat(glam::DQuat::from_xyzw(0.0, 0.0, 0.0, n)),
-        _ => given,
-    };
+    let given = as_asked(question, given);
     if question.answer.kind() != given.kind() {
         return Verdict::WrongKind { given: given.kind().article(), expected: question.answer.kind().article() };
     }
@@ -146,12 +147,7 @@ pub fn run(lesson: &Lesson, input: &mut dyn BufRead, output: &mut dyn Write, sty
                     )?;
                 }
                 Verdict::Wrong(by) => {
-                    writeln!(
-                        output,
-                        "Not quite: that is off by {} (within {} counts).",
-                        in_units(question, by),
-                        in_units(question, question.tolerance)
-                    )?;
+                    writeln!(output, "{}", wrong(question, as_asked(question, given), by))?;
                     hint_or_answer(output, question, tries)?;
                     continue;
                 }
@@ -170,6 +166,35 @@ pub fn run(lesson: &Lesson, input: &mut dyn BufRead, output: &mut dyn Write, sty
     }
     writeln!(output, "\nScore: {} of {} right ({} on the first try).", score.right, questions.len(), score.first_try)?;
     Ok(score)
+}
+
+/// What is wrong with an answer off by `by`: which component is off, what counts as right, and,
+/// for a quaternion, that a rotation's has length 1 when this one has not.
+fn wrong(question: &Question, given: Value, by: f64) -> String {
+    let answer = question.answer.components();
+    let offs: Vec<f64> = answer.iter().zip(given.components()).map(|(a, b)| (a - b).abs()).collect();
+    let worst = offs.iter().enumerate().fold(0, |worst, (i, off)| if *off > offs[worst] { i } else { worst });
+    let what = match question.answer {
+        Value::Vector(_) => format!("its {} component", ["x", "y", "z"][worst]),
+        Value::Quat(_) => format!("its {} component", ["w", "x", "y", "z"][worst]),
+        Value::Angles(_) => format!("its {} angle", ["first", "second", "third"][worst]),
+        _ => "it".to_owned(),
+    };
+    let mut text = format!(
+        "Not quite: {what} is off by {}; an answer within {} of the lesson's counts as right.",
+        in_units(question, by),
+        in_units(question, question.tolerance)
+    );
+    if let (Value::Quat(_), Value::Quat(q)) = (question.answer, given) {
+        let length = q.length();
+        if (length - 1.0).abs() > question.tolerance.max(1e-3) {
+            text.push_str(&format!(
+                " A rotation's quaternion has length 1; this one has length {}.",
+                crate::format::magnitude(length)
+            ));
+        }
+    }
+    text
 }
 
 /// A difference in the answer's own unit: degrees for an angle.

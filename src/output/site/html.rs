@@ -563,7 +563,10 @@ pub(crate) const SCRIPT: &str = r##"// quatlesson: a lesson in the official Reru
     };
     if (difference(1) <= question.tolerance) return { verdict: "right" };
     if (answer.kind === "a quaternion" && difference(-1) <= question.tolerance) return { verdict: "other sign" };
-    return { verdict: "wrong", by: difference(1) };
+    let worst = 0;
+    answer.c.forEach(function (x, i) { if (Math.abs(x - value.c[i]) > Math.abs(answer.c[worst] - value.c[worst])) worst = i; });
+    const length = answer.kind === "a quaternion" ? Math.hypot.apply(null, value.c) : null;
+    return { verdict: "wrong", by: difference(1), component: worst, length: length };
   }
 
   // A number as `quatlesson` writes a magnitude: six decimals at most, or 1.4e-7.
@@ -596,7 +599,17 @@ pub(crate) const SCRIPT: &str = r##"// quatlesson: a lesson in the official Reru
     switch (result.verdict) {
       case "right": return { right: true, text: "Right." };
       case "other sign": return { right: true, text: "Right. You gave −q: it is the same rotation, because the sandwich (−q) v (−q)⁻¹ equals q v q⁻¹, so q and −q turn every vector alike. The lesson's answer is " + question.short + "." };
-      case "wrong": return { right: false, text: "Not quite: that is off by " + inUnits(question, result.by) + " (within " + inUnits(question, question.tolerance) + " counts). " + hint };
+      case "wrong": {
+        const names = { "a vector": ["x", "y", "z"], "a quaternion": ["w", "x", "y", "z"] };
+        const what = names[question.kind] ? "its " + names[question.kind][result.component] + " component"
+          : question.kind === "three angles" ? "its " + ["first", "second", "third"][result.component] + " angle" : "it";
+        let text = "Not quite: " + what + " is off by " + inUnits(question, result.by) + "; an answer within "
+          + inUnits(question, question.tolerance) + " of the lesson's counts as right.";
+        if (result.length !== null && Math.abs(result.length - 1) > Math.max(question.tolerance, 1e-3)) {
+          text += " A rotation's quaternion has length 1; this one has length " + magnitude(result.length) + ".";
+        }
+        return { right: false, text: text + " " + hint };
+      }
       case "wrong kind": return { right: false, text: "That is " + result.given + ", but the answer is " + result.expected + ". " + hint };
       default: return { right: false, text: "That is not a value I can read (" + result.reason + "); try again." };
     }
