@@ -20,7 +20,7 @@ use rerun::{Clear, RecordingStream, RecordingStreamBuilder, TimePoint, Timeline}
 
 use rerun::external::re_grpc_server::{MemoryLimit, PlaybackBehavior, ServerOptions};
 
-use crate::interactive::server::{ServeError, Served, Server, addresses};
+use crate::interactive::server::{LiveSession, ServeError, Served, Server, addresses};
 use crate::model::Lesson;
 use crate::output::recording::style::SCENE_ROOTS;
 use crate::output::recording::{
@@ -110,6 +110,8 @@ pub struct Live<'a> {
     started: Instant,
     /// The page of `play --web`, and the addresses it can be opened at.
     web: Option<(Server, Vec<String>)>,
+    /// What the page of `play --web` knows of the session: the step shown.
+    session: Option<Arc<LiveSession>>,
     /// The step last shown whole, if it was: the next one then carries on from its end.
     complete: Option<usize>,
 }
@@ -198,7 +200,9 @@ impl<'a> Live<'a> {
         pace: Pace,
     ) -> Result<Self, LiveError> {
         let id = format!("{recording_id}-live");
+        let started = Instant::now();
         let mut web = None;
+        let mut session = None;
         let builder = || RecordingStreamBuilder::new(APPLICATION_ID).recording_id(id.as_str());
         let viewer = match viewer {
             None => None,
@@ -223,7 +227,15 @@ impl<'a> Live<'a> {
                     .and_then(|listener| listener.local_addr())
                     .map_err(listen_error)?;
                 let site = Site::live(lesson);
-                let served = Served::new(site, Some(loopback)).map_err(ServeError::Files)?;
+                let mut served = Served::new(site, Some(loopback)).map_err(ServeError::Files)?;
+                let live = Arc::new(LiveSession {
+                    lesson: lesson.clone(),
+                    recording_id: id.clone(),
+                    started,
+                    step: std::sync::atomic::AtomicUsize::new(0),
+                });
+                served.session = Some(Arc::clone(&live));
+                session = Some(live);
                 let server = Server::start(Arc::new(RwLock::new(served)), *bind, *port)?;
                 let options = ServerOptions {
                     playback_behavior: PlaybackBehavior::OldestFirst,
@@ -244,8 +256,8 @@ impl<'a> Live<'a> {
         let save = save
             .map(|path| RrdFile::create(lesson, &id, Opening::Live, pace, path, None).map(Batched::new))
             .transpose()?;
-        let live =
-            Self { lesson, viewer, save, clock: pace.clock(lesson), started: Instant::now(), web, complete: None };
+        let clock = pace.clock(lesson);
+        let live = Self { lesson, viewer, save, clock, started, web, session, complete: None };
         recording::send_scene(lesson, &live.outputs())?;
         Ok(live)
     }
@@ -282,6 +294,9 @@ impl<'a> Live<'a> {
         // Browsers that join `play --web` late are sent the history the server still holds, the
         // oldest forgotten first: there every step is sent whole, so that the latest always is.
         let carries_on = self.web.is_none() && index > 0 && self.complete == Some(index - 1);
+        if let Some(session) = &self.session {
+            session.step.store(index, std::sync::atomic::Ordering::Relaxed);
+        }
         self.complete = None;
         let shown = self.send_step(index, carries_on, wait);
         if let Some(save) = &self.save {

@@ -96,6 +96,22 @@ pub struct Served {
     live: Option<SocketAddr>,
     /// The lessons served, by stem: a student's answer is drawn into its lesson's recording.
     pub lessons: HashMap<String, crate::output::site::CourseLesson>,
+    /// The live session of `play --web`: its page follows the step being presented.
+    pub session: Option<Arc<LiveSession>>,
+}
+
+/// A live session, as its page needs it: which step the presenter shows, and enough to draw a
+/// student's answer into the session's recording at this moment.
+#[derive(Debug)]
+pub struct LiveSession {
+    /// The lesson presented.
+    pub lesson: crate::model::Lesson,
+    /// The session's recording id.
+    pub recording_id: String,
+    /// When the session began: its `time` timeline counts from here.
+    pub started: std::time::Instant,
+    /// The step being presented.
+    pub step: std::sync::atomic::AtomicUsize,
 }
 
 impl Served {
@@ -117,7 +133,7 @@ impl Served {
         let root = builder.tempdir()?;
         site.write_to(root.path()).map_err(std::io::Error::other)?;
         let etags = site.files.iter().map(|file| (file.path.clone(), etag(&file.bytes))).collect();
-        Ok(Self { site, etags, root, watched: HashMap::new(), live, lessons: HashMap::new() })
+        Ok(Self { site, etags, root, watched: HashMap::new(), live, lessons: HashMap::new(), session: None })
     }
 
     /// The site served.
@@ -378,6 +394,15 @@ async fn file(shared: &Shared, request: Request) -> Response {
         if let Some(rest) = path.strip_prefix("__answer/") {
             return drawn_answer(&served, rest, &target);
         }
+        if path == "__live/step.json"
+            && let Some(session) = &served.session
+        {
+            let step = session.step.load(std::sync::atomic::Ordering::Relaxed);
+            let mut response = serde_json::json!({ "step": step }).to_string().into_response();
+            response.headers_mut().insert(header::CONTENT_TYPE, HeaderValue::from_static("application/json"));
+            response.headers_mut().insert(header::CACHE_CONTROL, HeaderValue::from_static("no-store"));
+            return response;
+        }
         match served.etags.get(&path) {
             Some(tag) => (served.root.path().to_owned(), tag.clone()),
             None => return plain(StatusCode::NOT_FOUND, "not found\n"),
@@ -469,8 +494,22 @@ fn drawn_answer(served: &Served, rest: &str, target: &str) -> Response {
         return not_found();
     };
     let (Ok(step), Ok(index)) = (step.parse::<usize>(), index.parse::<usize>()) else { return not_found() };
-    let Some(lesson) = served.lessons.get(stem) else { return not_found() };
-    if lesson.lesson.steps.get(step).is_none_or(|s| index >= s.questions.len()) {
+    // The lesson, its recording's id, and when the answer is drawn.
+    let (lesson, id, at, until) = match (&served.session, served.lessons.get(stem)) {
+        (Some(session), _) if stem == "live" => {
+            let now = session.started.elapsed().as_secs_f64();
+            let step_now = session.step.load(std::sync::atomic::Ordering::Relaxed);
+            let at = crate::output::recording::live_point(step_now, now);
+            (&session.lesson, session.recording_id.clone(), at, None)
+        }
+        (_, Some(lesson)) => {
+            let id = crate::output::recording::recording_id(&lesson.lesson, lesson.source.text());
+            let (at, until) = crate::output::recording::answer_span(&lesson.lesson, lesson.pace, step);
+            (&lesson.lesson, id, at, until)
+        }
+        _ => return not_found(),
+    };
+    if lesson.steps.get(step).is_none_or(|s| index >= s.questions.len()) {
         return not_found();
     }
     let query = target.split_once('?').map_or("", |(_, q)| q);
@@ -482,8 +521,7 @@ fn drawn_answer(served: &Served, rest: &str, target: &str) -> Response {
         return plain(StatusCode::BAD_REQUEST, "an answer is a few numbers\n");
     }
     let Ok(value) = crate::evaluate_answer(&answer) else { return plain(StatusCode::BAD_REQUEST, "not an answer\n") };
-    let id = crate::output::recording::recording_id(&lesson.lesson, lesson.source.text());
-    match crate::output::recording::answer_rrd(&lesson.lesson, &id, lesson.pace, step, &value) {
+    match crate::output::recording::answer_rrd(&id, at, until, &value) {
         Ok(Some(bytes)) => {
             let mut response = bytes.into_response();
             let headers = response.headers_mut();

@@ -316,19 +316,42 @@ pub(crate) fn send_lesson_to(lesson: &Lesson, out: &dyn Chunks, pace: Pace) -> R
 /// Where a student's answer is drawn, beside the lesson's own scene.
 pub const ANSWER_PATH: &str = "world/answers/your_answer";
 
+/// When a student's answer to a question of `step` is drawn in a recording of `lesson` made at
+/// `pace`: from the step's start to the next step's, if there is one.
+#[must_use]
+pub fn answer_span(lesson: &Lesson, pace: Pace, step: usize) -> (TimePoint, Option<TimePoint>) {
+    let clock = pace.clock(lesson);
+    let stamp = |tick: u64| {
+        TimePoint::default()
+            .with(Timeline::new_sequence(STEP_TIMELINE), lesson.step_of_tick(tick) as i64)
+            .with(Timeline::new_sequence(FRAME_TIMELINE), tick as i64)
+            .with(Timeline::new_duration(TIME_TIMELINE), seconds_to_nanos(clock.seconds(tick)))
+    };
+    let ticks = lesson.ticks_of_step(step);
+    (stamp(ticks.start), (ticks.end < lesson.ticks).then(|| stamp(ticks.end)))
+}
+
+/// The moment `seconds` into a live session, at `step`: when a student's answer is drawn there,
+/// until the presenter shows a step again (which clears it with the scene).
+#[must_use]
+pub fn live_point(step: usize, seconds: f64) -> TimePoint {
+    TimePoint::default()
+        .with(Timeline::new_sequence(STEP_TIMELINE), step as i64)
+        .with(Timeline::new_duration(TIME_TIMELINE), seconds_to_nanos(seconds))
+}
+
 /// A student's answer as a small recording of the lesson's own (`recording_id`), to be added to
 /// the open one: a ghost of the vector, or of a frame's axes for a quaternion, in its own colour
-/// and labelled "your answer", from the start of the question's `step` to the start of the next.
-/// `None` for an answer that is no vector or quaternion (a number, an angle: nothing to draw).
+/// and labelled "your answer", at `at`, cleared at `until`. `None` for an answer that is no
+/// vector or quaternion (a number, an angle: nothing to draw).
 ///
 /// # Errors
 ///
 /// [`RecordError`] if the SDK or the encoder fails.
 pub fn answer_rrd(
-    lesson: &Lesson,
     recording_id: &str,
-    pace: Pace,
-    step: usize,
+    at: TimePoint,
+    until: Option<TimePoint>,
     answer: &crate::value::Value,
 ) -> Result<Option<Vec<u8>>, RecordError> {
     use crate::value::Value;
@@ -344,14 +367,6 @@ pub fn answer_rrd(
         }
         _ => return Ok(None),
     };
-    let clock = pace.clock(lesson);
-    let stamp = |tick: u64| {
-        TimePoint::default()
-            .with(Timeline::new_sequence(STEP_TIMELINE), lesson.step_of_tick(tick) as i64)
-            .with(Timeline::new_sequence(FRAME_TIMELINE), tick as i64)
-            .with(Timeline::new_duration(TIME_TIMELINE), seconds_to_nanos(clock.seconds(tick)))
-    };
-    let ticks = lesson.ticks_of_step(step);
     let ghost = style::ANSWER_COLOR;
     let tips: Vec<[f32; 3]> = axes.iter().map(|v| v.map(|x| x * 1.08)).collect();
     let arrows = Arrows3D::from_vectors(axes.clone()).with_colors([rgb(ghost)]).with_radii([0.02]);
@@ -364,14 +379,12 @@ pub fn answer_rrd(
         .map_err(RecordError::Encode)?;
     encoder.append(&blueprint::store_info(StoreKind::Recording, recording_id)).map_err(RecordError::Encode)?;
     let mut chunks = vec![
-        Chunk::builder(ANSWER_PATH).with_archetype(RowId::new(), stamp(ticks.start), &arrows).build()?,
-        Chunk::builder(format!("{ANSWER_PATH}/label"))
-            .with_archetype(RowId::new(), stamp(ticks.start), &label)
-            .build()?,
+        Chunk::builder(ANSWER_PATH).with_archetype(RowId::new(), at.clone(), &arrows).build()?,
+        Chunk::builder(format!("{ANSWER_PATH}/label")).with_archetype(RowId::new(), at, &label).build()?,
     ];
-    if ticks.end < lesson.ticks {
+    if let Some(until) = until {
         let clear = rerun::Clear::recursive();
-        chunks.push(Chunk::builder(ANSWER_PATH).with_archetype(RowId::new(), stamp(ticks.end), &clear).build()?);
+        chunks.push(Chunk::builder(ANSWER_PATH).with_archetype(RowId::new(), until, &clear).build()?);
     }
     for chunk in chunks {
         let message = LogMsg::ArrowMsg(store_id.clone(), chunk.to_arrow_msg()?);

@@ -148,8 +148,10 @@ pub fn components(frame: &str) -> String {
     format!("values/{frame}")
 }
 
-/// The entity roots a live session clears when it shows a step.
-pub const SCENE_ROOTS: [&str; 6] = ["world/frames", "world/vectors", "world/paths", "world/labels", "values", "plots"];
+/// The entity roots a live session clears when it shows a step: a student's answer drawn in
+/// their own browser (`world/answers`) goes with the step it answered.
+pub const SCENE_ROOTS: [&str; 7] =
+    ["world/frames", "world/vectors", "world/paths", "world/labels", "world/answers", "values", "plots"];
 
 /// Where a plot is, its group (one view for each) and the group's title, and its legend.
 #[derive(Debug, Clone, PartialEq, Eq)]

@@ -308,13 +308,26 @@ pub(crate) fn live(lesson: &crate::model::Lesson) -> String {
     let _ = write!(
         out,
         "<body class=\"lesson live\">\n<header>\n<h1><span class=\"number\">Live</span> {title}</h1>\n\
-         <p>The viewer follows the presenter: each step appears here as it is shown.</p>\n</header>\n\
-         <section class=\"viewer\" aria-label=\"The lesson in the Rerun viewer\">\n\
-         <canvas id=\"viewer\" data-live=\"proxy\" data-wasm=\"{viewer}/re_viewer_bg.wasm\"></canvas>\n\
+         <p>The viewer follows the presenter: each step appears here as it is shown, with its questions.</p>\n</header>\n\
+         <div class=\"stage\">\n<section class=\"viewer\" aria-label=\"The lesson in the Rerun viewer\">\n\
+         <canvas id=\"viewer\" data-live=\"proxy\" data-steps=\"/__live/step.json\" data-answers=\"/__answer/live/\" \
+         data-wasm=\"{viewer}/re_viewer_bg.wasm\"></canvas>\n\
          <p id=\"viewer-status\" role=\"status\">Starting the viewer…</p>\n\
          <noscript><p>The viewer needs JavaScript.</p></noscript>\n</section>\n\
-         <script src=\"{viewer}/re_viewer.js\"></script>\n<script src=\"site.js\"></script>\n</body>\n</html>\n",
+         <article id=\"text\" class=\"text\" aria-label=\"The step being presented\" aria-live=\"polite\">\n",
         title = escaped(&lesson.title),
+    );
+    for step in 0..lesson.steps.len() {
+        let _ = write!(
+            out,
+            "<section class=\"step\" id=\"step-{step}\">\n{}{}</section>\n",
+            markdown(&crate::output::narration::markdown(lesson, step)),
+            questions(lesson, step),
+        );
+    }
+    let _ = write!(
+        out,
+        "</article>\n</div>\n<script src=\"{viewer}/re_viewer.js\"></script>\n<script src=\"site.js\"></script>\n</body>\n</html>\n"
     );
     out
 }
@@ -375,6 +388,7 @@ footer { color: var(--soft); font-size: 0.9rem; padding-top: 1rem; padding-botto
 body.presenting header, body.presenting footer, body.presenting .neighbours { display: none; }
 body.presenting .stage { grid-template-columns: minmax(0, 7fr) minmax(22rem, 3fr); }
 body.presenting .text { font-size: 1.25rem; }
+body.live .text .step:not(.current) { display: none; }
 @media (max-width: 60rem) {
   body.lesson { height: auto; display: block; }
   .stage, body.presenting .stage { display: block; height: auto; }
@@ -785,7 +799,19 @@ pub(crate) const SCRIPT: &str = r##"// quatlesson: a lesson in the official Reru
     show(k, k > current ? "play" : "jump", true);
   }
 
-  if (steps.length > 0) {
+  // A live page follows the presenter, whose step the server says; it never moves the viewer.
+  const live = Boolean(canvas && canvas.dataset.live);
+  if (live && canvas.dataset.steps) {
+    const followPresenter = function () {
+      fetch(canvas.dataset.steps, { cache: "no-store" })
+        .then(function (response) { return response.json(); })
+        .then(function (state) { if (state.step !== current && state.step < steps.length) show(state.step, "follow", false); })
+        .catch(function () {})
+        .finally(function () { window.setTimeout(followPresenter, 500); });
+    };
+    followPresenter();
+  }
+  if (steps.length > 0 && !live) {
     document.addEventListener("click", function (event) {
       const link = event.target.closest ? event.target.closest(".stepbar a[data-step]") : null;
       if (!link) return;
@@ -896,7 +922,7 @@ pub(crate) const SCRIPT: &str = r##"// quatlesson: a lesson in the official Reru
         status.hidden = true;
         // A student's view: the 3D view, the narration and the plots, without the viewer's own
         // panels; "Full viewer" shows them.
-        if (steps.length > 0) {
+        if (steps.length > 0 && !live) {
           viewer.override_panel_state("top", "hidden");
           viewer.override_panel_state("blueprint", "hidden");
           viewer.override_panel_state("selection", "hidden");
