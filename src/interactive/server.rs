@@ -494,24 +494,30 @@ fn drawn_answer(served: &Served, rest: &str, target: &str) -> Response {
         return not_found();
     };
     let (Ok(step), Ok(index)) = (step.parse::<usize>(), index.parse::<usize>()) else { return not_found() };
+    // The question must be one of the lesson's before anything is made of it.
+    let asked = match (&served.session, served.lessons.get(stem)) {
+        (Some(session), _) if stem == "live" => Some(&session.lesson),
+        (_, Some(lesson)) => Some(&lesson.lesson),
+        _ => None,
+    };
+    if asked.is_none_or(|lesson| lesson.steps.get(step).is_none_or(|s| index >= s.questions.len())) {
+        return not_found();
+    }
     // The lesson, its recording's id, and when the answer is drawn.
-    let (lesson, id, at, until) = match (&served.session, served.lessons.get(stem)) {
+    let (id, at, until) = match (&served.session, served.lessons.get(stem)) {
         (Some(session), _) if stem == "live" => {
             let now = session.started.elapsed().as_secs_f64();
             let step_now = session.step.load(std::sync::atomic::Ordering::Relaxed);
             let at = crate::output::recording::live_point(step_now, now);
-            (&session.lesson, session.recording_id.clone(), at, None)
+            (session.recording_id.clone(), at, None)
         }
         (_, Some(lesson)) => {
             let id = crate::output::recording::recording_id(&lesson.lesson, lesson.source.text());
             let (at, until) = crate::output::recording::answer_span(&lesson.lesson, lesson.pace, step);
-            (&lesson.lesson, id, at, until)
+            (id, at, until)
         }
         _ => return not_found(),
     };
-    if lesson.steps.get(step).is_none_or(|s| index >= s.questions.len()) {
-        return not_found();
-    }
     let query = target.split_once('?').map_or("", |(_, q)| q);
     let Some(answer) = query.split('&').find_map(|pair| pair.strip_prefix("answer=")) else {
         return plain(StatusCode::BAD_REQUEST, "no answer\n");
