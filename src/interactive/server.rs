@@ -527,7 +527,8 @@ fn drawn_answer(served: &Served, rest: &str, target: &str) -> Response {
         return plain(StatusCode::BAD_REQUEST, "an answer is a few numbers\n");
     }
     let Ok(value) = crate::evaluate_answer(&answer) else { return plain(StatusCode::BAD_REQUEST, "not an answer\n") };
-    match crate::output::recording::answer_rrd(&id, at, until, &value) {
+    let origin = asked.map_or(glam::DVec3::ZERO, |lesson| crate::output::recording::answer_origin(lesson, step, index));
+    match crate::output::recording::answer_rrd(&id, at, until, origin, &value) {
         Ok(Some(bytes)) => {
             let mut response = bytes.into_response();
             let headers = response.headers_mut();

@@ -331,6 +331,31 @@ pub fn answer_span(lesson: &Lesson, pace: Pace, step: usize) -> (TimePoint, Opti
     (stamp(ticks.start), (ticks.end < lesson.ticks).then(|| stamp(ticks.end)))
 }
 
+/// Where a student's answer to question `index` of `step` is drawn from: the origin of what the
+/// lesson's answer is about, so that it stands beside the truth: the frame whose orientation, or
+/// the vector whose value, is the answer at the end of the next step (where the answer is
+/// shown); the world's origin if none is.
+#[must_use]
+pub fn answer_origin(lesson: &Lesson, step: usize, index: usize) -> glam::DVec3 {
+    use crate::value::Value;
+    let Some(question) = lesson.steps.get(step).and_then(|s| s.questions.get(index)) else { return glam::DVec3::ZERO };
+    let shown = lesson.ticks_of_step((step + 1).min(lesson.steps.len() - 1));
+    let tick = shown.end.saturating_sub(1).max(shown.start);
+    match question.answer {
+        Value::Quat(answer) => (0..lesson.frames.len())
+            .filter_map(|frame| crate::model::world_pose(&lesson.frames, frame, Some(tick)))
+            .find(|pose| pose.q.dot(answer).abs() > 1.0 - 1e-9)
+            .map_or(glam::DVec3::ZERO, |pose| pose.p),
+        Value::Vector(answer) => lesson
+            .vectors
+            .iter()
+            .filter(|vector| vector.frame.is_none())
+            .find(|vector| vector.track.at(tick).is_some_and(|v| (v - answer).length() < 1e-9))
+            .map_or(glam::DVec3::ZERO, |vector| vector.origin),
+        _ => glam::DVec3::ZERO,
+    }
+}
+
 /// The moment `seconds` into a live session, at `step`: when a student's answer is drawn there,
 /// until the presenter shows a step again (which clears it with the scene).
 #[must_use]
@@ -341,8 +366,8 @@ pub fn live_point(step: usize, seconds: f64) -> TimePoint {
 }
 
 /// A student's answer as a small recording of the lesson's own (`recording_id`), to be added to
-/// the open one: a ghost of the vector, or of a frame's axes for a quaternion, in its own colour
-/// and labelled "your answer", at `at`, cleared at `until`. `None` for an answer that is no
+/// the open one: a ghost of the vector, or of a frame's axes for a quaternion, from `origin`, in
+/// its own colour and labelled "your answer", at `at`, cleared at `until`. `None` for an answer that is no
 /// vector or quaternion (a number, an angle: nothing to draw).
 ///
 /// # Errors
@@ -352,6 +377,7 @@ pub fn answer_rrd(
     recording_id: &str,
     at: TimePoint,
     until: Option<TimePoint>,
+    origin: glam::DVec3,
     answer: &crate::value::Value,
 ) -> Result<Option<Vec<u8>>, RecordError> {
     use crate::value::Value;
@@ -368,8 +394,12 @@ pub fn answer_rrd(
         _ => return Ok(None),
     };
     let ghost = style::ANSWER_COLOR;
-    let tips: Vec<[f32; 3]> = axes.iter().map(|v| v.map(|x| x * 1.08)).collect();
-    let arrows = Arrows3D::from_vectors(axes.clone()).with_colors([rgb(ghost)]).with_radii([0.02]);
+    let from = origin.as_vec3().to_array();
+    let tips: Vec<[f32; 3]> = axes.iter().map(|v| [0, 1, 2].map(|i| from[i] + v[i] * 1.08)).collect();
+    let arrows = Arrows3D::from_vectors(axes.clone())
+        .with_origins(vec![from; axes.len()])
+        .with_colors([rgb(ghost)])
+        .with_radii([0.02]);
     let label = Points3D::new([tips[0]])
         .with_labels(["your answer"])
         .with_colors([rgb(style::label_color(ghost))])
