@@ -135,8 +135,8 @@ pub(crate) fn index(lessons: &[CourseLesson], title: &str) -> String {
     let _ = write!(
         out,
         "<body class=\"index\">\n<header>\n<h1>{}</h1>\n<p>{}, in teaching order. Each opens in the Rerun \
-         viewer, here in the browser: nothing to install. Below each viewer is the lesson's text, \
-         step by step.</p>\n</header>\n<main>\n<ol class=\"course\">\n",
+         viewer, here in the browser: nothing to install. Beside each viewer is the lesson's text, \
+         step by step, with its questions to answer.</p>\n</header>\n<main>\n<ol class=\"course\">\n",
         escaped(title),
         count(lessons.len(), "lesson", "lessons")
     );
