@@ -3,8 +3,7 @@
 //! need Chromium, which cargo cannot build: they are ignored without it, and `.ci/run` installs
 //! it and runs them. None reaches beyond 127.0.0.1.
 
-use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Stdio};
+use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
@@ -12,8 +11,7 @@ use headless_chrome::protocol::cdp::types::Event;
 use headless_chrome::protocol::cdp::{Network, Page};
 use headless_chrome::{Browser, LaunchOptions, Tab};
 
-use crate::site::free_port;
-use crate::support::{course_size, folder_with, project};
+use crate::support::{PlayWeb, Served, course_size, folder_with, project};
 
 const NEEDS_CHROMIUM: &str = "needs Chromium (apt-get install chromium); .ci/run installs it";
 
@@ -154,49 +152,6 @@ impl Opened {
 pub(crate) fn difference(a: &[u8], b: &[u8]) -> f64 {
     assert_eq!(a.len(), b.len());
     a.iter().zip(b).map(|(x, y)| f64::from(x.abs_diff(*y))).sum::<f64>() / a.len() as f64
-}
-
-/// `quatlesson serve`, on a free port, until dropped.
-pub(crate) struct Served {
-    child: Child,
-    port: u16,
-}
-
-impl Served {
-    pub(crate) fn start(dir: &Path, args: &[&str]) -> Self {
-        let port = free_port();
-        let child = Command::new(env!("CARGO_BIN_EXE_quatlesson"))
-            .args(["serve"])
-            .args(args)
-            .args(["--port", &port.to_string()])
-            .current_dir(dir)
-            .env("NO_COLOR", "1")
-            .stdout(Stdio::null())
-            .stderr(Stdio::null())
-            .spawn()
-            .unwrap();
-        wait_for_port(port);
-        Self { child, port }
-    }
-
-    pub(crate) fn url(&self, path: &str) -> String {
-        format!("http://127.0.0.1:{}/{path}", self.port)
-    }
-}
-
-impl Drop for Served {
-    fn drop(&mut self) {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
-    }
-}
-
-fn wait_for_port(port: u16) {
-    let deadline = Instant::now() + Duration::from_secs(60);
-    while std::net::TcpStream::connect(("127.0.0.1", port)).is_err() {
-        assert!(Instant::now() < deadline, "nothing listens at {port}");
-        std::thread::sleep(Duration::from_millis(50));
-    }
 }
 
 /// A plain static web host of a folder, as a teacher's web space would be: for the site written
@@ -357,20 +312,8 @@ fn serve_watch_shows_an_edit_within_two_seconds_and_keeps_the_last_good_recordin
 #[test]
 #[ignore = "needs Chromium (apt-get install chromium); .ci/run installs it"]
 fn play_web_delivers_step_1_then_step_2_and_a_late_browser_sees_the_current_step() {
-    use portable_pty::{CommandBuilder, PtySize, native_pty_system};
-    let port = free_port();
-    let pair = native_pty_system().openpty(PtySize { rows: 40, cols: 120, pixel_width: 0, pixel_height: 0 }).unwrap();
-    let mut command = CommandBuilder::new(env!("CARGO_BIN_EXE_quatlesson"));
-    command.args(["play", "lessons/05-state-local-to-global.lesson", "--web", "--port", &port.to_string()]);
-    command.args(["--seconds-per-rotation", "0.2"]);
-    command.cwd(project());
-    command.env("NO_COLOR", "1");
-    let mut child = pair.slave.spawn_command(command).unwrap();
-    drop(pair.slave);
-    let mut reader = pair.master.try_clone_reader().unwrap();
-    std::thread::spawn(move || std::io::copy(&mut reader, &mut std::io::sink()));
-    let mut keys = pair.master.take_writer().unwrap();
-    wait_for_port(port);
+    let mut play = PlayWeb::start("lessons/05-state-local-to-global.lesson", &["--seconds-per-rotation", "0.2"]);
+    let port = play.port;
     let browser = browser();
     let page = open(&browser, &format!("http://127.0.0.1:{port}/"));
     let recording = page.recording();
@@ -382,7 +325,7 @@ fn play_web_delivers_step_1_then_step_2_and_a_late_browser_sees_the_current_step
     // Enter goes on to step 1; "2" Enter to step 2, whether or not step 1 still animates (an
     // Enter during an animation would finish it instead).
     for (next, keystrokes) in [(1, &b"\r"[..]), (2, &b"2\r"[..])] {
-        std::io::Write::write_all(&mut keys, keystrokes).unwrap();
+        play.press(keystrokes);
         page.wait(&received(&recording, next), Duration::from_secs(30));
     }
     // A browser that joins now sees step 2.
@@ -391,6 +334,5 @@ fn play_web_delivers_step_1_then_step_2_and_a_late_browser_sees_the_current_step
     late.wait(&received(&late_recording, 2), Duration::from_secs(30));
     let elsewhere: Vec<String> = page.sent().into_iter().filter(|url| !url.starts_with("http://127.0.0.1:")).collect();
     assert!(elsewhere.is_empty(), "requests that left the machine: {elsewhere:#?}");
-    std::io::Write::write_all(&mut keys, b"q").unwrap();
-    let _ = child.wait();
+    play.quit();
 }

@@ -6,8 +6,8 @@
 use std::process::{Command, Stdio};
 use std::time::Duration;
 
-use crate::browser::{Served, browser, difference, open};
-use crate::support::project;
+use crate::browser::{browser, difference, open};
+use crate::support::{PlayWeb, Served, project};
 
 /// Seconds on the `time` timeline, as the viewer counts them.
 const NS: f64 = 1e9;
@@ -349,24 +349,8 @@ fn with_serve_a_wrong_answer_is_drawn_in_the_scene_beside_the_truth() {
 #[test]
 #[ignore = "needs Chromium (apt-get install chromium); .ci/run installs it"]
 fn a_play_web_page_follows_the_presenter_asks_the_step_s_question_and_draws_the_answer() {
-    use portable_pty::{CommandBuilder, PtySize, native_pty_system};
-    let port = crate::site::free_port();
-    let pair = native_pty_system().openpty(PtySize { rows: 40, cols: 120, pixel_width: 0, pixel_height: 0 }).unwrap();
-    let mut command = CommandBuilder::new(env!("CARGO_BIN_EXE_quatlesson"));
-    command.args(["play", "lessons/06-worked-example.lesson", "--web", "--port", &port.to_string()]);
-    command.args(["--seconds-per-rotation", "0.2"]);
-    command.cwd(project());
-    command.env("NO_COLOR", "1");
-    let mut child = pair.slave.spawn_command(command).unwrap();
-    drop(pair.slave);
-    let mut reader = pair.master.try_clone_reader().unwrap();
-    std::thread::spawn(move || std::io::copy(&mut reader, &mut std::io::sink()));
-    let mut keys = pair.master.take_writer().unwrap();
-    let deadline = std::time::Instant::now() + Duration::from_secs(60);
-    while std::net::TcpStream::connect(("127.0.0.1", port)).is_err() {
-        assert!(std::time::Instant::now() < deadline, "play --web did not listen");
-        std::thread::sleep(Duration::from_millis(50));
-    }
+    let mut play = PlayWeb::start("lessons/06-worked-example.lesson", &["--seconds-per-rotation", "0.2"]);
+    let port = play.port;
     let browser = browser();
     let page = open(&browser, &format!("http://127.0.0.1:{port}/"));
     let id = page.recording();
@@ -387,11 +371,10 @@ fn a_play_web_page_follows_the_presenter_asks_the_step_s_question_and_draws_the_
     assert!(drawn > 200, "the scene changed in {drawn} pixels with the answer");
     assert_eq!(page.eval("window.quatlesson.handle.get_active_recording_id()"), serde_json::json!(id));
     // The presenter goes on: the page shows step 1, and its text.
-    std::io::Write::write_all(&mut keys, b"\r").unwrap();
+    play.press(b"\r");
     page.wait(
         "window.quatlesson.step() === 1 && document.getElementById('step-1').classList.contains('current')",
         Duration::from_secs(30),
     );
-    std::io::Write::write_all(&mut keys, b"q").unwrap();
-    let _ = child.wait();
+    play.quit();
 }

@@ -8,8 +8,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
-use crate::site::free_port;
-use crate::support::project;
+use crate::support::{PlayWeb, Served, project};
 
 /// A copy of some of the course's lessons in a folder of its own, with room beside it.
 fn lessons_copy(names: &[&str]) -> tempfile::TempDir {
@@ -19,41 +18,6 @@ fn lessons_copy(names: &[&str]) -> tempfile::TempDir {
         std::fs::copy(project().join("lessons").join(name), dir.path().join("lessons").join(name)).unwrap();
     }
     dir
-}
-
-/// `quatlesson serve` on a free port, in `dir`, until dropped.
-struct Serving {
-    child: Child,
-    port: u16,
-}
-
-impl Serving {
-    fn start(dir: &Path, args: &[&str]) -> Self {
-        let port = free_port();
-        let child = Command::new(env!("CARGO_BIN_EXE_quatlesson"))
-            .arg("serve")
-            .args(args)
-            .args(["--port", &port.to_string()])
-            .current_dir(dir)
-            .env("NO_COLOR", "1")
-            .stdout(Stdio::null())
-            .stderr(Stdio::null())
-            .spawn()
-            .unwrap();
-        let deadline = Instant::now() + Duration::from_secs(120);
-        while std::net::TcpStream::connect(("127.0.0.1", port)).is_err() {
-            assert!(Instant::now() < deadline, "serve did not start listening");
-            std::thread::sleep(Duration::from_millis(50));
-        }
-        Self { child, port }
-    }
-}
-
-impl Drop for Serving {
-    fn drop(&mut self) {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
-    }
 }
 
 /// An answer: its status code, its headers in lower case, its body.
@@ -126,7 +90,7 @@ fn wait_until(what: &str, within: Duration, mut condition: impl FnMut() -> bool)
 #[test]
 fn clients_that_never_read_stall_no_one_else() {
     let dir = lessons_copy(&["01-complex-numbers.lesson"]);
-    let server = Serving::start(dir.path(), &["lessons"]);
+    let server = Served::start(dir.path(), &["lessons"]);
     let wasm = wasm_path(server.port);
     // Four clients with a small receive buffer ask for the 42 MB WebAssembly, and never read.
     let stalled: Vec<socket2::Socket> = (0..4)
@@ -154,7 +118,7 @@ fn clients_that_never_read_stall_no_one_else() {
 #[test]
 fn the_viewer_is_sent_compressed_with_its_length_and_cached_for_good_and_pages_answer_304() {
     let dir = lessons_copy(&["01-complex-numbers.lesson"]);
-    let server = Serving::start(dir.path(), &["lessons"]);
+    let server = Served::start(dir.path(), &["lessons"]);
     let wasm = wasm_path(server.port);
     let head = |path: &str, headers: &[&str]| {
         let mut request = format!("HEAD {path} HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n");
@@ -211,7 +175,7 @@ fn the_viewer_is_sent_compressed_with_its_length_and_cached_for_good_and_pages_a
 #[test]
 fn a_loopback_server_answers_only_requests_addressed_to_loopback() {
     let dir = lessons_copy(&["01-complex-numbers.lesson"]);
-    let server = Serving::start(dir.path(), &["lessons"]);
+    let server = Served::start(dir.path(), &["lessons"]);
     let ask = |host: &str| {
         let request = format!("GET / HTTP/1.1\r\nHost: {host}\r\nConnection: close\r\n\r\n");
         parse(&raw(server.port, request.as_bytes(), Duration::from_secs(10)).unwrap()).status
@@ -227,7 +191,7 @@ fn a_loopback_server_answers_only_requests_addressed_to_loopback() {
 #[test]
 fn malformed_requests_are_answered_or_closed_at_once() {
     let dir = lessons_copy(&["01-complex-numbers.lesson"]);
-    let server = Serving::start(dir.path(), &["lessons"]);
+    let server = Served::start(dir.path(), &["lessons"]);
     for request in [
         &b"GET / HTTP/1.1\nHost: 127.0.0.1\nConnection: close\n\n"[..],
         b"PRI * HTTP/2.0\r\n\r\nSM\r\n\r\n",
@@ -280,7 +244,7 @@ fn serve_watch_refuses_what_record_refuses_shows_every_failure_and_goes_on() {
     ];
     let dir = lessons_copy(&names);
     let lessons = dir.path().join("lessons");
-    let server = Serving::start(dir.path(), &["lessons", "--watch"]);
+    let server = Served::start(dir.path(), &["lessons", "--watch"]);
     let port = server.port;
 
     // Left alone, it reads nothing: looking at the files is no change to look again for.
@@ -409,8 +373,6 @@ fn listening_of(pid: u32) -> Vec<(String, u16)> {
 
 #[test]
 fn play_web_streams_to_the_class_read_only_and_refuses_a_taken_port() {
-    use portable_pty::{CommandBuilder, PtySize, native_pty_system};
-
     // A taken port is an error before anything is printed.
     let taken = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
     let port = taken.local_addr().unwrap().port();
@@ -425,34 +387,12 @@ fn play_web_streams_to_the_class_read_only_and_refuses_a_taken_port() {
     assert!(String::from_utf8_lossy(&output.stderr).contains(&format!("cannot listen at 127.0.0.1:{port}")));
     drop(taken);
 
-    let port = free_port();
-    let pair = native_pty_system().openpty(PtySize { rows: 40, cols: 120, pixel_width: 0, pixel_height: 0 }).unwrap();
-    let mut command = CommandBuilder::new(env!("CARGO_BIN_EXE_quatlesson"));
-    command.args([
-        "play",
-        "lessons/06-worked-example.lesson",
-        "--web",
-        "--bind",
-        "0.0.0.0",
-        "--port",
-        &port.to_string(),
-    ]);
-    command.cwd(project());
-    command.env("NO_COLOR", "1");
-    let mut child = pair.slave.spawn_command(command).unwrap();
-    drop(pair.slave);
-    let mut reader = pair.master.try_clone_reader().unwrap();
-    std::thread::spawn(move || std::io::copy(&mut reader, &mut std::io::sink()));
-    let mut keys = pair.master.take_writer().unwrap();
-    let deadline = Instant::now() + Duration::from_secs(60);
-    while std::net::TcpStream::connect(("127.0.0.1", port)).is_err() {
-        assert!(Instant::now() < deadline, "play --web did not listen");
-        std::thread::sleep(Duration::from_millis(50));
-    }
+    let play = PlayWeb::start("lessons/06-worked-example.lesson", &["--bind", "0.0.0.0"]);
+    let port = play.port;
     std::thread::sleep(Duration::from_millis(500));
 
     // Only the page's port is open to the network; the SDK's gRPC server is on loopback.
-    let listening = listening_of(child.process_id().unwrap());
+    let listening = listening_of(play.child.process_id().unwrap());
     assert!(listening.contains(&("00000000".to_owned(), port)), "{listening:?}");
     for (address, other) in &listening {
         assert!(*other == port || address == "0100007F", "{address}:{other} is open beyond this machine");
@@ -487,8 +427,7 @@ fn play_web_streams_to_the_class_read_only_and_refuses_a_taken_port() {
     assert!(!head.to_ascii_lowercase().contains("access-control-allow-origin"), "{head}");
     drop(stream);
 
-    keys.write_all(b"q").unwrap();
-    let _ = child.wait();
+    play.quit();
 }
 
 #[test]
@@ -517,7 +456,7 @@ fn odd_file_names_give_links_that_resolve_and_two_lessons_of_one_name_are_refuse
         .collect();
     assert_eq!(links.len(), names.len(), "{links:?}");
     assert!(!index.contains("href=\"javascript:"));
-    let server = Serving::start(dir.path(), &["lessons"]);
+    let server = Served::start(dir.path(), &["lessons"]);
     for link in &links {
         // As a browser would send it: percent-encoded already.
         let decoded = percent_encoding::percent_decode_str(link).decode_utf8().unwrap();
@@ -649,7 +588,7 @@ fn site_is_written_whole_or_not_at_all() {
 #[test]
 fn serve_draws_a_students_answer_as_a_small_recording_of_the_lessons_own() {
     let dir = lessons_copy(&["06-worked-example.lesson"]);
-    let server = Serving::start(dir.path(), &["lessons"]);
+    let server = Served::start(dir.path(), &["lessons"]);
     let port = server.port;
     let fetch = |answer: &str, question: &str| {
         let query: String =

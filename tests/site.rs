@@ -6,7 +6,7 @@ use std::path::Path;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
-use crate::support::{code, course_size, project, quatlesson, stderr, stdout};
+use crate::support::{code, course_size, free_port, project, quatlesson, stderr, stdout};
 
 /// Writes the course's site into a temporary folder.
 fn course_site() -> tempfile::TempDir {
@@ -169,10 +169,6 @@ impl Drop for Serve {
         let _ = self.child.kill();
         let _ = self.child.wait();
     }
-}
-
-pub(crate) fn free_port() -> u16 {
-    std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port()
 }
 
 #[test]

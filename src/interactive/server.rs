@@ -494,27 +494,20 @@ fn drawn_answer(served: &Served, rest: &str, target: &str) -> Response {
         return not_found();
     };
     let (Ok(step), Ok(index)) = (step.parse::<usize>(), index.parse::<usize>()) else { return not_found() };
-    // The question must be one of the lesson's before anything is made of it.
-    let asked = match (&served.session, served.lessons.get(stem)) {
-        (Some(session), _) if stem == "live" => Some(&session.lesson),
-        (_, Some(lesson)) => Some(&lesson.lesson),
-        _ => None,
-    };
-    if asked.is_none_or(|lesson| lesson.steps.get(step).is_none_or(|s| index >= s.questions.len())) {
-        return not_found();
-    }
-    // The lesson, its recording's id, and when the answer is drawn.
-    let (id, at, until) = match (&served.session, served.lessons.get(stem)) {
-        (Some(session), _) if stem == "live" => {
+    // The lesson, its recording's id, and when the answer is drawn; the question must be one of
+    // the lesson's before anything is made of it.
+    let asks = |lesson: &crate::model::Lesson| lesson.steps.get(step).is_some_and(|s| index < s.questions.len());
+    let (lesson, id, at, until) = match (&served.session, served.lessons.get(stem)) {
+        (Some(session), _) if stem == "live" && asks(&session.lesson) => {
             let now = session.started.elapsed().as_secs_f64();
             let step_now = session.step.load(std::sync::atomic::Ordering::Relaxed);
             let at = crate::output::recording::live_point(step_now, now);
-            (session.recording_id.clone(), at, None)
+            (&session.lesson, session.recording_id.clone(), at, None)
         }
-        (_, Some(lesson)) => {
+        (_, Some(lesson)) if asks(&lesson.lesson) => {
             let id = crate::output::recording::recording_id(&lesson.lesson, lesson.source.text());
             let (at, until) = crate::output::recording::answer_span(&lesson.lesson, lesson.pace, step);
-            (id, at, until)
+            (&lesson.lesson, id, at, until)
         }
         _ => return not_found(),
     };
@@ -527,7 +520,7 @@ fn drawn_answer(served: &Served, rest: &str, target: &str) -> Response {
         return plain(StatusCode::BAD_REQUEST, "an answer is a few numbers\n");
     }
     let Ok(value) = crate::evaluate_answer(&answer) else { return plain(StatusCode::BAD_REQUEST, "not an answer\n") };
-    let origin = asked.map_or(glam::DVec3::ZERO, |lesson| crate::output::recording::answer_origin(lesson, step, index));
+    let origin = crate::output::recording::answer_origin(lesson, step, index);
     match crate::output::recording::answer_rrd(&id, at, until, origin, &value) {
         Ok(Some(bytes)) => {
             let mut response = bytes.into_response();

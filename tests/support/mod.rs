@@ -221,3 +221,104 @@ pub fn exercise(bytes: &[u8], record: bool) -> bool {
         }
     }
 }
+
+/// A free port on 127.0.0.1, for a server a test starts.
+#[must_use]
+pub fn free_port() -> u16 {
+    std::net::TcpListener::bind("127.0.0.1:0").unwrap().local_addr().unwrap().port()
+}
+
+/// Waits, a minute at most, until something listens at `port` on 127.0.0.1.
+pub fn wait_for_port(port: u16) {
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(120);
+    while std::net::TcpStream::connect(("127.0.0.1", port)).is_err() {
+        assert!(std::time::Instant::now() < deadline, "nothing listens at {port}");
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+}
+
+/// `quatlesson play LESSON --web` on a free port, run from the project in a terminal of its
+/// own (without one it prints every step and exits), listening; keys are typed into `keys`.
+pub struct PlayWeb {
+    /// The process.
+    pub child: Box<dyn portable_pty::Child + Send + Sync>,
+    /// Its terminal's keyboard.
+    pub keys: Box<dyn std::io::Write + Send>,
+    /// The page's port.
+    pub port: u16,
+}
+
+impl PlayWeb {
+    /// Starts presenting `lesson`, with `args` after `--web --port P`.
+    #[must_use]
+    pub fn start(lesson: &str, args: &[&str]) -> Self {
+        use portable_pty::{CommandBuilder, PtySize, native_pty_system};
+        let port = free_port();
+        let pair =
+            native_pty_system().openpty(PtySize { rows: 40, cols: 120, pixel_width: 0, pixel_height: 0 }).unwrap();
+        let mut command = CommandBuilder::new(env!("CARGO_BIN_EXE_quatlesson"));
+        command.args(["play", lesson, "--web", "--port", &port.to_string()]);
+        command.args(args);
+        command.cwd(project());
+        command.env("NO_COLOR", "1");
+        let child = pair.slave.spawn_command(command).unwrap();
+        drop(pair.slave);
+        let mut reader = pair.master.try_clone_reader().unwrap();
+        std::thread::spawn(move || std::io::copy(&mut reader, &mut std::io::sink()));
+        let keys = pair.master.take_writer().unwrap();
+        wait_for_port(port);
+        Self { child, keys, port }
+    }
+
+    /// Types `keys`.
+    pub fn press(&mut self, keys: &[u8]) {
+        self.keys.write_all(keys).unwrap();
+    }
+
+    /// Quits, as the presenter would.
+    pub fn quit(mut self) {
+        self.press(b"q");
+        let _ = self.child.wait();
+    }
+}
+
+/// `quatlesson serve ARGS` on a free port, run in `dir`, listening, until dropped.
+pub struct Served {
+    /// The process.
+    pub child: std::process::Child,
+    /// Its port.
+    pub port: u16,
+}
+
+impl Served {
+    /// Starts serving, and waits until it listens.
+    #[must_use]
+    pub fn start(dir: &Path, args: &[&str]) -> Self {
+        let port = free_port();
+        let child = Command::new(env!("CARGO_BIN_EXE_quatlesson"))
+            .arg("serve")
+            .args(args)
+            .args(["--port", &port.to_string()])
+            .current_dir(dir)
+            .env("NO_COLOR", "1")
+            .stdout(std::process::Stdio::null())
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .unwrap();
+        wait_for_port(port);
+        Self { child, port }
+    }
+
+    /// The address of `path` on it.
+    #[must_use]
+    pub fn url(&self, path: &str) -> String {
+        format!("http://127.0.0.1:{}/{path}", self.port)
+    }
+}
+
+impl Drop for Served {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
