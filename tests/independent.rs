@@ -158,6 +158,30 @@ proptest! {
     }
 
     #[test]
+    fn least_angle_is_the_nearest_pair_s_angle_and_f32_rounds_as_rust_does(
+        qs in prop::collection::vec(unit_quaternion(), 2..8),
+        p in quaternion(),
+        v in vector(),
+    ) {
+        let list: Vec<String> = qs.iter().map(|q| quat_text(q)).collect();
+        let text = format!(
+            "let r_least = least_angle({})\nlet r_f32_q = f32({})\nlet r_f32_v = f32({})\nlet r_f32_x = f32({})\n",
+            list.join(", "), quat_text(&p), vec_text(&v), n(p.w),
+        );
+        let got = values(&text);
+        let nearest = (0..qs.len())
+            .flat_map(|i| (i + 1..qs.len()).map(move |j| (i, j)))
+            .map(|(i, j)| qs[i].angle_to(&qs[j]))
+            .fold(f64::INFINITY, f64::min);
+        assert_components("r_least", &components(&got["r_least"]), &[nearest], 1e-9);
+        let single = |x: f64| f64::from(x as f32);
+        // To the digits the JSON keeps, far below f32's rounding (about 1e-7).
+        assert_components("r_f32_q", &components(&got["r_f32_q"]), &wxyz(&p).into_iter().map(single).collect::<Vec<_>>(), 1e-15);
+        assert_components("r_f32_v", &components(&got["r_f32_v"]), &v.iter().copied().map(single).collect::<Vec<_>>(), 1e-15);
+        assert_components("r_f32_x", &components(&got["r_f32_x"]), &[single(p.w)], 1e-15);
+    }
+
+    #[test]
     fn q_of_axis_and_angle_gives_the_rotation_back(a in unit_quaternion()) {
         let text = format!("let a = {}\nlet back = q(axis(a), angle(a))\nexpect back = a up to sign within 1e-12\n", quat_text(&a));
         values(&text);

@@ -375,6 +375,57 @@ pub enum ErrorKind {
         /// The right value.
         right: Value,
     },
+    /// `expect … throughout` in a step with no motion yet.
+    ThroughoutWithoutMotion,
+    /// `expect … throughout` between `together` and `end`.
+    ThroughoutInTogether {
+        /// Where the `together` starts.
+        open: Span,
+    },
+    /// Past [`crate::limits::MAX_THROUGHOUT_FRAMES`].
+    TooManyThroughout {
+        /// The limit.
+        max: u64,
+    },
+    /// A name `throughout` looks at before it is defined, or a plot's value before its first.
+    NotThereYet {
+        /// The name.
+        name: String,
+    },
+    /// A function of a whole motion (`speeds`, `swept`) in `expect … throughout`.
+    WholeMotionThroughout {
+        /// The function.
+        function: &'static str,
+    },
+    /// `increasing` or `decreasing` without `throughout`.
+    TrendWithoutThroughout,
+    /// `expect … increasing throughout` that falls somewhere, or `decreasing` that rises.
+    NotMonotone {
+        /// What was checked, as written.
+        name: String,
+        /// `increasing` or `decreasing`.
+        trend: &'static str,
+        /// Its value the frame before.
+        before: Value,
+        /// Its value at the frame it fails.
+        after: Value,
+        /// How far it may go the wrong way.
+        tolerance: f64,
+    },
+    /// A check of `expect … throughout` that fails at one moment of the step.
+    FailedAt {
+        /// Where.
+        moment: crate::eval::Moment,
+        /// How it fails there.
+        failure: Box<ErrorKind>,
+    },
+    /// A `follow` whose formula at `t = 0` is not where the frame is.
+    FollowJumps {
+        /// Where the frame is.
+        frame: Value,
+        /// The formula at `t = 0`.
+        start: Value,
+    },
     /// An `expect` that does not hold.
     ExpectFailed {
         /// What was checked, as written.
@@ -704,6 +755,69 @@ impl ErrorKind {
             Self::BadTolerance(found) => {
                 text(format!("a tolerance must be a positive number, found {found}"), "not a positive number")
             }
+            Self::ThroughoutWithoutMotion => Description {
+                help: Some("`throughout` checks every frame of the motions of its step, or of the last step that moved, so it goes after them; a state is checked without `throughout`".into()),
+                ..text("`throughout` has no motion to check: nothing has moved yet".into(), "no motion yet")
+            },
+            Self::ThroughoutInTogether { open } => Description {
+                help: Some("put the check after the `end` of the motions it is about".into()),
+                earlier: Some(Earlier { span: *open, label: "together starts here" }),
+                ..text("`throughout` between `together` and `end`: these motions are not laid out yet".into(), "inside together")
+            },
+            Self::TooManyThroughout { max } => text(
+                format!("the lesson's `throughout` checks look at more than {max} animation frames in all"),
+                "one check too many",
+            ),
+            Self::NotThereYet { name } => Description {
+                help: Some(format!("`throughout` looks at every frame of a step's motions; define `{name}` before them, or check it after a step of its own")),
+                ..text(format!("`{name}` is not there yet when the motions `throughout` checks begin"), "not there yet")
+            },
+            Self::WholeMotionThroughout { function } => Description {
+                help: Some(format!("`{function}` already covers the whole motion: check it without `throughout`")),
+                ..text(format!("`{function}` sums up a whole motion, so it has no value at one frame of it"), "a whole motion")
+            },
+            Self::TrendWithoutThroughout => Description {
+                help: Some("add `throughout`: `expect EXPR increasing throughout` compares every frame of the step's motions with the one before".into()),
+                ..text("`increasing` and `decreasing` compare frame with frame, so they need `throughout`".into(), "needs throughout")
+            },
+            Self::NotMonotone { name, trend, before, after, tolerance } => Description {
+                notes: vec![format!("the frame before  {}", before.labelled()), format!("this frame        {}", after.labelled())],
+                ..text(
+                    format!(
+                        "expectation failed: `{name}` is not {trend}: it goes the other way by more than {}",
+                        match after {
+                            Value::Angle(_) => format!("{}°", magnitude(tolerance.to_degrees())),
+                            _ => magnitude(*tolerance),
+                        }
+                    ),
+                    if *trend == "increasing" { "falls here" } else { "rises here" },
+                )
+            },
+            Self::FailedAt { moment, failure } => {
+                let inner = failure.describe();
+                let time = moment.time.map_or_else(String::new, |t| format!(", t = {} s", magnitude(t)));
+                let held = match moment.frame {
+                    1 => String::new(),
+                    2 => "frame 1 holds; ".into(),
+                    n => format!("frames 1 to {} hold; ", n - 1),
+                };
+                let mut notes = vec![format!(
+                    "{held}frame {}{time} of the {} of step {} is the first that does not",
+                    moment.frame, moment.of, moment.step
+                )];
+                notes.extend(inner.notes);
+                let message = inner.message.replacen(
+                    "expectation failed:",
+                    &format!("expectation failed at frame {} of step {}{time}:", moment.frame, moment.step),
+                    1,
+                );
+                Description { message, notes, ..inner }
+            }
+            Self::FollowJumps { frame, start } => Description {
+                help: Some("`follow` moves the frame along the formula from t = 0, so the formula must start where the frame is: set the frame there first, or change the formula".into()),
+                notes: vec![format!("the frame      {}", frame.labelled()), format!("formula at t=0 {}", start.labelled())],
+                ..text("the formula does not start where the frame is".into(), "would jump")
+            },
             Self::InequalityFailed { left, sign, right } => text(
                 format!("expectation failed: {} {sign} {} does not hold", left.fixed(), right.fixed()),
                 "does not hold",
@@ -861,6 +975,31 @@ mod tests {
             ErrorKind::ExpandCoefficient,
             ErrorKind::BadTolerance(-1.0),
             ErrorKind::InequalityFailed { left: Value::Number(2.0), sign: "<", right: Value::Number(1.0) },
+            ErrorKind::ThroughoutWithoutMotion,
+            ErrorKind::ThroughoutInTogether { open: span },
+            ErrorKind::TooManyThroughout { max: 10 },
+            ErrorKind::NotThereYet { name: "b".into() },
+            ErrorKind::WholeMotionThroughout { function: "swept" },
+            ErrorKind::TrendWithoutThroughout,
+            ErrorKind::NotMonotone {
+                name: "e".into(),
+                trend: "increasing",
+                before: Value::Number(2.0),
+                after: Value::Number(1.0),
+                tolerance: 1e-9,
+            },
+            ErrorKind::FailedAt {
+                moment: crate::eval::Moment { frame: 3, of: 10, step: 1, time: Some(0.2) },
+                failure: Box::new(ErrorKind::InequalityFailed {
+                    left: Value::Number(2.0),
+                    sign: "<",
+                    right: Value::Number(1.0),
+                }),
+            },
+            ErrorKind::FollowJumps {
+                frame: Value::Quat(glam::DQuat::IDENTITY),
+                start: Value::Quat(glam::DQuat::IDENTITY),
+            },
             ErrorKind::ExpectFailed {
                 name: "v".into(),
                 expected: Value::Number(1.0),
@@ -944,10 +1083,19 @@ mod tests {
                 | ErrorKind::ExpandCoefficient
                 | ErrorKind::BadTolerance(_)
                 | ErrorKind::InequalityFailed { .. }
+                | ErrorKind::ThroughoutWithoutMotion
+                | ErrorKind::ThroughoutInTogether { .. }
+                | ErrorKind::TooManyThroughout { .. }
+                | ErrorKind::NotThereYet { .. }
+                | ErrorKind::WholeMotionThroughout { .. }
+                | ErrorKind::TrendWithoutThroughout
+                | ErrorKind::NotMonotone { .. }
+                | ErrorKind::FailedAt { .. }
+                | ErrorKind::FollowJumps { .. }
                 | ErrorKind::ExpectFailed { .. } => {}
             }
         }
-        assert_eq!(kinds.len(), 67, "one example of each kind");
+        assert_eq!(kinds.len(), 76, "one example of each kind");
     }
 
     #[test]

@@ -171,9 +171,13 @@ impl Evaluator<'_> {
             return Ok(builtin.value);
         }
         match self.names.entities.get(&name.text) {
-            Some((Entity::Frame(index), _)) => Ok(Value::Quat(self.scene.frames[*index].track.last())),
-            Some((Entity::Vector(index), _)) => Ok(Value::Vector(self.scene.vectors[*index].track.last())),
-            Some((Entity::Let(value), _)) => Ok(*value),
+            Some((Entity::Frame(index), _)) => {
+                self.frame_seen(*index).map(|pose| Value::Quat(pose.q)).ok_or_else(|| self.not_there(name))
+            }
+            Some((Entity::Vector(index), _)) => {
+                self.vector_seen(*index).map(Value::Vector).ok_or_else(|| self.not_there(name))
+            }
+            Some((Entity::Let(value), _)) => self.sampled_seen(name).unwrap_or(Ok(*value)),
             Some((Entity::Symbol(value), _)) => Ok(Value::Number(*value)),
             None => {
                 let builtin = builtins::BUILTINS.iter().map(|b| b.name);

@@ -349,6 +349,20 @@ pub static FUNCTIONS: &[Function] = &[
         eval: geometry::mean,
     },
     Function {
+        name: "least_angle",
+        forms: &["least_angle(q1, q2, …)"],
+        summary: "the least angle between any two of these orientations: more than 0° when no two of them are the same rotation",
+        arity: &TWO_OR_MORE,
+        eval: geometry::least_angle,
+    },
+    Function {
+        name: "f32",
+        forms: &["f32(x)", "f32(v)", "f32(q)"],
+        summary: "a number, or each component of a vector or quaternion, rounded to single precision (f32, about 7 digits), as a program that stores it so holds it",
+        arity: &[1],
+        eval: geometry::single_precision,
+    },
+    Function {
         name: "weighted_mean",
         forms: &["weighted_mean(w1, q1, w2, q2, …)"],
         summary: "the mean of orientations, each counted by its weight",
@@ -485,6 +499,8 @@ pub static FUNCTIONS: &[Function] = &[
 
 /// Any number of arguments from 1 up to a generous limit.
 static MANY: [usize; 64] = counts(1);
+/// Any number of arguments from 2 up.
+static TWO_OR_MORE: [usize; 64] = counts(2);
 /// An even number of arguments, from 2 up.
 static EVEN: [usize; 32] = counts_even();
 
@@ -655,10 +671,11 @@ fn lerp(c: &Call<'_>, normalise: bool) -> Result<Value> {
 
 /// `speeds(frame)`, `norms(frame)`.
 fn plotted(c: &Call<'_>, quantity: Quantity) -> Result<Value> {
-    let what = match quantity {
-        Quantity::Speed => "speed",
-        Quantity::Norm => "norm",
+    let (what, function) = match quantity {
+        Quantity::Speed => ("speed", "speeds"),
+        Quantity::Norm => ("norm", "norms"),
     };
+    c.ev.whole_motion(c.expr.span, function)?;
     match c.entity(0, "frame")? {
         Entity::Frame(index) => c.ev.plotted(index, quantity).map(Value::Series).ok_or_else(|| {
             let frame = c.ev.frames()[index].name.clone();
@@ -670,6 +687,7 @@ fn plotted(c: &Call<'_>, quantity: Quantity) -> Result<Value> {
 
 /// `errors(frame)`.
 fn integration_errors(c: &Call<'_>) -> Result<Value> {
+    c.ev.whole_motion(c.expr.span, "errors")?;
     match c.entity(0, "frame")? {
         Entity::Frame(index) => c.ev.integration_errors(index).map(Value::Series).ok_or_else(|| {
             let frame = c.ev.frames()[index].name.clone();
@@ -681,6 +699,7 @@ fn integration_errors(c: &Call<'_>) -> Result<Value> {
 
 /// `swept(frame)`, `swept(vector)`.
 fn swept(c: &Call<'_>) -> Result<Value> {
+    c.ev.whole_motion(c.expr.span, "swept")?;
     let (swept, name) = match c.entity(0, "frame or vector")? {
         Entity::Frame(index) => (c.ev.swept_by_frame(index), &c.ev.frames()[index].name),
         Entity::Vector(index) => (c.ev.swept_by_vector(index), &c.ev.vectors()[index].name),

@@ -1,9 +1,9 @@
 //! The functions of poses, matrices and averages: how each reads its arguments and what it
 //! gives, for the table in [`super::functions`].
 
-use super::Entity;
 use super::Result;
 use super::functions::{Call, type_error};
+use super::{Entity, Evaluator};
 use crate::error::{Error, ErrorKind};
 use crate::math::{self, Pose};
 use crate::value::Value;
@@ -30,6 +30,28 @@ pub(super) fn weighted_mean(c: &Call<'_>) -> Result<Value> {
         weighted.push((weight, c.unit_quat(n + 1)?));
     }
     averaged(c, &weighted)
+}
+
+/// `least_angle(q1, q2, …)`: the least rotation angle between any two, pair by pair.
+pub(super) fn least_angle(c: &Call<'_>) -> Result<Value> {
+    let quats = (0..c.args.len()).map(|n| c.unit_quat(n)).collect::<Result<Vec<_>>>()?;
+    let least = quats
+        .iter()
+        .enumerate()
+        .flat_map(|(i, a)| quats[i + 1..].iter().map(move |b| math::rotation_angle_between(*a, *b)))
+        .fold(f64::INFINITY, f64::min);
+    Ok(Value::Angle(least))
+}
+
+/// `f32(x)`: each component rounded to the nearest `f32`.
+pub(super) fn single_precision(c: &Call<'_>) -> Result<Value> {
+    let round = |x: f64| f64::from(x as f32);
+    match c.value(0)? {
+        Value::Number(x) => Ok(Value::Number(round(x))),
+        Value::Vector(v) => Ok(Value::Vector(glam::DVec3::new(round(v.x), round(v.y), round(v.z)))),
+        Value::Quat(q) => Ok(Value::Quat(glam::DQuat::from_xyzw(round(q.x), round(q.y), round(q.z), round(q.w)))),
+        other => Err(type_error(&c.args[0], "a number, a vector or a quaternion", other)),
+    }
 }
 
 fn averaged(c: &Call<'_>, weighted: &[(f64, glam::DQuat)]) -> Result<Value> {
@@ -80,19 +102,24 @@ pub(super) fn pose(c: &Call<'_>) -> Result<Value> {
     if c.args.len() == 2 {
         return Ok(Value::Pose(Pose { q: c.unit_quat(0)?, p: c.vector(1)? }));
     }
+    Ok(Value::Pose(frame_seen(c, |ev, index| ev.frame_seen(index))?))
+}
+
+/// The pose of the frame the first argument names, by `seen`, now or at the moment `throughout`
+/// looks at.
+fn frame_seen(c: &Call<'_>, seen: impl Fn(&Evaluator<'_>, usize) -> Option<Pose>) -> Result<Pose> {
     let index = frame(c, 0)?;
-    let f = &c.ev.frames()[index];
-    Ok(Value::Pose(Pose { q: f.track.last(), p: f.position.last() }))
+    seen(c.ev, index).ok_or_else(|| c.ev.not_there(c.args[0].word_name().expect("a frame is named")))
 }
 
 /// A frame's pose in the world, for `world_pose`, `world_orientation`, `world_position`.
 pub(super) fn frame_pose(c: &Call<'_>) -> Result<Pose> {
-    Ok(c.ev.world_pose_now(frame(c, 0)?))
+    frame_seen(c, |ev, index| ev.world_pose_seen(index))
 }
 
 /// `position(frame)`.
 pub(super) fn position(c: &Call<'_>) -> Result<Value> {
-    Ok(Value::Vector(c.ev.frames()[frame(c, 0)?].position.last()))
+    Ok(Value::Vector(frame_seen(c, |ev, index| ev.frame_seen(index))?.p))
 }
 
 /// `carry(frame, point)` or `carry(pose, point)`.

@@ -12,6 +12,7 @@ pub mod builtins;
 mod expr;
 pub mod functions;
 mod geometry;
+mod moment;
 mod motion;
 
 use std::collections::HashMap;
@@ -30,6 +31,7 @@ use crate::syntax::ast::{Name, Narration};
 use crate::syntax::suggestion::suggest;
 use crate::value::{Series, Value};
 
+pub use moment::Moment;
 pub use motion::Quantity;
 
 /// The tolerance of an `expect` without `within`.
@@ -106,6 +108,30 @@ pub struct Scene {
     quiet: Vec<String>,
     /// The `view`, and where it was written.
     view: Option<(View, Span)>,
+    /// The values that stand for a plot's latest point (`FRAME_error`, a drift's errors): at a
+    /// moment `throughout` looks at, they are the plot's value then.
+    sampled: HashMap<String, Sampled>,
+}
+
+/// A value that is a plot's latest point.
+#[derive(Debug, Clone, Copy)]
+struct Sampled {
+    /// The plot, an index into the scene's.
+    plot: usize,
+    /// What the plot's values are multiplied by (degrees to radians).
+    scale: f64,
+    /// Whether it is an angle.
+    angle: bool,
+}
+
+/// The time of a motion that has one (`integrate`, `follow`): `t` is 0 at `start` and grows by
+/// `dt` a tick.
+#[derive(Debug, Clone, Copy)]
+pub struct Clock {
+    /// The tick at which `t` is 0.
+    pub start: u64,
+    /// Seconds a tick.
+    pub dt: f64,
 }
 
 /// The lesson's steps and ticks.
@@ -118,6 +144,8 @@ pub struct Timeline {
     motions: Vec<(u64, u64)>,
     /// The `together` open, if one is.
     together: Option<Together>,
+    /// The clock of the latest motion that has one.
+    clock: Option<Clock>,
 }
 
 /// Motions playing at once: each starts at `start`; the lesson goes on from `end`.
@@ -148,6 +176,11 @@ pub struct Evaluator<'a> {
     bound: std::cell::RefCell<Vec<(String, Value)>>,
     /// How many `repeat`s are being carried out.
     repeating: usize,
+    /// The tick an `expect … throughout` is looking at, if one is: frames, vectors and the
+    /// values plots stand for are read as they were then.
+    moment: std::cell::Cell<Option<u64>>,
+    /// How many frames `throughout`s have looked at so far.
+    throughout_frames: u64,
 }
 
 impl<'a> Evaluator<'a> {
@@ -167,9 +200,12 @@ impl<'a> Evaluator<'a> {
                 tick: 0,
                 motions: Vec::new(),
                 together: None,
+                clock: None,
             },
             bound: std::cell::RefCell::default(),
             repeating: 0,
+            moment: std::cell::Cell::new(None),
+            throughout_frames: 0,
         }
     }
 

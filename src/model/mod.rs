@@ -404,6 +404,26 @@ impl DriftSeries {
         }
     }
 
+    /// The name of the value `drift NAME` defines for its last point: `NAME_` and this.
+    #[must_use]
+    pub fn value_suffix(self) -> &'static str {
+        match self {
+            Self::MatrixOrthogonality => "matrix_error",
+            Self::QuatNorm => "quat_norm_error",
+            Self::MatrixOrthogonalityFixed => "matrix_fixed_error",
+            Self::QuatNormFixed => "quat_fixed_error",
+            Self::MatrixFromReference => "matrix_reference_error",
+            Self::QuatAngleFromReference => "quat_reference_angle",
+            Self::QuatFixedAngleFromReference => "quat_fixed_reference_angle",
+        }
+    }
+
+    /// Whether its values are angles, in degrees.
+    #[must_use]
+    pub fn is_angle(self) -> bool {
+        matches!(self, Self::QuatAngleFromReference | Self::QuatFixedAngleFromReference)
+    }
+
     /// Whether the series measures how far from a rotation the result is, rather than how far
     /// from the `f64` result.
     #[must_use]

@@ -88,26 +88,22 @@ impl Statement for Drift {
             track: Track::new(0, DQuat::IDENTITY),
         };
         ev.push_computed_frame(frame, orientations);
+        let definition = format!("drift {}", self.name.text);
+        let last = samples.last().expect("at least the start");
         for series in DriftSeries::ALL {
+            let plot = ev.next_plot();
             let values = samples.iter().map(|s| series.of(s)).collect();
             ev.plot_series(Plot::Drift { frame: name.clone(), series }, start_tick, values);
+            // The value is the plot's last point; `throughout` reads the point of its moment.
+            let value = series.of(last);
+            let (value, scale) =
+                if series.is_angle() { (Value::Angle(value.to_radians()), 1f64.to_radians()) } else { (Value::Number(value), 1.0) };
+            let value_name = Name { text: format!("{name}_{}", series.value_suffix()), span: self.name.span };
+            ev.define_value(&value_name, Entity::Let(value), &definition)?;
+            ev.sample_plot(&value_name.text, plot, scale, series.is_angle());
         }
-        let last = samples.last().expect("at least the start");
-        let results = [
-            ("matrix_error", Value::Number(last.matrix_orthogonality)),
-            ("quat_norm_error", Value::Number(last.quat_norm)),
-            ("matrix_fixed_error", Value::Number(last.matrix_orthogonality_fixed)),
-            ("quat_fixed_error", Value::Number(last.quat_norm_fixed)),
-            ("matrix_reference_error", Value::Number(last.matrix_from_reference)),
-            ("quat_reference_angle", Value::Angle(last.quat_angle_from_reference_deg.to_radians())),
-            ("quat_fixed_reference_angle", Value::Angle(last.quat_fixed_angle_from_reference_deg.to_radians())),
-            ("reference", Value::Quat(last.reference)),
-        ];
-        let definition = format!("drift {}", self.name.text);
-        for (suffix, value) in results {
-            let name = Name { text: format!("{}_{suffix}", self.name.text), span: self.name.span };
-            ev.define_value(&name, Entity::Let(value), &definition)?;
-        }
+        let reference = Name { text: format!("{name}_reference"), span: self.name.span };
+        ev.define_value(&reference, Entity::Let(Value::Quat(last.reference)), &definition)?;
         Ok(())
     }
 }

@@ -148,9 +148,12 @@ impl Statement for Integrate {
         }
         let name = &self.frame.text;
         let first_tick = ev.animate_computed(index, orientations);
+        ev.start_clock(first_tick - 1, dt);
         if let Some(&last) = errors.last() {
+            let plot = ev.next_plot();
             ev.plot_series(Plot::Integration { frame: name.clone() }, first_tick, errors);
             let error_name = Name { text: format!("{name}_error"), span: self.frame.span };
+            ev.sample_plot(&error_name.text, plot, 1f64.to_radians(), true);
             let error = Value::Angle(last.to_radians());
             // Defined by the first `integrate … against` of the frame; a later one, or the same
             // one the next time round a `repeat`, gives it its new value.

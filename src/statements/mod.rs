@@ -117,6 +117,7 @@ statements! {
     expand::Expand,
     drift::Drift,
     integrate::Integrate,
+    follow::Follow,
     ask::Ask,
     expect::Expect,
 }

@@ -270,3 +270,109 @@ fn an_integration_error_is_given_its_new_value_by_a_later_integration_and_in_a_r
     assert!(narration.contains("`body_error` ="), "{narration}");
     assert!(!narration.contains("`first` ="), "{narration}");
 }
+
+/// Two bodies that start and end together but part on the way: SLERP and Euler-angle
+/// interpolation between the same two orientations.
+const PARTING: &str = "frame goal = euler(intrinsic, xyz, 120deg, 40deg, 60deg)\nframe a at (0, -3, 0)\n\
+                       frame b at (0, 3, 0)\nstep \"race\"\ntogether\ninterpolate a to goal by slerp frames 30\n\
+                       interpolate b to goal by euler xyz frames 30\nend\n";
+
+#[test]
+fn throughout_fails_at_the_first_frame_where_a_claim_breaks_though_the_ends_agree() {
+    assert_eq!(compiled(&format!("{PARTING}expect a = b up to sign\n")).check_count(), 1);
+    let errors = evaluation_errors(&format!("{PARTING}expect a = b up to sign throughout\n"));
+    let [ErrorKind::FailedAt { moment, failure }] = errors.as_slice() else { panic!("{errors:?}") };
+    assert_eq!((moment.frame, moment.of, moment.step, moment.time), (1, 30, 1, None));
+    assert!(matches!(**failure, ErrorKind::ExpectFailed { .. }), "{failure:?}");
+    // What does hold at every frame passes, and counts once.
+    let holds =
+        format!("{PARTING}expect angle(a, goal) decreasing throughout\nexpect angle(a, b) < 90deg throughout\n");
+    assert_eq!(compiled(&holds).check_count(), 2);
+}
+
+#[test]
+fn throughout_looks_back_at_the_last_step_that_moved_and_reads_plots_at_each_frame() {
+    let text = format!(
+        "{PARTING}step \"talk\"\nexpect angle(a, goal) decreasing throughout\n\
+         step \"drift\"\ndrift spin about z by 1deg steps 100 every 10\nstep \"again\"\n\
+         expect spin_quat_norm_error < 1e-5 throughout\nexpect spin_quat_norm_error increasing throughout\n"
+    );
+    assert_eq!(compiled(&text).check_count(), 3);
+    // At a moment the plot's point is read, not its last: the norm error grows, so it is not
+    // decreasing, and before the drift's own motion it is not there.
+    let errors = evaluation_errors(
+        "step \"drift\"\ndrift spin about z by 1deg steps 100 every 10\nexpect spin_quat_norm_error decreasing throughout\n",
+    );
+    assert!(matches!(errors.as_slice(), [ErrorKind::FailedAt { .. }]), "{errors:?}");
+    let errors = evaluation_errors(&format!(
+        "{PARTING}drift spin about z by 1deg steps 100 every 10\nexpect spin_quat_norm_error < 1 throughout\n"
+    ));
+    assert_eq!(errors, [ErrorKind::NotThereYet { name: "spin_quat_norm_error".into() }]);
+}
+
+#[test]
+fn follow_is_on_its_formula_at_every_frame_and_t_runs_on_its_clock() {
+    let text = "frame exact\nframe fixed at (3, 0, 0)\nstep \"go\"\ntogether\n\
+                follow exact with q(z, (1.5 t) rad) * q(x, (0.8 t) rad) for 4 seconds in 20 steps\n\
+                rotate fixed by q(z, 6 rad) * q(x, 3.2 rad) frames 20\nend\n\
+                expect exact = q(z, (1.5 t) rad) * q(x, (0.8 t) rad) throughout\n\
+                expect fixed = exact\n";
+    let lesson = compiled(text);
+    assert_eq!(lesson.check_count(), 2);
+    let track = &lesson.frames[0].track;
+    let first = lesson.steps[1].first_tick;
+    for k in 0..=20_u32 {
+        let t = f64::from(k) * 0.2;
+        let exact = crate::math::quat_from_axis_angle(glam::DVec3::Z, 1.5 * t).unwrap()
+            * crate::math::quat_from_axis_angle(glam::DVec3::X, 0.8 * t).unwrap();
+        assert!(crate::math::rotation_angle_between(track.at(first + u64::from(k)).unwrap(), exact) < 1e-12, "t = {t}");
+    }
+    // The fixed-axis turn ends at the same place, and is off the formula on the way, from t = 0.2 s.
+    let errors = evaluation_errors(&text.replace("expect exact =", "expect fixed ="));
+    let [ErrorKind::FailedAt { moment, .. }] = errors.as_slice() else { panic!("{errors:?}") };
+    assert_eq!((moment.frame, moment.time), (1, Some(0.2)));
+}
+
+#[test]
+fn follow_starts_where_the_frame_is() {
+    let errors =
+        evaluation_errors("frame body = q(x, 90deg)\nfollow body with q(z, t rad) for 1 seconds in 10 steps\n");
+    assert!(matches!(errors.as_slice(), [ErrorKind::FollowJumps { .. }]), "{errors:?}");
+    let lesson =
+        compiled("frame body = q(x, 90deg)\nfollow body with q(z, t rad) q(x, 90deg) for 1 seconds in 10 steps\n");
+    assert_eq!(lesson.ticks, 11);
+}
+
+#[test]
+fn throughout_explains_what_it_cannot_look_at() {
+    let kinds = |text: &str| evaluation_errors(text);
+    assert_eq!(kinds("frame a\nexpect a = a throughout\n"), [ErrorKind::ThroughoutWithoutMotion]);
+    assert!(matches!(
+        kinds("frame a\ntogether\nrotate a global z 90deg\nexpect a = a throughout\nend\n").as_slice(),
+        [ErrorKind::ThroughoutInTogether { .. }]
+    ));
+    assert_eq!(
+        kinds("frame a\nrotate a global z 90deg\nframe b\nexpect angle(a, b) < 1deg throughout\n"),
+        [ErrorKind::NotThereYet { name: "b".into() }]
+    );
+    for function in ["speeds(a)", "swept(a)"] {
+        let errors = kinds(&format!(
+            "frame a\nplot a speed\nrotate a global z 90deg\nexpect max({function}) < 4deg throughout\n"
+        ));
+        assert!(matches!(errors.as_slice(), [ErrorKind::WholeMotionThroughout { .. }]), "{function}: {errors:?}");
+    }
+    assert_eq!(errors("expect 1 increasing\n"), [ErrorKind::TrendWithoutThroughout]);
+    let errors =
+        kinds("frame a\nrotate a global z 90deg frames 30\nexpect angle((1, 0, 0, 0), a) decreasing throughout\n");
+    let [ErrorKind::FailedAt { moment, failure }] = errors.as_slice() else { panic!("{errors:?}") };
+    assert_eq!(moment.frame, 2);
+    assert!(matches!(**failure, ErrorKind::NotMonotone { trend: "decreasing", .. }), "{failure:?}");
+}
+
+#[test]
+fn throughout_checks_are_bounded_in_all_so_a_repeat_cannot_multiply_them() {
+    let errors = evaluation_errors(
+        "frame a\nrotate a global z 90deg frames 700000\nrepeat 3\nexpect angle((1, 0, 0, 0), a) < 100deg throughout\nend\n",
+    );
+    assert_eq!(errors, [ErrorKind::TooManyThroughout { max: crate::limits::MAX_THROUGHOUT_FRAMES }]);
+}
