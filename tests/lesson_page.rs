@@ -84,6 +84,25 @@ fn the_step_bar_the_keys_and_the_address_move_the_viewer_into_the_step_and_back(
 }
 
 /// A lesson asking one question of each kind `quiz` names.
+#[test]
+#[ignore = "needs Chromium (apt-get install chromium); .ci/run installs it"]
+fn a_step_without_a_motion_opens_on_its_own_text_not_the_step_before_s() {
+    // Lesson 06's step 6 starts at 149.0909… s: a time the page truncated to the nanosecond
+    // showed the viewer's narration of step 5.
+    let served = Served::start(project(), &["lessons"]);
+    let browser = browser();
+    let page = open(&browser, &served.url("lessons/06-worked-example.html#step-6"));
+    let id = page.recording();
+    page.wait("window.quatlesson.step() === 6", Duration::from_secs(30));
+    let spans = page.eval("JSON.stringify(window.quatlesson.spans)");
+    let spans: Vec<(f64, f64)> = serde_json::from_str(spans.as_str().unwrap()).unwrap();
+    assert!((spans[6].0 * NS).fract() != 0.0, "the step's start is not a whole nanosecond: {}", spans[6].0);
+    #[expect(clippy::cast_possible_truncation, reason = "as the recording rounds it")]
+    let logged = (spans[6].0 * NS).round() as i64;
+    let settled = format!("window.quatlesson.handle.get_time_for_timeline({id:?}, 'time') >= {logged}");
+    page.wait(&settled, Duration::from_secs(30));
+}
+
 const QUESTIONS: &str = r#"frame body
 step "Questions"
 ask "A vector?" answer (0, 0, 1) hint "It points up."

@@ -420,6 +420,9 @@ pub(crate) const SCRIPT: &str = r##"// quatlesson: a lesson in the official Reru
   }
   function links() { return Array.from(document.querySelectorAll(".stepbar a[data-step]")); }
   const NS = 1e9; // the `time` timeline counts nanoseconds
+  // A time in seconds on the timeline, rounded as the recording rounds it: truncated, a step
+  // that starts at 149.0909… s would be shown a nanosecond early, with the step before's text.
+  function ns(seconds) { return Math.round(seconds * NS); }
 
   // ---- Answers, checked as `quatlesson quiz` checks them. ----
 
@@ -732,14 +735,14 @@ pub(crate) const SCRIPT: &str = r##"// quatlesson: a lesson in the official Reru
     const step = steps[k];
     handle.set_active_timeline(recordingId, "time");
     if (how === "play" && step.end > step.start) {
-      handle.set_time_for_timeline(recordingId, "time", step.start * NS);
+      handle.set_time_for_timeline(recordingId, "time", ns(step.start));
       handle.set_playing(recordingId, true);
       playing = k;
       window.requestAnimationFrame(watchPlay);
     } else {
       playing = null;
       handle.set_playing(recordingId, false);
-      handle.set_time_for_timeline(recordingId, "time", step.end * NS);
+      handle.set_time_for_timeline(recordingId, "time", ns(step.end));
     }
   }
 
@@ -748,9 +751,9 @@ pub(crate) const SCRIPT: &str = r##"// quatlesson: a lesson in the official Reru
     if (playing === null || !ready()) return;
     const step = steps[playing];
     const time = handle.get_time_for_timeline(recordingId, "time");
-    if (time === undefined || time === null || time >= step.end * NS || !handle.get_playing(recordingId)) {
+    if (time === undefined || time === null || time >= ns(step.end) || !handle.get_playing(recordingId)) {
       handle.set_playing(recordingId, false);
-      handle.set_time_for_timeline(recordingId, "time", step.end * NS);
+      handle.set_time_for_timeline(recordingId, "time", ns(step.end));
       playing = null;
       return;
     }
@@ -773,7 +776,7 @@ pub(crate) const SCRIPT: &str = r##"// quatlesson: a lesson in the official Reru
     if (timeline === "step") return Math.round(time);
     if (timeline !== "time") return null;
     let k = 0;
-    while (k + 1 < steps.length && steps[k + 1].start * NS <= time + 1) k += 1;
+    while (k + 1 < steps.length && ns(steps[k + 1].start) <= time + 1) k += 1;
     return k;
   }
 
