@@ -357,8 +357,8 @@ pub static FUNCTIONS: &[Function] = &[
     },
     Function {
         name: "f32",
-        forms: &["f32(x)", "f32(v)", "f32(q)"],
-        summary: "a number, or each component of a vector or quaternion, rounded to single precision (f32, about 7 digits), as a program that stores it so holds it",
+        forms: &["f32(x)", "f32(v)", "f32(q)", "f32(M)"],
+        summary: "a number, or each component of a vector, quaternion or matrix, rounded to single precision (f32, about 7 digits), as a program that stores it so holds it",
         arity: &[1],
         eval: geometry::single_precision,
     },

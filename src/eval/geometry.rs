@@ -50,7 +50,8 @@ pub(super) fn single_precision(c: &Call<'_>) -> Result<Value> {
         Value::Number(x) => Ok(Value::Number(round(x))),
         Value::Vector(v) => Ok(Value::Vector(glam::DVec3::new(round(v.x), round(v.y), round(v.z)))),
         Value::Quat(q) => Ok(Value::Quat(glam::DQuat::from_xyzw(round(q.x), round(q.y), round(q.z), round(q.w)))),
-        other => Err(type_error(&c.args[0], "a number, a vector or a quaternion", other)),
+        Value::Matrix(m) => Ok(Value::Matrix(glam::DMat3::from_cols_array(&m.to_cols_array().map(round)))),
+        other => Err(type_error(&c.args[0], "a number, a vector, a quaternion or a matrix", other)),
     }
 }
 
