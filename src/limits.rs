@@ -54,9 +54,10 @@ pub const MAX_REPEAT: u64 = 10_000;
 /// about 300 MB, and take half a second).
 pub const MAX_EVALUATIONS: u64 = 1_000_000;
 
-/// The most animation frames the `expect … throughout` checks of a lesson look at in all: as
-/// many as a lesson has, so that a check in a `repeat` cannot multiply them without bound.
-pub const MAX_THROUGHOUT_FRAMES: u64 = MAX_TICKS;
+/// The most terms the `expect … throughout` checks of a lesson evaluate in all, counting each
+/// check's terms once a frame: ten terms at every one of [`MAX_TICKS`] frames. So neither a long
+/// check, nor a long motion, nor a check in a `repeat` can multiply the work without bound.
+pub const MAX_THROUGHOUT_TERMS: u64 = 10 * MAX_TICKS;
 
 /// The most motions that leave a traced path. Each path is an entity, a chunk of its own, which
 /// the recording's footer indexes (about 16 kB each until the file is written), so past this a

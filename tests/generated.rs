@@ -27,7 +27,7 @@ use quatlesson::model::Color;
 use quatlesson::statements::SYNTAXES;
 use quatlesson::syntax::form::{self, Item, Slot};
 
-use crate::support::{Rng, exercise, project_path};
+use crate::support::{Rng, Watchdog, exercise, project_path};
 
 /// What a value slot wants.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -464,6 +464,7 @@ fn lessons_written_from_the_grammar_never_panic_or_hang() {
     let started = Instant::now();
     let (mut valid, mut slowest) = (0, Duration::ZERO);
     let mut failures = Vec::new();
+    let watchdog = Watchdog::start();
     let hook = std::panic::take_hook();
     std::panic::set_hook(Box::new(|_| {}));
     for case in 0..cases {
@@ -481,6 +482,7 @@ fn lessons_written_from_the_grammar_never_panic_or_hang() {
         if let Some(dir) = std::env::var_os("QUATLESSON_GRAMMAR_DUMP") {
             std::fs::write(std::path::Path::new(&dir).join(format!("{case}.lesson")), &lesson).unwrap();
         }
+        watchdog.watch(format!("grammar-{seed}-{case}"), lesson.as_bytes());
         let began = Instant::now();
         let outcome = std::panic::catch_unwind(AssertUnwindSafe(|| exercise(lesson.as_bytes(), case % 5 == 0)));
         let took = began.elapsed();
@@ -490,13 +492,12 @@ fn lessons_written_from_the_grammar_never_panic_or_hang() {
             Ok(false) => {}
             Err(_) => {}
         }
-        if outcome.is_err() || took > Duration::from_secs(10) {
-            let why = if outcome.is_err() { "panicked" } else { "took more than 10 s" };
+        if outcome.is_err() {
             let dir = project_path("target/fuzz-failures");
             std::fs::create_dir_all(&dir).unwrap();
             let path = dir.join(format!("grammar-{seed}-{case}.lesson"));
             std::fs::write(&path, &lesson).unwrap();
-            failures.push(format!("{why}: kept as {}", path.display()));
+            failures.push(format!("panicked: kept as {}", path.display()));
         }
     }
     std::panic::set_hook(hook);

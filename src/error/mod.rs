@@ -55,6 +55,7 @@ pub struct Description {
 
 /// What is wrong.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(test, derive(strum::EnumDiscriminants), strum_discriminants(derive(strum::EnumIter)))]
 pub enum ErrorKind {
     // --- Reading the text ---
     /// Bytes that are not UTF-8.
@@ -382,7 +383,7 @@ pub enum ErrorKind {
         /// Where the `together` starts.
         open: Span,
     },
-    /// Past [`crate::limits::MAX_THROUGHOUT_FRAMES`].
+    /// Past [`crate::limits::MAX_THROUGHOUT_TERMS`].
     TooManyThroughout {
         /// The limit.
         max: u64,
@@ -764,10 +765,13 @@ impl ErrorKind {
                 earlier: Some(Earlier { span: *open, label: "together starts here" }),
                 ..text("`throughout` between `together` and `end`: these motions are not laid out yet".into(), "inside together")
             },
-            Self::TooManyThroughout { max } => text(
-                format!("the lesson's `throughout` checks look at more than {max} animation frames in all"),
-                "one check too many",
-            ),
+            Self::TooManyThroughout { max } => Description {
+                help: Some("a `throughout` evaluates its check at every frame of the motion: check fewer frames (a shorter motion, or a step of its own), or a shorter expression".into()),
+                ..text(
+                    format!("the lesson's `throughout` checks would evaluate more than {max} terms in all, each check's terms once a frame"),
+                    "one check too many",
+                )
+            },
             Self::NotThereYet { name } => Description {
                 help: Some(format!("`throughout` looks at every frame of a step's motions; define `{name}` before them, or check it after a step of its own")),
                 ..text(format!("`{name}` is not there yet when the motions `throughout` checks begin"), "not there yet")
@@ -1014,88 +1018,11 @@ mod tests {
 
     #[test]
     fn every_kind_is_here() {
-        let kinds = one_of_each();
-        for kind in &kinds {
-            match kind {
-                ErrorKind::NotUtf8
-                | ErrorKind::UnexpectedCharacter(_)
-                | ErrorKind::UnterminatedString
-                | ErrorKind::UnterminatedTextBlock
-                | ErrorKind::UnknownEscape(_)
-                | ErrorKind::BadNumber(_)
-                | ErrorKind::UnknownStatement { .. }
-                | ErrorKind::Expected { .. }
-                | ErrorKind::UnclosedPlaceholder
-                | ErrorKind::TooDeep { .. }
-                | ErrorKind::UnknownName { .. }
-                | ErrorKind::UnknownColor { .. }
-                | ErrorKind::WrongKind { .. }
-                | ErrorKind::Duplicate { .. }
-                | ErrorKind::ReservedName { .. }
-                | ErrorKind::SecondTitle { .. }
-                | ErrorKind::SecondView { .. }
-                | ErrorKind::NoViewDirection
-                | ErrorKind::UnknownFunction { .. }
-                | ErrorKind::UnknownConstant { .. }
-                | ErrorKind::ArgumentCount { .. }
-                | ErrorKind::Incompatible { .. }
-                | ErrorKind::DotOf { .. }
-                | ErrorKind::AngleOf { .. }
-                | ErrorKind::AngleWithoutUnit
-                | ErrorKind::UnitTwice
-                | ErrorKind::UnexpectedAngle
-                | ErrorKind::AngleTooLarge { .. }
-                | ErrorKind::NotFinite(_)
-                | ErrorKind::Type { .. }
-                | ErrorKind::NotComparable
-                | ErrorKind::BadSequence(_)
-                | ErrorKind::NotInPlane(_)
-                | ErrorKind::NotComplex
-                | ErrorKind::DriftSteps { .. }
-                | ErrorKind::TupleLength { .. }
-                | ErrorKind::NotUnit { .. }
-                | ErrorKind::Axis(_)
-                | ErrorKind::NoAxis
-                | ErrorKind::NotRotation { .. }
-                | ErrorKind::NoEntry(_)
-                | ErrorKind::BadDuration(_)
-                | ErrorKind::BadWeight(_)
-                | ErrorKind::NoMean
-                | ErrorKind::NotPlotted { .. }
-                | ErrorKind::NoComponent { .. }
-                | ErrorKind::NeverMoved(_)
-                | ErrorKind::LocalAxisOfVector(_)
-                | ErrorKind::FrameCount { .. }
-                | ErrorKind::TooManyFrames { .. }
-                | ErrorKind::NestedTogether { .. }
-                | ErrorKind::EndWithoutTogether
-                | ErrorKind::UnclosedTogether
-                | ErrorKind::StepInTogether { .. }
-                | ErrorKind::RepeatCount { .. }
-                | ErrorKind::UnclosedRepeat
-                | ErrorKind::DefinedInRepeat { .. }
-                | ErrorKind::TooManyEvaluations { .. }
-                | ErrorKind::TooMany { .. }
-                | ErrorKind::ExpansionTooLarge { .. }
-                | ErrorKind::TooManyFactors { .. }
-                | ErrorKind::ExpandDivisor
-                | ErrorKind::ExpandPower { .. }
-                | ErrorKind::ExpandCoefficient
-                | ErrorKind::BadTolerance(_)
-                | ErrorKind::InequalityFailed { .. }
-                | ErrorKind::ThroughoutWithoutMotion
-                | ErrorKind::ThroughoutInTogether { .. }
-                | ErrorKind::TooManyThroughout { .. }
-                | ErrorKind::NotThereYet { .. }
-                | ErrorKind::WholeMotionThroughout { .. }
-                | ErrorKind::TrendWithoutThroughout
-                | ErrorKind::NotMonotone { .. }
-                | ErrorKind::FailedAt { .. }
-                | ErrorKind::FollowJumps { .. }
-                | ErrorKind::ExpectFailed { .. } => {}
-            }
+        use strum::IntoEnumIterator;
+        let examples: Vec<ErrorKindDiscriminants> = one_of_each().iter().map(ErrorKindDiscriminants::from).collect();
+        for kind in ErrorKindDiscriminants::iter() {
+            assert_eq!(examples.iter().filter(|&&e| e == kind).count(), 1, "one example of {kind:?}");
         }
-        assert_eq!(kinds.len(), 76, "one example of each kind");
     }
 
     #[test]

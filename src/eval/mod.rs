@@ -179,8 +179,8 @@ pub struct Evaluator<'a> {
     /// The tick an `expect … throughout` is looking at, if one is: frames, vectors and the
     /// values plots stand for are read as they were then.
     moment: std::cell::Cell<Option<u64>>,
-    /// How many frames `throughout`s have looked at so far.
-    throughout_frames: u64,
+    /// How many terms `throughout`s have evaluated so far, frame by frame.
+    throughout_terms: u64,
 }
 
 impl<'a> Evaluator<'a> {
@@ -205,7 +205,7 @@ impl<'a> Evaluator<'a> {
             bound: std::cell::RefCell::default(),
             repeating: 0,
             moment: std::cell::Cell::new(None),
-            throughout_frames: 0,
+            throughout_terms: 0,
         }
     }
 

@@ -12,7 +12,7 @@ use glam::DVec3;
 
 use super::{Clock, Evaluator, Result, Sampled};
 use crate::error::{Error, ErrorKind};
-use crate::limits::MAX_THROUGHOUT_FRAMES;
+use crate::limits::MAX_THROUGHOUT_TERMS;
 use crate::model::{self, Pose};
 use crate::source::Span;
 use crate::syntax::ast::Name;
@@ -65,15 +65,15 @@ impl Evaluator<'_> {
         self.timeline.clock = Some(Clock { start, dt });
     }
 
-    /// Counts `frames` more frames looked at by a `throughout`.
+    /// Counts the work of a `throughout`: `terms` evaluated at each of `frames` frames.
     ///
     /// # Errors
     ///
-    /// Past [`MAX_THROUGHOUT_FRAMES`] in all.
-    pub fn count_throughout(&mut self, span: Span, frames: u64) -> Result<()> {
-        self.throughout_frames = self.throughout_frames.saturating_add(frames);
-        if self.throughout_frames > MAX_THROUGHOUT_FRAMES {
-            return Err(Error::new(span, ErrorKind::TooManyThroughout { max: MAX_THROUGHOUT_FRAMES }));
+    /// Past [`MAX_THROUGHOUT_TERMS`] in all, before any of it is done.
+    pub fn count_throughout(&mut self, span: Span, frames: u64, terms: u64) -> Result<()> {
+        self.throughout_terms = self.throughout_terms.saturating_add(frames.saturating_mul(terms));
+        if self.throughout_terms > MAX_THROUGHOUT_TERMS {
+            return Err(Error::new(span, ErrorKind::TooManyThroughout { max: MAX_THROUGHOUT_TERMS }));
         }
         Ok(())
     }

@@ -133,7 +133,8 @@ impl Expect {
     fn check_throughout(&self, ev: &mut Evaluator<'_>, span: Span) -> Result<f64, Error> {
         let (ticks, step) = ev.step_motion(span)?;
         let (first, last) = (*ticks.start(), *ticks.end());
-        ev.count_throughout(span, last - first + 1)?;
+        let terms = [Some(&self.left), self.right.as_ref(), self.tolerance.as_ref()].into_iter().flatten().map(Expr::size).sum();
+        ev.count_throughout(span, last - first + 1, terms)?;
         let clock = ev.clock_within(&ticks);
         let time = |tick: u64| clock.map(|c| tick.saturating_sub(c.start) as f64 * c.dt);
         let trend = matches!(self.relation, Relation::Increasing | Relation::Decreasing);

@@ -371,8 +371,16 @@ fn throughout_explains_what_it_cannot_look_at() {
 
 #[test]
 fn throughout_checks_are_bounded_in_all_so_a_repeat_cannot_multiply_them() {
-    let errors = evaluation_errors(
-        "frame a\nrotate a global z 90deg frames 700000\nrepeat 3\nexpect angle((1, 0, 0, 0), a) < 100deg throughout\nend\n",
-    );
-    assert_eq!(errors, [ErrorKind::TooManyThroughout { max: crate::limits::MAX_THROUGHOUT_FRAMES }]);
+    // The work adds up over the lesson's checks, one in a `repeat` included.
+    let source = Source::new("t.lesson", "");
+    let mut ev = Evaluator::new(&source, &[], false);
+    let span = Span { start: 0, end: 0 };
+    assert!(ev.count_throughout(span, crate::limits::MAX_TICKS, 6).is_ok());
+    let error = ev.count_throughout(span, crate::limits::MAX_TICKS, 6).unwrap_err();
+    assert_eq!(*error.kind, ErrorKind::TooManyThroughout { max: crate::limits::MAX_THROUGHOUT_TERMS });
+    // A long flat check costs as much as many frames, and is refused before it is evaluated.
+    let long = vec!["1"; 100_000].join(" + ");
+    let errors =
+        evaluation_errors(&format!("frame a\nrotate a global z 90deg frames 300\nexpect {long} > 0 throughout\n"));
+    assert_eq!(errors, [ErrorKind::TooManyThroughout { max: crate::limits::MAX_THROUGHOUT_TERMS }]);
 }

@@ -74,6 +74,20 @@ pub enum ExprKind {
     Unit(Box<Expr>, Unit),
 }
 
+impl Expr {
+    /// How many terms it has: literals, names, operations and calls, each once.
+    #[must_use]
+    pub fn size(&self) -> u64 {
+        1 + match &self.kind {
+            ExprKind::Number(_) | ExprKind::Name(_) => 0,
+            ExprKind::Tuple(items) | ExprKind::Call(_, items) => items.iter().map(Expr::size).sum(),
+            ExprKind::Component(inner, _) | ExprKind::Negate(inner) | ExprKind::Unit(inner, _) => inner.size(),
+            ExprKind::Chain(first, rest) => first.size() + rest.iter().map(|(_, term)| term.size()).sum::<u64>(),
+            ExprKind::Power(base, exponent) => base.size() + exponent.size(),
+        }
+    }
+}
+
 /// The units of angle.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Unit {

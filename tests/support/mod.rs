@@ -322,3 +322,46 @@ impl Drop for Served {
         let _ = self.child.wait();
     }
 }
+
+/// A watchdog for the fuzzers: an input still running after [`Watchdog::LIMIT`] is a hang. It
+/// is kept in `target/fuzz-failures` as `NAME.lesson` and the test process ends, failed. The
+/// limit is far above any honest input (the slowest take well under a second), so a busy
+/// machine does not fail the run; speed is measured in the benches.
+pub struct Watchdog {
+    current: std::sync::Arc<std::sync::Mutex<Option<Watched>>>,
+}
+
+/// The input being watched: its name, its bytes and when it began.
+type Watched = (String, Vec<u8>, std::time::Instant);
+
+impl Watchdog {
+    /// How long an input may run.
+    pub const LIMIT: std::time::Duration = std::time::Duration::from_secs(120);
+
+    /// Starts watching.
+    pub fn start() -> Self {
+        let current = std::sync::Arc::new(std::sync::Mutex::new(None::<Watched>));
+        let watched = std::sync::Arc::clone(&current);
+        std::thread::spawn(move || {
+            loop {
+                std::thread::sleep(std::time::Duration::from_secs(1));
+                if let Some((name, input, began)) = &*watched.lock().unwrap()
+                    && began.elapsed() > Self::LIMIT
+                {
+                    let dir = project_path("target/fuzz-failures");
+                    std::fs::create_dir_all(&dir).unwrap();
+                    let path = dir.join(format!("hang-{name}.lesson"));
+                    std::fs::write(&path, input).unwrap();
+                    eprintln!("input {name} has run for {:?}: kept as {}", Self::LIMIT, path.display());
+                    std::process::exit(3);
+                }
+            }
+        });
+        Self { current }
+    }
+
+    /// Watches `input`, called `name`, from now until the next.
+    pub fn watch(&self, name: String, input: &[u8]) {
+        *self.current.lock().unwrap() = Some((name, input.to_vec(), std::time::Instant::now()));
+    }
+}
