@@ -33,6 +33,24 @@ fn slerp(frames: u64) -> String {
     )
 }
 
+/// A log of `rows` samples at 100 Hz, as an IMU writes it: the sensor turning about a wandering
+/// axis, its accelerometer reading gravity in its axes.
+fn imu_log(rows: u64) -> String {
+    let mut text = String::from(
+        "Time (s),Gyroscope X (deg/s),Gyroscope Y (deg/s),Gyroscope Z (deg/s),Accelerometer X (g),Accelerometer Y (g),Accelerometer Z (g)\n",
+    );
+    for k in 0..rows {
+        let t = k as f64 * 0.01;
+        let (gx, gy, gz) = (30.0 * (0.3 * t).sin(), 20.0 * (0.17 * t).cos(), 45.0 * (0.05 * t).sin());
+        let (ax, ay) = (0.1 * (0.2 * t).sin(), 0.1 * (0.3 * t).cos());
+        text.push_str(&format!(
+            "{t:.6},{gx:.6},{gy:.6},{gz:.6},{ax:.6},{ay:.6},{:.6}\n",
+            (1.0 - ax * ax - ay * ay).sqrt()
+        ));
+    }
+    text
+}
+
 struct Run {
     seconds: f64,
     peak_kib: i64,
@@ -119,6 +137,26 @@ fn main() {
             let run = best(quatlesson, &["record", &name, "-o", &out], dir.path());
             print_row(what, frames, &run, std::fs::metadata(dir.path().join(&out)).unwrap().len());
         }
+    }
+    // A gyroscope's log of so many rows read, integrated, filtered and recorded.
+    for rows in SIZES.into_iter().filter(|&f| !quick || f <= 10_000) {
+        let csv = format!("imu-{rows}.csv");
+        std::fs::write(dir.path().join(&csv), imu_log(rows)).unwrap();
+        let name = format!("imu-{rows}.lesson");
+        let lesson = format!(
+            "lesson \"{rows} samples\"\ndata imu from \"{csv}\" with time = column 1 in s, gyro = columns 2 to 4 in deg/s, \
+             accel = columns 5 to 7 in g\nframe body\nplot body angles\nstep \"Replay\"\n\
+             integrate body with imu.gyro at imu.time in body by exponential fused with imu.accel gain 0.5\n"
+        );
+        std::fs::write(dir.path().join(&name), lesson).unwrap();
+        let out = format!("imu-{rows}.rrd");
+        let run = best(quatlesson, &["record", &name, "-o", &out], dir.path());
+        print_row(
+            "IMU log, read, filtered, angles plotted",
+            rows,
+            &run,
+            std::fs::metadata(dir.path().join(&out)).unwrap().len(),
+        );
     }
     match &python {
         Some(python) => {

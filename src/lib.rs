@@ -17,6 +17,7 @@
 //! [`error::diagnostic`]. Every limit is in [`limits`].
 
 pub mod cli;
+pub mod data;
 pub mod error;
 pub mod eval;
 pub mod format;

@@ -54,6 +54,10 @@ pub const MAX_REPEAT: u64 = 10_000;
 /// about 300 MB, and take half a second).
 pub const MAX_EVALUATIONS: u64 = 1_000_000;
 
+/// The most bytes of tables of samples (`data … from FILE`) a lesson may read, in one table or
+/// in all: a million rows of ten columns, with room to spare.
+pub const MAX_DATA_BYTES: u64 = 256 << 20;
+
 /// The most terms the `expect … throughout` checks of a lesson evaluate in all, counting each
 /// check's terms once a frame: ten terms at every one of [`MAX_TICKS`] frames. So neither a long
 /// check, nor a long motion, nor a check in a `repeat` can multiply the work without bound.

@@ -198,6 +198,11 @@ impl Writer {
                     self.rng.pick(&SEQUENCES).to_string()
                 }
             }
+            Slot::Unit => {
+                let units = quatlesson::data::Unit::ALL;
+                let unit = units[self.rng.below(units.len())].0;
+                if self.hostile && self.rng.one_in(4) { "furlongs".into() } else { unit.into() }
+            }
             Slot::Color => {
                 if self.hostile && self.rng.one_in(3) {
                     "teal".into()

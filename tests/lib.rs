@@ -8,6 +8,7 @@ mod cli;
 mod errors;
 mod generated;
 mod hostile;
+mod imu;
 mod independent;
 mod keys;
 mod lesson_page;

@@ -427,6 +427,58 @@ pub enum ErrorKind {
         /// The formula at `t = 0`.
         start: Value,
     },
+    /// A table of samples that cannot be read, or is wrong.
+    Data(crate::data::DataError),
+    /// `columns 2 to 5`: not three columns.
+    ColumnWidth {
+        /// How many were asked for.
+        found: usize,
+    },
+    /// `column 0`, `column 1.5`.
+    ColumnNumber(f64),
+    /// `in furlongs`.
+    UnknownDataUnit {
+        /// What was written.
+        found: String,
+        /// The units there are.
+        units: Vec<&'static str>,
+    },
+    /// `imu.gyr`.
+    NoColumnNamed {
+        /// The table.
+        table: String,
+        /// The name asked for.
+        name: String,
+        /// The table's columns.
+        columns: Vec<String>,
+    },
+    /// A table's name used as a value.
+    TableAsValue {
+        /// The table.
+        name: String,
+        /// Its columns.
+        columns: Vec<String>,
+    },
+    /// `sample(imu.gyro, 0)`, or past the last row.
+    SampleIndex {
+        /// The row asked for.
+        found: f64,
+        /// How many there are.
+        rows: usize,
+    },
+    /// A filter's gain below 0, or not finite.
+    BadGain(f64),
+    /// `fused with` on an angular velocity `in world`.
+    FusedInWorld,
+    /// A table of one row, which no step can be taken in.
+    TooFewSamples,
+    /// Not a table's column of the kind wanted.
+    NotAColumn {
+        /// What was wanted.
+        wanted: &'static str,
+    },
+    /// Columns of two tables in one `integrate`.
+    OtherTable,
     /// An `expect` that does not hold.
     ExpectFailed {
         /// What was checked, as written.
@@ -687,6 +739,8 @@ impl ErrorKind {
             Self::NotPlotted { frame, what } => Description {
                 help: Some(if *what == "error" {
                     format!("an error is plotted by `integrate {frame} … against EXACT`, and only after it")
+                } else if *what == "tilt" {
+                    format!("a tilt is plotted by `integrate {frame} with GYRO at TIME … fused with ACCEL gain K`, and only after it")
                 } else {
                     format!("write `plot {frame} {what}` before the motions it should follow")
                 }),
@@ -822,6 +876,55 @@ impl ErrorKind {
                 notes: vec![format!("the frame      {}", frame.labelled()), format!("formula at t=0 {}", start.labelled())],
                 ..text("the formula does not start where the frame is".into(), "would jump")
             },
+            Self::Data(error) => {
+                use crate::data::DataError as D;
+                let (label, help) = match error {
+                    D::Unreadable { .. } => ("cannot be read", Some("the path is relative to the lesson's folder; copy the file there, e.g. into `data/` beside the lesson".to_owned())),
+                    D::Outside { .. } => ("outside the lesson's folder", Some("copy the file into the lesson's folder, e.g. into `data/` beside it: a lesson never reads elsewhere, so a shared folder of lessons cannot read a key or a password".to_owned())),
+                    D::TooLarge { .. } => ("too large", Some("keep the rows and columns the lesson uses, or every n-th row".to_owned())),
+                    D::Empty { .. } => ("no samples", None),
+                    D::NoColumn { .. } => ("no such column", Some("columns are counted from 1, as the header lists them".to_owned())),
+                    D::HeaderUnit { .. } => ("another unit", Some("give the column the unit its header names, or check that it is the column meant".to_owned())),
+                    D::NoHeader { .. } => ("no header", Some("the first row names the columns, e.g. `Time (s),Gyroscope X (deg/s),…`".to_owned())),
+                    D::RowLength { .. } => ("a row of another length", None),
+                    D::NotNumber { .. } => ("not a number", Some("every cell of the columns the lesson reads must be a finite number: no text, NaN or infinity".to_owned())),
+                    D::TimeBackwards { .. } => ("time does not go on", Some("sort the rows by time, and drop repeated rows".to_owned())),
+                    D::Malformed { .. } => ("cannot be read as CSV", None),
+                };
+                Description { help, ..text(error.to_string(), label) }
+            }
+            Self::ColumnWidth { found } => Description {
+                help: Some("a vector is three columns side by side, `columns 2 to 4`; a time is one column".into()),
+                ..text(format!("a column is one number or a vector of three, not {found}"), "not 1 or 3 columns")
+            },
+            Self::ColumnNumber(found) => text(format!("columns are numbered from 1, as the header lists them, not {}", short(*found)), "not a column"),
+            Self::UnknownDataUnit { found, units } => Description {
+                help: Some(format!("the units are {}", units.iter().map(|u| format!("`{u}`")).collect::<Vec<_>>().join(", "))),
+                ..text(format!("`{found}` is not a unit a column can be in"), "not a unit")
+            },
+            Self::NoColumnNamed { table, name, columns } => Description {
+                help: Some(format!("`{table}` has {}", columns.iter().map(|c| format!("`{table}.{c}`")).collect::<Vec<_>>().join(", "))),
+                ..text(format!("the table `{table}` has no column `{name}`"), "no such column")
+            },
+            Self::TableAsValue { name, columns } => Description {
+                help: Some(format!("a table's columns are its values: {}", columns.iter().map(|c| format!("`{name}.{c}`")).collect::<Vec<_>>().join(", "))),
+                ..text(format!("`{name}` is a table, not a value"), "a table")
+            },
+            Self::SampleIndex { found, rows } => text(
+                format!("the rows are numbered from 1 to {rows}, not {}", short(*found)),
+                "no such row",
+            ),
+            Self::BadGain(found) => text(format!("a filter's gain is a finite number, 0 or more, in 1/s, not {}", short(*found)), "not a gain"),
+            Self::FusedInWorld => Description {
+                help: Some("write `in body`: a gyroscope and an accelerometer strapped to a body measure in its axes".into()),
+                ..text("`fused with` corrects a gyroscope's body-axis readings; these are in the world's axes".into(), "in world")
+            },
+            Self::TooFewSamples => text("a table of one row has no step to integrate: it needs two samples at least".into(), "one sample"),
+            Self::NotAColumn { wanted } => Description {
+                help: Some("a table's columns are named by `data … with NAME = columns FIRST to LAST in UNIT`: a gyroscope in deg/s or rad/s, an accelerometer in g or m/s^2, times in s or ms".into()),
+                ..text(format!("this is not {wanted}"), "not such a column")
+            },
+            Self::OtherTable => text("the columns of one `integrate` come from one table".into(), "another table"),
             Self::InequalityFailed { left, sign, right } => text(
                 format!("expectation failed: {} {sign} {} does not hold", left.fixed(), right.fixed()),
                 "does not hold",
@@ -979,6 +1082,18 @@ mod tests {
             ErrorKind::ExpandCoefficient,
             ErrorKind::BadTolerance(-1.0),
             ErrorKind::InequalityFailed { left: Value::Number(2.0), sign: "<", right: Value::Number(1.0) },
+            ErrorKind::Data(crate::data::DataError::Outside { file: "../x.csv".into() }),
+            ErrorKind::ColumnWidth { found: 4 },
+            ErrorKind::ColumnNumber(0.0),
+            ErrorKind::UnknownDataUnit { found: "mph".into(), units: vec!["s"] },
+            ErrorKind::NoColumnNamed { table: "imu".into(), name: "gyr".into(), columns: vec!["gyro".into()] },
+            ErrorKind::TableAsValue { name: "imu".into(), columns: vec!["gyro".into()] },
+            ErrorKind::SampleIndex { found: 0.0, rows: 3 },
+            ErrorKind::BadGain(-1.0),
+            ErrorKind::FusedInWorld,
+            ErrorKind::TooFewSamples,
+            ErrorKind::NotAColumn { wanted: "a column of times" },
+            ErrorKind::OtherTable,
             ErrorKind::ThroughoutWithoutMotion,
             ErrorKind::ThroughoutInTogether { open: span },
             ErrorKind::TooManyThroughout { max: 10 },

@@ -151,7 +151,10 @@ impl Evaluator<'_> {
                 arith::binary(crate::value::Operator::Pow, b, e).map_err(|kind| Error { span: expr.span, kind })?
             }
             ExprKind::Call(function, args) => self.call(expr, function, args)?,
-            ExprKind::Component(base, name) => component(self.value_unchecked(base)?, name)?,
+            ExprKind::Component(base, name) => match self.table_column(base, name)? {
+                Some((table, column)) => self.column_series(table, column, expr.span)?,
+                None => component(self.value_unchecked(base)?, name)?,
+            },
         })
     }
 
@@ -161,6 +164,33 @@ impl Evaluator<'_> {
             Value::Angle(_) => Err(Error::new(expr.span, ErrorKind::UnitTwice)),
             other => Err(type_error(inner, "a number", other)),
         }
+    }
+
+    /// The table and column `base.name` stands for, if `base` names a table.
+    ///
+    /// # Errors
+    ///
+    /// If the table has no such column.
+    pub fn table_column(&self, base: &Expr, name: &Name) -> Result<Option<(usize, usize)>> {
+        let ExprKind::Name(table) = &base.kind else { return Ok(None) };
+        let Some((Entity::Table(index), _)) = self.names.entities.get(&table.text) else { return Ok(None) };
+        let columns = &self.table(*index).columns;
+        match columns.iter().position(|(spec, _)| spec.name == name.text) {
+            Some(column) => Ok(Some((*index, column))),
+            None => Err(Error::new(
+                name.span,
+                ErrorKind::NoColumnNamed {
+                    table: table.text.clone(),
+                    name: name.text.clone(),
+                    columns: columns.iter().map(|(spec, _)| spec.name.clone()).collect(),
+                },
+            )),
+        }
+    }
+
+    /// A table's column as a series, for `count`, `max`, `min` and `mean`.
+    fn column_series(&self, table: usize, column: usize, span: crate::source::Span) -> Result<Value> {
+        self.table(table).summary(column).map(Value::Series).ok_or_else(|| Error::new(span, ErrorKind::NotComparable))
     }
 
     fn name_value(&self, name: &Name) -> Result<Value> {
@@ -179,6 +209,13 @@ impl Evaluator<'_> {
             }
             Some((Entity::Let(value), _)) => self.sampled_seen(name).unwrap_or(Ok(*value)),
             Some((Entity::Symbol(value), _)) => Ok(Value::Number(*value)),
+            Some((Entity::Table(index), _)) => Err(Error::new(
+                name.span,
+                ErrorKind::TableAsValue {
+                    name: name.text.clone(),
+                    columns: self.table(*index).columns.iter().map(|(spec, _)| spec.name.clone()).collect(),
+                },
+            )),
             None => {
                 let builtin = builtins::BUILTINS.iter().map(|b| b.name);
                 let units = ["deg", "rad"].into_iter();

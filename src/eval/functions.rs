@@ -4,9 +4,10 @@
 
 use glam::{DMat3, DQuat, DVec3};
 
-use super::{Entity, Evaluator, Quantity, Result, geometry};
+use super::{Entity, Evaluator, Result, geometry};
 use crate::error::{Error, ErrorKind, QUATERNION};
 use crate::math::{self, euler};
+use crate::model::Plot;
 use crate::syntax::ast::{Expr, ExprKind, Name};
 use crate::value::{Series, Value};
 
@@ -304,21 +305,42 @@ pub static FUNCTIONS: &[Function] = &[
         forms: &["speeds(frame)"],
         summary: "what the frame's speed plot shows so far, the angle turned frame by frame: for `spread`, `max`, `min`, `mean`",
         arity: &[1],
-        eval: |c| plotted(c, Quantity::Speed),
+        eval: |c| plotted(c, |frame| Plot::Speed { frame }, "speed", "speeds"),
     },
     Function {
         name: "norms",
         forms: &["norms(frame)"],
         summary: "what the frame's norm plot shows so far, frame by frame",
         arity: &[1],
-        eval: |c| plotted(c, Quantity::Norm),
+        eval: |c| plotted(c, |frame| Plot::Norm { frame }, "norm", "norms"),
     },
     Function {
         name: "errors",
         forms: &["errors(frame)"],
         summary: "what an `integrate … against` plots so far, the frame's angle from the exact orientation step by step",
         arity: &[1],
-        eval: integration_errors,
+        eval: |c| plotted(c, |frame| Plot::Integration { frame }, "error", "errors"),
+    },
+    Function {
+        name: "count",
+        forms: &["count(series)"],
+        summary: "how many values a series has: the rows of a table's column, the points of a plot",
+        arity: &[1],
+        eval: |c| c.series(0).map(|s| Value::Number(s.count as f64)),
+    },
+    Function {
+        name: "sample",
+        forms: &["sample(table.column, k)"],
+        summary: "row k of a table's column, from 1: a number, or a vector for three columns; angular velocities in rad/s, accelerations in g, times in seconds",
+        arity: &[2],
+        eval: sample,
+    },
+    Function {
+        name: "tilts",
+        forms: &["tilts(frame)"],
+        summary: "what an `integrate … fused with` plots so far, the frame's tilt from the gravity its accelerometer measures, sample by sample",
+        arity: &[1],
+        eval: |c| plotted(c, |frame| Plot::Tilt { frame }, "tilt", "tilts"),
     },
     Function {
         name: "spread",
@@ -669,32 +691,40 @@ fn lerp(c: &Call<'_>, normalise: bool) -> Result<Value> {
     Ok(Value::Quat(if normalise { math::nlerp(a, b, t) } else { math::lerp(a, b, t) }))
 }
 
-/// `speeds(frame)`, `norms(frame)`.
-fn plotted(c: &Call<'_>, quantity: Quantity) -> Result<Value> {
-    let (what, function) = match quantity {
-        Quantity::Speed => ("speed", "speeds"),
-        Quantity::Norm => ("norm", "norms"),
-    };
+/// `speeds(frame)`, `norms(frame)`, `errors(frame)`, `tilts(frame)`: the plot `of` the frame,
+/// which `plot FRAME WHAT` (or `integrate`) draws, as `function` sums it up.
+fn plotted(c: &Call<'_>, of: fn(String) -> Plot, what: &'static str, function: &'static str) -> Result<Value> {
     c.ev.whole_motion(c.expr.span, function)?;
     match c.entity(0, "frame")? {
-        Entity::Frame(index) => c.ev.plotted(index, quantity).map(Value::Series).ok_or_else(|| {
+        Entity::Frame(index) => {
             let frame = c.ev.frames()[index].name.clone();
-            Error::new(c.args[0].span, ErrorKind::NotPlotted { frame, what })
-        }),
+            c.ev.plotted(&of(frame.clone()))
+                .map(Value::Series)
+                .ok_or_else(|| Error::new(c.args[0].span, ErrorKind::NotPlotted { frame, what }))
+        }
         other => Err(super::wrong_kind(c.args[0].word_name().expect("a name"), other, "frame")),
     }
 }
 
-/// `errors(frame)`.
-fn integration_errors(c: &Call<'_>) -> Result<Value> {
-    c.ev.whole_motion(c.expr.span, "errors")?;
-    match c.entity(0, "frame")? {
-        Entity::Frame(index) => c.ev.integration_errors(index).map(Value::Series).ok_or_else(|| {
-            let frame = c.ev.frames()[index].name.clone();
-            Error::new(c.args[0].span, ErrorKind::NotPlotted { frame, what: "error" })
-        }),
-        other => Err(super::wrong_kind(c.args[0].word_name().expect("a name"), other, "frame")),
+/// `sample(table.column, k)`.
+fn sample(c: &Call<'_>) -> Result<Value> {
+    let column = match &c.args[0].kind {
+        ExprKind::Component(base, name) => c.ev.table_column(base, name)?,
+        _ => None,
+    };
+    let Some((table, column)) = column else {
+        return Err(type_error(&c.args[0], "a table's column, such as `imu.gyro`", c.value(0)?));
+    };
+    let rows = c.ev.table(table).rows;
+    let k = c.number(1)?;
+    if k.fract() != 0.0 || !(1.0..=rows as f64).contains(&k) {
+        return Err(Error::new(c.args[1].span, ErrorKind::SampleIndex { found: k, rows }));
     }
+    Ok(match *c.ev.table(table).sample(column, k as usize - 1) {
+        [x] => Value::Number(x),
+        [x, y, z] => Value::Vector(DVec3::new(x, y, z)),
+        _ => unreachable!("a column is one number or three"),
+    })
 }
 
 /// `swept(frame)`, `swept(vector)`.

@@ -67,6 +67,8 @@ pub enum Entity {
     Let(Value),
     /// A `symbol`: a number that `expand` keeps as a letter.
     Symbol(f64),
+    /// A table of samples, `data`, with this index.
+    Table(usize),
 }
 
 impl Entity {
@@ -78,6 +80,7 @@ impl Entity {
             Self::Vector(_) => "vector",
             Self::Let(_) => "value",
             Self::Symbol(_) => "symbol",
+            Self::Table(_) => "table",
         }
     }
 }
@@ -108,6 +111,8 @@ pub struct Scene {
     quiet: Vec<String>,
     /// The `view`, and where it was written.
     view: Option<(View, Span)>,
+    /// The tables of samples read.
+    tables: Vec<crate::data::Table>,
     /// The values that stand for a plot's latest point (`FRAME_error`, a drift's errors): at a
     /// moment `throughout` looks at, they are the plot's value then.
     sampled: HashMap<String, Sampled>,
@@ -146,6 +151,8 @@ pub struct Timeline {
     together: Option<Together>,
     /// The clock of the latest motion that has one.
     clock: Option<Clock>,
+    /// Motions that last a given time (a log replayed at its own speed): first tick, last, seconds.
+    timed: Vec<(u64, u64, f64)>,
 }
 
 /// Motions playing at once: each starts at `start`; the lesson goes on from `end`.
@@ -181,6 +188,8 @@ pub struct Evaluator<'a> {
     moment: std::cell::Cell<Option<u64>>,
     /// How many terms `throughout`s have evaluated so far, frame by frame.
     throughout_terms: u64,
+    /// How many bytes of tables `data` has read so far.
+    data_bytes: u64,
 }
 
 impl<'a> Evaluator<'a> {
@@ -201,11 +210,13 @@ impl<'a> Evaluator<'a> {
                 motions: Vec::new(),
                 together: None,
                 clock: None,
+                timed: Vec::new(),
             },
             bound: std::cell::RefCell::default(),
             repeating: 0,
             moment: std::cell::Cell::new(None),
             throughout_terms: 0,
+            data_bytes: 0,
         }
     }
 
@@ -284,6 +295,7 @@ impl<'a> Evaluator<'a> {
             paths: self.scene.paths,
             plots: self.scene.plots,
             motions: self.timeline.motions,
+            timed: self.timeline.timed,
             labels: self.scene.labels,
             component_plots,
             quiet: self.scene.quiet,
@@ -557,6 +569,32 @@ impl<'a> Evaluator<'a> {
         self.scene.frames.push(frame);
     }
 
+    /// Counts `bytes` more of tables read.
+    ///
+    /// # Errors
+    ///
+    /// Past [`crate::limits::MAX_DATA_BYTES`] in all, before they are read.
+    pub fn count_data(&mut self, span: Span, bytes: u64) -> Result<()> {
+        self.data_bytes = self.data_bytes.saturating_add(bytes);
+        if self.data_bytes > crate::limits::MAX_DATA_BYTES {
+            let kind = ErrorKind::TooMany { what: "bytes of tables read", max: crate::limits::MAX_DATA_BYTES as usize };
+            return Err(Error::new(span, kind));
+        }
+        Ok(())
+    }
+
+    /// Adds a table of samples; returns its index.
+    pub fn push_table(&mut self, table: crate::data::Table) -> usize {
+        self.scene.tables.push(table);
+        self.scene.tables.len() - 1
+    }
+
+    /// The table with this index.
+    #[must_use]
+    pub fn table(&self, index: usize) -> &crate::data::Table {
+        &self.scene.tables[index]
+    }
+
     /// Adds a vector; its index is the next.
     pub fn push_vector(&mut self, vector: VectorTrack) {
         self.scene.vectors.push(vector);
@@ -575,29 +613,13 @@ impl<'a> Evaluator<'a> {
         Ok(())
     }
 
-    /// What the error plot of a frame's `integrate … against` shows so far, in radians, summed
-    /// up; `None` if there is none.
+    /// What a plot shows so far, summed up; `None` if there is no such plot or it has no value
+    /// yet. A plot in degrees is a series of angles, as `expect` compares them.
     #[must_use]
-    pub fn integration_errors(&self, frame: usize) -> Option<Series> {
-        let name = &self.scene.frames[frame].name;
-        let plot = self.scene.plots.iter().find(|p| matches!(&p.plot, Plot::Integration { frame } if frame == name))?;
-        Series::of(plot.values(&self.scene.frames).map(f64::to_radians), true)
-    }
-
-    /// What the plot of a frame's `quantity` shows so far, summed up; `None` if it is not
-    /// plotted or has no value yet.
-    #[must_use]
-    pub fn plotted(&self, frame: usize, quantity: Quantity) -> Option<Series> {
-        let name = &self.scene.frames[frame].name;
-        let plot = self.scene.plots.iter().find(|p| match (quantity, &p.plot) {
-            (Quantity::Speed, Plot::Speed { frame }) | (Quantity::Norm, Plot::Norm { frame }) => frame == name,
-            _ => false,
-        })?;
-        // The plot shows degrees; an `expect` compares angles.
-        match quantity {
-            Quantity::Speed => Series::of(plot.values(&self.scene.frames).map(f64::to_radians), true),
-            Quantity::Norm => Series::of(plot.values(&self.scene.frames), false),
-        }
+    pub fn plotted(&self, wanted: &Plot) -> Option<Series> {
+        let plot = self.scene.plots.iter().find(|p| &p.plot == wanted)?;
+        let values = plot.values(&self.scene.frames);
+        if wanted.in_degrees() { Series::of(values.map(f64::to_radians), true) } else { Series::of(values, false) }
     }
 
     /// The angle a frame turned through in its last motion, frame by frame: the length of its

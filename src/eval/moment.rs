@@ -60,6 +60,12 @@ impl Evaluator<'_> {
         self.timeline.clock.filter(|clock| clock.start + 1 >= *ticks.start())
     }
 
+    /// Makes the motion through ticks `first..=last` last `seconds` when played, however many
+    /// ticks it has: a log replayed at its own speed.
+    pub fn time_motion(&mut self, first: u64, last: u64, seconds: f64) {
+        self.timeline.timed.push((first, last, seconds));
+    }
+
     /// Starts a clock for a motion whose first tick is `start + 1`.
     pub fn start_clock(&mut self, start: u64, dt: f64) {
         self.timeline.clock = Some(Clock { start, dt });

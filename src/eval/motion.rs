@@ -18,6 +18,8 @@ pub enum Quantity {
     Speed,
     /// The quaternion's norm.
     Norm,
+    /// Its yaw, pitch and roll, three plots.
+    Angles,
 }
 
 impl Evaluator<'_> {
@@ -91,11 +93,12 @@ impl Evaluator<'_> {
     fn follow_motion(&mut self, index: usize, motion: (u64, u64)) {
         let Some(wanted) = self.scene.plotted.get(&index).cloned() else { return };
         let name = self.scene.frames[index].name.clone();
-        for quantity in wanted {
-            let plot = match quantity {
-                Quantity::Speed => Plot::Speed { frame: name.clone() },
-                Quantity::Norm => Plot::Norm { frame: name.clone() },
-            };
+        let plots = wanted.into_iter().flat_map(|quantity| match quantity {
+            Quantity::Speed => vec![Plot::Speed { frame: name.clone() }],
+            Quantity::Norm => vec![Plot::Norm { frame: name.clone() }],
+            Quantity::Angles => (0..3).map(|axis| Plot::Angle { frame: name.clone(), axis }).collect(),
+        });
+        for plot in plots {
             match self.scene.plots.iter_mut().find(|p| p.plot == plot) {
                 Some(PlotTrack { data: PlotData::Follows { motions, .. }, .. }) => motions.push(motion),
                 Some(_) => unreachable!("a frame's speed and norm follow its motions"),
@@ -162,8 +165,8 @@ impl Evaluator<'_> {
     }
 
     /// Moves an existing frame through orientations computed elsewhere (an `integrate`), one a
-    /// tick, as one motion. Returns the tick of the first.
-    pub fn animate_computed(&mut self, index: usize, values: Vec<DQuat>) -> u64 {
+    /// tick, as one motion, tracing its tips' paths if `traced`. Returns the tick of the first.
+    pub fn animate_computed(&mut self, index: usize, values: Vec<DQuat>, traced: bool) -> u64 {
         let Some(&last) = values.last() else { return self.timeline.tick };
         let frame = &self.scene.frames[index];
         let start = self.motion_start(frame.track.last_tick());
@@ -183,7 +186,9 @@ impl Evaluator<'_> {
             .collect();
         let (owner, parent) = (frame.name.clone(), frame.parent);
         self.scene.frames[index].track.push_motion(start, end, Turn::Samples(values), last);
-        self.push_path(owner, parent, start, strips);
+        if traced {
+            self.push_path(owner, parent, start, strips);
+        }
         self.take_motion(start, end);
         self.follow_motion(index, (start + 1, end));
         start + 1

@@ -40,6 +40,8 @@ pub struct Lesson {
     /// The ticks of each animated motion, first and last: a rotation, a SLERP, one turn of an
     /// Euler sequence. Ticks outside every motion are step starts.
     pub motions: Vec<(u64, u64)>,
+    /// Motions that last a given time when played, whatever the pace: first tick, last, seconds.
+    pub timed: Vec<(u64, u64, f64)>,
     /// The frames whose components the components plot shows, by index, in the order
     /// `plot FRAME components` named them.
     pub component_plots: Vec<usize>,
@@ -350,6 +352,19 @@ pub enum Plot {
         /// The frame integrated.
         frame: String,
     },
+    /// One of a frame's yaw, pitch and roll (the intrinsic z, y′, x″ angles), in degrees.
+    Angle {
+        /// The frame.
+        frame: String,
+        /// 0 for yaw, 1 for pitch, 2 for roll.
+        axis: usize,
+    },
+    /// How far a frame integrated from a gyroscope tilts from the gravity its accelerometer
+    /// measures, in degrees.
+    Tilt {
+        /// The frame.
+        frame: String,
+    },
     /// One error measured by a `drift`.
     Drift {
         /// The frame the drift defines.
@@ -433,13 +448,26 @@ impl DriftSeries {
 }
 
 impl Plot {
+    /// Whether its values are angles, in degrees.
+    #[must_use]
+    pub fn in_degrees(&self) -> bool {
+        match self {
+            Self::Speed { .. } | Self::Integration { .. } | Self::Angle { .. } | Self::Tilt { .. } => true,
+            Self::Norm { .. } => false,
+            Self::Drift { series, .. } => series.is_angle(),
+        }
+    }
+
     /// The frame whose quantity is plotted.
     #[must_use]
     pub fn frame(&self) -> &str {
         match self {
-            Self::Speed { frame } | Self::Norm { frame } | Self::Drift { frame, .. } | Self::Integration { frame } => {
-                frame
-            }
+            Self::Speed { frame }
+            | Self::Norm { frame }
+            | Self::Drift { frame, .. }
+            | Self::Integration { frame }
+            | Self::Angle { frame, .. }
+            | Self::Tilt { frame } => frame,
         }
     }
 }
@@ -490,7 +518,14 @@ impl PlotTrack {
                         Some(crate::math::rotation_angle_between(before, now).to_degrees())
                     }
                     Plot::Norm { .. } => Some(now.length()),
-                    Plot::Drift { .. } | Plot::Integration { .. } => None,
+                    Plot::Angle { axis, .. } => {
+                        let yaw_pitch_roll = crate::math::euler::Sequence([2, 1, 0]);
+                        let q = crate::math::normalized_or_identity(now);
+                        let angles =
+                            crate::math::euler::from_quat(crate::math::euler::Order::Intrinsic, yaw_pitch_roll, q);
+                        Some(angles[axis].to_degrees())
+                    }
+                    Plot::Drift { .. } | Plot::Integration { .. } | Plot::Tilt { .. } => None,
                 }
             }
         }

@@ -62,9 +62,18 @@ impl Pace {
                     moved = true;
                 }
                 let frames = last - first + 1;
-                let per_frame = self.motion_seconds(frames) / frames as f64;
+                // A motion that lasts a given time (a log at its own speed) sets the time of
+                // the motion it plays in, whatever the pace.
+                let seconds = lesson
+                    .timed
+                    .iter()
+                    .filter(|(start, end, _)| first <= *start && *end <= last)
+                    .map(|(start, end, seconds)| seconds * frames as f64 / (end - start + 1) as f64)
+                    .reduce(f64::max)
+                    .unwrap_or_else(|| self.motion_seconds(frames));
+                let per_frame = seconds / frames as f64;
                 clock.motions.push(MotionTime { first, last, before: now, per_frame });
-                now += self.motion_seconds(frames);
+                now += seconds;
             }
             if moved {
                 now += PAUSE;

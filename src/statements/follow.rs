@@ -71,7 +71,7 @@ impl Statement for Follow {
         for k in 1..=steps {
             orientations.push(at(k as f64 * dt)?);
         }
-        let first = ev.animate_computed(index, orientations);
+        let first = ev.animate_computed(index, orientations, true);
         ev.start_clock(first - 1, dt);
         Ok(())
     }

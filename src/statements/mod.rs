@@ -116,6 +116,7 @@ statements! {
     end::End,
     expand::Expand,
     drift::Drift,
+    data::Data,
     integrate::Integrate,
     follow::Follow,
     ask::Ask,

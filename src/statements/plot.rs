@@ -1,4 +1,4 @@
-//! `plot FRAME speed|norm|components`: a frame's motions followed in a plot, or its quaternion's
+//! `plot FRAME speed|norm|angles|components`: a frame's motions followed in a plot, or its quaternion's
 //! components chosen for the components plot.
 
 use super::{Statement, Syntax};
@@ -8,7 +8,7 @@ use crate::syntax::ast::Name;
 use crate::syntax::parser::Parser;
 use crate::source::Span;
 
-/// `plot FRAME speed|norm|components`
+/// `plot FRAME speed|norm|angles|components`
 #[derive(Debug, Clone, PartialEq)]
 pub struct Plot {
     /// The frame.
@@ -20,16 +20,17 @@ pub struct Plot {
 impl Statement for Plot {
     const SYNTAX: Syntax = Syntax {
         keyword: "plot",
-        forms: &["plot FRAME speed|norm|components"],
-        summary: "follows a frame's motions from here on in a plot: degrees turned per frame, or the norm |q|; \
-                  or shows its components w, x, y, z in the components plot",
+        forms: &["plot FRAME speed|norm|angles|components"],
+        summary: "follows a frame's motions from here on in a plot: degrees turned per frame, the norm |q|, \
+                  or its yaw, pitch and roll; or shows its components w, x, y, z in the components plot",
     };
 
     fn parse(p: &mut Parser<'_>) -> Result<Self, Error> {
         let frame = p.name("the frame to plot")?;
-        let quantity = match p.keyword(&["speed", "norm", "components"])? {
+        let quantity = match p.keyword(&["speed", "norm", "angles", "components"])? {
             "speed" => Some(Quantity::Speed),
             "norm" => Some(Quantity::Norm),
+            "angles" => Some(Quantity::Angles),
             _ => None,
         };
         Ok(Self { frame, quantity })

@@ -18,6 +18,8 @@ pub enum Slot {
     Sequence,
     /// A colour's name: `COLOR`.
     Color,
+    /// A unit of a table's column, `deg/s`: `UNIT`.
+    Unit,
     /// An axis or a tuple, written without a space inside: `AXIS`, `ANGLES`.
     Atom,
     /// Any expression: every other slot.
@@ -29,10 +31,11 @@ impl Slot {
     #[must_use]
     pub fn of(name: &str) -> Slot {
         match name {
-            "NAME" | "FRAME" | "OTHER" | "TARGET" | "PARENT" => Slot::Name,
-            "TITLE" | "MARKDOWN" | "QUESTION" | "HINT" | "TEXT" => Slot::Text,
+            "NAME" | "FRAME" | "OTHER" | "TARGET" | "PARENT" | "COLUMN" => Slot::Name,
+            "TITLE" | "MARKDOWN" | "QUESTION" | "HINT" | "TEXT" | "FILE" => Slot::Text,
             "SEQUENCE" => Slot::Sequence,
             "COLOR" => Slot::Color,
+            "UNIT" => Slot::Unit,
             "AXIS" | "ANGLES" => Slot::Atom,
             _ => Slot::Expression,
         }

@@ -32,6 +32,12 @@ impl<'a> Parser<'a> {
         (Self { source, tokens, pos: 0, stop_words }, errors)
     }
 
+    /// The lesson's text.
+    #[must_use]
+    pub fn source(&self) -> &'a Source {
+        self.source
+    }
+
     /// The next token.
     #[must_use]
     pub fn peek(&self) -> &Token {

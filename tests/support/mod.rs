@@ -345,6 +345,10 @@ impl Watchdog {
         std::thread::spawn(move || {
             loop {
                 std::thread::sleep(std::time::Duration::from_secs(1));
+                // The fuzzer is done when only this thread holds the input: it stops watching.
+                if std::sync::Arc::strong_count(&watched) == 1 {
+                    return;
+                }
                 if let Some((name, input, began)) = &*watched.lock().unwrap()
                     && began.elapsed() > Self::LIMIT
                 {
@@ -360,7 +364,7 @@ impl Watchdog {
         Self { current }
     }
 
-    /// Watches `input`, called `name`, from now until the next.
+    /// Watches `input`, called `name`, from now until the next, or until the watchdog is dropped.
     pub fn watch(&self, name: String, input: &[u8]) {
         *self.current.lock().unwrap() = Some((name, input.to_vec(), std::time::Instant::now()));
     }

@@ -219,6 +219,11 @@ fn plot_groups(lesson: &Lesson) -> Vec<PlotGroup> {
             Plot::Integration { .. } => {
                 Some((0.0, (1.15 * largest(|p| matches!(p, Plot::Integration { .. }))).max(1e-3)))
             }
+            // Angles over their whole range, so that a wrap from +180° to −180° reads as one.
+            Plot::Angle { .. } => Some((-180.0, 180.0)),
+            // From zero to a few degrees, where a body at rest tilts: while it turns the
+            // accelerometer measures more than gravity, and those peaks run off the top.
+            Plot::Tilt { .. } => Some((0.0, 4.0)),
             // Errors span orders of magnitude as they grow: the view follows them.
             Plot::Drift { .. } => None,
         };

@@ -732,7 +732,11 @@ impl Writer<'_> {
                 frames.iter().position(|f| *f == shown.frame()).unwrap_or(index)
             }
         };
-        let color = rgb(PLOT_COLORS[color_index % PLOT_COLORS.len()]);
+        let color = match &plot.plot {
+            // Yaw turns about z, pitch about y′, roll about x″: blue, green, red.
+            crate::model::Plot::Angle { axis, .. } => rgb(style::BODY_AXIS_COLORS[2 - axis]),
+            _ => rgb(PLOT_COLORS[color_index % PLOT_COLORS.len()]),
+        };
         self.static_row(
             style.path.as_str(),
             &SeriesLines::new().with_names([style.label.as_str()]).with_colors([color]),

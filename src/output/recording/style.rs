@@ -189,6 +189,19 @@ pub fn plot(plot: &Plot) -> PlotStyle {
             title: "Degrees from the exact orientation".into(),
             label: frame.clone(),
         },
+        // One view a frame, its three angles coloured as the axes they turn about.
+        Plot::Angle { frame, axis } => PlotStyle {
+            path: format!("plots/angles/{frame}/{axis}"),
+            group: format!("angles/{frame}"),
+            title: format!("{frame}: yaw, pitch, roll (degrees)"),
+            label: ["yaw ψ (z)", "pitch θ (y′)", "roll φ (x″)"][*axis].into(),
+        },
+        Plot::Tilt { frame } => PlotStyle {
+            path: format!("plots/tilt/{frame}"),
+            group: "tilt".into(),
+            title: "Tilt: degrees from the gravity the accelerometer measures".into(),
+            label: frame.clone(),
+        },
         Plot::Drift { frame, series } => {
             let index = DriftSeries::ALL.iter().position(|s| s == series).unwrap_or(0);
             // One unit a plot: a matrix's entries and a quaternion's degrees are not drawn on

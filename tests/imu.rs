@@ -1,0 +1,164 @@
+//! A real IMU's log and synthetic ones, integrated and filtered by the language and by equations
+//! written here again, independently, with nalgebra's quaternions.
+
+use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+use quatlesson::source::Source;
+
+/// A sample: time (s), gyroscope (rad/s), accelerometer (g).
+type Sample = (f64, Vector3<f64>, Vector3<f64>);
+
+/// The course's real log, read with the csv crate here too, in rad/s and g.
+fn real_log() -> Vec<Sample> {
+    let path = format!("{}/lessons/data/fusion-sensor-data.csv", env!("CARGO_MANIFEST_DIR"));
+    let mut reader = csv::Reader::from_path(path).unwrap();
+    reader
+        .records()
+        .map(|r| {
+            let r = r.unwrap();
+            let x = |i: usize| r[i].trim().parse::<f64>().unwrap();
+            (x(0), Vector3::new(x(1), x(2), x(3)).map(f64::to_radians), Vector3::new(x(4), x(5), x(6)))
+        })
+        .collect()
+}
+
+/// Mahony's filter with a proportional gain, as lessons/README.md states it: `e = â × v̂`,
+/// `ω ← ω + K e` with â and v̂ where the step starts, then the exponential step with the mean of
+/// the two gyroscope samples around it (or an Euler step, ω at the step's start).
+fn filtered(log: &[Sample], gain: f64, exponential: bool) -> (UnitQuaternion<f64>, Vec<f64>) {
+    let mut q = Quaternion::identity();
+    let mut tilts = Vec::new();
+    let up = |q: &Quaternion<f64>| UnitQuaternion::from_quaternion(*q).inverse_transform_vector(&Vector3::z());
+    for pair in log.windows(2) {
+        let ((t0, g0, a0), (t1, g1, a1)) = (pair[0], pair[1]);
+        let dt = t1 - t0;
+        let omega = if exponential { (g0 + g1) / 2.0 } else { g0 };
+        let omega = omega + gain * a0.normalize().cross(&up(&q));
+        q = if exponential {
+            // exp(ω dt / 2) as a quaternion: a turn by |ω| dt about ω.
+            let half = omega * (dt / 2.0);
+            let n = half.norm();
+            let exp =
+                if n == 0.0 { Quaternion::identity() } else { Quaternion::from_parts(n.cos(), half * (n.sin() / n)) };
+            q * exp
+        } else {
+            q + q * Quaternion::from_parts(0.0, omega) * (dt / 2.0)
+        };
+        tilts.push(a1.angle(&up(&q)).to_degrees());
+    }
+    (UnitQuaternion::new_unchecked(q), tilts)
+}
+
+/// The final orientation (w, x, y, z) of `frame`, and its `FRAME_tilt` in degrees, from the
+/// lesson's values.
+fn lesson_result(lesson: &str, text: &str, frame: &str) -> (Quaternion<f64>, f64) {
+    let lesson = quatlesson::compile(&Source::new(lesson, text)).unwrap_or_else(|e| panic!("{}", e.render(false)));
+    let json: serde_json::Value = serde_json::from_str(&quatlesson::output::values::json(&lesson)).unwrap();
+    let last = json["steps"].as_array().unwrap().last().unwrap().clone();
+    let q = &last["frames"][frame];
+    let c = |k: &str| q[k].as_f64().unwrap();
+    let tilt = last["values"][format!("{frame}_tilt")]["rad"].as_f64().unwrap().to_degrees();
+    (Quaternion::new(c("w"), c("x"), c("y"), c("z")), tilt)
+}
+
+const READ: &str = "data imu from \"data/fusion-sensor-data.csv\" with time = column 1 in s, \
+                    gyro = columns 2 to 4 in deg/s, accel = columns 5 to 7 in g\n";
+
+#[test]
+fn the_real_log_integrates_and_filters_as_nalgebra_steps_the_same_samples() {
+    let log = real_log();
+    assert_eq!(log.len(), 13_514);
+    let lesson = format!("{}/lessons/imu-check.lesson", env!("CARGO_MANIFEST_DIR"));
+    for (gain, method) in [(0.0, "exponential"), (0.5, "exponential"), (2.0, "euler")] {
+        let text = format!(
+            "{READ}frame body\nintegrate body with imu.gyro at imu.time in body by {method} fused with imu.accel gain {gain}\n"
+        );
+        let (ours, tilt) = lesson_result(&lesson, &text, "body");
+        let (theirs, tilts) = filtered(&log, gain, method == "exponential");
+        let worst = (ours.coords - theirs.coords).abs().max();
+        assert!(worst < 1e-12, "gain {gain}, {method}: off by {worst:e}");
+        assert!(
+            (tilt - tilts.last().unwrap()).abs() < 1e-9,
+            "gain {gain}: tilt {tilt} against {}",
+            tilts.last().unwrap()
+        );
+    }
+}
+
+/// A synthetic log of `n` samples every `dt`, the body truly at `truth(t)`, its gyroscope
+/// reading `gyro(t)` and its accelerometer the true up in its axes plus `accel_noise(k)`.
+fn synthetic(
+    n: usize,
+    dt: f64,
+    truth: impl Fn(f64) -> UnitQuaternion<f64>,
+    gyro: impl Fn(f64, usize) -> Vector3<f64>,
+    accel_noise: impl Fn(usize) -> Vector3<f64>,
+) -> (tempfile::TempDir, Vec<Sample>) {
+    let dir = tempfile::tempdir().unwrap();
+    let log: Vec<Sample> = (0..n)
+        .map(|k| {
+            let t = k as f64 * dt;
+            (t, gyro(t, k), truth(t).inverse_transform_vector(&Vector3::z()) + accel_noise(k))
+        })
+        .collect();
+    let mut text = String::from("t (s),gx (rad/s),gy (rad/s),gz (rad/s),ax (g),ay (g),az (g)\n");
+    for (t, g, a) in &log {
+        text.push_str(&format!("{t:?},{:?},{:?},{:?},{:?},{:?},{:?}\n", g.x, g.y, g.z, a.x, a.y, a.z));
+    }
+    std::fs::write(dir.path().join("log.csv"), text).unwrap();
+    (dir, log)
+}
+
+fn run(dir: &tempfile::TempDir, gain: f64) -> (Quaternion<f64>, f64) {
+    let text = format!(
+        "data imu from \"log.csv\" with time = column 1 in s, gyro = columns 2 to 4 in rad/s, accel = columns 5 to 7 in g\n\
+         frame body\nintegrate body with imu.gyro at imu.time in body by exponential fused with imu.accel gain {gain}\n"
+    );
+    lesson_result(&dir.path().join("l.lesson").to_string_lossy(), &text, "body")
+}
+
+/// A deterministic noise in −1…1, so that the test is the same on every machine.
+fn noise(k: usize, axis: u64) -> f64 {
+    let mut x = (k as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15) ^ axis.wrapping_mul(0xD1B5_4A32_D192_ED03);
+    x ^= x >> 31;
+    x = x.wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    x ^= x >> 29;
+    (x >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+}
+
+#[test]
+fn the_filter_on_synthetic_logs_matches_its_equations_and_the_known_truth() {
+    // A constant turn about a tilted axis, read exactly: exact with or without the pull.
+    let axis = Vector3::new(0.3, -0.2, 1.0).normalize();
+    let truth = move |t: f64| UnitQuaternion::from_scaled_axis(axis * (0.8 * t));
+    let (dir, log) = synthetic(400, 0.01, truth, |_, _| axis * 0.8, |_| Vector3::zeros());
+    for gain in [0.0, 1.0] {
+        let (ours, _) = run(&dir, gain);
+        let (theirs, _) = filtered(&log, gain, true);
+        assert!((ours.coords - theirs.coords).abs().max() < 1e-12, "gain {gain}");
+        let from_truth = UnitQuaternion::from_quaternion(ours).angle_to(&truth(3.99));
+        assert!(from_truth < 1e-9, "gain {gain}: a constant turn is exact, not {from_truth} off");
+    }
+
+    // A body at rest whose gyroscope has a bias of 1°/s about x: alone it tilts by 1°/s; pulled
+    // with K = 2/s it settles at a tilt of about bias / K, 0.5°.
+    let bias = Vector3::new(1f64.to_radians(), 0.0, 0.0);
+    let (dir, log) = synthetic(2_001, 0.01, |_| UnitQuaternion::identity(), move |_, _| bias, |_| Vector3::zeros());
+    let (_, alone) = run(&dir, 0.0);
+    let (ours, pulled) = run(&dir, 2.0);
+    assert!((alone - 20.0).abs() < 1e-6, "20 s at 1°/s alone: {alone}°");
+    assert!((pulled - 0.5).abs() < 0.01, "held at bias / K: {pulled}°");
+    let (theirs, _) = filtered(&log, 2.0, true);
+    assert!((ours.coords - theirs.coords).abs().max() < 1e-12);
+
+    // At rest with noisy sensors: alone the noise wanders off; pulled, the tilt stays small.
+    let gyro_noise = |_: f64, k: usize| Vector3::new(noise(k, 1), noise(k, 2), noise(k, 3)) * 0.02;
+    let accel_noise = |k: usize| Vector3::new(noise(k, 4), noise(k, 5), noise(k, 6)) * 0.02;
+    let (dir, log) = synthetic(3_000, 0.01, |_| UnitQuaternion::identity(), gyro_noise, accel_noise);
+    let (ours, pulled) = run(&dir, 1.0);
+    let (theirs, _) = filtered(&log, 1.0, true);
+    assert!((ours.coords - theirs.coords).abs().max() < 1e-12);
+    let tilt_from_truth =
+        UnitQuaternion::from_quaternion(ours).inverse_transform_vector(&Vector3::z()).angle(&Vector3::z());
+    assert!(tilt_from_truth.to_degrees() < 1.0, "pulled, near level: {}°", tilt_from_truth.to_degrees());
+    assert!(pulled < 2.0, "{pulled}");
+}
