@@ -5,6 +5,7 @@ mod support;
 mod browser;
 mod claims;
 mod cli;
+mod docs;
 mod errors;
 mod generated;
 mod hostile;

@@ -1,0 +1,62 @@
+//! The language's reference, `lessons/README.md`, is kept with the tables the parser and the
+//! evaluator are made from: every statement's every form and every function is documented
+//! there, so a form or a function added without its docs fails here.
+
+use quatlesson::eval::functions::FUNCTIONS;
+use quatlesson::statements::SYNTAXES;
+use quatlesson::syntax::form::{self, Item};
+
+fn reference() -> String {
+    std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/lessons/README.md")).unwrap()
+}
+
+/// The words a form is written with, its options' included: `rotate`, `by`, `right`, `frames`.
+fn words(items: &[Item], out: &mut Vec<&'static str>) {
+    for item in items {
+        match item {
+            Item::Words(words) => out.extend(words),
+            Item::Optional(inner) => self::words(inner, out),
+            Item::Symbol(_) | Item::Slot(..) => {}
+        }
+    }
+}
+
+#[test]
+fn every_form_of_every_statement_has_a_heading_with_all_its_words() {
+    let reference = reference();
+    let headings: Vec<&str> = reference.lines().filter(|line| line.starts_with("### `")).collect();
+    let mut missing = Vec::new();
+    for syntax in SYNTAXES {
+        for written in syntax.forms {
+            let mut wanted = Vec::new();
+            words(&form::read(written), &mut wanted);
+            // A heading may show several forms, as `view top|front|side …`, `view from …` does.
+            let documented = headings.iter().any(|heading| {
+                let heading_words: Vec<&str> =
+                    heading.split(|c: char| !(c.is_alphanumeric() || c == '_')).filter(|w| !w.is_empty()).collect();
+                let names_it = heading_words.first() == Some(&syntax.keyword)
+                    || heading.contains(&format!("`{}`", syntax.keyword));
+                names_it && wanted.iter().all(|w| heading_words.contains(w))
+            });
+            if !documented {
+                missing.push(*written);
+            }
+        }
+    }
+    assert!(
+        missing.is_empty(),
+        "forms with no heading in lessons/README.md that has all their words:\n{}",
+        missing.join("\n")
+    );
+}
+
+#[test]
+fn every_function_is_in_the_reference() {
+    let reference = reference();
+    let missing: Vec<&str> = FUNCTIONS
+        .iter()
+        .map(|f| f.name)
+        .filter(|name| !reference.contains(&format!("`{name}(")) && !reference.contains(&format!("`{name}`")))
+        .collect();
+    assert!(missing.is_empty(), "functions lessons/README.md does not show: {missing:?}");
+}
