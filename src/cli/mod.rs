@@ -23,7 +23,7 @@ use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use anyhow::{Context as _, bail};
-use clap::{Parser, Subcommand, ValueEnum};
+use clap::{Parser, Subcommand};
 
 use self::files::{create_dir, lesson_files, read_lesson, recording_name};
 use crate::error::diagnostic::{LessonErrors, LessonWarnings};
@@ -43,22 +43,11 @@ const DEFAULT_TITLE: &str = "Quaternions for 3D rotations";
 #[command(name = "quatlesson", version, about, long_about = None)]
 pub struct Cli {
     /// When to colour error messages.
-    #[arg(long, value_enum, default_value_t = Color::Auto, global = true)]
-    pub color: Color,
+    #[arg(long, value_enum, default_value_t = ColorChoice::Auto, global = true)]
+    pub color: ColorChoice,
     /// What to do.
     #[command(subcommand)]
     pub command: Command,
-}
-
-/// When to colour error messages.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum Color {
-    /// When standard error is a terminal and `NO_COLOR` is not set.
-    Auto,
-    /// Always.
-    Always,
-    /// Never.
-    Never,
 }
 
 /// The subcommands.
@@ -194,12 +183,7 @@ pub enum Command {
 #[must_use]
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
-    let choice = match cli.color {
-        Color::Auto => ColorChoice::Auto,
-        Color::Always => ColorChoice::Always,
-        Color::Never => ColorChoice::Never,
-    };
-    let mut run = Run { color: choice, worst: Outcome::Success };
+    let mut run = Run { color: cli.color, worst: Outcome::Success };
     if let Err(error) = run.command(cli.command) {
         run.fail(Failure::Command(error));
     }

@@ -3,10 +3,10 @@
 
 use pulldown_cmark::{Event, HeadingLevel, Options, Parser, Tag, TagEnd};
 
-/// When to use colour.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+/// When to use colour: also the command line's `--color`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
 pub enum ColorChoice {
-    /// On a terminal, unless `NO_COLOR` is set.
+    /// When the output is a terminal and `NO_COLOR` is not set.
     #[default]
     Auto,
     /// Always.
