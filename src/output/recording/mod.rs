@@ -746,8 +746,8 @@ impl Writer<'_> {
         });
         match &plot.data {
             PlotData::Series { first_tick, values } => {
-                for (tick, value) in (*first_tick..).zip(values).filter(|(tick, _)| self.window.contains(tick)) {
-                    column.push(tick, *value)?;
+                for (tick, value) in thinned(*first_tick, values).filter(|(tick, _)| self.window.contains(tick)) {
+                    column.push(tick, value)?;
                 }
             }
             // A frame's quantity, at the ticks its orientation has rows.
@@ -778,6 +778,32 @@ impl Writer<'_> {
         }
         column.finish()
     }
+}
+
+/// The most points a plot of computed values (an integration's errors, a log's tilt) is drawn
+/// with: more than a plot is pixels wide, even on a wide screen.
+const MAX_SERIES_POINTS: usize = 4096;
+
+/// A plot's values from `first_tick` on, one a tick, or, past [`MAX_SERIES_POINTS`], the least
+/// and the greatest of each run of neighbours, in tick order: the curve's envelope, every peak
+/// kept, as the eye sees it.
+fn thinned(first_tick: u64, values: &[f64]) -> impl Iterator<Item = (u64, f64)> + '_ {
+    let run = if values.len() <= MAX_SERIES_POINTS { 1 } else { values.len().div_ceil(MAX_SERIES_POINTS / 2) };
+    values.chunks(run).enumerate().flat_map(move |(n, chunk)| {
+        let start = first_tick + (n * run) as u64;
+        let at = |k: usize| (start + k as u64, chunk[k]);
+        if run == 1 {
+            return vec![at(0)];
+        }
+        let (least, greatest) = chunk.iter().enumerate().fold((0, 0), |(lo, hi), (k, x)| {
+            (if *x < chunk[lo] { k } else { lo }, if *x > chunk[hi] { k } else { hi })
+        });
+        match least.cmp(&greatest) {
+            std::cmp::Ordering::Equal => vec![at(least)],
+            std::cmp::Ordering::Less => vec![at(least), at(greatest)],
+            std::cmp::Ordering::Greater => vec![at(greatest), at(least)],
+        }
+    })
 }
 
 /// One entity's temporal rows, sent in chunks of [`ROWS_PER_CHUNK`] as they come: one column per
@@ -858,4 +884,25 @@ fn rgb([r, g, b]: [u8; 3]) -> Color {
 #[expect(clippy::cast_possible_truncation, reason = "Rerun stores positions as f32")]
 fn to_f32(v: DVec3) -> [f32; 3] {
     [v.x as f32, v.y as f32, v.z as f32]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_short_series_is_drawn_whole_and_a_long_one_as_its_envelope() {
+        let short: Vec<f64> = (0..MAX_SERIES_POINTS as u32).map(f64::from).collect();
+        let whole: Vec<(u64, f64)> = (5..).zip(short.iter().copied()).collect();
+        assert_eq!(thinned(5, &short).collect::<Vec<_>>(), whole);
+        // A noisy line with one spike: thinned to the limit, the spike and the extremes stay, in
+        // tick order.
+        let long: Vec<f64> = (0..100_000).map(|k| if k == 61_234 { 50.0 } else { f64::from(k % 7) }).collect();
+        let points: Vec<(u64, f64)> = thinned(0, &long).collect();
+        assert!(points.len() <= MAX_SERIES_POINTS, "{}", points.len());
+        assert!(points.windows(2).all(|w| w[0].0 < w[1].0), "in tick order");
+        assert!(points.contains(&(61_234, 50.0)), "the spike is kept");
+        let (low, high) = points.iter().fold((f64::MAX, f64::MIN), |(lo, hi), (_, x)| (lo.min(*x), hi.max(*x)));
+        assert_eq!((low, high), (0.0, 50.0));
+    }
 }
