@@ -162,3 +162,29 @@ fn the_filter_on_synthetic_logs_matches_its_equations_and_the_known_truth() {
     assert!(tilt_from_truth.to_degrees() < 1.0, "pulled, near level: {}°", tilt_from_truth.to_degrees());
     assert!(pulled < 2.0, "{pulled}");
 }
+
+#[test]
+fn values_show_what_a_table_read_not_its_samples() {
+    let path = format!("{}/lessons/17-real-imu.lesson", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap();
+    let lesson = quatlesson::compile(&Source::new(path, &text)).unwrap();
+    let json: serde_json::Value = serde_json::from_str(&quatlesson::output::values::json(&lesson)).unwrap();
+    assert_eq!(
+        json["tables"],
+        serde_json::json!([{
+            "name": "imu",
+            "file": "data/fusion-sensor-data.csv",
+            "rows": 13514,
+            "columns": [
+                {"name": "time", "columns": [1], "unit": "s"},
+                {"name": "gyro", "columns": [2, 3, 4], "unit": "deg/s"},
+                {"name": "accel", "columns": [5, 6, 7], "unit": "g"},
+            ],
+        }])
+    );
+    let written = quatlesson::output::values::json(&lesson);
+    assert!(written.len() < 100_000, "no samples: {} bytes", written.len());
+    // A lesson without tables writes no `tables` key.
+    let plain = quatlesson::compile(&Source::new("p.lesson", "frame body\n")).unwrap();
+    assert!(!quatlesson::output::values::json(&plain).contains("tables"));
+}

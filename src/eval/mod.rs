@@ -111,8 +111,8 @@ pub struct Scene {
     quiet: Vec<String>,
     /// The `view`, and where it was written.
     view: Option<(View, Span)>,
-    /// The tables of samples read.
-    tables: Vec<crate::data::Table>,
+    /// The tables of samples read, with their names.
+    tables: Vec<(String, crate::data::Table)>,
     /// The values that stand for a plot's latest point (`FRAME_error`, a drift's errors): at a
     /// moment `throughout` looks at, they are the plot's value then.
     sampled: HashMap<String, Sampled>,
@@ -296,6 +296,17 @@ impl<'a> Evaluator<'a> {
             plots: self.scene.plots,
             motions: self.timeline.motions,
             timed: self.timeline.timed,
+            tables: self
+                .scene
+                .tables
+                .into_iter()
+                .map(|(name, table)| crate::model::TableRead {
+                    name,
+                    file: table.file,
+                    rows: table.rows,
+                    columns: table.columns.into_iter().map(|(spec, _)| spec).collect(),
+                })
+                .collect(),
             labels: self.scene.labels,
             component_plots,
             quiet: self.scene.quiet,
@@ -584,15 +595,15 @@ impl<'a> Evaluator<'a> {
     }
 
     /// Adds a table of samples; returns its index.
-    pub fn push_table(&mut self, table: crate::data::Table) -> usize {
-        self.scene.tables.push(table);
+    pub fn push_table(&mut self, name: &str, table: crate::data::Table) -> usize {
+        self.scene.tables.push((name.to_owned(), table));
         self.scene.tables.len() - 1
     }
 
     /// The table with this index.
     #[must_use]
     pub fn table(&self, index: usize) -> &crate::data::Table {
-        &self.scene.tables[index]
+        &self.scene.tables[index].1
     }
 
     /// Adds a vector; its index is the next.

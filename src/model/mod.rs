@@ -42,6 +42,8 @@ pub struct Lesson {
     pub motions: Vec<(u64, u64)>,
     /// Motions that last a given time when played, whatever the pace: first tick, last, seconds.
     pub timed: Vec<(u64, u64, f64)>,
+    /// The tables of samples read, as `values` shows them: their names, files, rows and columns.
+    pub tables: Vec<TableRead>,
     /// The frames whose components the components plot shows, by index, in the order
     /// `plot FRAME components` named them.
     pub component_plots: Vec<usize>,
@@ -148,6 +150,19 @@ impl Lesson {
     pub fn plot_value(&self, plot: &PlotTrack, tick: u64) -> Option<f64> {
         plot.value(&self.frames, tick)
     }
+}
+
+/// A table of samples a lesson read with `data`: what was read, not the samples.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TableRead {
+    /// Its name in the lesson.
+    pub name: String,
+    /// The file, as the lesson names it.
+    pub file: String,
+    /// How many rows of samples.
+    pub rows: usize,
+    /// Its columns, as the lesson asked for them.
+    pub columns: Vec<crate::data::ColumnSpec>,
 }
 
 /// One step of a lesson, and the state at its end.

@@ -172,7 +172,26 @@ pub fn json(lesson: &Lesson) -> String {
 struct JsonLesson<'a> {
     lesson: &'a str,
     file: &'a str,
+    /// What `data` read: each table's file, rows and columns, not its samples.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    tables: Vec<JsonTable<'a>>,
     steps: Vec<JsonStep<'a>>,
+}
+
+#[derive(Serialize)]
+struct JsonTable<'a> {
+    name: &'a str,
+    file: &'a str,
+    rows: usize,
+    columns: Vec<JsonColumn<'a>>,
+}
+
+#[derive(Serialize)]
+struct JsonColumn<'a> {
+    name: &'a str,
+    /// Its columns in the file, from 1.
+    columns: Vec<usize>,
+    unit: &'static str,
 }
 
 #[derive(Serialize)]
@@ -299,7 +318,25 @@ impl<'a> From<&'a Lesson> for JsonLesson<'a> {
                     .collect(),
             })
             .collect();
-        Self { lesson: &lesson.title, file: &lesson.file, steps }
+        let tables = lesson
+            .tables
+            .iter()
+            .map(|table| JsonTable {
+                name: &table.name,
+                file: &table.file,
+                rows: table.rows,
+                columns: table
+                    .columns
+                    .iter()
+                    .map(|c| JsonColumn {
+                        name: &c.name,
+                        columns: (c.first..c.first + c.width).collect(),
+                        unit: c.unit.text(),
+                    })
+                    .collect(),
+            })
+            .collect();
+        Self { lesson: &lesson.title, file: &lesson.file, tables, steps }
     }
 }
 

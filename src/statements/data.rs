@@ -121,7 +121,7 @@ impl Statement for Data {
             .iter()
             .find(|(spec, _)| spec.unit.quantity() == Quantity::Time)
             .map(|(_, times)| times[times.len() - 1] - times[0]);
-        let index = ev.push_table(table);
+        let index = ev.push_table(&self.name.text, table);
         ev.define(&self.name, Entity::Table(index))?;
         let definition = format!("data {}", self.name.text);
         let rows_name = Name { text: format!("{}_rows", self.name.text), span: self.name.span };
