@@ -750,15 +750,20 @@ impl Writer<'_> {
                     column.push(tick, value)?;
                 }
             }
-            // A frame's quantity, at the ticks its orientation has rows.
+            // A frame's quantity, at the ticks its orientation has rows; past the limit, their
+            // envelope, as for computed values.
             PlotData::Follows { frame, motions } => {
                 let track = &self.lesson.frames[*frame].track;
+                let mut points = Vec::new();
                 for &(first, last) in motions {
                     let window = first.max(self.window.start)..(last + 1).min(self.window.end);
-                    rows::rows(track, window, false, &[], &mut |row| match self.lesson.plot_value(plot, row.tick) {
-                        Some(value) => column.push(row.tick, value),
-                        None => Ok(()),
+                    rows::rows(track, window, false, &[], &mut |row| {
+                        points.extend(self.lesson.plot_value(plot, row.tick).map(|value| (row.tick, value)));
+                        Ok::<(), RecordError>(())
                     })?;
+                }
+                for (tick, value) in envelope(&points) {
+                    column.push(tick, value)?;
                 }
             }
         }
@@ -780,28 +785,31 @@ impl Writer<'_> {
     }
 }
 
-/// The most points a plot of computed values (an integration's errors, a log's tilt) is drawn
-/// with: more than a plot is pixels wide, even on a wide screen.
+/// The most points a plot is drawn with: more than a plot is pixels wide, even on a wide
+/// screen.
 const MAX_SERIES_POINTS: usize = 4096;
 
-/// A plot's values from `first_tick` on, one a tick, or, past [`MAX_SERIES_POINTS`], the least
-/// and the greatest of each run of neighbours, in tick order: the curve's envelope, every peak
-/// kept, as the eye sees it.
+/// A plot's values from `first_tick` on, one a tick, as [`envelope`] draws them.
 fn thinned(first_tick: u64, values: &[f64]) -> impl Iterator<Item = (u64, f64)> + '_ {
-    let run = if values.len() <= MAX_SERIES_POINTS { 1 } else { values.len().div_ceil(MAX_SERIES_POINTS / 2) };
-    values.chunks(run).enumerate().flat_map(move |(n, chunk)| {
-        let start = first_tick + (n * run) as u64;
-        let at = |k: usize| (start + k as u64, chunk[k]);
+    let points: Vec<(u64, f64)> = (first_tick..).zip(values.iter().copied()).collect();
+    envelope(&points).collect::<Vec<_>>().into_iter()
+}
+
+/// A plot's points, or, past [`MAX_SERIES_POINTS`], the least and the greatest of each run of
+/// neighbours, in tick order: the curve's envelope, every peak kept, as the eye sees it.
+fn envelope(points: &[(u64, f64)]) -> impl Iterator<Item = (u64, f64)> + '_ {
+    let run = if points.len() <= MAX_SERIES_POINTS { 1 } else { points.len().div_ceil(MAX_SERIES_POINTS / 2) };
+    points.chunks(run).flat_map(move |chunk| {
         if run == 1 {
-            return vec![at(0)];
+            return vec![chunk[0]];
         }
-        let (least, greatest) = chunk.iter().enumerate().fold((0, 0), |(lo, hi), (k, x)| {
-            (if *x < chunk[lo] { k } else { lo }, if *x > chunk[hi] { k } else { hi })
+        let (least, greatest) = chunk.iter().enumerate().fold((0, 0), |(lo, hi), (k, (_, x))| {
+            (if *x < chunk[lo].1 { k } else { lo }, if *x > chunk[hi].1 { k } else { hi })
         });
         match least.cmp(&greatest) {
-            std::cmp::Ordering::Equal => vec![at(least)],
-            std::cmp::Ordering::Less => vec![at(least), at(greatest)],
-            std::cmp::Ordering::Greater => vec![at(greatest), at(least)],
+            std::cmp::Ordering::Equal => vec![chunk[least]],
+            std::cmp::Ordering::Less => vec![chunk[least], chunk[greatest]],
+            std::cmp::Ordering::Greater => vec![chunk[greatest], chunk[least]],
         }
     })
 }
