@@ -114,6 +114,8 @@ pub struct Table {
     pub file: String,
     /// How many rows of samples (the header not counted).
     pub rows: usize,
+    /// How many bytes of the file were read.
+    pub bytes: u64,
     /// The columns asked for, with their values row by row, in the unit their quantity is kept
     /// in (`width` values a row).
     pub columns: Vec<(ColumnSpec, Vec<f64>)>,
@@ -386,7 +388,12 @@ pub fn read(path: &Path, file: &str, columns: &[ColumnSpec]) -> Result<Table, Da
             what: "the file has a header but no rows of numbers under it",
         });
     }
-    Ok(Table { file: file.to_owned(), rows, columns: columns.iter().cloned().zip(values).collect() })
+    Ok(Table {
+        file: file.to_owned(),
+        rows,
+        bytes: counted.get(),
+        columns: columns.iter().cloned().zip(values).collect(),
+    })
 }
 
 /// The unit a header's cell names in parentheses, `Gyroscope X (deg/s)` → `deg/s`.

@@ -101,7 +101,6 @@ impl Statement for Data {
             .map_err(|error| Error::new(self.file.span, ErrorKind::Data(error)))?;
         // All the tables of a lesson count towards one limit, after each is read (one alone is
         // held to it while it is read): a `repeat` of `data` cannot read a file a thousand times.
-        let bytes = std::fs::metadata(&path).map_or(0, |m| m.len());
         let table = data::read(&path, &self.file.text, &specs)
             .map_err(|error| {
                 // A column's own fault points at the column; the rest at the file.
@@ -114,7 +113,7 @@ impl Statement for Data {
                 };
                 Error::new(span.unwrap_or(self.file.span), ErrorKind::Data(error))
             })?;
-        ev.count_data(self.file.span, bytes)?;
+        ev.count_data(self.file.span, table.bytes)?;
         let rows = table.rows as f64;
         let seconds = table
             .columns

@@ -746,7 +746,11 @@ impl Writer<'_> {
         });
         match &plot.data {
             PlotData::Series { first_tick, values } => {
-                for (tick, value) in thinned(*first_tick, values).filter(|(tick, _)| self.window.contains(tick)) {
+                let points: Vec<(u64, f64)> = (*first_tick..)
+                    .zip(values.iter().copied())
+                    .filter(|(tick, _)| self.window.contains(tick))
+                    .collect();
+                for (tick, value) in envelope(&points) {
                     column.push(tick, value)?;
                 }
             }
@@ -788,12 +792,6 @@ impl Writer<'_> {
 /// The most points a plot is drawn with: more than a plot is pixels wide, even on a wide
 /// screen.
 const MAX_SERIES_POINTS: usize = 4096;
-
-/// A plot's values from `first_tick` on, one a tick, as [`envelope`] draws them.
-fn thinned(first_tick: u64, values: &[f64]) -> impl Iterator<Item = (u64, f64)> + '_ {
-    let points: Vec<(u64, f64)> = (first_tick..).zip(values.iter().copied()).collect();
-    envelope(&points).collect::<Vec<_>>().into_iter()
-}
 
 /// A plot's points, or, past [`MAX_SERIES_POINTS`], the least and the greatest of each run of
 /// neighbours, in tick order: the curve's envelope, every peak kept, as the eye sees it.
@@ -902,11 +900,12 @@ mod tests {
     fn a_short_series_is_drawn_whole_and_a_long_one_as_its_envelope() {
         let short: Vec<f64> = (0..MAX_SERIES_POINTS as u32).map(f64::from).collect();
         let whole: Vec<(u64, f64)> = (5..).zip(short.iter().copied()).collect();
-        assert_eq!(thinned(5, &short).collect::<Vec<_>>(), whole);
+        assert_eq!(envelope(&whole).collect::<Vec<_>>(), whole);
         // A noisy line with one spike: thinned to the limit, the spike and the extremes stay, in
         // tick order.
         let long: Vec<f64> = (0..100_000).map(|k| if k == 61_234 { 50.0 } else { f64::from(k % 7) }).collect();
-        let points: Vec<(u64, f64)> = thinned(0, &long).collect();
+        let long: Vec<(u64, f64)> = (0..).zip(long).collect();
+        let points: Vec<(u64, f64)> = envelope(&long).collect();
         assert!(points.len() <= MAX_SERIES_POINTS, "{}", points.len());
         assert!(points.windows(2).all(|w| w[0].0 < w[1].0), "in tick order");
         assert!(points.contains(&(61_234, 50.0)), "the spike is kept");
