@@ -53,10 +53,13 @@ fn the_site_holds_every_lesson_its_recording_its_script_and_the_official_viewer(
         let stem = lesson.file_stem().unwrap().to_str().unwrap();
         assert!(index.contains(&format!("href=\"lessons/{stem}.html\"")), "{stem} is on the index");
         let page = read(&site.join(format!("lessons/{stem}.html")));
-        assert!(page.contains(&format!("data-recording=\"{stem}.rrd\"")), "{stem}");
-        // The download is the lesson as written; the recording verifies.
+        // The page shows its own copy of the recording, laid out beside its text.
+        assert!(page.contains(&format!("data-recording=\"page/{stem}.rrd\"")), "{stem}");
+        assert!(page.contains(&format!("<a href=\"{stem}.rrd\" download>")), "{stem}");
+        // The download is the lesson as written; both recordings verify.
         assert_eq!(std::fs::read(site.join(format!("lessons/{stem}.lesson"))).unwrap(), std::fs::read(lesson).unwrap());
         crate::recording::verify(&site.join(format!("lessons/{stem}.rrd")));
+        crate::recording::verify(&site.join(format!("lessons/page/{stem}.rrd")));
     }
     // The same bytes `record` writes, chunk for chunk.
     let recorded = dir.path().join("06.rrd");

@@ -17,7 +17,7 @@ use super::files::{lesson_files, lessons_in, read_lesson, read_served_lesson, st
 use crate::format::count;
 use crate::interactive::server::{self, Served, Server, Watched};
 use crate::interactive::terminal::ColorChoice;
-use crate::output::recording::{self, Opening, RecordOptions};
+use crate::output::recording::{self, Layout, Opening, RecordOptions};
 pub(crate) use crate::output::site::CourseLesson;
 use crate::output::site::{Site, SiteOptions};
 use crate::output::timing::Pace;
@@ -32,10 +32,15 @@ pub(crate) fn record(file: &Path, pace: Pace) -> Result<CourseLesson, Failure> {
 fn record_source(file: &Path, source: Source, pace: Pace) -> Result<CourseLesson, Failure> {
     let lesson = crate::compile(&source).map_err(|errors| Failure::Lesson(Box::new(errors)))?;
     let id = recording::recording_id(&lesson, source.text());
-    let options = RecordOptions { opening: Opening::AtStart, pace, cancel: &AtomicBool::new(false) };
-    let recording =
-        recording::rrd_bytes(&lesson, &id, options).with_context(|| format!("cannot record {}", file.display()))?;
-    Ok(CourseLesson { lesson, source, stem: stem(file), recording, pace })
+    let cancel = AtomicBool::new(false);
+    let bytes = |layout, pace| {
+        let options = RecordOptions { opening: Opening::AtStart, layout, pace, cancel: &cancel };
+        recording::rrd_bytes(&lesson, &id, options).with_context(|| format!("cannot record {}", file.display()))
+    };
+    // The download plays on its own, each step held for reading; the page's student moves on.
+    let page_pace = pace.on_page();
+    let (recording, page_recording) = (bytes(Layout::Viewer, pace)?, bytes(Layout::Page, page_pace)?);
+    Ok(CourseLesson { lesson, source, stem: stem(file), recording, page_recording, pace: page_pace })
 }
 
 /// Refuses lessons that would share a page (`a/intro.lesson` and `b/intro.lesson`), and names a

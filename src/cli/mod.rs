@@ -557,7 +557,7 @@ fn record(
     };
     let id = recording::recording_id(&lesson, source.text());
     let opening = if until_step.is_some() { recording::Opening::AtEnd } else { recording::Opening::AtStart };
-    let options = recording::RecordOptions { opening, pace, cancel };
+    let options = recording::RecordOptions { opening, layout: recording::Layout::Viewer, pace, cancel };
     recording::write_rrd(&lesson, &id, options, target).with_context(|| format!("cannot record {}", file.display()))?;
     Ok(format!(
         "recorded {} → {} ({}, {})",
@@ -588,5 +588,5 @@ fn pace(seconds_per_rotation: f64) -> anyhow::Result<Pace> {
     if !(seconds_per_rotation.is_finite() && (0.01..=3600.0).contains(&seconds_per_rotation)) {
         bail!("--seconds-per-rotation must be from 0.01 to 3600, not {seconds_per_rotation}");
     }
-    Ok(Pace { seconds_per_rotation })
+    Ok(Pace { seconds_per_rotation, held_for_reading: true })
 }

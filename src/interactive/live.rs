@@ -24,7 +24,7 @@ use crate::interactive::server::{LiveSession, ServeError, Served, Server, addres
 use crate::model::Lesson;
 use crate::output::recording::style::SCENE_ROOTS;
 use crate::output::recording::{
-    self, APPLICATION_ID, Chunks, Opening, RecordError, RrdFile, STEP_TIMELINE, Stamp, TIME_TIMELINE, Writer,
+    self, APPLICATION_ID, Chunks, Layout, Opening, RecordError, RrdFile, STEP_TIMELINE, Stamp, TIME_TIMELINE, Writer,
 };
 use crate::output::site::Site;
 use crate::output::timing::{Clock, Pace};
@@ -254,7 +254,7 @@ impl<'a> Live<'a> {
             recording::blueprint::send(viewer, lesson, &format!("{id}-layout"), Opening::Live, pace)?;
         }
         let save = save
-            .map(|path| RrdFile::create(lesson, &id, Opening::Live, pace, path, None).map(Batched::new))
+            .map(|path| RrdFile::create(lesson, &id, Opening::Live, Layout::Viewer, pace, path, None).map(Batched::new))
             .transpose()?;
         let clock = pace.clock(lesson);
         let live = Self { lesson, viewer, save, clock, started, web, session, complete: None };

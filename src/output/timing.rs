@@ -12,11 +12,15 @@ use crate::model::Lesson;
 pub struct Pace {
     /// How long one motion takes.
     pub seconds_per_rotation: f64,
+    /// Whether each step is held until its narration could have been read, as a recording
+    /// playing on its own needs. A lesson's page, where the student moves on when ready, holds a
+    /// step only a moment: its plots then show motions with no reading time between them.
+    pub held_for_reading: bool,
 }
 
 impl Default for Pace {
     fn default() -> Self {
-        Self { seconds_per_rotation: DEFAULT_SECONDS_PER_ROTATION }
+        Self { seconds_per_rotation: DEFAULT_SECONDS_PER_ROTATION, held_for_reading: true }
     }
 }
 
@@ -27,6 +31,8 @@ pub const DEFAULT_SECONDS_PER_ROTATION: f64 = 1.5;
 const FRAMES_AT_BASE_PACE: f64 = 60.0;
 /// The pause between a step's narration appearing and its first motion, and after its last.
 const PAUSE: f64 = 1.0;
+/// The same on a page, and the time a step without motions takes there.
+const PAGE_PAUSE: f64 = 0.25;
 /// How fast a class reads narration.
 const WORDS_PER_SECOND: f64 = 3.3;
 /// The least and most time a step is held for reading.
@@ -37,6 +43,12 @@ impl Pace {
     #[must_use]
     pub fn motion_seconds(&self, frames: u64) -> f64 {
         self.seconds_per_rotation * (frames as f64 / FRAMES_AT_BASE_PACE).max(1.0)
+    }
+
+    /// The same pace on a lesson's page: steps are not held for reading.
+    #[must_use]
+    pub fn on_page(self) -> Self {
+        Self { held_for_reading: false, ..self }
     }
 
     /// How long a step's narration needs on screen.
@@ -51,6 +63,7 @@ impl Pace {
         let mut clock = Clock { steps: Vec::with_capacity(lesson.steps.len()), motions: Vec::new() };
         let mut motions = lesson.motions.iter().copied().peekable();
         let mut now = 0.0;
+        let pause = if self.held_for_reading { PAUSE } else { PAGE_PAUSE };
         for (index, step) in lesson.steps.iter().enumerate() {
             let ticks = lesson.ticks_of_step(index);
             let start = now;
@@ -58,7 +71,7 @@ impl Pace {
             let mut moved = false;
             while let Some((first, last)) = motions.next_if(|(first, _)| ticks.contains(first)) {
                 if !moved {
-                    now += PAUSE;
+                    now += pause;
                     moved = true;
                 }
                 let frames = last - first + 1;
@@ -76,9 +89,9 @@ impl Pace {
                 now += seconds;
             }
             if moved {
-                now += PAUSE;
+                now += pause;
             }
-            now = now.max(start + self.reading_seconds(&step.narration));
+            now = now.max(start + if self.held_for_reading { self.reading_seconds(&step.narration) } else { pause });
         }
         clock
     }
@@ -137,7 +150,7 @@ mod tests {
     #[test]
     fn each_motion_takes_the_same_time_and_steps_wait_to_be_read() {
         let lesson = lesson("frame b\nstep \"one\"\nrotate b global x 90deg\nrotate b global y 30deg\nstep \"two\"\n");
-        let pace = Pace { seconds_per_rotation: 2.0 };
+        let pace = Pace { seconds_per_rotation: 2.0, held_for_reading: true };
         let clock = pace.clock(&lesson);
         let seconds: Vec<f64> = (0..lesson.ticks).map(|tick| clock.seconds(tick)).collect();
         assert!(seconds.windows(2).all(|w| w[0] <= w[1]), "time only moves on: {seconds:?}");

@@ -1,5 +1,10 @@
-//! The viewer layout sent with every recording: the 3D scene on the left, the narration over
-//! the component plots on the right, the timeline below.
+//! The viewer layout sent with every recording.
+//!
+//! In a viewer ([`Layout::Viewer`]): the 3D scene and the narration side by side, and under them
+//! every plot in a row, each as tall as a fifth of the screen and more. On a lesson's page
+//! ([`Layout::Page`]), whose text already stands beside the viewer: the scene, and the plots in a
+//! column beside it (two columns past three plots), so that neither is squeezed by a second copy
+//! of the narration.
 //!
 //! It is written with the blueprint archetypes directly rather than `rerun::blueprint`, for two
 //! things that API does not offer: a camera placed to frame the lesson's scene, and fixed ids,
@@ -11,11 +16,11 @@ use rerun::blueprint::components::{PanelState, PlayState};
 use rerun::components::Range1D;
 use rerun::external::re_log_types::{BlueprintActivationCommand, LogMsg, SetStoreInfo, StoreId, StoreInfo, StoreKind};
 use rerun::external::re_sdk_types::blueprint::archetypes::{
-    ContainerBlueprint, EyeControls3D, PanelBlueprint, ScalarAxis, TimeAxis, TimePanelBlueprint, ViewBlueprint,
-    ViewContents, ViewportBlueprint,
+    ContainerBlueprint, EyeControls3D, PanelBlueprint, PlotLegend, ScalarAxis, TimeAxis, TimePanelBlueprint,
+    ViewBlueprint, ViewContents, ViewportBlueprint, VisibleTimeRanges,
 };
 use rerun::external::re_sdk_types::blueprint::components::{
-    ColumnShare, ContainerKind, IncludedContent, LinkAxis, LockRangeDuringZoom, QueryExpression, RootContainer,
+    ColumnShare, ContainerKind, Corner2D, IncludedContent, LinkAxis, LockRangeDuringZoom, QueryExpression, RootContainer,
     RowShare, TimeRange, TimelineName, ViewClass,
 };
 use rerun::external::re_sdk_types::datatypes::{Float32, Uuid};
@@ -28,12 +33,22 @@ use crate::output::timing::Pace;
 
 /// The ids of the layout's containers and views: fixed, so layouts compare equal run to run.
 const ROOT: u8 = 1;
-const RIGHT: u8 = 2;
+const TOP: u8 = 2;
+const PLOT_ROW: u8 = 6;
 const SCENE: u8 = 3;
 const NARRATION: u8 = 4;
 const PLOTS: u8 = 5;
 /// Views of `/plots` groups take the ids from here on.
 const FIRST_PLOT_VIEW: u8 = 16;
+
+/// Where the recording is shown, which decides whether its layout carries the narration.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Layout {
+    /// In a viewer of its own (native or web): the narration is one of the layout's views.
+    Viewer,
+    /// On a lesson's page, which shows the narration beside the viewer: the layout leaves it out.
+    Page,
+}
 
 /// How the viewer should open the recording.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -58,7 +73,7 @@ pub fn send(
     opening: Opening,
     pace: Pace,
 ) -> Result<(), RecordError> {
-    let (messages, activation) = messages(lesson, blueprint_id, opening, pace)?;
+    let (messages, activation) = messages(lesson, blueprint_id, opening, Layout::Viewer, pace)?;
     rec.send_blueprint(messages, activation);
     Ok(())
 }
@@ -80,6 +95,7 @@ pub(crate) fn messages(
     lesson: &Lesson,
     blueprint_id: &str,
     opening: Opening,
+    layout: Layout,
     pace: Pace,
 ) -> Result<(Vec<LogMsg>, BlueprintActivationCommand), RecordError> {
     let clock = pace.clock(lesson);
@@ -100,16 +116,29 @@ pub(crate) fn messages(
         .with_look_target(camera.target.as_vec3().to_array())
         .with_eye_up(camera.up.as_vec3().to_array());
     bp.log(format!("{}/EyeControls3D", path("view", SCENE)), &eye_controls)?;
-    view(&mut bp, NARRATION, "TextDocument", "Narration", "/narration")?;
+    if layout == Layout::Viewer {
+        view(&mut bp, NARRATION, "TextDocument", "Narration", "/narration")?;
+    }
     // Every plot in view at once, under the narration: a plot that a step is about is never on
     // a hidden tab. Each has a fixed scalar range, so that a constant plots as the flat line it
     // is rather than its rounding errors magnified to fill the plot.
+    //
+    // A plot draws what has happened up to the time cursor, never what a later step will do,
+    // on a time axis fixed over everything it plots. Its legend stands in the margin the axis
+    // leaves after the last point, clear of the curves; a plot of one quantity has none, its
+    // title names it.
     let mut plots = Vec::new();
-    for (n, (group, title, range, ticks)) in plot_groups(lesson).into_iter().enumerate() {
+    for (n, group) in plot_groups(lesson).into_iter().enumerate() {
         let id = FIRST_PLOT_VIEW + n as u8;
-        view(&mut bp, id, "TimeSeries", &title, &format!("/plots/{group}"))?;
-        time_range(&mut bp, id, time_axis(ticks))?;
-        if let Some(range) = range {
+        let title = match &group.only_label {
+            Some(label) => format!("{}: {label}", group.title),
+            None => group.title.clone(),
+        };
+        view(&mut bp, id, "TimeSeries", &title, &format!("/plots/{}", group.path))?;
+        time_range(&mut bp, id, time_axis(group.ticks))?;
+        up_to_now(&mut bp, id)?;
+        legend(&mut bp, id, group.only_label.is_none())?;
+        if let Some(range) = group.range {
             scalar_range(&mut bp, id, range)?;
         }
         plots.push(view_path(id));
@@ -119,20 +148,45 @@ pub(crate) fn messages(
         let moving = lesson.component_plots.iter().filter_map(|&f| motion_span(&lesson.frames[f].track));
         let ticks = moving.reduce(|(a, b), (c, d)| (a.min(c), b.max(d)));
         time_range(&mut bp, PLOTS, time_axis(ticks))?;
+        up_to_now(&mut bp, PLOTS)?;
+        legend(&mut bp, PLOTS, true)?;
         scalar_range(&mut bp, PLOTS, (-1.05, 1.05))?;
         plots.push(view_path(PLOTS));
     }
-    // The narration keeps three fifths of the column at least (two thirds beside one plot), as
-    // a step's text is what a student reads first; without plots it takes all of it.
-    let narration_share = (1.5 * plots.len() as f32).max(2.0);
-    let shares = std::iter::once(narration_share).chain(std::iter::repeat_n(1.0, plots.len()));
-    let right = ContainerBlueprint::new(ContainerKind::Vertical)
-        .with_contents(std::iter::once(view_path(NARRATION)).chain(plots))
-        .with_row_shares(shares.map(|s| RowShare(Float32(s))));
-    bp.log(path("container", RIGHT), &right)?;
-    let root = ContainerBlueprint::new(ContainerKind::Horizontal)
-        .with_contents([view_path(SCENE), IncludedContent::from(path("container", RIGHT).as_str())])
-        .with_col_shares([3.0, 2.0].map(|s| ColumnShare(Float32(s))));
+    let scene_and_text = match layout {
+        Layout::Viewer => {
+            let top = ContainerBlueprint::new(ContainerKind::Horizontal)
+                .with_contents([view_path(SCENE), view_path(NARRATION)])
+                .with_col_shares([3.0, 2.0].map(|s| ColumnShare(Float32(s))));
+            bp.log(path("container", TOP), &top)?;
+            container_path(TOP)
+        }
+        Layout::Page => view_path(SCENE),
+    };
+    let root = match (layout, plots.len()) {
+        (_, 0) => ContainerBlueprint::new(ContainerKind::Horizontal).with_contents([scene_and_text]),
+        // The plots in a row under the scene and the text, two fifths of the height.
+        (Layout::Viewer, _) => {
+            let row = ContainerBlueprint::new(ContainerKind::Horizontal).with_contents(plots);
+            bp.log(path("container", PLOT_ROW), &row)?;
+            ContainerBlueprint::new(ContainerKind::Vertical)
+                .with_contents([scene_and_text, container_path(PLOT_ROW)])
+                .with_row_shares([3.0, 2.0].map(|s| RowShare(Float32(s))))
+        }
+        // Beside the scene, in a column; past three, in two columns, each still a fifth of the
+        // height or more.
+        (Layout::Page, n) => {
+            let column = if n <= 3 {
+                ContainerBlueprint::new(ContainerKind::Vertical)
+            } else {
+                ContainerBlueprint::new(ContainerKind::Grid).with_grid_columns(2_u32)
+            };
+            bp.log(path("container", PLOT_ROW), &column.with_contents(plots))?;
+            ContainerBlueprint::new(ContainerKind::Horizontal)
+                .with_contents([scene_and_text, container_path(PLOT_ROW)])
+                .with_col_shares([if n <= 3 { 3.0 } else { 1.0 }, if n <= 3 { 2.0 } else { 1.0 }].map(|s| ColumnShare(Float32(s))))
+        }
+    };
     bp.log(path("container", ROOT), &root)?;
     bp.log("viewport", &ViewportBlueprint::new().with_root_container(RootContainer(uuid(ROOT))))?;
 
@@ -175,10 +229,19 @@ fn view(bp: &mut Messages, id: u8, class: &str, name: &str, origin: &str) -> Res
     bp.log(format!("{}/ViewContents", path("view", id)), &ViewContents::new([QueryExpression("$origin/**".into())]))
 }
 
-/// A group of plotted quantities, shown in one view: its path below `/plots`, its title, the
-/// scalar range its view shows (the data's own if `None`), and the first and last ticks of what
-/// it plots.
-type PlotGroup = (String, String, Option<(f64, f64)>, Option<(u64, u64)>);
+/// A group of plotted quantities, shown in one view.
+struct PlotGroup {
+    /// Its path below `/plots`.
+    path: String,
+    /// Its view's title.
+    title: String,
+    /// The legend's one name, if it plots one quantity only: the title says it instead.
+    only_label: Option<String>,
+    /// The scalar range its view shows; the data's own if `None`.
+    range: Option<(f64, f64)>,
+    /// The first and last ticks of what it plots.
+    ticks: Option<(u64, u64)>,
+}
 
 /// The groups of plotted quantities, in the order they first appear. At most as many as there
 /// are view ids for them.
@@ -186,16 +249,14 @@ fn plot_groups(lesson: &Lesson) -> Vec<PlotGroup> {
     let mut groups: Vec<PlotGroup> = Vec::new();
     for plot in &lesson.plots {
         let style = super::style::plot(&plot.plot);
-        if groups.iter().any(|(g, _, _, _)| *g == style.group) || groups.len() >= usize::from(u8::MAX - FIRST_PLOT_VIEW)
+        if groups.iter().any(|g| g.path == style.group) || groups.len() >= usize::from(u8::MAX - FIRST_PLOT_VIEW)
         {
             continue;
         }
-        let ticks = lesson
-            .plots
-            .iter()
-            .filter(|p| super::style::plot(&p.plot).group == style.group)
-            .filter_map(|p| p.data.span())
-            .reduce(|(a, b), (c, d)| (a.min(c), b.max(d)));
+        let members: Vec<_> =
+            lesson.plots.iter().filter(|p| super::style::plot(&p.plot).group == style.group).collect();
+        let ticks = members.iter().filter_map(|p| p.data.span()).reduce(|(a, b), (c, d)| (a.min(c), b.max(d)));
+        let only_label = (members.len() == 1).then(|| style.label.clone());
         // The greatest value any plot of this kind shows.
         let largest = |kind: fn(&Plot) -> bool| {
             lesson
@@ -227,9 +288,27 @@ fn plot_groups(lesson: &Lesson) -> Vec<PlotGroup> {
             // Errors span orders of magnitude as they grow: the view follows them.
             Plot::Drift { .. } => None,
         };
-        groups.push((style.group, style.title, range, ticks));
+        groups.push(PlotGroup { path: style.group, title: style.title, only_label, range, ticks });
     }
     groups
+}
+
+/// Makes plot view `id` draw its points up to the time cursor only, on the `time` timeline.
+fn up_to_now(bp: &mut Messages, id: u8) -> Result<(), RecordError> {
+    use rerun::datatypes::TimeRangeBoundary::{CursorRelative, Infinite};
+    let range = rerun::datatypes::VisibleTimeRange {
+        timeline: super::TIME_TIMELINE.into(),
+        range: rerun::datatypes::TimeRange { start: Infinite, end: CursorRelative(rerun::datatypes::TimeInt(0)) },
+    };
+    let ranges = VisibleTimeRanges::new([rerun::blueprint::components::VisibleTimeRange(range)]);
+    bp.log(format!("{}/VisibleTimeRanges", path("view", id)), &ranges)
+}
+
+/// Shows plot view `id`'s legend, at the top right, where the time axis leaves room after the
+/// last point; or hides it.
+fn legend(bp: &mut Messages, id: u8, shown: bool) -> Result<(), RecordError> {
+    let legend = PlotLegend::new().with_corner(Corner2D::RightTop).with_visible(shown);
+    bp.log(format!("{}/PlotLegend", path("view", id)), &legend)
 }
 
 /// Fixes the scalar axis of view `id` to `range`.
@@ -237,6 +316,9 @@ fn scalar_range(bp: &mut Messages, id: u8, (low, high): (f64, f64)) -> Result<()
     let axis = ScalarAxis::new().with_range(Range1D::new(low, high)).with_zoom_lock(LockRangeDuringZoom(false.into()));
     bp.log(format!("{}/ScalarAxis", path("view", id)), &axis)
 }
+
+/// The share of a plot's time span its axis adds after the last point, where the legend stands.
+const LEGEND_ROOM: f64 = 0.3;
 
 /// What a plot's time axis shows.
 #[derive(Debug, Clone, Copy)]
@@ -255,8 +337,9 @@ fn time_range(bp: &mut Messages, id: u8, window: TimeWindow) -> Result<(), Recor
     let (start, end) = match window {
         TimeWindow::Recent(seconds) => (CursorRelative(nanos(-seconds)), CursorRelative(nanos(0.25))),
         TimeWindow::Span(first, last) => {
-            let margin = 0.04 * (last - first).max(0.5);
-            (Absolute(nanos(first - margin)), Absolute(nanos(last + margin)))
+            // A little before the first point, and room for the legend after the last.
+            let span = (last - first).max(0.5);
+            (Absolute(nanos(first - 0.04 * span)), Absolute(nanos(last + LEGEND_ROOM * span)))
         }
     };
     let axis = TimeAxis::new()
@@ -291,6 +374,10 @@ fn view_path(id: u8) -> IncludedContent {
     IncludedContent::from(path("view", id).as_str())
 }
 
+fn container_path(id: u8) -> IncludedContent {
+    IncludedContent::from(path("container", id).as_str())
+}
+
 #[cfg(test)]
 mod tests {
     use rerun::components::Range1D;
@@ -300,8 +387,12 @@ mod tests {
 
     /// The layout's chunks, by entity path.
     fn layout(text: &str, opening: Opening) -> Vec<Chunk> {
+        layout_for(text, opening, Layout::Viewer)
+    }
+
+    fn layout_for(text: &str, opening: Opening, layout: Layout) -> Vec<Chunk> {
         let lesson = crate::compile(&Source::new("b.lesson", text)).unwrap();
-        let (messages, _) = messages(&lesson, "b-layout", opening, Pace::default()).unwrap();
+        let (messages, _) = messages(&lesson, "b-layout", opening, layout, Pace::default()).unwrap();
         messages
             .into_iter()
             .filter_map(|m| match m {
@@ -336,22 +427,39 @@ mod tests {
         assert_eq!((range_of(&chunks, PLOTS).start(), range_of(&chunks, PLOTS).end()), (-1.05, 1.05));
     }
 
+    /// The ids a container holds, in order.
+    fn contents_of(chunks: &[Chunk], container: u8) -> Vec<String> {
+        let entity = format!("/{}", path("container", container));
+        let chunk = chunks.iter().find(|c| c.entity_path().to_string() == entity).unwrap_or_else(|| panic!("{entity}"));
+        let contents =
+            chunk.iter_component::<IncludedContent>(ContainerBlueprint::descriptor_contents().component).next().unwrap();
+        contents.iter().map(|c| c.0.0.as_str().to_owned()).collect()
+    }
+
     #[test]
-    fn every_plot_is_in_view_under_the_narration() {
+    fn every_plot_is_in_view_in_a_row_under_the_scene_and_the_narration() {
         let chunks = layout(RACE, Opening::AtStart);
-        let right =
-            chunks.iter().find(|c| c.entity_path().to_string() == format!("/{}", path("container", RIGHT))).unwrap();
-        let contents: Vec<IncludedContent> = right
-            .iter_component::<IncludedContent>(ContainerBlueprint::descriptor_contents().component)
-            .next()
-            .unwrap()
-            .to_vec();
-        let views = [NARRATION, FIRST_PLOT_VIEW, FIRST_PLOT_VIEW + 1, PLOTS].map(|id| path("view", id));
-        let contents: Vec<String> = contents.iter().map(|c| c.0.0.as_str().to_owned()).collect();
-        assert_eq!(contents, views, "the narration, each plot group, the components: no tabs");
-        // No plot at all: the narration alone.
-        let chunks = layout("frame b at (0, 3, 0)\n", Opening::AtStart);
+        assert_eq!(contents_of(&chunks, ROOT), [path("container", TOP), path("container", PLOT_ROW)]);
+        assert_eq!(contents_of(&chunks, TOP), [SCENE, NARRATION].map(|id| path("view", id)));
+        let plots = [FIRST_PLOT_VIEW, FIRST_PLOT_VIEW + 1, PLOTS].map(|id| path("view", id));
+        assert_eq!(contents_of(&chunks, PLOT_ROW), plots, "each plot group, then the components: no tabs");
+        // No plot at all: the scene and the narration alone.
+        let chunks = layout("frame b at (0, 3, 0)
+", Opening::AtStart);
+        assert_eq!(contents_of(&chunks, ROOT), [path("container", TOP)]);
         assert!(!chunks.iter().any(|c| c.entity_path().to_string().contains(&path("view", PLOTS))));
+    }
+
+    #[test]
+    fn a_page_shows_the_scene_and_the_plots_and_leaves_the_narration_to_the_page() {
+        let chunks = layout_for(RACE, Opening::AtStart, Layout::Page);
+        assert_eq!(contents_of(&chunks, ROOT), [path("view", SCENE), path("container", PLOT_ROW)]);
+        let plots = [FIRST_PLOT_VIEW, FIRST_PLOT_VIEW + 1, PLOTS].map(|id| path("view", id));
+        assert_eq!(contents_of(&chunks, PLOT_ROW), plots);
+        assert!(!chunks.iter().any(|c| c.entity_path().to_string().contains(&path("view", NARRATION))));
+        let chunks = layout_for("frame b at (0, 3, 0)
+", Opening::AtStart, Layout::Page);
+        assert_eq!(contents_of(&chunks, ROOT), [path("view", SCENE)]);
     }
 
     #[test]

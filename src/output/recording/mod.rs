@@ -49,7 +49,7 @@ pub mod blueprint;
 mod rows;
 pub mod style;
 
-pub use blueprint::Opening;
+pub use blueprint::{Layout, Opening};
 
 use self::style::{BODY_AXIS_COLORS, COMPONENTS, FRAME_NAME_COLOR, LABEL_COLOR, PLOT_COLORS, WORLD_AXES};
 use crate::model::{Lesson, PlotData, PlotTrack, SceneLabel, Tracer, VectorTrack};
@@ -114,6 +114,8 @@ fn fnv1a(bytes: &[u8]) -> u64 {
 pub struct RecordOptions<'a> {
     /// Where the viewer opens it.
     pub opening: Opening,
+    /// Whether its layout carries the narration, or leaves it to the page it is shown on.
+    pub layout: Layout,
     /// How fast it plays.
     pub pace: Pace,
     /// Once set (by Ctrl-C), the recording is abandoned and nothing is written.
@@ -134,7 +136,7 @@ pub fn write_rrd(
     options: RecordOptions<'_>,
     path: &Path,
 ) -> Result<(), RecordError> {
-    let file = RrdFile::create(lesson, recording_id, options.opening, options.pace, path, Some(options.cancel))?;
+    let file = RrdFile::create(lesson, recording_id, options.opening, options.layout, options.pace, path, Some(options.cancel))?;
     send_lesson_to(lesson, &file, options.pace).map_err(|e| file.error(e))?;
     file.finish()
 }
@@ -146,7 +148,7 @@ pub fn write_rrd(
 /// [`RecordError`] if the data cannot be encoded.
 pub fn rrd_bytes(lesson: &Lesson, recording_id: &str, options: RecordOptions<'_>) -> Result<Vec<u8>, RecordError> {
     let encoder =
-        RrdEncoder::start(lesson, recording_id, options.opening, options.pace, Vec::new(), Some(options.cancel))?;
+        RrdEncoder::start(lesson, recording_id, options.opening, options.layout, options.pace, Vec::new(), Some(options.cancel))?;
     send_lesson_to(lesson, &encoder, options.pace)?;
     encoder.finish()
 }
@@ -176,6 +178,7 @@ impl<'a, W: std::io::Write> RrdEncoder<'a, W> {
         lesson: &Lesson,
         recording_id: &str,
         opening: Opening,
+        layout: Layout,
         pace: Pace,
         writer: W,
         cancel: Option<&'a AtomicBool>,
@@ -183,7 +186,7 @@ impl<'a, W: std::io::Write> RrdEncoder<'a, W> {
         let store_id = StoreId::new(StoreKind::Recording, APPLICATION_ID, recording_id);
         let mut encoder = Encoder::new_eager(CrateVersion::LOCAL, EncodingOptions::PROTOBUF_COMPRESSED, writer)
             .map_err(RecordError::Encode)?;
-        let (layout, activation) = blueprint::messages(lesson, &format!("{recording_id}-layout"), opening, pace)?;
+        let (layout, activation) = blueprint::messages(lesson, &format!("{recording_id}-layout"), opening, layout, pace)?;
         let start = std::iter::once(blueprint::store_info(StoreKind::Recording, recording_id)).chain(layout);
         for message in start.chain([LogMsg::BlueprintActivationCommand(activation)]) {
             encoder.append(&message).map_err(RecordError::Encode)?;
@@ -232,6 +235,7 @@ impl<'a> RrdFile<'a> {
         lesson: &Lesson,
         recording_id: &str,
         opening: Opening,
+        layout: Layout,
         pace: Pace,
         path: &Path,
         cancel: Option<&'a AtomicBool>,
@@ -240,7 +244,7 @@ impl<'a> RrdFile<'a> {
         let file = temp.as_file().try_clone().map_err(|e| WriteError::write(path, e))?;
         let writer = std::io::BufWriter::new(file);
         let encoder =
-            RrdEncoder::start(lesson, recording_id, opening, pace, writer, cancel).map_err(|e| on_path(path, e))?;
+            RrdEncoder::start(lesson, recording_id, opening, layout, pace, writer, cancel).map_err(|e| on_path(path, e))?;
         Ok(Self { path: path.to_owned(), temp, encoder })
     }
 

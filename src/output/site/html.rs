@@ -210,7 +210,7 @@ pub(crate) fn lesson(lessons: &[CourseLesson], index: usize, options: &SiteOptio
          <a href=\"{stem}.lesson\" download>lesson script</a>.</p>\n</header>\n{bar}\
          <p id=\"watch-errors\" role=\"alert\" hidden></p>\n<div class=\"stage\">\n\
          <section class=\"viewer\" aria-label=\"The lesson in the Rerun viewer\">\n\
-         <canvas id=\"viewer\" data-recording=\"{stem}.rrd\" data-wasm=\"../{viewer}/re_viewer_bg.wasm\"{watch}></canvas>\n\
+         <canvas id=\"viewer\" data-recording=\"{page}/{stem}.rrd\" data-wasm=\"../{viewer}/re_viewer_bg.wasm\"{watch}></canvas>\n\
          <p id=\"viewer-status\" role=\"status\">Starting the viewer…</p>\n\
          <noscript><p>The viewer needs JavaScript. The lesson's text is beside it.</p></noscript>\n\
          </section>\n<article id=\"text\" class=\"text\" aria-label=\"The lesson, step by step\">\n",
@@ -219,6 +219,7 @@ pub(crate) fn lesson(lessons: &[CourseLesson], index: usize, options: &SiteOptio
         title = escaped(&model.title),
         steps = count(model.last_step(), "step", "steps"),
         bar = step_bar(model),
+        page = super::PAGE_RECORDINGS,
     );
     for (step, (start, end)) in lesson.spans().into_iter().enumerate() {
         let _ = write!(

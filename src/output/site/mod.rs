@@ -21,6 +21,10 @@ use crate::model::Lesson;
 use crate::output::atomic::{self, WriteError};
 use crate::source::Source;
 
+/// The folder, under `lessons/`, of the recordings the pages show: a lesson's own name cannot
+/// hold a `/`, so none of them can be mistaken for a lesson's download.
+pub const PAGE_RECORDINGS: &str = "page";
+
 /// A lesson of the course, evaluated and recorded.
 #[derive(Debug, Clone)]
 pub struct CourseLesson {
@@ -30,9 +34,13 @@ pub struct CourseLesson {
     pub source: Source,
     /// Its file's name without `.lesson`: the name of its page, recording and download.
     pub stem: String,
-    /// Its recording, the bytes `record` writes.
+    /// Its recording, the bytes `record` writes: the download, for a viewer of its own.
     pub recording: Vec<u8>,
-    /// The pace it was recorded at: when each step plays on the recording's `time` timeline.
+    /// The same recording with the page's layout, which leaves the narration to the page: what
+    /// the page's viewer shows.
+    pub page_recording: Vec<u8>,
+    /// The pace its page's recording was made at: when each step plays on that recording's
+    /// `time` timeline.
     pub pace: crate::output::timing::Pace,
 }
 
@@ -166,7 +174,8 @@ impl Site {
     /// ([`Site::removed_page`]).
     #[must_use]
     pub fn removed_paths(stem: &str) -> Vec<String> {
-        ["rrd", "rrd.gz", "lesson", "lesson.gz"].iter().map(|ext| format!("lessons/{stem}.{ext}")).collect()
+        let own = ["rrd", "rrd.gz", "lesson", "lesson.gz"].iter().map(|ext| format!("lessons/{stem}.{ext}"));
+        own.chain(["rrd", "rrd.gz"].iter().map(|ext| format!("lessons/{PAGE_RECORDINGS}/{stem}.{ext}"))).collect()
     }
 
     /// The page of a lesson whose file was deleted: it says so, and leads to the index.
@@ -265,6 +274,7 @@ fn lesson_files(lessons: &[CourseLesson], index: usize, lesson: &CourseLesson, o
     compress::with_gzip(vec![
         file(&format!("lessons/{stem}.html"), html::lesson(lessons, index, options).into_bytes()),
         file(&format!("lessons/{stem}.rrd"), lesson.recording.clone()),
+        file(&format!("lessons/{PAGE_RECORDINGS}/{stem}.rrd"), lesson.page_recording.clone()),
         file(&format!("lessons/{stem}.lesson"), lesson.source.text().as_bytes().to_vec()),
     ])
 }
