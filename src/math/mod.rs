@@ -296,6 +296,14 @@ pub fn max_abs_diff(a: DQuat, b: DQuat) -> f64 {
 /// The unit basis vectors of a body's own axes, x, y and z.
 pub const BODY_AXES: [DVec3; 3] = [DVec3::X, DVec3::Y, DVec3::Z];
 
+/// The basis axis (0, 1, 2 for x, y, z) `v` points along, either way, if it does: its other two
+/// components zero and that one not.
+#[must_use]
+pub fn basis_axis(v: DVec3) -> Option<usize> {
+    let a = v.to_array();
+    (0..3).find(|&k| a[k] != 0.0 && (0..3).all(|j| j == k || a[j] == 0.0))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

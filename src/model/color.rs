@@ -74,6 +74,15 @@ impl Color {
         Self::ALL.into_iter().find(|c| c.name() == name)
     }
 
+    /// The colours that mean x, y and z in every lesson: every frame's axes are drawn in them.
+    pub const AXES: [Color; 3] = [Self::Red, Self::Green, Self::Blue];
+
+    /// The axis (0, 1, 2 for x, y, z) this colour means, if it means one.
+    #[must_use]
+    pub fn axis(self) -> Option<usize> {
+        Self::AXES.iter().position(|&c| c == self)
+    }
+
     /// The colour the `n`-th vector without a `color` takes.
     #[must_use]
     pub fn in_turn(n: usize) -> Color {

@@ -172,6 +172,8 @@ pub struct Step {
     pub index: usize,
     /// Its title, from `step "…"`.
     pub title: String,
+    /// Where its title is written; `None` for step 0, which has no `step`.
+    pub span: Option<crate::source::Span>,
     /// Its narration, markdown, from its `say` statements.
     pub narration: String,
     /// The tick at which it starts.
@@ -199,6 +201,7 @@ impl Step {
         Self {
             index,
             title,
+            span: None,
             narration: String::new(),
             first_tick,
             frames: Vec::new(),
@@ -345,6 +348,9 @@ pub struct VectorTrack {
     pub origin: DVec3,
     /// Its colour.
     pub color: Color,
+    /// The axis (0, 1, 2 for x, y, z) it is a frame's own, mapped into the world: a `map` of a
+    /// local x, y or z. Such an arrow takes that axis's colour.
+    pub maps_axis: Option<usize>,
     /// Its value over time, from its definition on.
     pub track: Track<DVec3>,
 }

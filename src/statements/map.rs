@@ -9,7 +9,7 @@ use crate::error::Error;
 use crate::eval::{Entity, Evaluator};
 use crate::math;
 use crate::model::{Color, Drawn, Track, VectorTrack};
-use crate::syntax::ast::{Expr, Name};
+use crate::syntax::ast::{Expr, ExprKind, Name};
 use crate::syntax::parser::Parser;
 use crate::source::Span;
 
@@ -57,18 +57,24 @@ impl Statement for Map {
                 Some(at) => ev.vector_value(at)?,
                 None => pose.p,
             };
-            Ok((math::local_to_world(world_from_body, ev.vector_value(&self.axis)?), origin))
+            let local = ev.vector_value(&self.axis)?;
+            // A local x, y or z named as such: the frame's own axis.
+            let named_axis = matches!(&self.axis.kind, ExprKind::Name(n) if ["x", "y", "z"].contains(&n.text.as_str()));
+            Ok((math::local_to_world(world_from_body, local), origin, math::basis_axis(local).filter(|_| named_axis)))
         });
         let color = self.color.as_ref().map(color_named).transpose();
         let index = ev.vectors().len();
         ev.define(&self.name, Entity::Vector(index))?;
-        let (v, origin) = *mapped.as_ref().unwrap_or(&(DVec3::ZERO, DVec3::ZERO));
+        let (v, origin, maps_axis) = *mapped.as_ref().unwrap_or(&(DVec3::ZERO, DVec3::ZERO, None));
+        // A mapped x, y or z keeps the colour every x, y or z has.
+        let default = maps_axis.map_or_else(|| Color::in_turn(index), |axis| Color::AXES[axis]);
         ev.push_vector(VectorTrack {
             name: self.name.text.clone(),
             drawn: Drawn { span, overlapping: self.overlapping, plain: false },
             frame: None,
             origin,
-            color: color.as_ref().ok().copied().flatten().unwrap_or_else(|| Color::in_turn(index)),
+            color: color.as_ref().ok().copied().flatten().unwrap_or(default),
+            maps_axis,
             track: Track::new(ev.tick(), v),
         });
         mapped?;

@@ -74,6 +74,7 @@ impl Statement for Vector {
             frame: frame_name,
             origin: *origin.as_ref().unwrap_or(&DVec3::ZERO),
             color: color.as_ref().ok().copied().flatten().unwrap_or_else(|| Color::in_turn(index)),
+            maps_axis: None,
             track: Track::new(ev.tick(), *v.as_ref().unwrap_or(&DVec3::ZERO)),
         };
         ev.push_vector(track);

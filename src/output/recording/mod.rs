@@ -136,7 +136,15 @@ pub fn write_rrd(
     options: RecordOptions<'_>,
     path: &Path,
 ) -> Result<(), RecordError> {
-    let file = RrdFile::create(lesson, recording_id, options.opening, options.layout, options.pace, path, Some(options.cancel))?;
+    let file = RrdFile::create(
+        lesson,
+        recording_id,
+        options.opening,
+        options.layout,
+        options.pace,
+        path,
+        Some(options.cancel),
+    )?;
     send_lesson_to(lesson, &file, options.pace).map_err(|e| file.error(e))?;
     file.finish()
 }
@@ -147,8 +155,15 @@ pub fn write_rrd(
 ///
 /// [`RecordError`] if the data cannot be encoded.
 pub fn rrd_bytes(lesson: &Lesson, recording_id: &str, options: RecordOptions<'_>) -> Result<Vec<u8>, RecordError> {
-    let encoder =
-        RrdEncoder::start(lesson, recording_id, options.opening, options.layout, options.pace, Vec::new(), Some(options.cancel))?;
+    let encoder = RrdEncoder::start(
+        lesson,
+        recording_id,
+        options.opening,
+        options.layout,
+        options.pace,
+        Vec::new(),
+        Some(options.cancel),
+    )?;
     send_lesson_to(lesson, &encoder, options.pace)?;
     encoder.finish()
 }
@@ -186,7 +201,8 @@ impl<'a, W: std::io::Write> RrdEncoder<'a, W> {
         let store_id = StoreId::new(StoreKind::Recording, APPLICATION_ID, recording_id);
         let mut encoder = Encoder::new_eager(CrateVersion::LOCAL, EncodingOptions::PROTOBUF_COMPRESSED, writer)
             .map_err(RecordError::Encode)?;
-        let (layout, activation) = blueprint::messages(lesson, &format!("{recording_id}-layout"), opening, layout, pace)?;
+        let (layout, activation) =
+            blueprint::messages(lesson, &format!("{recording_id}-layout"), opening, layout, pace)?;
         let start = std::iter::once(blueprint::store_info(StoreKind::Recording, recording_id)).chain(layout);
         for message in start.chain([LogMsg::BlueprintActivationCommand(activation)]) {
             encoder.append(&message).map_err(RecordError::Encode)?;
@@ -243,8 +259,8 @@ impl<'a> RrdFile<'a> {
         let temp = atomic::temp_beside(path)?;
         let file = temp.as_file().try_clone().map_err(|e| WriteError::write(path, e))?;
         let writer = std::io::BufWriter::new(file);
-        let encoder =
-            RrdEncoder::start(lesson, recording_id, opening, layout, pace, writer, cancel).map_err(|e| on_path(path, e))?;
+        let encoder = RrdEncoder::start(lesson, recording_id, opening, layout, pace, writer, cancel)
+            .map_err(|e| on_path(path, e))?;
         Ok(Self { path: path.to_owned(), temp, encoder })
     }
 
@@ -497,9 +513,13 @@ impl Writer<'_> {
     /// Sends the window.
     pub(crate) fn send(&self) -> Result<(), RecordError> {
         let plotted = &self.lesson.component_plots;
-        for index in 0..self.lesson.frames.len() {
-            let colors = plotted.iter().position(|&f| f == index).map(|k| style::component_colors(k, plotted.len()));
-            self.frame(index, colors)?;
+        let own_colors = style::frame_colors(self.lesson);
+        for (index, own) in own_colors.iter().enumerate() {
+            let alone = plotted.len() == 1;
+            let colors = plotted
+                .contains(&index)
+                .then(|| style::component_colors(own.unwrap_or(style::COMPONENT_COLORS[0]), alone));
+            self.frame(index, colors, *own)?;
         }
         for (index, label) in self.lesson.labels.iter().enumerate() {
             self.label(index, label)?;
@@ -511,7 +531,7 @@ impl Writer<'_> {
             self.path(path)?;
         }
         for (index, plot) in self.lesson.plots.iter().enumerate() {
-            self.plot(index, plot)?;
+            self.plot(index, plot, &own_colors)?;
         }
         self.narration()
     }
@@ -568,8 +588,9 @@ impl Writer<'_> {
         self.out.send(chunk)
     }
 
-    /// A frame: its axes and name, its transform, and, with `colors`, its components plotted.
-    fn frame(&self, index: usize, colors: Option<[[u8; 3]; 4]>) -> Result<(), RecordError> {
+    /// A frame: its axes and its name (in its `own` colour, if it has one in the plots), its
+    /// transform, and, with `colors`, its components plotted.
+    fn frame(&self, index: usize, colors: Option<[[u8; 3]; 4]>, own: Option<[u8; 3]>) -> Result<(), RecordError> {
         let track = &self.lesson.frames[index];
         let name = &track.name;
         let path = style::frame(&self.lesson.frames, index);
@@ -590,7 +611,7 @@ impl Writer<'_> {
             let label = Points3D::new([[0.0, 0.0, 0.0]])
                 .with_labels([name.as_str()])
                 .with_radii([0.05])
-                .with_colors([rgb(FRAME_NAME_COLOR)]);
+                .with_colors([rgb(own.map_or(FRAME_NAME_COLOR, style::label_color))]);
             self.row(format!("{path}/name"), tick, &label)?;
         }
         // The viewer reads a transform's components as one: a row without a translation stands
@@ -721,25 +742,16 @@ impl Writer<'_> {
         self.row(style::path(&self.lesson.frames, path), tick, &lines)
     }
 
-    fn plot(&self, index: usize, plot: &PlotTrack) -> Result<(), RecordError> {
+    fn plot(&self, index: usize, plot: &PlotTrack, own_colors: &[Option<[u8; 3]>]) -> Result<(), RecordError> {
         let style = style::plot(&plot.plot);
-        // A frame has one colour in every plot it is in; a drift's series are told apart.
-        let color_index = match &plot.plot {
-            crate::model::Plot::Drift { .. } => index,
-            shown => {
-                let mut frames: Vec<&str> = Vec::new();
-                for p in self.lesson.plots.iter().filter(|p| !matches!(p.plot, crate::model::Plot::Drift { .. })) {
-                    if !frames.contains(&p.plot.frame()) {
-                        frames.push(p.plot.frame());
-                    }
-                }
-                frames.iter().position(|f| *f == shown.frame()).unwrap_or(index)
-            }
-        };
+        let frame = self.lesson.frames.iter().position(|f| f.name == plot.plot.frame());
         let color = match &plot.plot {
+            // A drift's series are told apart.
+            crate::model::Plot::Drift { .. } => rgb(PLOT_COLORS[index % PLOT_COLORS.len()]),
             // Yaw turns about z, pitch about y′, roll about x″: blue, green, red.
             crate::model::Plot::Angle { axis, .. } => rgb(style::BODY_AXIS_COLORS[2 - axis]),
-            _ => rgb(PLOT_COLORS[color_index % PLOT_COLORS.len()]),
+            // A frame has one colour in every plot it is in.
+            _ => rgb(frame.and_then(|f| own_colors[f]).unwrap_or(PLOT_COLORS[0])),
         };
         self.static_row(
             style.path.as_str(),

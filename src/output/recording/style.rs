@@ -31,17 +31,22 @@ pub const WORLD_AXES: [([u8; 3], &str); 3] = [([205, 45, 40], "X"), ([35, 145, 5
 pub const BODY_AXIS_COLORS: [[u8; 3]; 3] = [[230, 85, 75], [50, 165, 75], [65, 125, 235]];
 /// The colour of the dot and label at a frame's origin.
 pub const FRAME_NAME_COLOR: [u8; 3] = [105, 110, 130];
-/// The colours of plotted frames, in the order they are first plotted (one colour a frame in
-/// every plot), and of a drift's series; hues far apart, none two of a kind.
+/// The colour of a frame moved by SLERP alone, in every lesson: in its plots and on its name.
+pub const SLERP_COLOR: [u8; 3] = [255, 140, 0];
+/// The same for NLERP.
+pub const NLERP_COLOR: [u8; 3] = [0, 175, 190];
+/// The same for LERP.
+pub const LERP_COLOR: [u8; 3] = [175, 80, 225];
+/// The same for an interpolation of Euler angles.
+pub const EULER_COLOR: [u8; 3] = [185, 155, 0];
+/// The colours of the other plotted frames, in the order they are first plotted, and of a
+/// drift's series: hues far from each other, from the interpolations' and from the axes' red,
+/// green and blue, so that none of them means two things.
 pub const PLOT_COLORS: [[u8; 3]; 6] =
-    [[255, 150, 0], [0, 190, 200], [190, 90, 230], [120, 220, 120], [60, 80, 200], [200, 180, 0]];
+    [[150, 95, 55], [215, 85, 160], [115, 120, 20], [85, 95, 165], [0, 120, 105], [110, 110, 110]];
 /// The colours of a frame's plotted components w, x, y, z, when it is the only frame plotted:
 /// x, y and z in the colours of the axes.
 pub const COMPONENT_COLORS: [[u8; 3]; 4] = [[140, 140, 140], [220, 50, 47], [40, 170, 60], [38, 110, 230]];
-/// The colours of frames whose components share the plot, in turn: hues far apart from each
-/// other, each of middle lightness.
-pub const FRAME_COLORS: [[u8; 3]; 6] =
-    [[235, 125, 0], [40, 110, 225], [160, 70, 210], [0, 160, 140], [215, 50, 120], [130, 130, 20]];
 /// The colour of a `label`'s words when none is given: of middle lightness, like the frames'
 /// names, so that it reads on the web viewer's light theme and on the native viewer's dark one.
 pub const LABEL_COLOR: [u8; 3] = [100, 110, 155];
@@ -49,23 +54,69 @@ pub const LABEL_COLOR: [u8; 3] = [100, 110, 155];
 /// A student's answer, drawn beside the lesson's: a magenta no axis, frame or vector has.
 pub const ANSWER_COLOR: [u8; 3] = [205, 60, 185];
 
-/// The colours of the components w, x, y, z of the `position`-th of `count` frames in the
-/// components plot: the axes' colours for a frame alone; otherwise the frame's own hue, from
-/// dark (w) to light (z), so that each frame's four lines read as one family.
+/// The colours of a frame's components w, x, y, z in the components plot: the axes' colours for
+/// a frame plotted alone; otherwise the frame's own colour ([`frame_colors`]), from dark (w) to
+/// light (z), so that each frame's four lines read as one family.
 #[must_use]
-pub fn component_colors(position: usize, count: usize) -> [[u8; 3]; 4] {
-    if count <= 1 {
+pub fn component_colors(own: [u8; 3], alone: bool) -> [[u8; 3]; 4] {
+    if alone {
         return COMPONENT_COLORS;
     }
-    let hue = FRAME_COLORS[position % FRAME_COLORS.len()];
     [0.55, 0.8, 1.0, 1.3].map(|shade: f64| {
-        hue.map(|c| {
+        own.map(|c| {
             let c = f64::from(c);
             let shaded = if shade <= 1.0 { c * shade } else { c + (255.0 - c) * (shade - 1.0) / 0.6 };
             shaded.round().clamp(0.0, 255.0) as u8
         })
     })
 }
+
+/// The colour of the interpolation a frame's motions all are, if they are all one.
+fn interpolation_color(track: &crate::model::Track<glam::DQuat>) -> Option<[u8; 3]> {
+    use crate::model::{Segment, Turn};
+    let mut colors = track.segments().iter().filter_map(|segment| match segment {
+        Segment::Set { .. } => None,
+        Segment::Motion { curve, .. } => Some(match curve {
+            Turn::Slerp { .. } => Some(SLERP_COLOR),
+            Turn::Nlerp { .. } => Some(NLERP_COLOR),
+            Turn::Lerp { .. } => Some(LERP_COLOR),
+            Turn::EulerAngles { .. } => Some(EULER_COLOR),
+            Turn::About { .. } | Turn::By { .. } | Turn::Samples(_) => None,
+        }),
+    });
+    let first = colors.next()??;
+    colors.all(|c| c == Some(first)).then_some(first)
+}
+
+/// Each frame's own colour, if it is plotted (in a plot that follows it, or among several in the
+/// components plot): the same in all its plots and on its name in the scene, so that a line is
+/// told to belong to a frame at a glance. A frame moved by one interpolation alone has that
+/// interpolation's colour, the same in every lesson; the others take [`PLOT_COLORS`] in turn, in
+/// the order they are first plotted, as does a frame whose interpolation's colour another has.
+#[must_use]
+pub fn frame_colors(lesson: &crate::model::Lesson) -> Vec<Option<[u8; 3]>> {
+    let mut plotted: Vec<usize> = Vec::new();
+    let frame_of = |name: &str| lesson.frames.iter().position(|f| f.name == name);
+    let followed =
+        lesson.plots.iter().filter(|p| !matches!(p.plot, Plot::Drift { .. })).filter_map(|p| frame_of(p.plot.frame()));
+    let shared = lesson.component_plots.len() > 1;
+    for index in followed.chain(lesson.component_plots.iter().copied().filter(|_| shared)) {
+        if !plotted.contains(&index) {
+            plotted.push(index);
+        }
+    }
+    let mut colors = vec![None; lesson.frames.len()];
+    let mut taken: Vec<[u8; 3]> = Vec::new();
+    let mut others = PLOT_COLORS.iter().copied().cycle();
+    for index in plotted {
+        let own = interpolation_color(&lesson.frames[index].track).filter(|c| !taken.contains(c));
+        let color = own.unwrap_or_else(|| others.next().expect("cycles"));
+        taken.push(color);
+        colors[index] = Some(color);
+    }
+    colors
+}
+
 /// The components of a quaternion, in the order they are plotted.
 pub const COMPONENTS: [&str; 4] = ["w", "x", "y", "z"];
 
