@@ -43,6 +43,17 @@ pub fn readable(x: f64) -> String {
     }
 }
 
+/// A matrix row under row, its columns aligned on the right: a Markdown code block, which a
+/// viewer, a page and a terminal all show as it is written.
+#[must_use]
+pub fn matrix_rows(m: glam::DMat3) -> String {
+    let cells: Vec<[String; 3]> = (0..3).map(|r| m.row(r).to_array().map(|x| readable(x).replace('-', "−"))).collect();
+    let width = cells.iter().flatten().map(|c| c.chars().count()).max().unwrap_or(1);
+    let rows: Vec<String> =
+        cells.iter().map(|row| row.iter().map(|c| format!("{c:>width$}")).collect::<Vec<_>>().join("   ")).collect();
+    format!("```text\n{}\n```", rows.join("\n"))
+}
+
 /// A lesson's expression as a student reads it: `√2/2` for `sqrt(2)/2`, `√(a + b)` for
 /// `sqrt(a + b)`, `π` for `pi`, `90°` for `90deg`, `a · b` for `a * b`, `−` for a minus sign.
 /// Only the notation changes, never the order of what is written.

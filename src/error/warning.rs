@@ -28,8 +28,7 @@ pub enum WarningKind {
         /// The first step at which they differ.
         step: usize,
     },
-    /// A vector drawn along another arrow from the same point, about as long: one covers the
-    /// other.
+    /// A vector drawn along another arrow from the same point: one covers the other.
     AlongArrow {
         /// This vector.
         vector: String,
@@ -58,6 +57,33 @@ pub enum WarningKind {
         /// The frame.
         frame: String,
     },
+    /// An arrow drawn red, green or blue that is not along x, y or z: those colours mean the
+    /// axes, in every lesson.
+    AxisColor {
+        /// The vector.
+        vector: String,
+        /// Its colour's name.
+        color: &'static str,
+        /// The axis its colour means: `x`, `y` or `z`.
+        axis: &'static str,
+    },
+    /// A frame's x, y or z mapped into the world (`map`), drawn in another colour than every x,
+    /// y or z has.
+    MappedAxisColor {
+        /// The vector.
+        vector: String,
+        /// Its colour's name.
+        color: &'static str,
+        /// The axis it maps.
+        axis: &'static str,
+        /// The colour that axis has.
+        axis_color: &'static str,
+    },
+    /// A step after which the scene looks as it did before it: nothing moved, appeared or changed.
+    NothingChanges {
+        /// The step.
+        step: usize,
+    },
 }
 
 const SILENCE: &str = "if it is meant, end the statement with `overlapping`";
@@ -81,7 +107,7 @@ impl WarningKind {
                 help: Some(format!("draw it from another point with `at (x, y, z)`; {SILENCE}")),
                 earlier: arrow_span.map(|span| Earlier { span, label: "the other arrow" }),
                 ..text(
-                    format!("vector `{vector}` lies along {arrow}, about as long (step {step}): one covers the other"),
+                    format!("vector `{vector}` lies along {arrow} (step {step}): one covers the other"),
                     "drawn along another arrow",
                 )
             },
@@ -93,6 +119,32 @@ impl WarningKind {
                         "labels `{label}` and `{other}` are {pixels:.0} pixels apart at the recording's camera (step {step}): too close to read"
                     ),
                     "its label is drawn over another",
+                )
+            },
+            Self::AxisColor { vector, color, axis } => Description {
+                help: Some(format!(
+                    "red, green and blue mean x, y and z in every lesson; choose another colour (lessons/README.md lists what each means), or draw `{axis}` itself"
+                )),
+                ..text(
+                    format!("vector `{vector}` is drawn {color}, the colour of every {axis} axis, but it does not point along {axis}"),
+                    "drawn in an axis's colour",
+                )
+            },
+            Self::MappedAxisColor { vector, color, axis, axis_color } => Description {
+                help: Some(format!("leave out `color {color}`: a mapped {axis} is drawn {axis_color}, as every {axis} axis is")),
+                ..text(
+                    format!("vector `{vector}` maps a frame's {axis} into the world, but is drawn {color}: every {axis} axis is {axis_color}"),
+                    "an axis drawn in another colour",
+                )
+            },
+            Self::NothingChanges { step } => Description {
+                help: Some(
+                    "draw what the step computes (a `vector`, a `label`, a frame placed or turned), or say it in the step before"
+                        .into(),
+                ),
+                ..text(
+                    format!("step {step} changes nothing on screen: the scene looks as it did at the end of step {}", step - 1),
+                    "the scene stays as it was",
                 )
             },
             Self::AtOrigin { frame } => Description {

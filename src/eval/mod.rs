@@ -347,7 +347,7 @@ impl<'a> Evaluator<'a> {
         self.close_step();
         self.timeline.tick = self.next_ticks(span, 1)?;
         let index = self.timeline.steps.len();
-        self.timeline.steps.push(Step::new(index, title.to_owned(), self.timeline.tick));
+        self.timeline.steps.push(Step { span: Some(span), ..Step::new(index, title.to_owned(), self.timeline.tick) });
         Ok(())
     }
 
@@ -393,10 +393,36 @@ impl<'a> Evaluator<'a> {
     ///
     /// If a placeholder's expression fails.
     pub fn narration(&self, narration: &Narration) -> Result<String> {
+        self.filled(narration, true)
+    }
+
+    /// Words with their placeholders filled in, on one line as a label in the scene draws them.
+    ///
+    /// # Errors
+    ///
+    /// If a placeholder's expression fails.
+    pub fn one_line(&self, words: &Narration) -> Result<String> {
+        self.filled(words, false)
+    }
+
+    fn filled(&self, narration: &Narration, set_out: bool) -> Result<String> {
         let mut text = narration.pieces[0].clone();
         for (value, piece) in narration.values.iter().zip(&narration.pieces[1..]) {
-            text.push_str(&self.value(value)?.short());
-            text.push_str(piece);
+            match self.value(value)? {
+                // A matrix that ends its line is set out row under row, after the line's words.
+                Value::Matrix(m) if set_out && ends_line(piece) => {
+                    text.truncate(text.trim_end().len());
+                    text.push_str("\n\n");
+                    text.push_str(&crate::format::matrix_rows(m));
+                    let rest = piece.strip_prefix(['.', ',', ':', ';']).unwrap_or(piece);
+                    text.push_str(if rest.starts_with('\n') { "\n" } else { "\n\n" });
+                    text.push_str(rest.trim_start_matches(' '));
+                }
+                value => {
+                    text.push_str(&value.short());
+                    text.push_str(piece);
+                }
+            }
         }
         Ok(text)
     }
@@ -776,4 +802,11 @@ pub(crate) fn wrong_kind(name: &Name, found: Entity, wanted: &'static str) -> Er
 /// The title of a lesson without `lesson "…"`: its file name without the extension.
 fn default_title(file: &str) -> String {
     std::path::Path::new(file).file_stem().map_or_else(|| file.to_owned(), |stem| stem.to_string_lossy().into_owned())
+}
+
+/// Whether the text after a placeholder starts a new line, or ends the narration, but for a mark
+/// that ends its sentence.
+fn ends_line(after: &str) -> bool {
+    let rest = after.strip_prefix(['.', ',', ':', ';']).unwrap_or(after);
+    rest.is_empty() || rest.starts_with('\n')
 }

@@ -10,6 +10,10 @@ use crate::output::recording::style;
 /// The viewer's vertical field of view, in radians (the 3D view's default).
 pub const FIELD_OF_VIEW: f64 = 55.0 * std::f64::consts::PI / 180.0;
 
+/// The narrowest the 3D view is drawn, its width over its height: beside the plots on a lesson's
+/// page, at 1600 × 900. The eye stands back far enough for what is drawn to fit across that.
+const NARROWEST: f64 = 0.9;
+
 /// The size of the 3D view in the default layout, in pixels, at a 1400 × 900 window: what the
 /// warnings measure distances on the screen against.
 pub const VIEW_PIXELS: (f64, f64) = (820.0, 800.0);
@@ -48,7 +52,7 @@ pub fn camera(lesson: &Lesson) -> Camera {
             .iter()
             .map(|p| {
                 let r = *p - target;
-                let across = r.dot(right).abs().max(r.dot(screen_up).abs());
+                let across = (r.dot(right).abs() / NARROWEST).max(r.dot(screen_up).abs());
                 // The point's own depth towards the eye brings it nearer.
                 across / half + r.dot(-direction)
             })

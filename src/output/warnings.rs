@@ -7,7 +7,7 @@ use glam::{DQuat, DVec3};
 
 use crate::error::warning::{Warning, WarningKind};
 use crate::math;
-use crate::model::{Lesson, Pose};
+use crate::model::{Color, Lesson, Pose};
 use crate::output::camera::{self, VIEW_PIXELS};
 use crate::output::recording::style;
 
@@ -16,8 +16,6 @@ const SAME_PLACE: f64 = 0.05;
 /// How near, in degrees, two orientations or directions are to count as one.
 const SAME_TURN_DEG: f64 = 1.0;
 const SAME_DIRECTION_DEG: f64 = 4.0;
-/// How near in length, as a fraction, an arrow along another must be to cover it.
-const SAME_LENGTH: f64 = 0.25;
 /// How a label's box is sized on screen, in pixels: its height, and its width per character and
 /// beyond them (the box's padding).
 const LABEL_HEIGHT: f64 = 16.0;
@@ -81,6 +79,8 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
             pair(Owner::World, Owner::Frame(index));
         }
     }
+    out.extend(colour_warnings(lesson));
+    out.extend(still_steps(lesson));
     for step in &lesson.steps {
         let end = lesson.ticks_of_step(step.index).end - 1;
         let frames = &lesson.frames[..step.frames.len()];
@@ -152,7 +152,8 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
             })
             .collect();
 
-        // A vector along another arrow from the same point, about as long: one covers the other.
+        // A vector along another arrow from the same point, however long: one covers the other,
+        // or the shorter hides the longer's shaft and lies on its label's line.
         for (j, vector) in vector_arrows.iter().enumerate() {
             let length = vector.direction.length();
             if length < 1e-6 || meant(vector.owner) {
@@ -163,7 +164,6 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
                 let other_length = other.direction.length();
                 let along = vector.base.distance(other.base) < SAME_PLACE
                     && other_length > 1e-6
-                    && (length / other_length - 1.0).abs() < SAME_LENGTH
                     && vector.direction.angle_between(other.direction).to_degrees() < SAME_DIRECTION_DEG;
                 if along && !meant(other.owner) && pair(vector.owner, other.owner) {
                     let kind = WarningKind::AlongArrow {
@@ -234,6 +234,55 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
     out
 }
 
+/// Arrows whose colour says an axis they are not: red, green and blue mean x, y and z.
+fn colour_warnings(lesson: &Lesson) -> Vec<Warning> {
+    let mut out = Vec::new();
+    for vector in &lesson.vectors {
+        let axis_name = |k: usize| ["x", "y", "z"][k];
+        let along = vector.maps_axis.or_else(|| vector.track.at(vector.track.first_tick()).and_then(math::basis_axis));
+        if let Some(k) = vector.color.axis()
+            && along != Some(k)
+        {
+            let kind =
+                WarningKind::AxisColor { vector: vector.name.clone(), color: vector.color.name(), axis: axis_name(k) };
+            out.push(Warning { span: vector.drawn.span, kind });
+        }
+        if let Some(k) = vector.maps_axis
+            && vector.color != Color::AXES[k]
+            && vector.color.axis().is_none()
+        {
+            let kind = WarningKind::MappedAxisColor {
+                vector: vector.name.clone(),
+                color: vector.color.name(),
+                axis: axis_name(k),
+                axis_color: Color::AXES[k].name(),
+            };
+            out.push(Warning { span: vector.drawn.span, kind });
+        }
+    }
+    out
+}
+
+/// Steps after which the scene looks as it did before them: no motion, nothing new drawn, no
+/// frame or vector changed, no plot begun.
+fn still_steps(lesson: &Lesson) -> Vec<Warning> {
+    let mut out = Vec::new();
+    for pair in lesson.steps.windows(2) {
+        let (before, step) = (&pair[0], &pair[1]);
+        let Some(span) = step.span else { continue };
+        let ticks = lesson.ticks_of_step(step.index);
+        let moves = lesson.motions.iter().any(|(first, last)| ticks.contains(first) || ticks.contains(last));
+        let labelled = lesson.labels.iter().any(|l| ticks.contains(&l.tick));
+        let traced = lesson.paths.iter().any(|p| ticks.contains(&p.tick));
+        let plotted = lesson.plots.iter().any(|p| p.data.span().is_some_and(|(first, _)| ticks.contains(&first)));
+        let same = before.frames == step.frames && before.positions == step.positions && before.vectors == step.vectors;
+        if same && !moves && !labelled && !traced && !plotted {
+            out.push(Warning { span, kind: WarningKind::NothingChanges { step: step.index } });
+        }
+    }
+    out
+}
+
 /// The words an arrow's label shows: `world X`, `x`, `v`.
 fn label_words(name: &str) -> String {
     match name.rsplit_once("'s ") {
@@ -300,8 +349,59 @@ mod tests {
         let found =
             kinds(&format!("{APART}vector p = (1, 1, 1) at (0, 0, 3)\nvector q = (1.1, 1.1, 1.1) at (0, 0, 3)\n"));
         assert!(matches!(&found[..], [WarningKind::AlongArrow { vector, .. }] if vector == "q"), "{found:?}");
-        // Shorter than the world's axis it lies along: both are seen.
-        assert_eq!(kinds(&format!("{APART}vector p = (1, 0, 0)\n")), []);
+        // Shorter than the world's axis it lies along, it hides the axis's shaft and its label
+        // is on the axis's line.
+        let found = kinds(&format!("{APART}vector p = (1, 0, 0) color orange\n"));
+        assert!(matches!(&found[..], [WarningKind::AlongArrow { arrow, .. }] if arrow == "world X"), "{found:?}");
+        assert_eq!(kinds(&format!("{APART}vector p = (1, 0, 0) at (0, 0, 2)\n")), []);
+    }
+
+    #[test]
+    fn red_green_and_blue_are_for_x_y_and_z_alone() {
+        let found = kinds(&format!("{APART}vector w = (1, 1, 0) at (0, 0, 2) color green\n"));
+        assert!(
+            matches!(&found[..], [WarningKind::AxisColor { vector, color: "green", axis: "y" }] if vector == "w"),
+            "{found:?}"
+        );
+        // Along y, in its frame's coordinates or the world's, green is right.
+        assert_eq!(kinds(&format!("{APART}vector w = (0, 2, 0) in a at (0, 0, 1) color green\n")), []);
+        assert_eq!(kinds(&format!("{APART}vector w = (1, 1, 0) at (0, 0, 2) color gold\n")), []);
+    }
+
+    #[test]
+    fn a_mapped_axis_keeps_its_axis_colour() {
+        // Without a colour, a mapped y is green; given another, it is warned of.
+        let lesson =
+            crate::compile(&Source::new("w.lesson", &format!("{APART}map a local y as y_world at (0, 0, 2)\n")))
+                .unwrap();
+        assert_eq!(lesson.vectors[0].color, Color::Green);
+        assert_eq!(warnings(&lesson), []);
+        let found = kinds(&format!("{APART}map a local y as y_world at (0, 0, 2) color purple\n"));
+        assert!(
+            matches!(
+                &found[..],
+                [WarningKind::MappedAxisColor { color: "purple", axis: "y", axis_color: "green", .. }]
+            ),
+            "{found:?}"
+        );
+        // A mapped direction that is no axis takes the colours in turn.
+        assert_eq!(kinds(&format!("{APART}map a local (1, 1, 0) as d at (0, 0, 2) color cyan\n")), []);
+    }
+
+    #[test]
+    fn a_step_that_changes_nothing_on_screen_is_warned_of() {
+        let text = format!("{APART}step \"turn\"\nrotate a global z 30deg\nstep \"talk\"\nsay \"It turned.\"\n");
+        let found = kinds(&text);
+        assert!(matches!(&found[..], [WarningKind::NothingChanges { step: 2 }]), "{found:?}");
+        // Each of these changes the picture.
+        for change in [
+            "label \"30°\" at (0, -4, 1.5)",
+            "vector v = (0.5, 0.5, 0.5) in a at (0, 0, 0.5)",
+            "rotate b local x 10deg",
+            "frame c at (0, 0, 4)",
+        ] {
+            assert_eq!(kinds(&format!("{text}{change}\n")), [], "{change}");
+        }
     }
 
     #[test]

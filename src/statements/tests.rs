@@ -384,3 +384,28 @@ fn throughout_checks_are_bounded_in_all_so_a_repeat_cannot_multiply_them() {
         evaluation_errors(&format!("frame a\nrotate a global z 90deg frames 300\nexpect {long} > 0 throughout\n"));
     assert_eq!(errors, [ErrorKind::TooManyThroughout { max: crate::limits::MAX_THROUGHOUT_TERMS }]);
 }
+
+#[test]
+fn a_matrix_that_ends_its_line_is_set_out_row_under_row() {
+    let lesson = compiled(
+        "frame b = q(x, 90deg)\nsay \"\"\"\nIts matrix:\n\n{{ matrix(b) }}\n\nand inline, {{ matrix(b) }}, too.\n\"\"\"\n",
+    );
+    let narration = &lesson.steps[0].narration;
+    let block = "```text\n 1    0    0\n 0    0   −1\n 0    1    0\n```";
+    assert!(narration.contains(&format!("Its matrix:\n\n{block}\n")), "{narration}");
+    // In the middle of a sentence it stays on the line, its rows in turn.
+    assert!(
+        narration.contains("and inline, the matrix with rows (1, 0, 0), (0, 0, −1), (0, 1, 0), too."),
+        "{narration}"
+    );
+    // At the end of a sentence, the mark goes with the line.
+    let lesson = compiled("frame b = q(x, 90deg)\nsay \"R = {{ matrix(b) }}.\"\n");
+    assert_eq!(lesson.steps[0].narration, format!("R =\n\n{block}\n\n"));
+}
+
+#[test]
+fn a_label_fills_in_its_placeholders_on_one_line() {
+    let lesson =
+        compiled("let n = 12.5deg\nframe b = q(x, 90deg)\nlabel \"{{ n }} apart, {{ matrix(b) }}\" at (0, 0, 2)\n");
+    assert_eq!(lesson.labels[0].text, "12.5° apart, the matrix with rows (1, 0, 0), (0, 0, −1), (0, 1, 0)");
+}
