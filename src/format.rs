@@ -16,6 +16,21 @@ pub fn fixed(x: f64) -> String {
     fold_negative_zero(format!("{x:.DECIMALS$}"))
 }
 
+/// `x` as [`fixed`] writes it, but a small one, which fixed decimals would round away, in
+/// scientific notation with nine significant digits: `3e-9`, `1.25e-12`. For a failed check,
+/// whose two sides must read differently.
+#[must_use]
+pub fn precise(x: f64) -> String {
+    if x != 0.0 && x.abs() < 1e-3 {
+        let text = format!("{x:.8e}");
+        let (mantissa, exponent) = text.split_once('e').unwrap_or((&text, "0"));
+        let mantissa = if mantissa.contains('.') { mantissa.trim_end_matches('0').trim_end_matches('.') } else { mantissa };
+        format!("{mantissa}e{exponent}")
+    } else {
+        fixed(x)
+    }
+}
+
 /// `x` with at most [`SHORT_DECIMALS`] decimals and no trailing zeros: `0.707107`, `0.5`, `1`.
 #[must_use]
 pub fn short(x: f64) -> String {

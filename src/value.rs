@@ -236,6 +236,13 @@ impl Value {
         self.write(fixed)
     }
 
+    /// Written as [`Value::fixed`], but small numbers in scientific notation, so that no two
+    /// different values read alike ([`crate::format::precise`]).
+    #[must_use]
+    pub fn precise(&self) -> String {
+        self.write(crate::format::precise)
+    }
+
     /// Written with fixed precision after its label: `(w, x, y, z) = (…)`.
     #[must_use]
     pub fn labelled(&self) -> String {

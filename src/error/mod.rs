@@ -255,6 +255,14 @@ pub enum ErrorKind {
     },
     /// A rotation about an axis with no direction.
     Axis(AxisError),
+    /// `normalize` of a vector or quaternion too short to have a direction: zero, or a length
+    /// that is rounding noise.
+    NoDirection {
+        /// `vector` or `quaternion`.
+        what: &'static str,
+        /// Its length.
+        length: f64,
+    },
     /// `axis(q)` of the identity.
     NoAxis,
     /// `for 0 seconds`.
@@ -505,6 +513,17 @@ impl From<AxisError> for ErrorKind {
 }
 
 impl ErrorKind {
+    /// Whether this is an `expect` that does not hold: the lesson's state is as the teacher
+    /// meant it, so later statements are still evaluated and their failures still reported.
+    #[must_use]
+    pub fn is_failed_check(&self) -> bool {
+        match self {
+            Self::ExpectFailed { .. } | Self::InequalityFailed { .. } | Self::NotMonotone { .. } => true,
+            Self::FailedAt { failure, .. } => failure.is_failed_check(),
+            _ => false,
+        }
+    }
+
     /// The message, the label under the caret, the hint and the notes: each kind's words, in
     /// one place.
     #[must_use]
@@ -925,8 +944,21 @@ impl ErrorKind {
                 ..text(format!("this is not {wanted}"), "not such a column")
             },
             Self::OtherTable => text("the columns of one `integrate` come from one table".into(), "another table"),
+            Self::NoDirection { what, length } => Description {
+                help: Some(format!(
+                    "below a length of {} a {what}'s direction is rounding noise; check how it was computed (a difference of nearly equal values, say), or handle that case apart",
+                    crate::format::precise(crate::math::MIN_AXIS_LENGTH)
+                )),
+                ..text(
+                    format!(
+                        "a {what} of length {} has no direction to normalise to",
+                        if *length == 0.0 { "0".to_owned() } else { crate::format::precise(*length) }
+                    ),
+                    "no direction",
+                )
+            },
             Self::InequalityFailed { left, sign, right } => text(
-                format!("expectation failed: {} {sign} {} does not hold", left.fixed(), right.fixed()),
+                format!("expectation failed: {} {sign} {} does not hold", left.precise(), right.precise()),
                 "does not hold",
             ),
             Self::ExpectFailed { name, expected, actual, max_difference, tolerance, up_to_sign, negative_matches } => {
@@ -1054,6 +1086,7 @@ mod tests {
             ErrorKind::TupleLength { what: "a tuple", expected: 4, found: 5 },
             ErrorKind::NotUnit { norm: 1.05 },
             ErrorKind::Axis(AxisError::Zero { length: 0.0 }),
+            ErrorKind::NoDirection { what: "vector", length: 0.0 },
             ErrorKind::NoAxis,
             ErrorKind::NotRotation { orthogonality: 0.1, det: 1.0 },
             ErrorKind::NoEntry(4.0),

@@ -630,12 +630,22 @@ fn norm(c: &Call<'_>) -> Result<Value> {
 }
 
 fn normalize(c: &Call<'_>) -> Result<Value> {
+    // Too short, its direction would be rounding noise (or NaN, for zero): refused, not guessed.
+    let no_direction =
+        |what: &'static str, length: f64| Error::new(c.expr.span, ErrorKind::NoDirection { what, length });
     match c.value(0)? {
-        // A zero length gives NaN, which `value` reports as not finite.
+        // Its largest component stands for a length that underflows to 0.
+        Value::Vector(v) if v.length() < math::MIN_AXIS_LENGTH => {
+            Err(no_direction("vector", if v.length() > 0.0 { v.length() } else { v.abs().max_element() }))
+        }
         Value::Vector(v) => Ok(Value::Vector(v / v.length())),
-        other => Ok(Value::Quat(math::normalized(
-            other.as_quat().ok_or_else(|| type_error(&c.args[0], "a quaternion or vector", other))?,
-        ))),
+        other => {
+            let q = other.as_quat().ok_or_else(|| type_error(&c.args[0], "a quaternion or vector", other))?;
+            if q.length() < math::MIN_AXIS_LENGTH {
+                return Err(no_direction("quaternion", q.length()));
+            }
+            Ok(Value::Quat(math::normalized(q)))
+        }
     }
 }
 

@@ -162,7 +162,7 @@ impl Expect {
             });
             match outcome {
                 Ok(difference) => worst = worst.max(difference),
-                Err(error) if is_failure(&error.kind) => {
+                Err(error) if error.kind.is_failed_check() => {
                     return Err(Error::new(span, ErrorKind::FailedAt { moment, failure: error.kind }));
                 }
                 Err(error) => return Err(error),
@@ -205,11 +205,6 @@ impl Expect {
         }
         Ok(max_difference)
     }
-}
-
-/// Whether an error is the check failing, rather than a value that cannot be computed.
-fn is_failure(kind: &ErrorKind) -> bool {
-    matches!(kind, ErrorKind::ExpectFailed { .. } | ErrorKind::InequalityFailed { .. } | ErrorKind::NotMonotone { .. })
 }
 
 /// The value the frame before had, of the kind `now` is.

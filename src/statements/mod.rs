@@ -312,7 +312,7 @@ pub fn evaluate(source: &Source, script: &Script, parse_failed: bool) -> Result<
         if let Err(error) = result {
             // A failed check changes nothing; any other error leaves the state unlike the
             // teacher meant it.
-            if !matches!(*error.kind, ErrorKind::ExpectFailed { .. }) {
+            if !error.kind.is_failed_check() {
                 ev.mark_unreliable();
             }
             errors.push(error);

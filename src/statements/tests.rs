@@ -409,3 +409,40 @@ fn a_label_fills_in_its_placeholders_on_one_line() {
         compiled("let n = 12.5deg\nframe b = q(x, 90deg)\nlabel \"{{ n }} apart, {{ matrix(b) }}\" at (0, 0, 2)\n");
     assert_eq!(lesson.labels[0].text, "12.5° apart, the matrix with rows (1, 0, 0), (0, 0, −1), (0, 1, 0)");
 }
+
+#[test]
+fn a_failed_inequality_hides_no_later_failure() {
+    // Each kind of failed check leaves the state as meant: every later failure is reported too.
+    for first in ["expect 1 < 0", "expect 0 > 1", "expect 1 = 0", "expect angle(a, goal) increasing throughout"] {
+        let errors = evaluation_errors(&format!("{PARTING}{first}\nexpect 2 = 0\nexpect 3 < 1\n"));
+        assert_eq!(errors.len(), 3, "{first}: {errors:?}");
+        assert!(matches!(errors[1], ErrorKind::ExpectFailed { .. }), "{first}: {errors:?}");
+        assert!(matches!(errors[2], ErrorKind::InequalityFailed { .. }), "{first}: {errors:?}");
+    }
+}
+
+#[test]
+fn normalize_refuses_what_has_no_direction_rather_than_guess_one() {
+    for (text, what) in [
+        ("let v = normalize((0, 0, 0))", "vector"),
+        ("let v = normalize((1e-300, 0, 0))", "vector"),
+        ("let q = normalize((0, 0, 0, 0))", "quaternion"),
+        // b = −a: the shortest arc's 1 + a·b + a × b is rounding noise, not the identity.
+        ("vector a = (1, 2, 3)\nlet b = -a\nlet q = normalize(1 + dot(a, b) / (norm(a) norm(b)) + cross(a, b))", "quaternion"),
+    ] {
+        let errors = evaluation_errors(&format!("{text}\n"));
+        assert!(matches!(&errors[..], [ErrorKind::NoDirection { what: w, .. }] if *w == what), "{text}: {errors:?}");
+    }
+    let description = ErrorKind::NoDirection { what: "vector", length: 1e-300 }.describe();
+    assert_eq!(description.message, "a vector of length 1e-300 has no direction to normalise to");
+}
+
+#[test]
+fn a_failed_inequality_shows_enough_digits_to_tell_its_sides_apart() {
+    let errors = evaluation_errors("let small = 3e-9\nexpect small < 1e-12\nexpect 0.5 > 0.75\n");
+    let messages: Vec<String> = errors.iter().map(|e| e.describe().message).collect();
+    assert_eq!(
+        messages,
+        ["expectation failed: 3e-9 < 1e-12 does not hold", "expectation failed: 0.500000000 > 0.750000000 does not hold"]
+    );
+}

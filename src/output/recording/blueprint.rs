@@ -20,8 +20,8 @@ use rerun::external::re_sdk_types::blueprint::archetypes::{
     ViewBlueprint, ViewContents, ViewportBlueprint, VisibleTimeRanges,
 };
 use rerun::external::re_sdk_types::blueprint::components::{
-    ColumnShare, ContainerKind, Corner2D, IncludedContent, LinkAxis, LockRangeDuringZoom, QueryExpression, RootContainer,
-    RowShare, TimeRange, TimelineName, ViewClass,
+    ColumnShare, ContainerKind, Corner2D, IncludedContent, LinkAxis, LockRangeDuringZoom, QueryExpression,
+    RootContainer, RowShare, TimeRange, TimelineName, ViewClass,
 };
 use rerun::external::re_sdk_types::datatypes::{Float32, Uuid};
 use rerun::log::{Chunk, RowId};
@@ -184,7 +184,9 @@ pub(crate) fn messages(
             bp.log(path("container", PLOT_ROW), &column.with_contents(plots))?;
             ContainerBlueprint::new(ContainerKind::Horizontal)
                 .with_contents([scene_and_text, container_path(PLOT_ROW)])
-                .with_col_shares([if n <= 3 { 3.0 } else { 1.0 }, if n <= 3 { 2.0 } else { 1.0 }].map(|s| ColumnShare(Float32(s))))
+                .with_col_shares(
+                    [if n <= 3 { 3.0 } else { 1.0 }, if n <= 3 { 2.0 } else { 1.0 }].map(|s| ColumnShare(Float32(s))),
+                )
         }
     };
     bp.log(path("container", ROOT), &root)?;
@@ -249,8 +251,7 @@ fn plot_groups(lesson: &Lesson) -> Vec<PlotGroup> {
     let mut groups: Vec<PlotGroup> = Vec::new();
     for plot in &lesson.plots {
         let style = super::style::plot(&plot.plot);
-        if groups.iter().any(|g| g.path == style.group) || groups.len() >= usize::from(u8::MAX - FIRST_PLOT_VIEW)
-        {
+        if groups.iter().any(|g| g.path == style.group) || groups.len() >= usize::from(u8::MAX - FIRST_PLOT_VIEW) {
             continue;
         }
         let members: Vec<_> =
@@ -431,8 +432,10 @@ mod tests {
     fn contents_of(chunks: &[Chunk], container: u8) -> Vec<String> {
         let entity = format!("/{}", path("container", container));
         let chunk = chunks.iter().find(|c| c.entity_path().to_string() == entity).unwrap_or_else(|| panic!("{entity}"));
-        let contents =
-            chunk.iter_component::<IncludedContent>(ContainerBlueprint::descriptor_contents().component).next().unwrap();
+        let contents = chunk
+            .iter_component::<IncludedContent>(ContainerBlueprint::descriptor_contents().component)
+            .next()
+            .unwrap();
         contents.iter().map(|c| c.0.0.as_str().to_owned()).collect()
     }
 
@@ -444,8 +447,11 @@ mod tests {
         let plots = [FIRST_PLOT_VIEW, FIRST_PLOT_VIEW + 1, PLOTS].map(|id| path("view", id));
         assert_eq!(contents_of(&chunks, PLOT_ROW), plots, "each plot group, then the components: no tabs");
         // No plot at all: the scene and the narration alone.
-        let chunks = layout("frame b at (0, 3, 0)
-", Opening::AtStart);
+        let chunks = layout(
+            "frame b at (0, 3, 0)
+",
+            Opening::AtStart,
+        );
         assert_eq!(contents_of(&chunks, ROOT), [path("container", TOP)]);
         assert!(!chunks.iter().any(|c| c.entity_path().to_string().contains(&path("view", PLOTS))));
     }
@@ -457,8 +463,12 @@ mod tests {
         let plots = [FIRST_PLOT_VIEW, FIRST_PLOT_VIEW + 1, PLOTS].map(|id| path("view", id));
         assert_eq!(contents_of(&chunks, PLOT_ROW), plots);
         assert!(!chunks.iter().any(|c| c.entity_path().to_string().contains(&path("view", NARRATION))));
-        let chunks = layout_for("frame b at (0, 3, 0)
-", Opening::AtStart, Layout::Page);
+        let chunks = layout_for(
+            "frame b at (0, 3, 0)
+",
+            Opening::AtStart,
+            Layout::Page,
+        );
         assert_eq!(contents_of(&chunks, ROOT), [path("view", SCENE)]);
     }
 
