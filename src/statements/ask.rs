@@ -4,7 +4,7 @@ use super::{Statement, Syntax};
 use crate::error::Error;
 use crate::eval::{ANSWER_TOLERANCE, Evaluator};
 use crate::model::Question;
-use crate::syntax::ast::{Expr, Narration, Text};
+use crate::syntax::ast::{Expr, Narration};
 use crate::syntax::parser::Parser;
 use crate::value::Value;
 use crate::source::Span;
@@ -12,8 +12,8 @@ use crate::source::Span;
 /// `ask "QUESTION" answer VALUE [within TOLERANCE] [hint "TEXT"]`
 #[derive(Debug, Clone, PartialEq)]
 pub struct Ask {
-    /// The question.
-    pub question: Text,
+    /// The question, with its `{{ expression }}` placeholders, filled in as a `say`'s are.
+    pub question: Narration,
     /// The answer.
     pub answer: Expr,
     /// How far an answer may be off and count as right; a default if absent.
@@ -30,7 +30,7 @@ impl Statement for Ask {
     };
 
     fn parse(p: &mut Parser<'_>) -> Result<Self, Error> {
-        let question = p.text()?;
+        let question = p.narration()?;
         p.keyword(&["answer"])?;
         let answer = p.expr()?;
         let (mut tolerance, mut hint) = (None, None);
@@ -58,7 +58,8 @@ impl Statement for Ask {
         };
         let hint = self.hint.as_ref().map(|hint| ev.narration(hint)).transpose()?;
         let line = ev.line_of(span);
-        ev.push_question(Question { text: self.question.text.clone(), answer, tolerance, hint, line });
+        let text = ev.one_line(&self.question)?;
+        ev.push_question(Question { text, answer, tolerance, hint, line });
         Ok(())
     }
 }

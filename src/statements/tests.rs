@@ -446,3 +446,9 @@ fn a_failed_inequality_shows_enough_digits_to_tell_its_sides_apart() {
         ["expectation failed: 3e-9 < 1e-12 does not hold", "expectation failed: 0.500000000 > 0.750000000 does not hold"]
     );
 }
+
+#[test]
+fn a_question_fills_in_its_placeholders() {
+    let lesson = compiled("let n = 3\nstep \"q\"\nask \"What is {{ n }} times 2?\" answer 2 n\n");
+    assert_eq!(lesson.steps[1].questions[0].text, "What is 3 times 2?");
+}
