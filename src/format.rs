@@ -24,7 +24,8 @@ pub fn precise(x: f64) -> String {
     if x != 0.0 && x.abs() < 1e-3 {
         let text = format!("{x:.8e}");
         let (mantissa, exponent) = text.split_once('e').unwrap_or((&text, "0"));
-        let mantissa = if mantissa.contains('.') { mantissa.trim_end_matches('0').trim_end_matches('.') } else { mantissa };
+        let mantissa =
+            if mantissa.contains('.') { mantissa.trim_end_matches('0').trim_end_matches('.') } else { mantissa };
         format!("{mantissa}e{exponent}")
     } else {
         fixed(x)
@@ -158,13 +159,13 @@ fn fold_negative_zero(text: String) -> String {
 
 /// `(w, x, y, z)` with each component written by `number`.
 #[must_use]
-pub fn quat_with(q: DQuat, number: fn(f64) -> String) -> String {
+pub fn quat_with(q: DQuat, number: impl Fn(f64) -> String) -> String {
     format!("({}, {}, {}, {})", number(q.w), number(q.x), number(q.y), number(q.z))
 }
 
 /// `(x, y, z)` with each component written by `number`.
 #[must_use]
-pub fn vec3_with(v: DVec3, number: fn(f64) -> String) -> String {
+pub fn vec3_with(v: DVec3, number: impl Fn(f64) -> String) -> String {
     format!("({}, {}, {})", number(v.x), number(v.y), number(v.z))
 }
 

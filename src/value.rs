@@ -277,7 +277,13 @@ impl Value {
         }
     }
 
-    fn write(&self, number: fn(f64) -> String) -> String {
+    /// Written with each number in `format`, for a placeholder that asks for one (`{{ x :e3 }}`).
+    #[must_use]
+    pub fn formatted(&self, format: crate::syntax::ast::NumberFormat) -> String {
+        self.write(|x| format.write(x))
+    }
+
+    fn write(&self, number: impl Fn(f64) -> String + Copy) -> String {
         let degrees = |a: f64| format!("{}°", number(a.to_degrees()));
         match *self {
             Self::Number(n) => number(n),

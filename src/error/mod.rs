@@ -92,6 +92,11 @@ pub enum ErrorKind {
     },
     /// `{{` in narration without `}}`.
     UnclosedPlaceholder,
+    /// A placeholder's format after `:` that is none: `{{ x :g4 }}`.
+    BadNumberFormat {
+        /// What was written.
+        found: String,
+    },
     /// Parentheses or operators nested past [`crate::limits::MAX_DEPTH`].
     TooDeep {
         /// The limit.
@@ -567,6 +572,13 @@ impl ErrorKind {
             Self::UnclosedPlaceholder => Description {
                 help: Some("a value in narration is written `{{ expression }}`".into()),
                 ..text("this `{{` has no closing `}}`".into(), "never closed")
+            },
+            Self::BadNumberFormat { found } => Description {
+                help: Some(format!(
+                    "write `:eN` for scientific notation or `:fN` for N digits after the point, N up to {}: `{{{{ x :e3 }}}}`",
+                    crate::syntax::ast::NumberFormat::MAX_DIGITS
+                )),
+                ..text(format!("`{found}` is not a number format"), "not a number format")
             },
             Self::TooDeep { limit } => {
                 text(format!("this expression is nested more than {limit} levels deep"), &format!("{limit} levels deep here"))
@@ -1057,6 +1069,7 @@ mod tests {
             ErrorKind::UnknownStatement { found: "rotat".into(), suggestion: None, statements: vec!["rotate"] },
             ErrorKind::Expected { expected: "`global`".into(), found: "`globl`".into(), suggestion: None },
             ErrorKind::UnclosedPlaceholder,
+            ErrorKind::BadNumberFormat { found: "g4".into() },
             ErrorKind::TooDeep { limit: 64 },
             ErrorKind::UnknownName { name: "b".into(), wanted: "frame", suggestion: None },
             ErrorKind::UnknownColor { name: "teal".into(), suggestion: None },

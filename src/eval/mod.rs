@@ -407,10 +407,14 @@ impl<'a> Evaluator<'a> {
 
     fn filled(&self, narration: &Narration, set_out: bool) -> Result<String> {
         let mut text = narration.pieces[0].clone();
-        for (value, piece) in narration.values.iter().zip(&narration.pieces[1..]) {
-            match self.value(value)? {
+        for ((value, format), piece) in narration.values.iter().zip(&narration.formats).zip(&narration.pieces[1..]) {
+            match (self.value(value)?, format) {
+                (value, Some(format)) => {
+                    text.push_str(&value.formatted(*format));
+                    text.push_str(piece);
+                }
                 // A matrix that ends its line is set out row under row, after the line's words.
-                Value::Matrix(m) if set_out && ends_line(piece) => {
+                (Value::Matrix(m), None) if set_out && ends_line(piece) => {
                     text.truncate(text.trim_end().len());
                     text.push_str("\n\n");
                     text.push_str(&crate::format::matrix_rows(m));
@@ -418,7 +422,7 @@ impl<'a> Evaluator<'a> {
                     text.push_str(if rest.starts_with('\n') { "\n" } else { "\n\n" });
                     text.push_str(rest.trim_start_matches(' '));
                 }
-                value => {
+                (value, None) => {
                     text.push_str(&value.short());
                     text.push_str(piece);
                 }

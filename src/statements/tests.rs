@@ -428,7 +428,10 @@ fn normalize_refuses_what_has_no_direction_rather_than_guess_one() {
         ("let v = normalize((1e-300, 0, 0))", "vector"),
         ("let q = normalize((0, 0, 0, 0))", "quaternion"),
         // b = −a: the shortest arc's 1 + a·b + a × b is rounding noise, not the identity.
-        ("vector a = (1, 2, 3)\nlet b = -a\nlet q = normalize(1 + dot(a, b) / (norm(a) norm(b)) + cross(a, b))", "quaternion"),
+        (
+            "vector a = (1, 2, 3)\nlet b = -a\nlet q = normalize(1 + dot(a, b) / (norm(a) norm(b)) + cross(a, b))",
+            "quaternion",
+        ),
     ] {
         let errors = evaluation_errors(&format!("{text}\n"));
         assert!(matches!(&errors[..], [ErrorKind::NoDirection { what: w, .. }] if *w == what), "{text}: {errors:?}");
@@ -443,7 +446,10 @@ fn a_failed_inequality_shows_enough_digits_to_tell_its_sides_apart() {
     let messages: Vec<String> = errors.iter().map(|e| e.describe().message).collect();
     assert_eq!(
         messages,
-        ["expectation failed: 3e-9 < 1e-12 does not hold", "expectation failed: 0.500000000 > 0.750000000 does not hold"]
+        [
+            "expectation failed: 3e-9 < 1e-12 does not hold",
+            "expectation failed: 0.500000000 > 0.750000000 does not hold"
+        ]
     );
 }
 
@@ -451,4 +457,17 @@ fn a_failed_inequality_shows_enough_digits_to_tell_its_sides_apart() {
 fn a_question_fills_in_its_placeholders() {
     let lesson = compiled("let n = 3\nstep \"q\"\nask \"What is {{ n }} times 2?\" answer 2 n\n");
     assert_eq!(lesson.steps[1].questions[0].text, "What is 3 times 2?");
+}
+
+#[test]
+fn a_placeholder_may_say_how_to_write_its_numbers() {
+    let lesson = compiled(
+        "let tiny = 3.85e-16\nsay \"{{ tiny }}, {{ tiny :e2 }}, {{ 0.5 :f3 }}, {{ (1, -2, 0.25) :e1 }}, {{ 90deg :f1 }}\"\n",
+    );
+    // By default anything below 1e-12 is rounding noise, 0.
+    assert_eq!(lesson.steps[0].narration, "0, 3.85e−16, 0.500, (1.0e0, −2.0e0, 2.5e−1), 90.0°");
+    for bad in ["{{ tiny :g4 }}", "{{ tiny : }}", "{{ tiny :e99 }}", "{{ tiny :e-1 }}"] {
+        let errors = errors(&format!("let tiny = 1\nsay \"{bad}\"\n"));
+        assert!(matches!(&errors[..], [ErrorKind::BadNumberFormat { .. }]), "{bad}: {errors:?}");
+    }
 }

@@ -4,7 +4,7 @@
 //! Expressions nest at most [`MAX_DEPTH`] deep (brackets, signs, powers, calls); a chain of
 //! terms is a list, so no input within the file limit can overflow the stack.
 
-use super::ast::{Expr, ExprKind, Name, Narration, Text, Unit};
+use super::ast::{Expr, ExprKind, Name, Narration, NumberFormat, Text, Unit};
 use super::lexer::{Token, TokenKind, lex, lex_range};
 use super::suggestion::suggest;
 use crate::error::{Error, ErrorKind};
@@ -142,7 +142,7 @@ impl<'a> Parser<'a> {
     pub fn narration(&mut self) -> Result<Narration> {
         let Text { text, span } = self.text()?;
         let raw = self.source.slice(span);
-        let mut values = Vec::new();
+        let (mut values, mut formats) = (Vec::new(), Vec::new());
         let mut rest = 0;
         while let Some(open) = raw[rest..].find("{{") {
             let inner_start = rest + open + 2;
@@ -151,7 +151,9 @@ impl<'a> Parser<'a> {
                 return Err(Error::new(Span::new(at, at + 2), ErrorKind::UnclosedPlaceholder));
             };
             let inner_end = inner_start + close;
-            values.push(self.placeholder(span.start + inner_start, span.start + inner_end)?);
+            let (value, format) = self.placeholder(span.start + inner_start, span.start + inner_end)?;
+            values.push(value);
+            formats.push(format);
             rest = inner_end + 2;
         }
         let pieces = split_placeholders(&text);
@@ -159,10 +161,27 @@ impl<'a> Parser<'a> {
             // Escapes inside a placeholder made the written and the read text disagree.
             return Err(Error::new(span, ErrorKind::UnclosedPlaceholder));
         }
-        Ok(Narration { pieces, values, span })
+        Ok(Narration { pieces, values, formats, span })
     }
 
-    fn placeholder(&mut self, start: usize, end: usize) -> Result<Expr> {
+    /// A placeholder's expression, and its format after a `:` (`{{ x :e3 }}`): no expression holds
+    /// a `:`, so the last one starts the format.
+    fn placeholder(&mut self, start: usize, end: usize) -> Result<(Expr, Option<NumberFormat>)> {
+        let inner = &self.source.text()[start..end];
+        let (end, format) = match inner.rfind(':') {
+            Some(colon) => {
+                let written = inner[colon + 1..].trim();
+                let at = Span::new(start + colon, end);
+                let format = NumberFormat::parse(written)
+                    .ok_or_else(|| Error::new(at, ErrorKind::BadNumberFormat { found: written.to_owned() }))?;
+                (start + colon, Some(format))
+            }
+            None => (end, None),
+        };
+        Ok((self.placeholder_expr(start, end)?, format))
+    }
+
+    fn placeholder_expr(&mut self, start: usize, end: usize) -> Result<Expr> {
         let (tokens, errors) = lex_range(self.source.text(), start, end);
         if let Some(error) = errors.into_iter().next() {
             return Err(error);
