@@ -135,7 +135,8 @@ pub(crate) fn messages(
             None => group.title.clone(),
         };
         view(&mut bp, id, "TimeSeries", &title, &format!("/plots/{}", group.path))?;
-        time_range(&mut bp, id, time_axis(group.ticks))?;
+        let room = if group.only_label.is_some() { 0.04 } else { legend_room(group.longest_label) };
+        time_range(&mut bp, id, time_axis(group.ticks), room)?;
         up_to_now(&mut bp, id)?;
         legend(&mut bp, id, group.only_label.is_none())?;
         if let Some(range) = group.range {
@@ -147,7 +148,8 @@ pub(crate) fn messages(
         view(&mut bp, PLOTS, "TimeSeries", "Quaternion components", "/values")?;
         let moving = lesson.component_plots.iter().filter_map(|&f| motion_span(&lesson.frames[f].track));
         let ticks = moving.reduce(|(a, b), (c, d)| (a.min(c), b.max(d)));
-        time_range(&mut bp, PLOTS, time_axis(ticks))?;
+        let longest = lesson.component_plots.iter().map(|&f| lesson.frames[f].name.chars().count() + 2).max();
+        time_range(&mut bp, PLOTS, time_axis(ticks), legend_room(longest.unwrap_or(0)))?;
         up_to_now(&mut bp, PLOTS)?;
         legend(&mut bp, PLOTS, true)?;
         scalar_range(&mut bp, PLOTS, (-1.05, 1.05))?;
@@ -239,6 +241,8 @@ struct PlotGroup {
     title: String,
     /// The legend's one name, if it plots one quantity only: the title says it instead.
     only_label: Option<String>,
+    /// How many characters its longest name in the legend has.
+    longest_label: usize,
     /// The scalar range its view shows; the data's own if `None`.
     range: Option<(f64, f64)>,
     /// The first and last ticks of what it plots.
@@ -258,6 +262,8 @@ fn plot_groups(lesson: &Lesson) -> Vec<PlotGroup> {
             lesson.plots.iter().filter(|p| super::style::plot(&p.plot).group == style.group).collect();
         let ticks = members.iter().filter_map(|p| p.data.span()).reduce(|(a, b), (c, d)| (a.min(c), b.max(d)));
         let only_label = (members.len() == 1).then(|| style.label.clone());
+        let longest_label =
+            members.iter().map(|p| super::style::plot(&p.plot).label.chars().count()).max().unwrap_or(0);
         // The greatest value any plot of this kind shows.
         let largest = |kind: fn(&Plot) -> bool| {
             lesson
@@ -289,7 +295,7 @@ fn plot_groups(lesson: &Lesson) -> Vec<PlotGroup> {
             // Errors span orders of magnitude as they grow: the view follows them.
             Plot::Drift { .. } => None,
         };
-        groups.push(PlotGroup { path: style.group, title: style.title, only_label, range, ticks });
+        groups.push(PlotGroup { path: style.group, title: style.title, only_label, longest_label, range, ticks });
     }
     groups
 }
@@ -318,8 +324,17 @@ fn scalar_range(bp: &mut Messages, id: u8, (low, high): (f64, f64)) -> Result<()
     bp.log(format!("{}/ScalarAxis", path("view", id)), &axis)
 }
 
-/// The share of a plot's time span its axis adds after the last point, where the legend stands.
+/// The share of a plot's time span its axis adds after the last point, where the legend stands:
+/// this much for names of up to [`SHORT_NAME`] characters, more for longer ones, up to
+/// [`MOST_LEGEND_ROOM`].
 const LEGEND_ROOM: f64 = 0.3;
+const SHORT_NAME: usize = 12;
+const MOST_LEGEND_ROOM: f64 = 0.75;
+
+/// The room a legend of names `longest` characters long needs after the last point.
+fn legend_room(longest: usize) -> f64 {
+    (LEGEND_ROOM + 0.025 * longest.saturating_sub(SHORT_NAME) as f64).min(MOST_LEGEND_ROOM)
+}
 
 /// What a plot's time axis shows.
 #[derive(Debug, Clone, Copy)]
@@ -331,8 +346,9 @@ enum TimeWindow {
 }
 
 /// Sets what the time axis of plot view `id` shows: not the whole lesson, mostly reading time,
-/// in which a motion is a sliver, but the motions plotted.
-fn time_range(bp: &mut Messages, id: u8, window: TimeWindow) -> Result<(), RecordError> {
+/// in which a motion is a sliver, but the motions plotted, and `room`, a share of their span,
+/// after them for the legend.
+fn time_range(bp: &mut Messages, id: u8, window: TimeWindow, room: f64) -> Result<(), RecordError> {
     use rerun::datatypes::TimeRangeBoundary::{Absolute, CursorRelative};
     let nanos = |s: f64| rerun::datatypes::TimeInt(super::seconds_to_nanos(s));
     let (start, end) = match window {
@@ -340,7 +356,7 @@ fn time_range(bp: &mut Messages, id: u8, window: TimeWindow) -> Result<(), Recor
         TimeWindow::Span(first, last) => {
             // A little before the first point, and room for the legend after the last.
             let span = (last - first).max(0.5);
-            (Absolute(nanos(first - 0.04 * span)), Absolute(nanos(last + LEGEND_ROOM * span)))
+            (Absolute(nanos(first - 0.04 * span)), Absolute(nanos(last + room * span)))
         }
     };
     let axis = TimeAxis::new()

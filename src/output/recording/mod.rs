@@ -530,8 +530,8 @@ impl Writer<'_> {
         for path in &self.lesson.paths {
             self.path(path)?;
         }
-        for (index, plot) in self.lesson.plots.iter().enumerate() {
-            self.plot(index, plot, &own_colors)?;
+        for plot in &self.lesson.plots {
+            self.plot(plot, &own_colors)?;
         }
         self.narration()
     }
@@ -742,12 +742,12 @@ impl Writer<'_> {
         self.row(style::path(&self.lesson.frames, path), tick, &lines)
     }
 
-    fn plot(&self, index: usize, plot: &PlotTrack, own_colors: &[Option<[u8; 3]>]) -> Result<(), RecordError> {
+    fn plot(&self, plot: &PlotTrack, own_colors: &[Option<[u8; 3]>]) -> Result<(), RecordError> {
         let style = style::plot(&plot.plot);
         let frame = self.lesson.frames.iter().position(|f| f.name == plot.plot.frame());
         let color = match &plot.plot {
-            // A drift's series are told apart.
-            crate::model::Plot::Drift { .. } => rgb(PLOT_COLORS[index % PLOT_COLORS.len()]),
+            // A drift's series are told apart, each in one colour across its plots.
+            crate::model::Plot::Drift { series, .. } => rgb(style::drift_color(*series)),
             // Yaw turns about z, pitch about y′, roll about x″: blue, green, red.
             crate::model::Plot::Angle { axis, .. } => rgb(style::BODY_AXIS_COLORS[2 - axis]),
             // A frame has one colour in every plot it is in.

@@ -258,14 +258,11 @@ pub fn plot(plot: &Plot) -> PlotStyle {
             // One unit a plot: a matrix's entries and a quaternion's degrees are not drawn on
             // one axis.
             let (group, title) = if series.is_rotation_error() {
-                (format!("drift/{frame}/errors"), format!("Drift of {frame}: how far from a rotation"))
+                (format!("drift/{frame}/errors"), format!("{frame} in f32: how far from a rotation"))
             } else if *series == DriftSeries::MatrixFromReference {
-                (
-                    format!("drift/{frame}/matrix"),
-                    format!("Drift of {frame}: the f32 matrix's entries from the f64 one"),
-                )
+                (format!("drift/{frame}/matrix"), format!("{frame} in f32: the matrix's entries from f64's"))
             } else {
-                (format!("drift/{frame}/reference"), format!("Drift of {frame}: degrees from the f64 result"))
+                (format!("drift/{frame}/reference"), format!("{frame} in f32: degrees from f64's"))
             };
             PlotStyle { path: format!("plots/{group}/{index}"), group, title, label: drift_label(*series).into() }
         }
@@ -273,14 +270,27 @@ pub fn plot(plot: &Plot) -> PlotStyle {
 }
 
 /// A drift series's name in the legend: short, as its view's title says what is measured.
+/// The colour of a drift's series, by what it measures: a matrix's always one colour and a
+/// quaternion's another, fixed or not, in every plot they are in.
+#[must_use]
+pub fn drift_color(series: DriftSeries) -> [u8; 3] {
+    let [matrix, quaternion, matrix_fixed, quaternion_fixed, ..] = PLOT_COLORS;
+    match series {
+        DriftSeries::MatrixOrthogonality | DriftSeries::MatrixFromReference => matrix,
+        DriftSeries::QuatNorm | DriftSeries::QuatAngleFromReference => quaternion,
+        DriftSeries::MatrixOrthogonalityFixed => matrix_fixed,
+        DriftSeries::QuatNormFixed | DriftSeries::QuatFixedAngleFromReference => quaternion_fixed,
+    }
+}
+
 fn drift_label(series: DriftSeries) -> &'static str {
     match series {
-        DriftSeries::MatrixOrthogonality => "f32 matrix: max|transpose(M)·M − I|",
-        DriftSeries::QuatNorm => "f32 quaternion: ||q| − 1|",
-        DriftSeries::MatrixOrthogonalityFixed => "f32 matrix, re-orthonormalised",
-        DriftSeries::QuatNormFixed => "f32 quaternion, renormalised",
-        DriftSeries::MatrixFromReference => "f32 matrix: max|M − R|",
-        DriftSeries::QuatAngleFromReference => "f32 quaternion",
-        DriftSeries::QuatFixedAngleFromReference => "f32 quaternion, renormalised",
+        DriftSeries::MatrixOrthogonality => "matrix: max|M^T M − I|",
+        DriftSeries::QuatNorm => "quaternion: ||q| − 1|",
+        DriftSeries::MatrixOrthogonalityFixed => "matrix, re-orthonormalised",
+        DriftSeries::QuatNormFixed => "quaternion, renormalised",
+        DriftSeries::MatrixFromReference => "matrix: max|M − R|",
+        DriftSeries::QuatAngleFromReference => "quaternion",
+        DriftSeries::QuatFixedAngleFromReference => "quaternion, renormalised",
     }
 }
