@@ -234,7 +234,8 @@ fn the_index_lists_every_lesson_and_a_lesson_page_draws_its_recording() {
     assert!(id.starts_with("06-worked-example-"), "the viewer opened {id}");
     std::thread::sleep(Duration::from_secs(5));
     let sent = lesson.sent();
-    assert!(sent.iter().any(|url| url.ends_with("/lessons/06-worked-example.rrd")), "{sent:#?}");
+    // The page's own copy of the recording, laid out beside its text.
+    assert!(sent.iter().any(|url| url.ends_with("/lessons/page/06-worked-example.rrd")), "{sent:#?}");
     // No request leaves the site's origin; the viewer's analytics are blocked by the page.
     let origin = served.url("");
     let elsewhere: Vec<&String> = sent
@@ -259,7 +260,7 @@ fn the_written_site_works_from_a_subfolder_of_a_plain_host_and_draws_more_than_a
     let page = std::fs::read_to_string(site.join("lessons/06-worked-example.html")).unwrap();
     std::fs::write(
         site.join("lessons/empty.html"),
-        page.replace("data-recording=\"06-worked-example.rrd\"", "data-recording=\"none.rrd\""),
+        page.replace("data-recording=\"page/06-worked-example.rrd\"", "data-recording=\"none.rrd\""),
     )
     .unwrap();
     let host = StaticHost::start(dir.path().to_owned());

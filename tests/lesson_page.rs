@@ -87,18 +87,26 @@ fn the_step_bar_the_keys_and_the_address_move_the_viewer_into_the_step_and_back(
 #[test]
 #[ignore = "needs Chromium (apt-get install chromium); .ci/run installs it"]
 fn a_step_without_a_motion_opens_on_its_own_text_not_the_step_before_s() {
-    // Lesson 06's step 6 starts at 149.0909… s: a time the page truncated to the nanosecond
-    // showed the viewer's narration of step 5.
-    let served = Served::start(project(), &["lessons"]);
+    // At 0.7 s a rotation, motions of 61 frames take 0.711666… s, so step 3 starts at a time that
+    // is not a whole nanosecond: a time the page truncated to the nanosecond showed step 2.
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir(dir.path().join("lessons")).unwrap();
+    std::fs::write(
+        dir.path().join("lessons/still.lesson"),
+        "lesson \"Still\"\nframe b at (0, 3, 0)\nstep \"one\"\nrotate b global z 90deg frames 61\n\
+         step \"two\"\nrotate b global x 90deg frames 61\nstep \"three\"\nlabel \"still\" at (0, 0, 2)\n",
+    )
+    .unwrap();
+    let served = Served::start(dir.path(), &["lessons", "--seconds-per-rotation", "0.7"]);
     let browser = browser();
-    let page = open(&browser, &served.url("lessons/06-worked-example.html#step-6"));
+    let page = open(&browser, &served.url("lessons/still.html#step-3"));
     let id = page.recording();
-    page.wait("window.quatlesson.step() === 6", Duration::from_secs(30));
+    page.wait("window.quatlesson.step() === 3", Duration::from_secs(30));
     let spans = page.eval("JSON.stringify(window.quatlesson.spans)");
     let spans: Vec<(f64, f64)> = serde_json::from_str(spans.as_str().unwrap()).unwrap();
-    assert!((spans[6].0 * NS).fract() != 0.0, "the step's start is not a whole nanosecond: {}", spans[6].0);
+    assert!((spans[3].0 * NS).fract() != 0.0, "the step's start is not a whole nanosecond: {}", spans[3].0);
     #[expect(clippy::cast_possible_truncation, reason = "as the recording rounds it")]
-    let logged = (spans[6].0 * NS).round() as i64;
+    let logged = (spans[3].0 * NS).round() as i64;
     let settled = format!("window.quatlesson.handle.get_time_for_timeline({id:?}, 'time') >= {logged}");
     page.wait(&settled, Duration::from_secs(30));
 }
