@@ -59,8 +59,7 @@ fn quiz_checks_piped_answers_gives_hints_and_scores() {
         "Not quite: its z component is off by 0.1; an answer within 0.01 of the lesson's counts as right.",
         "Hint: Turn about the world axis the local y points along, (0, 0, 1)",
         "Right. You gave −q: it is the same rotation",
-        "expected `,` or `)`",
-        "That is not a value I can read; try again.",
+        "That is not a value I can read (expected `,` or `)`, found the end of the line); try again.",
         "Score: 3 of 3 right (2 on the first try).",
     ] {
         assert!(text.contains(expected), "missing {expected:?} in\n{text}");
@@ -70,7 +69,7 @@ fn quiz_checks_piped_answers_gives_hints_and_scores() {
 #[test]
 fn quiz_reveals_the_answer_after_three_wrong_tries_and_stops_at_the_end_of_input() {
     let output = with_input(&["quiz", "lessons/06-worked-example.lesson"], "(1, 0, 0)\n(1, 1, 0)\n90deg\n");
-    assert_eq!(code(&output), 0);
+    assert_eq!(code(&output), 1, "below full marks");
     let text = stdout(&output);
     assert!(text.contains("That is an angle, but the answer is a vector."), "{text}");
     assert!(text.contains("The answer is (0, 0, 1)."), "{text}");
@@ -366,4 +365,35 @@ fn color_never_and_no_color_are_honoured_by_play_and_quiz() {
         let always = in_folder(&[args, &["--color", "always"]].concat(), input, &[]);
         assert!(stdout(&always).contains('\u{1b}'), "{args:?} --color always");
     }
+}
+
+#[test]
+fn quiz_grades_exits_1_below_full_marks_and_writes_json_for_a_grade_book() {
+    // One right of three: exit 1, as a failed check.
+    let answers = "(0, 0, 1)\n(1, 0, 0, 0)\n(1, 0, 0, 0)\n(1, 0, 0, 0)\n";
+    let output = with_input(&["quiz", "lessons/06-worked-example.lesson"], answers);
+    assert_eq!(code(&output), 1, "{}", stdout(&output));
+    assert!(stdout(&output).contains("Score: 1 of 3 right (1 on the first try)."), "{}", stdout(&output));
+    // With --json, standard output holds the score alone; the questions go to standard error.
+    let output = with_input(&["quiz", "--json", "lessons/06-worked-example.lesson"], answers);
+    assert_eq!(code(&output), 1);
+    assert!(stderr(&output).contains("Question 1 of 3"), "{}", stderr(&output));
+    let graded: serde_json::Value = serde_json::from_str(stdout(&output).trim()).unwrap();
+    assert_eq!(graded["file"], "lessons/06-worked-example.lesson");
+    assert_eq!((graded["questions"].as_u64(), graded["right"].as_u64()), (Some(3), Some(1)));
+    assert_eq!(graded["full_marks"], false);
+    assert_eq!(graded["answers"][0]["right"], true);
+    assert_eq!(graded["answers"][1]["tries"], 3);
+    // The answers ran out at the third question: asked, never answered.
+    assert_eq!(graded["answers"][2]["tries"], 0);
+    assert_eq!(graded["answers"].as_array().unwrap().len(), 3);
+}
+
+#[test]
+fn a_quiz_of_a_lesson_without_questions_says_so() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("plain.lesson"), "lesson \"Plain\"\nframe b\n").unwrap();
+    let output = crate::support::quatlesson(dir.path(), &["quiz", "plain.lesson"]);
+    assert_eq!(code(&output), 0);
+    assert_eq!(stdout(&output), "quiz: Plain asks no questions: a lesson asks them with `ask`.\n");
 }

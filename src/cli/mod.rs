@@ -171,6 +171,10 @@ pub enum Command {
     Quiz {
         /// The lesson file.
         lesson: PathBuf,
+        /// Print the score as one line of JSON on standard output, for a grade book; the
+        /// questions and the replies go to standard error.
+        #[arg(long)]
+        json: bool,
     },
     /// List lessons with their titles and step counts.
     List {
@@ -385,14 +389,27 @@ impl Run {
                     Ok(run.play(&lesson, &source, viewer.as_ref(), save.as_deref(), pace)?)
                 });
             }
-            Command::Quiz { lesson } => self.each(&[lesson], |run, file| {
+            Command::Quiz { lesson, json } => self.each(&[lesson], |run, file| {
                 let (lesson, _) = load(file)?;
-                let color = run.color.enabled(std::io::stdout().is_terminal());
-                let style = crate::interactive::quiz::Style { color, echo: !std::io::stdin().is_terminal() };
+                let terminal = if json { std::io::stderr().is_terminal() } else { std::io::stdout().is_terminal() };
+                let style = crate::interactive::quiz::Style {
+                    color: run.color.enabled(terminal),
+                    echo: !std::io::stdin().is_terminal(),
+                };
                 let mut input = std::io::stdin().lock();
-                let mut output = std::io::stdout().lock();
-                crate::interactive::quiz::run(&lesson, &mut input, &mut output, style)
-                    .context("cannot run the quiz")?;
+                let score = if json {
+                    crate::interactive::quiz::run(&lesson, &mut input, &mut std::io::stderr().lock(), style)
+                } else {
+                    crate::interactive::quiz::run(&lesson, &mut input, &mut std::io::stdout().lock(), style)
+                }
+                .context("cannot run the quiz")?;
+                if json {
+                    say!("{}", crate::interactive::quiz::json(&file.display().to_string(), &lesson, &score))?;
+                }
+                // Below full marks the quiz exits 1, as a failed check does: a script can grade by it.
+                if !score.full_marks() {
+                    run.worst = run.worst.max(Outcome::LessonWrong);
+                }
                 Ok(())
             }),
             Command::List { dir } => self.each(&lesson_files(&[dir])?, |run, file| {

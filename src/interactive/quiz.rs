@@ -13,15 +13,40 @@ use crate::value::Value;
 /// How many tries a question gets.
 pub const TRIES: usize = 3;
 
-/// How a quiz went.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+/// How a quiz went: what a grade book keeps (`quiz --json`).
+#[derive(Debug, Clone, PartialEq, Eq, Default, serde::Serialize)]
 pub struct Score {
-    /// Questions asked.
+    /// The lesson's questions.
+    pub questions: usize,
+    /// Questions asked: fewer if the answers ran out.
     pub asked: usize,
     /// Answered right, on any try.
     pub right: usize,
     /// Answered right on the first try.
     pub first_try: usize,
+    /// Each question asked, in turn.
+    pub answers: Vec<Answered>,
+}
+
+impl Score {
+    /// Whether every question was answered right.
+    #[must_use]
+    pub fn full_marks(&self) -> bool {
+        self.right == self.questions
+    }
+}
+
+/// How one question went.
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize)]
+pub struct Answered {
+    /// The step that asks it.
+    pub step: usize,
+    /// The question.
+    pub question: String,
+    /// Whether it was answered right.
+    pub right: bool,
+    /// How many answers it took, or were given.
+    pub tries: usize,
 }
 
 /// What an answer was.
@@ -90,7 +115,11 @@ pub struct Style {
 pub fn run(lesson: &Lesson, input: &mut dyn BufRead, output: &mut dyn Write, style: Style) -> std::io::Result<Score> {
     let color = style.color;
     let questions: Vec<(usize, &Question)> = lesson.questions().collect();
-    let mut score = Score::default();
+    let mut score = Score { questions: questions.len(), ..Score::default() };
+    if questions.is_empty() {
+        writeln!(output, "quiz: {} asks no questions: a lesson asks them with `ask`.", lesson.title)?;
+        return Ok(score);
+    }
     writeln!(
         output,
         "quiz: {} ({} question{})",
@@ -108,6 +137,7 @@ pub fn run(lesson: &Lesson, input: &mut dyn BufRead, output: &mut dyn Write, sty
         writeln!(output, "\nQuestion {} of {} (step {step}: {title})", number + 1, questions.len())?;
         writeln!(output, "{}", question.text)?;
         score.asked += 1;
+        score.answers.push(Answered { step: *step, question: question.text.clone(), right: false, tries: 0 });
         let mut tries = 0;
         while tries < TRIES {
             write!(output, "> ")?;
@@ -126,13 +156,20 @@ pub fn run(lesson: &Lesson, input: &mut dyn BufRead, output: &mut dyn Write, sty
             }
             let given = match read_answer(text) {
                 Ok(value) => value,
-                Err(message) => {
-                    write!(output, "{message}")?;
-                    writeln!(output, "That is not a value I can read; try again.")?;
+                // What is wrong, as the page says it; the lesson error's hints are for an author.
+                Err(reason) => {
+                    writeln!(output, "That is not a value I can read ({reason}); try again.")?;
+                    writeln!(
+                        output,
+                        "Write a number (0.5, sqrt(2)/2), an angle (90deg), a vector (0, 1, 0) or a quaternion (1, 0, 0, 0)."
+                    )?;
                     continue;
                 }
             };
             tries += 1;
+            if let Some(last) = score.answers.last_mut() {
+                last.tries = tries;
+            }
             match judge(question, given) {
                 Verdict::Right => {
                     writeln!(output, "{}", mark("Right.", color))?;
@@ -158,6 +195,9 @@ pub fn run(lesson: &Lesson, input: &mut dyn BufRead, output: &mut dyn Write, sty
                 }
             }
             score.right += 1;
+            if let Some(last) = score.answers.last_mut() {
+                last.right = true;
+            }
             if tries == 1 {
                 score.first_try += 1;
             }
@@ -222,7 +262,23 @@ fn mark(text: &str, color: bool) -> String {
 /// A student's answer, read as an expression of the lesson language (constants, axes, units and
 /// functions, but none of the lesson's names), or the messages saying why it cannot be read.
 fn read_answer(text: &str) -> Result<Value, String> {
-    crate::evaluate_answer(text).map_err(|errors| errors.render_messages(false))
+    crate::evaluate_answer(text)
+        .map_err(|errors| errors.errors.first().map_or_else(|| "it is empty".to_owned(), |e| e.kind.describe().message))
+}
+
+/// The score as a grade book reads it: the lesson's file and title, and [`Score`]'s fields.
+#[must_use]
+pub fn json(file: &str, lesson: &Lesson, score: &Score) -> String {
+    #[derive(serde::Serialize)]
+    struct Graded<'a> {
+        file: &'a str,
+        lesson: &'a str,
+        #[serde(flatten)]
+        score: &'a Score,
+        full_marks: bool,
+    }
+    let graded = Graded { file, lesson: &lesson.title, score, full_marks: score.full_marks() };
+    serde_json::to_string(&graded).expect("a score is plain data")
 }
 
 #[cfg(test)]
