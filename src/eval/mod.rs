@@ -658,8 +658,9 @@ impl<'a> Evaluator<'a> {
     /// yet. A plot in degrees is a series of angles, as `expect` compares them.
     #[must_use]
     pub fn plotted(&self, wanted: &Plot) -> Option<Series> {
-        let plot = self.scene.plots.iter().find(|p| &p.plot == wanted)?;
-        let values = plot.values(&self.scene.frames);
+        // Every run that plots it: a second `integrate … against` of a frame adds to its line.
+        let frames = &self.scene.frames;
+        let values = self.scene.plots.iter().filter(|p| &p.plot == wanted).flat_map(|p| p.values(frames));
         if wanted.in_degrees() { Series::of(values.map(f64::to_radians), true) } else { Series::of(values, false) }
     }
 

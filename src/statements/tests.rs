@@ -471,3 +471,26 @@ fn a_placeholder_may_say_how_to_write_its_numbers() {
         assert!(matches!(&errors[..], [ErrorKind::BadNumberFormat { .. }]), "{bad}: {errors:?}");
     }
 }
+
+#[test]
+fn errors_of_a_frame_hold_every_integration_against_it() {
+    let run = |steps: u32| {
+        format!(
+            "integrate f with (0, 0, 1) in body by euler for 1 seconds in {steps} steps against q(z, (1 + t) rad)\n"
+        )
+    };
+    let one = compiled(&format!("frame f\nstep \"a\"\n{}", run(10)));
+    let two = compiled(&format!("frame f\nstep \"a\"\n{}step \"b\"\n{}", run(10), run(5)));
+    let count = |lesson: &Lesson| {
+        lesson
+            .plots
+            .iter()
+            .filter(|p| matches!(p.plot, crate::model::Plot::Integration { .. }))
+            .map(|p| p.values(&lesson.frames).count())
+            .sum::<usize>()
+    };
+    assert_eq!((count(&one), count(&two)), (10, 15));
+    // `errors(f)` reads both runs, as its plot draws them: 15 values, the worst from either.
+    let text = format!("frame f\nstep \"a\"\n{}step \"b\"\n{}expect count(errors(f)) = 15\n", run(10), run(5));
+    assert_eq!(compiled(&text).check_count(), 1);
+}
