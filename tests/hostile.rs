@@ -259,7 +259,13 @@ fn ctrl_c_during_record_leaves_no_partial_file_and_the_earlier_recording_untouch
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    std::thread::sleep(Duration::from_millis(400));
+    // Ready when the recording has begun: its temporary file stands beside the target.
+    let started = std::time::Instant::now();
+    let begun = || std::fs::read_dir(dir.path()).unwrap().count() > 3;
+    while !begun() {
+        assert!(started.elapsed() < Duration::from_secs(120), "the recording never began");
+        std::thread::sleep(Duration::from_millis(5));
+    }
     let status = Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
     assert!(status.success());
     let output = child.wait_with_output().unwrap();
