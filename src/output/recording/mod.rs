@@ -753,9 +753,10 @@ impl Writer<'_> {
             // A frame has one colour in every plot it is in.
             _ => rgb(frame.and_then(|f| own_colors[f]).unwrap_or(PLOT_COLORS[0])),
         };
+        let width = style::line_width(frame.and_then(|f| own_colors[f]).unwrap_or(PLOT_COLORS[0]));
         self.static_row(
             style.path.as_str(),
-            &SeriesLines::new().with_names([style.label.as_str()]).with_colors([color]),
+            &SeriesLines::new().with_names([style.label.as_str()]).with_colors([color]).with_widths([width]),
         )?;
         let mut column = Column::new(self, style.path, |values: &[f64]| {
             Ok(Scalars::new(values.iter().copied()).columns_of_unit_batches()?.collect())

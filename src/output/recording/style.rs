@@ -32,18 +32,25 @@ pub const BODY_AXIS_COLORS: [[u8; 3]; 3] = [[230, 85, 75], [50, 165, 75], [65, 1
 /// The colour of the dot and label at a frame's origin.
 pub const FRAME_NAME_COLOR: [u8; 3] = [105, 110, 130];
 /// The colour of a frame moved by SLERP alone, in every lesson: in its plots and on its name.
-pub const SLERP_COLOR: [u8; 3] = [255, 140, 0];
+pub const SLERP_COLOR: [u8; 3] = [255, 150, 0];
 /// The same for NLERP.
-pub const NLERP_COLOR: [u8; 3] = [0, 175, 190];
+pub const NLERP_COLOR: [u8; 3] = [0, 155, 175];
 /// The same for LERP.
-pub const LERP_COLOR: [u8; 3] = [175, 80, 225];
-/// The same for an interpolation of Euler angles.
-pub const EULER_COLOR: [u8; 3] = [185, 155, 0];
+pub const LERP_COLOR: [u8; 3] = [190, 90, 230];
+/// The same for an interpolation of Euler angles: a hue far from SLERP's orange, which it races.
+pub const EULER_COLOR: [u8; 3] = [225, 100, 165];
 /// The colours of the other plotted frames, in the order they are first plotted, and of a
 /// drift's series: hues far from each other, from the interpolations' and from the axes' red,
 /// green and blue, so that none of them means two things.
 pub const PLOT_COLORS: [[u8; 3]; 6] =
-    [[150, 95, 55], [215, 85, 160], [115, 120, 20], [85, 95, 165], [0, 120, 105], [110, 110, 110]];
+    [[150, 95, 55], [195, 150, 0], [115, 120, 20], [85, 95, 165], [0, 120, 105], [110, 110, 110]];
+
+/// How wide a frame's line is drawn in its plots: LERP's wider, so that where NLERP's lies on it,
+/// as it does in a speed plot, both are seen, one as the other's rim.
+#[must_use]
+pub fn line_width(color: [u8; 3]) -> f32 {
+    if color == LERP_COLOR { 5.0 } else { 2.0 }
+}
 /// The colours of a frame's plotted components w, x, y, z, when it is the only frame plotted:
 /// x, y and z in the colours of the axes.
 pub const COMPONENT_COLORS: [[u8; 3]; 4] = [[140, 140, 140], [220, 50, 47], [40, 170, 60], [38, 110, 230]];
