@@ -67,3 +67,16 @@ pub const MAX_THROUGHOUT_TERMS: u64 = 10 * MAX_TICKS;
 /// the recording's footer indexes (about 16 kB each until the file is written), so past this a
 /// motion still plays, but is not traced.
 pub const MAX_PATHS: usize = 2_000;
+
+/// The most terms one call of a lesson's function may evaluate, counting those of the functions
+/// its body calls: a hundred times a long formula, and far below what doubling a body through
+/// a few definitions would reach.
+pub const MAX_DEFINITION_TERMS: u64 = 10_000;
+
+/// How deeply a lesson's functions may call each other: a body that calls a function whose body
+/// calls another is three deep. With [`MAX_DEPTH`] within each body, this bounds how deep a
+/// call evaluates.
+pub const MAX_DEFINITION_DEPTH: usize = 8;
+
+/// The most parameters a lesson's function may take.
+pub const MAX_PARAMETERS: usize = 16;

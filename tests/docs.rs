@@ -60,3 +60,13 @@ fn every_function_is_in_the_reference() {
         .collect();
     assert!(missing.is_empty(), "functions lessons/README.md does not show: {missing:?}");
 }
+
+#[test]
+fn the_example_of_define_runs_and_its_checks_hold() {
+    let reference = reference();
+    let section = &reference[reference.find("### `define").expect("a heading for `define`")..];
+    let block = section.split("```").nth(1).expect("an example after the heading");
+    let lesson = quatlesson::compile(&quatlesson::source::Source::new("define.lesson", block))
+        .unwrap_or_else(|errors| panic!("{}", errors.render(false)));
+    assert_eq!(lesson.steps.iter().map(|step| step.checks.len()).sum::<usize>(), 2);
+}

@@ -65,6 +65,8 @@ enum Defines {
     Frame,
     Vector,
     Value,
+    /// A function of the lesson, with its number of parameters.
+    Function(usize),
 }
 
 struct Writer {
@@ -74,6 +76,8 @@ struct Writer {
     frames: Vec<String>,
     vectors: Vec<String>,
     values: Vec<String>,
+    /// The lesson's functions, with their numbers of parameters.
+    functions: Vec<(String, usize)>,
     /// How many names have been made, for fresh ones.
     made: usize,
     /// Names the statement being written defines: usable from the next statement on.
@@ -146,6 +150,7 @@ impl Writer {
                 Defines::Frame => self.frames.push(name),
                 Defines::Vector => self.vectors.push(name),
                 Defines::Value => self.values.push(name),
+                Defines::Function(arity) => self.functions.push((name, arity)),
             }
         }
         parts.join(" ")
@@ -218,6 +223,13 @@ impl Writer {
                 } else {
                     format!("({value})")
                 }
+            }
+            Slot::Signature => {
+                let function = self.fresh();
+                let arity = 1 + self.rng.below(3);
+                let parameters: Vec<String> = (0..arity).map(|_| self.fresh()).collect();
+                self.pending.push((function.clone(), Defines::Function(arity)));
+                format!("{function}({})", parameters.join(", "))
             }
             Slot::Expression => match (name, left) {
                 // The right side of an `expect` is mostly the left side again, so the check
@@ -417,6 +429,12 @@ impl Writer {
             };
         }
         match self.rng.below(10) {
+            0 if !self.functions.is_empty() => {
+                let (function, arity) = self.rng.pick(&self.functions).clone();
+                let arity = if self.hostile && self.rng.one_in(4) { self.rng.below(4) } else { arity };
+                let args: Vec<String> = (0..arity).map(|_| self.any(depth - 1)).collect();
+                format!("{function}({})", args.join(", "))
+            }
             0..=3 => {
                 let function = self.rng.pick(FUNCTIONS);
                 let arity =
@@ -480,6 +498,7 @@ fn lessons_written_from_the_grammar_never_panic_or_hang() {
             frames: Vec::new(),
             vectors: Vec::new(),
             values: Vec::new(),
+            functions: Vec::new(),
             made: 0,
             pending: Vec::new(),
         };
@@ -528,6 +547,7 @@ fn every_form_of_every_statement_is_generated_and_reads() {
                 frames: vec!["f".into()],
                 vectors: vec!["v".into()],
                 values: Vec::new(),
+                functions: Vec::new(),
                 made: 0,
                 pending: Vec::new(),
             };

@@ -93,7 +93,11 @@ fn too_many_steps_or_names() {
     let steps = "step \"s\"\n".repeat(2_001);
     rejected(steps.as_bytes(), "2001:6", "a lesson may have at most 2000 steps");
     let names: String = (0..1_001).map(|i| format!("let v{i} = 1\n")).collect();
-    rejected(names.as_bytes(), "1001:5", "a lesson may have at most 1000 frames, vectors, values and symbols");
+    rejected(
+        names.as_bytes(),
+        "1001:5",
+        "a lesson may have at most 1000 frames, vectors, values, symbols, tables and functions",
+    );
 }
 
 #[test]

@@ -492,3 +492,59 @@ fn integrating_an_angular_velocity_agrees_with_nalgebra_step_by_step() {
         }
     }
 }
+
+/// The look-at a camera lesson needs, written once as the lesson's own functions (issue 23's
+/// first workaround typed it out at every use).
+const LOOK_AT: &str = "define forward(eye, target) = normalize(target - eye)\n\
+    define side(eye, target, up) = normalize(cross(up, forward(eye, target)))\n\
+    define look_at(eye, target, up) = quat(columns(side(eye, target, up), cross(forward(eye, target), side(eye, target, up)), forward(eye, target)))\n\
+    define rodrigues_by_hand(k, angle, v) = v cos(angle) + cross(k, v) sin(angle) + k dot(k, v) (1 - cos(angle))\n";
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(100))]
+
+    /// Functions of the lesson's own, calling each other, against nalgebra's `face_towards` and
+    /// its axis–angle rotation; and a call gives exactly what its body written out gives.
+    #[test]
+    fn a_lesson_s_own_functions_agree_with_nalgebra(
+        eye in vector(),
+        target in vector(),
+        up in axis(),
+        k in axis(),
+        angle in -6.0..6.0f64,
+        v in vector(),
+    ) {
+        let forward = target - eye;
+        prop_assume!(forward.norm() > 1e-3 && up.normalize().cross(&forward.normalize()).norm() > 1e-3);
+        let text = format!(
+            "{LOOK_AT}let r_look = look_at({eye}, {target}, {up})\n\
+             let r_inline = quat(columns(normalize(cross({up}, normalize({target} - {eye}))), \
+             cross(normalize({target} - {eye}), normalize(cross({up}, normalize({target} - {eye})))), normalize({target} - {eye})))\n\
+             let r_rodrigues = rodrigues_by_hand(normalize({k}), {angle} rad, {v})\n",
+            eye = vec_text(&eye), target = vec_text(&target), up = vec_text(&up), k = vec_text(&k), v = vec_text(&v),
+            angle = n(angle),
+        );
+        let got = values(&text);
+        let look = UnitQuaternion::face_towards(&forward, &up);
+        // `quat` keeps w ≥ 0; nalgebra's sign is its own.
+        let look = if look.w < 0.0 { -look.into_inner() } else { look.into_inner() };
+        assert_components("r_look", &components(&got["r_look"]), &wxyz(&look), 1e-9);
+        prop_assert_eq!(&got["r_look"], &got["r_inline"]);
+        let rotation = Rotation3::from_axis_angle(&Unit::new_normalize(k), angle);
+        assert_components("r_rodrigues", &components(&got["r_rodrigues"]), rotation.transform_vector(&v).as_slice(), 1e-12);
+    }
+}
+
+#[test]
+fn a_function_s_body_sees_its_parameters_and_the_names_as_they_are_at_the_call() {
+    let got = values(
+        "frame body\nlet n = 2\ndefine tilt(q) = angle(rotate(q, z), z)\ndefine scaled(a) = n a\n\
+         let before = tilt(body)\nrotate body global x 30deg\nlet after = tilt(body)\nlet shadow = scaled(3)\n\
+         define n_again(n) = n + 1\nlet own = n_again(10)\n",
+    );
+    assert_components("before", &components(&got["before"]), &[0.0], 1e-15);
+    assert_components("after", &components(&got["after"]), &[30f64.to_radians()], 1e-12);
+    assert_components("shadow", &components(&got["shadow"]), &[6.0], 0.0);
+    // A parameter hides the lesson's `n` within the body alone.
+    assert_components("own", &components(&got["own"]), &[11.0], 0.0);
+}

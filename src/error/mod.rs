@@ -163,8 +163,69 @@ pub enum ErrorKind {
         name: String,
         /// The nearest function.
         suggestion: Option<String>,
-        /// Every function there is.
-        functions: Vec<&'static str>,
+        /// Every function there is: the language's, then the lesson's.
+        functions: Vec<String>,
+    },
+    /// `define sqrt(x) = …`: the name of a built-in function.
+    BuiltinFunctionName {
+        /// The name.
+        name: String,
+    },
+    /// A `define` whose body calls the function being defined.
+    CallsItself {
+        /// The function.
+        name: String,
+    },
+    /// A `define` one call of which would evaluate more than
+    /// [`crate::limits::MAX_DEFINITION_TERMS`] terms.
+    DefinitionTooLarge {
+        /// The terms one call would evaluate.
+        terms: u64,
+        /// The limit.
+        max: u64,
+    },
+    /// A `define` that calls definitions nested deeper than
+    /// [`crate::limits::MAX_DEFINITION_DEPTH`].
+    DefinitionTooDeep {
+        /// The limit.
+        max: usize,
+    },
+    /// A call of a lesson's function with the wrong number of arguments.
+    DefinitionArguments {
+        /// The function.
+        name: String,
+        /// Its parameters.
+        parameters: Vec<String>,
+        /// The arguments written.
+        found: usize,
+        /// Where the function is defined.
+        definition: Span,
+    },
+    /// An error in the body of a lesson's function, at a call; the error points into the body.
+    InDefinition {
+        /// The call the lesson's line makes.
+        call: Span,
+        /// The functions called, from that call's to the one whose body has the error.
+        through: Vec<String>,
+        /// What is wrong in the body.
+        inner: Box<ErrorKind>,
+    },
+    /// A `define` with more than [`crate::limits::MAX_PARAMETERS`] parameters.
+    TooManyParameters {
+        /// The limit.
+        max: usize,
+    },
+    /// A call of a lesson's function whose definition has an error.
+    BrokenFunction {
+        /// The function.
+        name: String,
+        /// Where it is defined.
+        definition: Span,
+    },
+    /// A lesson's function named without a call, as a value.
+    FunctionAsValue {
+        /// The function.
+        name: String,
     },
     /// `foo` in an expression.
     UnknownConstant {
@@ -525,6 +586,7 @@ impl ErrorKind {
         match self {
             Self::ExpectFailed { .. } | Self::InequalityFailed { .. } | Self::NotMonotone { .. } => true,
             Self::FailedAt { failure, .. } => failure.is_failed_check(),
+            Self::InDefinition { inner, .. } => inner.is_failed_check(),
             _ => false,
         }
     }
@@ -603,7 +665,7 @@ impl ErrorKind {
             Self::ReservedName { name, meaning } => Description {
                 help: Some("choose another name, such as `v` or `body`".into()),
                 ..text(
-                    format!("`{name}` is the name of {meaning} and cannot name a frame or vector"),
+                    format!("`{name}` is the name of {meaning} and cannot name anything else"),
                     &format!("already {meaning}"),
                 )
             },
@@ -629,6 +691,71 @@ impl ErrorKind {
                     }
                 }),
                 ..text(format!("unknown function `{name}`"), "no function has this name")
+            },
+            Self::BuiltinFunctionName { name } => Description {
+                help: Some("choose another name for the lesson's own function".into()),
+                ..text(format!("`{name}` is a function of the language and cannot be defined again"), "already a function")
+            },
+            Self::CallsItself { name } => Description {
+                help: Some(
+                    "a function of the lesson may call those defined before it, not itself; repeat a step with `repeat` and `set`".into(),
+                ),
+                ..text(format!("`{name}` calls itself"), "the function being defined")
+            },
+            Self::DefinitionTooLarge { terms, max } => Description {
+                help: Some("a call evaluates its body with the bodies of the functions it calls: call them fewer times, or store a result with `let`".into()),
+                ..text(format!("one call of this function would evaluate {terms} terms, more than {max}"), "too many terms for one call")
+            },
+            Self::DefinitionTooDeep { max } => Description {
+                help: Some("define fewer layers of functions calling functions".into()),
+                ..text(format!("functions call functions more than {max} deep here"), "calls nested too deep")
+            },
+            Self::DefinitionArguments { name, parameters, found, definition } => {
+                let count = parameters.len();
+                Description {
+                    earlier: Some(Earlier { span: *definition, label: "defined here" }),
+                    help: Some(format!("write it `{name}({})`", parameters.join(", "))),
+                    ..text(
+                        format!("`{name}` takes {count} argument{}, found {found}", plural(count)),
+                        &format!("takes {count}, not {found}"),
+                    )
+                }
+            }
+            Self::InDefinition { call, through, inner } => {
+                let mut description = inner.describe();
+                let called = match through.as_slice() {
+                    [only] => format!("in `{only}`, called from this line"),
+                    [first, rest @ ..] => {
+                        let rest: Vec<String> = rest.iter().map(|f| format!("`{f}`")).collect();
+                        format!("in {}, called by `{first}`, called from this line", rest.join(", called by "))
+                    }
+                    [] => "in a function of the lesson".into(),
+                };
+                if let ErrorKind::UnknownConstant { suggestion: None, .. } = **inner {
+                    description.help = Some(
+                        "a function's body sees its parameters and the lesson's names, not a caller's `t` or counter: pass it as a parameter, `define f(…, t) = …`".into(),
+                    );
+                }
+                if description.earlier.is_none() {
+                    description.earlier = Some(Earlier { span: *call, label: "in this call" });
+                    description.notes.insert(0, called);
+                } else {
+                    description.notes.insert(0, called.replace(", called from this line", ""));
+                }
+                description
+            }
+            Self::TooManyParameters { max } => Description {
+                help: Some("pass a vector or a quaternion where several numbers go together".into()),
+                ..text(format!("a function takes at most {max} parameters"), "one parameter too many")
+            },
+            Self::BrokenFunction { name, definition } => Description {
+                earlier: Some(Earlier { span: *definition, label: "defined here, with an error" }),
+                help: Some("fix the error in its definition first".into()),
+                ..text(format!("`{name}` cannot be called: its definition has an error"), "its definition has an error")
+            },
+            Self::FunctionAsValue { name } => Description {
+                help: Some(format!("call it with its arguments, `{name}(…)`")),
+                ..text(format!("`{name}` is a function of the lesson, not a value"), "a function, not called")
             },
             Self::UnknownConstant { name, suggestion } => Description {
                 help: did_you_mean(suggestion).or_else(|| {
@@ -1007,7 +1134,8 @@ impl ErrorKind {
     #[must_use]
     pub fn may_be_defined_on(&self, broken_lines: &[&str]) -> bool {
         let name = match self {
-            Self::UnknownName { name, .. } | Self::WrongKind { name, .. } => name,
+            Self::UnknownName { name, .. } | Self::WrongKind { name, .. } | Self::UnknownFunction { name, .. } => name,
+            Self::InDefinition { inner, .. } => return inner.may_be_defined_on(broken_lines),
             _ => return false,
         };
         broken_lines
@@ -1079,8 +1207,22 @@ mod tests {
             ErrorKind::SecondTitle { first: span },
             ErrorKind::SecondView { first: span },
             ErrorKind::NoViewDirection,
-            ErrorKind::UnknownFunction { name: "det".into(), suggestion: None, functions: vec!["dot"] },
+            ErrorKind::UnknownFunction { name: "det".into(), suggestion: None, functions: vec!["dot".into()] },
             ErrorKind::UnknownConstant { name: "foo".into(), suggestion: None },
+            ErrorKind::BuiltinFunctionName { name: "sqrt".into() },
+            ErrorKind::CallsItself { name: "f".into() },
+            ErrorKind::DefinitionTooLarge { terms: 20_000, max: 10_000 },
+            ErrorKind::DefinitionTooDeep { max: 8 },
+            ErrorKind::DefinitionArguments {
+                name: "f".into(),
+                parameters: vec!["a".into()],
+                found: 2,
+                definition: span,
+            },
+            ErrorKind::InDefinition { call: span, through: vec!["f".into()], inner: Box::new(ErrorKind::UnitTwice) },
+            ErrorKind::FunctionAsValue { name: "f".into() },
+            ErrorKind::BrokenFunction { name: "f".into(), definition: span },
+            ErrorKind::TooManyParameters { max: 16 },
             ErrorKind::ArgumentCount { function: "euler", takes: &[3, 5], forms: &["euler(…)"], found: 4 },
             ErrorKind::Incompatible { op: Operator::Add, left: Kind::Vector, right: Kind::Matrix },
             ErrorKind::DotOf { left: Kind::Angle, right: Kind::Vector },

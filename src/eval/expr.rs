@@ -216,6 +216,9 @@ impl Evaluator<'_> {
                     columns: self.table(*index).columns.iter().map(|(spec, _)| spec.name.clone()).collect(),
                 },
             )),
+            Some((Entity::Function(_), _)) => {
+                Err(Error::new(name.span, ErrorKind::FunctionAsValue { name: name.text.clone() }))
+            }
             None => {
                 let builtin = builtins::BUILTINS.iter().map(|b| b.name);
                 let units = ["deg", "rad"].into_iter();

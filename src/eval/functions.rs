@@ -555,16 +555,11 @@ pub fn get(name: &str) -> Option<&'static Function> {
 impl Evaluator<'_> {
     /// The value of a call.
     pub(super) fn call(&self, expr: &Expr, function: &Name, args: &[Expr]) -> Result<Value> {
+        if let Some(result) = self.call_definition(expr, function, args) {
+            return result;
+        }
         let Some(definition) = get(&function.text) else {
-            let suggestion = crate::syntax::suggestion::suggest(&function.text, FUNCTIONS.iter().map(|f| f.name));
-            return Err(Error::new(
-                function.span,
-                ErrorKind::UnknownFunction {
-                    name: function.text.clone(),
-                    suggestion,
-                    functions: FUNCTIONS.iter().map(|f| f.name).collect(),
-                },
-            ));
+            return Err(self.unknown_function(function));
         };
         if !definition.arity.contains(&args.len()) {
             let error = ErrorKind::ArgumentCount {

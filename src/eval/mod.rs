@@ -9,6 +9,7 @@
 
 pub mod arith;
 pub mod builtins;
+mod definitions;
 mod expr;
 pub mod functions;
 mod geometry;
@@ -69,6 +70,8 @@ pub enum Entity {
     Symbol(f64),
     /// A table of samples, `data`, with this index.
     Table(usize),
+    /// A function the lesson defined, `define`, with this index.
+    Function(usize),
 }
 
 impl Entity {
@@ -81,6 +84,7 @@ impl Entity {
             Self::Let(_) => "value",
             Self::Symbol(_) => "symbol",
             Self::Table(_) => "table",
+            Self::Function(_) => "function",
         }
     }
 }
@@ -91,6 +95,8 @@ pub struct Names {
     entities: HashMap<String, (Entity, Span)>,
     /// `let`s and `symbol`s in the order defined, with the text of their definitions.
     values: Vec<(String, String)>,
+    /// The functions `define` defined, in order.
+    functions: Vec<definitions::Definition>,
 }
 
 /// What the lesson draws: frames, vectors, the paths they traced and the plots that follow them.
@@ -465,7 +471,7 @@ impl<'a> Evaluator<'a> {
             return Err(Error::new(name.span, ErrorKind::DefinedInRepeat { name: name.text.clone() }));
         }
         if self.names.entities.len() >= MAX_NAMES {
-            let what = "frames, vectors, values and symbols";
+            let what = "frames, vectors, values, symbols, tables and functions";
             return Err(Error::new(name.span, ErrorKind::TooMany { what, max: MAX_NAMES }));
         }
         self.names.entities.insert(name.text.clone(), (entity, name.span));

@@ -133,7 +133,7 @@ impl Expect {
     fn check_throughout(&self, ev: &mut Evaluator<'_>, span: Span) -> Result<f64, Error> {
         let (ticks, step) = ev.step_motion(span)?;
         let (first, last) = (*ticks.start(), *ticks.end());
-        let terms = [Some(&self.left), self.right.as_ref(), self.tolerance.as_ref()].into_iter().flatten().map(Expr::size).sum();
+        let terms = [Some(&self.left), self.right.as_ref(), self.tolerance.as_ref()].into_iter().flatten().map(|e| ev.terms(e)).sum();
         ev.count_throughout(span, last - first + 1, terms)?;
         let clock = ev.clock_within(&ticks);
         let time = |tick: u64| clock.map(|c| tick.saturating_sub(c.start) as f64 * c.dt);

@@ -101,6 +101,7 @@ statements! {
     let_value::Let,
     set::Set,
     symbol::Symbol,
+    define::Define,
     rotate::Rotate,
     move_frame::Move,
     multiply::Multiply,

@@ -383,6 +383,55 @@ fn throughout_checks_are_bounded_in_all_so_a_repeat_cannot_multiply_them() {
     let errors =
         evaluation_errors(&format!("frame a\nrotate a global z 90deg frames 300\nexpect {long} > 0 throughout\n"));
     assert_eq!(errors, [ErrorKind::TooManyThroughout { max: crate::limits::MAX_THROUGHOUT_TERMS }]);
+    // A short call of a long function costs its body's terms at every frame, too.
+    let body = vec!["a"; 5_000].join(" + ");
+    let errors = evaluation_errors(&format!(
+        "define long(a) = {body}\nframe a\nrotate a global z 90deg frames 6000\nexpect long(1) > 0 throughout\n"
+    ));
+    assert_eq!(errors, [ErrorKind::TooManyThroughout { max: crate::limits::MAX_THROUGHOUT_TERMS }]);
+    assert_eq!(
+        evaluation_errors(&format!(
+            "define long(a) = {body}\nframe a\nrotate a global z 90deg frames 30\nexpect long(1) > 0 throughout\n"
+        )),
+        []
+    );
+}
+
+#[test]
+fn a_lesson_s_function_cannot_recurse_nor_multiply_its_work_past_the_limits() {
+    // No definition may call itself, nor one defined after it: recursion cannot be written.
+    assert_eq!(evaluation_errors("define f(a) = f(a)\n"), [ErrorKind::CallsItself { name: "f".into() }]);
+    let errors = evaluation_errors("define f(a) = g(a)\ndefine g(a) = f(a)\nlet r = g(1)\n");
+    assert!(
+        matches!(&errors[..], [ErrorKind::UnknownFunction { name, .. }, ErrorKind::InDefinition { inner, .. }]
+        if name == "g" && matches!(**inner, ErrorKind::BrokenFunction { .. })),
+        "{errors:?}"
+    );
+    // Each of 14 definitions calling the one before twice: 2^14 calls, refused when defined.
+    let mut text = "define d0(a) = a + 1\n".to_owned();
+    for n in 1..14 {
+        text.push_str(&format!("define d{n}(a) = d{m}(a) + d{m}(a)\n", m = n - 1));
+    }
+    text.push_str("let r = d13(1)\n");
+    let errors = evaluation_errors(&text);
+    assert!(
+        matches!(errors.first(), Some(ErrorKind::DefinitionTooLarge { .. } | ErrorKind::DefinitionTooDeep { .. })),
+        "{errors:?}"
+    );
+    // The deepest chain the limits allow, with each body as deeply bracketed as the parser
+    // allows, still evaluates, in a thread with a test's small stack.
+    let bracketed = |inner: &str, n: usize| format!("{}{inner}{}", "(".repeat(n), ")".repeat(n));
+    let parses = |line: &str| parse(&Source::new("t.lesson", line)).1.is_empty();
+    let deepest = (0..crate::limits::MAX_DEPTH)
+        .rev()
+        .find(|&n| parses(&format!("define c2(a) = {}\n", bracketed("c1(a)", n))))
+        .unwrap();
+    let mut text = format!("define c1(a) = {}\n", bracketed("a", deepest));
+    for n in 2..=crate::limits::MAX_DEFINITION_DEPTH {
+        text.push_str(&format!("define c{n}(a) = {}\n", bracketed(&format!("c{}(a)", n - 1), deepest)));
+    }
+    text.push_str(&format!("let r = c{}(7)\nexpect r = 7\n", crate::limits::MAX_DEFINITION_DEPTH));
+    assert_eq!(evaluation_errors(&text), []);
 }
 
 #[test]

@@ -77,15 +77,21 @@ pub enum ExprKind {
 }
 
 impl Expr {
-    /// How many terms it has: literals, names, operations and calls, each once.
-    #[must_use]
-    pub fn size(&self) -> u64 {
-        1 + match &self.kind {
-            ExprKind::Number(_) | ExprKind::Name(_) => 0,
-            ExprKind::Tuple(items) | ExprKind::Call(_, items) => items.iter().map(Expr::size).sum(),
-            ExprKind::Component(inner, _) | ExprKind::Negate(inner) | ExprKind::Unit(inner, _) => inner.size(),
-            ExprKind::Chain(first, rest) => first.size() + rest.iter().map(|(_, term)| term.size()).sum::<u64>(),
-            ExprKind::Power(base, exponent) => base.size() + exponent.size(),
+    /// Visits the expression and every expression inside it, outermost first.
+    pub fn visit(&self, visit: &mut impl FnMut(&Expr)) {
+        visit(self);
+        match &self.kind {
+            ExprKind::Number(_) | ExprKind::Name(_) => {}
+            ExprKind::Tuple(items) | ExprKind::Call(_, items) => items.iter().for_each(|item| item.visit(visit)),
+            ExprKind::Component(inner, _) | ExprKind::Negate(inner) | ExprKind::Unit(inner, _) => inner.visit(visit),
+            ExprKind::Chain(first, rest) => {
+                first.visit(visit);
+                rest.iter().for_each(|(_, term)| term.visit(visit));
+            }
+            ExprKind::Power(base, exponent) => {
+                base.visit(visit);
+                exponent.visit(visit);
+            }
         }
     }
 }

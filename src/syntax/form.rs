@@ -22,6 +22,8 @@ pub enum Slot {
     Unit,
     /// An axis or a tuple, written without a space inside: `AXIS`, `ANGLES`.
     Atom,
+    /// A function's name and its parameters, `f(a, b)`: `FUNCTION(PARAMETERS)`.
+    Signature,
     /// Any expression: every other slot.
     Expression,
 }
@@ -37,6 +39,7 @@ impl Slot {
             "COLOR" => Slot::Color,
             "UNIT" => Slot::Unit,
             "AXIS" | "ANGLES" => Slot::Atom,
+            "FUNCTION(PARAMETERS)" => Slot::Signature,
             _ => Slot::Expression,
         }
     }
