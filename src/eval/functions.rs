@@ -393,9 +393,9 @@ pub static FUNCTIONS: &[Function] = &[
     },
     Function {
         name: "swept",
-        forms: &["swept(frame)", "swept(vector)"],
-        summary: "the angle a frame turned through, or a vector's direction swept, in its last motion, summed frame by frame along the way",
-        arity: &[1],
+        forms: &["swept(frame)", "swept(vector)", "swept(frame, step)", "swept(frame, lesson)"],
+        summary: "the angle a frame turned through, or a vector's direction swept, in its last motion (or in every motion of the step or of the lesson so far), summed frame by frame along the way",
+        arity: &[1, 2],
         eval: swept,
     },
     Function {
@@ -732,12 +732,27 @@ fn sample(c: &Call<'_>) -> Result<Value> {
     })
 }
 
-/// `swept(frame)`, `swept(vector)`.
+/// `swept(frame)`, `swept(vector)`, and with `step` or `lesson` after it.
 fn swept(c: &Call<'_>) -> Result<Value> {
     c.ev.whole_motion(c.expr.span, "swept")?;
+    let span = match c.args.get(1) {
+        None => super::Swept::LastMotion,
+        Some(arg) => match arg.word() {
+            Some("step") => super::Swept::Step,
+            Some("lesson") => super::Swept::Lesson,
+            _ => {
+                let kind = ErrorKind::Expected {
+                    expected: "`step` or `lesson`: the motions to sum".into(),
+                    found: arg.word().map_or_else(|| "something else".into(), |w| format!("`{w}`")),
+                    suggestion: arg.word().and_then(|w| crate::syntax::suggestion::suggest(w, ["step", "lesson"])),
+                };
+                return Err(Error::new(arg.span, kind));
+            }
+        },
+    };
     let (swept, name) = match c.entity(0, "frame or vector")? {
-        Entity::Frame(index) => (c.ev.swept_by_frame(index), &c.ev.frames()[index].name),
-        Entity::Vector(index) => (c.ev.swept_by_vector(index), &c.ev.vectors()[index].name),
+        Entity::Frame(index) => (c.ev.swept_by_frame(index, span), &c.ev.frames()[index].name),
+        Entity::Vector(index) => (c.ev.swept_by_vector(index, span), &c.ev.vectors()[index].name),
         other => return Err(super::wrong_kind(c.args[0].word_name().expect("a name"), other, "frame or vector")),
     };
     swept.map(Value::Angle).ok_or_else(|| Error::new(c.args[0].span, ErrorKind::NeverMoved(name.clone())))

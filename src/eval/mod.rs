@@ -161,6 +161,24 @@ pub struct Timeline {
     timed: Vec<(u64, u64, f64)>,
 }
 
+/// Over what `swept` sums.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Swept {
+    /// The last motion, `swept(f)`.
+    LastMotion,
+    /// Every motion of the step so far, `swept(f, step)`.
+    Step,
+    /// Every motion of the lesson so far, `swept(f, lesson)`.
+    Lesson,
+}
+
+/// Whose swept angles are kept.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+enum SweptKey {
+    Frame(usize),
+    Vector(usize),
+}
+
 /// Motions playing at once: each starts at `start`; the lesson goes on from `end`.
 #[derive(Debug, Clone, Copy)]
 struct Together {
@@ -196,6 +214,8 @@ pub struct Evaluator<'a> {
     throughout_terms: u64,
     /// How many bytes of tables `data` has read so far.
     data_bytes: u64,
+    /// For each frame and vector, the angle swept up to the end of each part of its track.
+    swept_sums: std::cell::RefCell<HashMap<SweptKey, Vec<f64>>>,
 }
 
 impl<'a> Evaluator<'a> {
@@ -223,6 +243,7 @@ impl<'a> Evaluator<'a> {
             moment: std::cell::Cell::new(None),
             throughout_terms: 0,
             data_bytes: 0,
+            swept_sums: std::cell::RefCell::default(),
         }
     }
 
@@ -670,22 +691,55 @@ impl<'a> Evaluator<'a> {
         if wanted.in_degrees() { Series::of(values.map(f64::to_radians), true) } else { Series::of(values, false) }
     }
 
-    /// The angle a frame turned through in its last motion, frame by frame: the length of its
-    /// path among orientations. `None` if it never moved.
+    /// The angle a frame turned through, frame by frame: the length of its path among
+    /// orientations, in its last motion or since `span`'s start. `None` if it has no last
+    /// motion to look at.
     #[must_use]
-    pub fn swept_by_frame(&self, frame: usize) -> Option<f64> {
+    pub fn swept_by_frame(&self, frame: usize, span: Swept) -> Option<f64> {
         let track = &self.scene.frames[frame].track;
-        let (start, end) = last_motion(track)?;
-        (start..end).map(|t| Some(math::rotation_angle_between(track.at(t)?, track.at(t + 1)?))).sum()
+        let angle = |a, b| math::rotation_angle_between(a, b);
+        self.swept(track, SweptKey::Frame(frame), span, angle)
     }
 
-    /// The angle a vector's direction swept in its last motion, frame by frame. `None` if it
-    /// never moved.
+    /// The angle a vector's direction swept, frame by frame, in its last motion or since
+    /// `span`'s start. `None` if it has no last motion to look at.
     #[must_use]
-    pub fn swept_by_vector(&self, vector: usize) -> Option<f64> {
+    pub fn swept_by_vector(&self, vector: usize, span: Swept) -> Option<f64> {
         let track = &self.scene.vectors[vector].track;
-        let (start, end) = last_motion(track)?;
-        (start..end).map(|t| Some(track.at(t)?.angle_between(track.at(t + 1)?))).sum()
+        self.swept(track, SweptKey::Vector(vector), span, DVec3::angle_between)
+    }
+
+    /// The angle `track` swept, by `angle` between neighbouring ticks. Each motion's is worked
+    /// out once and kept, summed with those before it, so that totals asked for again and again
+    /// (in a `repeat`) cost a lookup, not a walk through every frame of the lesson.
+    fn swept<T: crate::model::Moving>(
+        &self,
+        track: &crate::model::Track<T>,
+        key: SweptKey,
+        span: Swept,
+        angle: impl Fn(T, T) -> f64,
+    ) -> Option<f64> {
+        let segments = track.segments();
+        let mut cache = self.swept_sums.borrow_mut();
+        let sums = cache.entry(key).or_default();
+        for segment in &segments[sums.len()..] {
+            let turned = match segment {
+                crate::model::Segment::Motion { start, end, .. } => {
+                    (*start..*end).map(|t| Some(angle(track.at(t)?, track.at(t + 1)?))).sum::<Option<f64>>()?
+                }
+                crate::model::Segment::Set { .. } => 0.0,
+            };
+            sums.push(sums.last().copied().unwrap_or(0.0) + turned);
+        }
+        let moved = |s: &crate::model::Segment<T>| matches!(s, crate::model::Segment::Motion { .. });
+        let step_start = self.timeline.steps.last().map_or(0, |step| step.first_tick);
+        let first = match span {
+            Swept::LastMotion => segments.iter().rposition(moved)?,
+            Swept::Step => segments.partition_point(|s| s.first_tick() <= step_start),
+            Swept::Lesson => 0,
+        };
+        let before = first.checked_sub(1).map_or(0.0, |k| sums[k]);
+        Some(sums.last().copied().unwrap_or(0.0) - before)
     }
 
     /// Leaves a `let` out of the narration's list of what a step changed.
@@ -796,14 +850,6 @@ fn ticks_after(tick: u64, span: Span, count: u64) -> Result<u64> {
         return Err(Error::new(span, ErrorKind::TooManyFrames { max: MAX_TICKS }));
     }
     Ok(last)
-}
-
-/// The ticks of a track's last motion: the one before it starts, and its last.
-fn last_motion<T: crate::model::Moving>(track: &crate::model::Track<T>) -> Option<(u64, u64)> {
-    track.segments().iter().rev().find_map(|segment| match segment {
-        crate::model::Segment::Motion { start, end, .. } => Some((*start, *end)),
-        crate::model::Segment::Set { .. } => None,
-    })
 }
 
 pub(crate) fn wrong_kind(name: &Name, found: Entity, wanted: &'static str) -> Error {

@@ -543,3 +543,24 @@ fn errors_of_a_frame_hold_every_integration_against_it() {
     let text = format!("frame f\nstep \"a\"\n{}step \"b\"\n{}expect count(errors(f)) = 15\n", run(10), run(5));
     assert_eq!(compiled(&text).check_count(), 1);
 }
+
+#[test]
+fn swept_totals_a_step_s_motions_or_the_lesson_s() {
+    // The sum issue 23's drone lesson kept by hand after every motion, and the total that
+    // replaces it.
+    let by_hand = "frame pilot\nlet turned = 0deg\nstep \"fly\"\nrepeat 10 as n\n\
+                   rotate pilot global z n deg frames 4\nrotate pilot local x 2deg frames 2\n\
+                   set turned = turned + swept(pilot)\nend\n";
+    let lesson = compiled(&format!(
+        "{by_hand}expect swept(pilot, step) = turned + 55deg\nexpect swept(pilot, lesson) = swept(pilot, step)\n\
+         step \"still\"\nexpect swept(pilot, step) = 0deg\nrotate pilot global y 7deg\n\
+         expect swept(pilot, step) = 7deg\nexpect swept(pilot, lesson) = turned + 62deg\n"
+    ));
+    assert_eq!(lesson.steps.iter().map(|s| s.checks.len()).sum::<usize>(), 5);
+    // Asked for again and again after a long motion, the total is worked out once.
+    let lesson = compiled(
+        "frame f\nrotate f global z 90deg frames 200000\nlet total = 0deg\nrepeat 10000\n\
+         set total = swept(f, lesson)\nend\nexpect total = 90deg within 1e-6\n",
+    );
+    assert_eq!(lesson.steps[0].checks.len(), 1);
+}
