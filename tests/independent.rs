@@ -548,3 +548,34 @@ fn a_function_s_body_sees_its_parameters_and_the_names_as_they_are_at_the_call()
     // A parameter hides the lesson's `n` within the body alone.
     assert_components("own", &components(&got["own"]), &[11.0], 0.0);
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(100))]
+
+    /// A four-joint arm by its Denavit–Hartenberg table, link by link and composed, against
+    /// nalgebra's isometries built as the convention says: Rot_z(θ) Trans_z(d) Trans_x(a) Rot_x(α).
+    #[test]
+    fn denavit_hartenberg_links_agree_with_nalgebra(
+        links in proptest::collection::vec((-3.0..3.0f64, -1.0..1.0f64, -1.0..1.0f64, -3.0..3.0f64), 4),
+    ) {
+        let mut text = String::new();
+        let mut chain = Isometry3::identity();
+        for (n, (theta, d, a, alpha)) in links.iter().enumerate() {
+            text.push_str(&format!("let l{n} = dh({} rad, {}, {}, {} rad)\n", self::n(*theta), self::n(*d), self::n(*a), self::n(*alpha)));
+            let link = Isometry3::rotation(Vector3::z() * *theta)
+                * Translation3::new(0.0, 0.0, *d)
+                * Translation3::new(*a, 0.0, 0.0)
+                * Isometry3::rotation(Vector3::x() * *alpha);
+            chain *= link;
+        }
+        text.push_str("let tool = l0 * l1 * l2 * l3\n");
+        let got = values(&text);
+        assert_components("tool", &with_w_positive_pose(&components(&got["tool"])), &with_w_positive_pose(&pose_components(&chain)), 1e-12);
+    }
+}
+
+/// A pose's seven components with the quaternion's sign made w ≥ 0, as both are the same pose.
+fn with_w_positive_pose(components: &[f64]) -> Vec<f64> {
+    let sign = if components[0] < 0.0 { -1.0 } else { 1.0 };
+    components.iter().enumerate().map(|(i, c)| if i < 4 { sign * c } else { *c }).collect()
+}

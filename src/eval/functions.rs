@@ -483,6 +483,13 @@ pub static FUNCTIONS: &[Function] = &[
         eval: geometry::pose,
     },
     Function {
+        name: "dh",
+        forms: &["dh(θ, d, a, α)"],
+        summary: "the pose of a robot arm's link by its Denavit–Hartenberg parameters: Rot_z(θ) Trans_z(d) Trans_x(a) Rot_x(α)",
+        arity: &[4],
+        eval: geometry::dh,
+    },
+    Function {
         name: "world_pose",
         forms: &["world_pose(frame)"],
         summary: "a frame's pose in the world: its own, carried by its parents'",

@@ -1,6 +1,8 @@
 //! The functions of poses, matrices and averages: how each reads its arguments and what it
 //! gives, for the table in [`super::functions`].
 
+use glam::{DQuat, DVec3};
+
 use super::Result;
 use super::functions::{Call, type_error};
 use super::{Entity, Evaluator};
@@ -104,6 +106,16 @@ pub(super) fn pose(c: &Call<'_>) -> Result<Value> {
         return Ok(Value::Pose(Pose { q: c.unit_quat(0)?, p: c.vector(1)? }));
     }
     Ok(Value::Pose(frame_seen(c, |ev, index| ev.frame_seen(index))?))
+}
+
+/// `dh(θ, d, a, α)`: the pose of one link by the Denavit–Hartenberg parameters, in the classic
+/// convention `Rot_z(θ) · Trans_z(d) · Trans_x(a) · Rot_x(α)`: the joint turns by θ about its
+/// z, slides d along it, then the link reaches a along the new x and twists by α about it.
+pub(super) fn dh(c: &Call<'_>) -> Result<Value> {
+    let (theta, d, a, alpha) = (c.angle(0)?, c.number(1)?, c.number(2)?, c.angle(3)?);
+    let q = DQuat::from_rotation_z(theta) * DQuat::from_rotation_x(alpha);
+    let p = DVec3::new(a * theta.cos(), a * theta.sin(), d);
+    Ok(Value::Pose(Pose { q, p }))
 }
 
 /// The pose of the frame the first argument names, by `seen`, now or at the moment `throughout`
