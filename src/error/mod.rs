@@ -366,6 +366,12 @@ pub enum ErrorKind {
     },
     /// A vector rotated about a local axis.
     LocalAxisOfVector(String),
+    /// `rotate FRAME local AXIS to ANGLE` where the frame's swing away from the axis is a half
+    /// turn, so that its angle about the axis is undefined.
+    NoJointAngle {
+        /// The frame.
+        frame: String,
+    },
     /// `frames 0`, `frames 2.5`, `frames 1e9`.
     FrameCount {
         /// The largest allowed.
@@ -905,6 +911,13 @@ impl ErrorKind {
                 ..text(format!("`{frame}`'s {what} is not plotted, or not yet"), "no such plot so far")
             },
             Self::NeverMoved(name) => text(format!("`{name}` has not moved yet: it swept no angle"), "never moved"),
+            Self::NoJointAngle { frame } => Description {
+                help: Some("turn it by an angle instead, `rotate FRAME local AXIS ANGLE`, or about another axis".into()),
+                ..text(
+                    format!("`{frame}` is tilted a half turn away from this axis, so it has no angle about it to turn to"),
+                    "no angle about this axis",
+                )
+            },
             Self::LocalAxisOfVector(name) => Description {
                 help: Some(
                     "rotate the vector about a global axis, or `map` a frame's local axis into a vector first".into(),
@@ -1252,6 +1265,7 @@ mod tests {
             ErrorKind::NoComponent { kind: Kind::Vector, name: "w".into(), components: &["x", "y", "z"] },
             ErrorKind::NeverMoved("b".into()),
             ErrorKind::LocalAxisOfVector("v".into()),
+            ErrorKind::NoJointAngle { frame: "wrist".into() },
             ErrorKind::FrameCount { max: 10, found: 0.0 },
             ErrorKind::TooManyFrames { max: 10 },
             ErrorKind::NestedTogether { open: span },

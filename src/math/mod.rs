@@ -180,6 +180,29 @@ pub fn rotate_local(world_from_body: DQuat, axis_in_body: DVec3, angle: f64) -> 
     rotate_global(world_from_body, axis_in_world, angle)
 }
 
+/// The angle a state is turned about one of its own axes: the twist θ of the swing–twist
+/// decomposition `q = s · q(â, θ)`, in which the swing `s` turns about an axis across `â`.
+/// Turning about the local axis by δ (by [`rotate_local`]) adds δ to it and leaves the swing
+/// as it was: a joint's angle. In `(−180°, 180°]`; `None` if the axis has no direction, or the
+/// swing is a half turn, which leaves the twist undefined.
+#[must_use]
+pub fn twist_angle(q: DQuat, axis_in_body: DVec3) -> Option<f64> {
+    let axis = unit_axis(axis_in_body).ok()?;
+    let along = DVec3::new(q.x, q.y, q.z).dot(axis);
+    if along.hypot(q.w) < 1e-9 {
+        return None;
+    }
+    let theta = 2.0 * along.atan2(q.w);
+    // q and −q are one rotation: fold the twist into one turn.
+    Some(if theta > std::f64::consts::PI {
+        theta - std::f64::consts::TAU
+    } else if theta <= -std::f64::consts::PI {
+        theta + std::f64::consts::TAU
+    } else {
+        theta
+    })
+}
+
 /// Rotates a state about one of its local axes by right multiplication with the naive local
 /// quaternion, `q ← q q(â_local, θ)` (section 8.3 of the note). Same result as [`rotate_local`].
 ///

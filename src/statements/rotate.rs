@@ -35,6 +35,14 @@ pub enum Rotation {
         /// The angle, with its unit.
         angle: Expr,
     },
+    /// About one of the frame's own axes, until its angle about it (its twist, a joint's angle
+    /// in its parent) is the angle given: `rotate wrist local x to -45deg`.
+    AxisTo {
+        /// The axis, in the frame's coordinates.
+        axis: Expr,
+        /// The angle to end at.
+        angle: Expr,
+    },
     /// By a quaternion: `q ← g q` (or `q ← q g` with `right`), `v ← g v g⁻¹`.
     By {
         /// The quaternion.
@@ -61,6 +69,7 @@ impl Statement for Rotate {
         forms: &[
             "rotate TARGET global AXIS ANGLE [frames N]",
             "rotate FRAME local AXIS ANGLE [right] [frames N]",
+            "rotate FRAME local AXIS to ANGLE [frames N]",
             "rotate TARGET by QUATERNION [right] [frames N]",
         ],
         summary: "turns a frame or vector about a world axis, a frame about one of its own, or either by a quaternion",
@@ -75,6 +84,11 @@ impl Statement for Rotate {
             }
             space => {
                 let axis = p.axis()?;
+                if space == "local" && p.eat("to") {
+                    let angle = p.expr()?;
+                    let frames = p.option("frames")?;
+                    return Ok(Self { target, how: Rotation::AxisTo { axis, angle }, frames });
+                }
                 let angle = p.expr()?;
                 let space = match space {
                     "global" => Space::Global,
@@ -111,6 +125,20 @@ impl Statement for Rotate {
                 let turn = Turn::About { start, axis: axis_in_world, angle: angle_rad };
                 ev.animate_frame(index, angle.span, count, turn, end)
             }
+            (Entity::Frame(index), Rotation::AxisTo { axis, angle }) => {
+                let axis_value = ev.axis_value(axis)?;
+                let target = ev.angle(angle)?;
+                let start = ev.orientation(index);
+                let Some(now) = math::twist_angle(start, axis_value) else {
+                    let kind = ErrorKind::NoJointAngle { frame: self.target.text.clone() };
+                    return Err(Error::new(axis.span, kind));
+                };
+                let turn_by = target - now;
+                let count = ev.frames_for_angle(frames, turn_by)?;
+                let end = math::rotate_local(start, axis_value, turn_by).map_err(|e| Error::new(axis.span, e.into()))?;
+                let turn = Turn::About { start, axis: math::local_to_world(start, axis_value), angle: turn_by };
+                ev.animate_frame(index, angle.span, count, turn, end)
+            }
             (Entity::Frame(index), Rotation::By { quaternion, right }) => {
                 let g = ev.unit_quat(quaternion)?;
                 let count = ev.frames_for_angle(frames, math::rotation_angle_between(DQuat::IDENTITY, g))?;
@@ -130,7 +158,7 @@ impl Statement for Rotate {
                     math::quat_from_axis_angle(axis_value, angle_rad).map_err(|e| Error::new(axis.span, e.into()))?;
                 ev.animate_vector(index, angle.span, count, at, math::sandwich(g, start))
             }
-            (Entity::Vector(_), Rotation::Axis { .. }) => {
+            (Entity::Vector(_), Rotation::Axis { .. } | Rotation::AxisTo { .. }) => {
                 Err(Error::new(self.target.span, ErrorKind::LocalAxisOfVector(self.target.text.clone())))
             }
             (Entity::Vector(index), Rotation::By { quaternion, .. }) => {

@@ -564,3 +564,34 @@ fn swept_totals_a_step_s_motions_or_the_lesson_s() {
     );
     assert_eq!(lesson.steps[0].checks.len(), 1);
 }
+
+#[test]
+fn a_joint_turns_to_an_angle_about_its_own_axis_keeping_its_swing() {
+    // Issue 23's arm reached −45° with `rotate wrist local x -135deg`, the delta worked out by hand.
+    let lesson = compiled(
+        "frame forearm at (2, 0, 0)\nframe wrist in forearm at (1, 0, 0)\nrotate wrist local x 90deg\n\
+         rotate wrist local x to -45deg\nexpect wrist = q(x, -45deg)\n\
+         rotate wrist global z 30deg\nrotate wrist local (1, 1, 0) 25deg\nlet before = wrist\nrotate wrist local x to 170deg\n\
+         let after = wrist\n",
+    );
+    let value = |name: &str| match lesson.steps[0].lets.iter().find(|l| l.name == name).map(|l| l.value) {
+        Some(Value::Quat(q)) => q,
+        other => panic!("{name}: {other:?}"),
+    };
+    let (before, after) = (value("before"), value("after"));
+    let x = glam::DVec3::X;
+    assert!((crate::math::twist_angle(after, x).unwrap() - 170f64.to_radians()).abs() < 1e-12);
+    // The swing, what is left once the twist is undone, is as it was.
+    let swing = |q: glam::DQuat| q * glam::DQuat::from_axis_angle(x, -crate::math::twist_angle(q, x).unwrap());
+    let (a, b) = (swing(before), swing(after));
+    assert!(a.dot(b).abs() > 1.0 - 1e-12, "{a:?} {b:?}");
+    // A half-turn swing leaves no angle about the axis to turn to.
+    assert_eq!(
+        evaluation_errors("frame hinge\nrotate hinge local y 180deg\nrotate hinge local x to 20deg\n"),
+        [ErrorKind::NoJointAngle { frame: "hinge".into() }]
+    );
+    assert_eq!(
+        evaluation_errors("vector v = (1, 0, 0)\nrotate v local x to 20deg\n"),
+        [ErrorKind::LocalAxisOfVector("v".into())]
+    );
+}
