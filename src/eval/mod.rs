@@ -11,6 +11,7 @@ pub mod arith;
 pub mod builtins;
 mod definitions;
 mod expr;
+mod expression_plots;
 pub mod functions;
 mod geometry;
 mod moment;
@@ -119,6 +120,8 @@ pub struct Scene {
     view: Option<(View, Span)>,
     /// The tables of samples read, with their names.
     tables: Vec<(String, crate::data::Table)>,
+    /// The `plot EXPRESSION`s followed.
+    expression_plots: Vec<expression_plots::ExpressionPlot>,
     /// The values that stand for a plot's latest point (`FRAME_error`, a drift's errors): at a
     /// moment `throughout` looks at, they are the plot's value then.
     sampled: HashMap<String, Sampled>,
@@ -371,6 +374,7 @@ impl<'a> Evaluator<'a> {
         if let Some(open) = self.timeline.together {
             return Err(Error::new(span, ErrorKind::StepInTogether { open: open.span }));
         }
+        self.extend_expression_plots()?;
         self.close_step();
         self.timeline.tick = self.next_ticks(span, 1)?;
         let index = self.timeline.steps.len();

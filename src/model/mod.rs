@@ -386,6 +386,15 @@ pub enum Plot {
         /// The frame.
         frame: String,
     },
+    /// An expression the lesson plots, `plot EXPRESSION [as NAME]`.
+    Expression {
+        /// Its name in the legend.
+        label: String,
+        /// Its place among the lesson's expressions plotted.
+        index: usize,
+        /// Whether it is an angle, plotted in degrees.
+        degrees: bool,
+    },
     /// One error measured by a `drift`.
     Drift {
         /// The frame the drift defines.
@@ -475,20 +484,22 @@ impl Plot {
         match self {
             Self::Speed { .. } | Self::Integration { .. } | Self::Angle { .. } | Self::Tilt { .. } => true,
             Self::Norm { .. } => false,
+            Self::Expression { degrees, .. } => *degrees,
             Self::Drift { series, .. } => series.is_angle(),
         }
     }
 
-    /// The frame whose quantity is plotted.
+    /// The frame whose quantity is plotted, if one is.
     #[must_use]
-    pub fn frame(&self) -> &str {
+    pub fn frame(&self) -> Option<&str> {
         match self {
             Self::Speed { frame }
             | Self::Norm { frame }
             | Self::Drift { frame, .. }
             | Self::Integration { frame }
             | Self::Angle { frame, .. }
-            | Self::Tilt { frame } => frame,
+            | Self::Tilt { frame } => Some(frame),
+            Self::Expression { .. } => None,
         }
     }
 }
@@ -546,7 +557,7 @@ impl PlotTrack {
                             crate::math::euler::from_quat(crate::math::euler::Order::Intrinsic, yaw_pitch_roll, q);
                         Some(angles[axis].to_degrees())
                     }
-                    Plot::Drift { .. } | Plot::Integration { .. } | Plot::Tilt { .. } => None,
+                    Plot::Drift { .. } | Plot::Integration { .. } | Plot::Tilt { .. } | Plot::Expression { .. } => None,
                 }
             }
         }

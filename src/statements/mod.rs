@@ -330,6 +330,9 @@ pub fn evaluate(source: &Source, script: &Script, parse_failed: bool) -> Result<
     if let Some(error) = ev.unclosed_together() {
         errors.push(error);
     }
+    if let Err(error) = ev.extend_expression_plots() {
+        errors.push(error);
+    }
     let lesson = ev.finish();
     if errors.is_empty() {
         Ok(lesson)

@@ -1,7 +1,7 @@
 use super::interpolate::Method;
 use super::rotate::{Rotation, Space};
 use super::*;
-use crate::model::Segment;
+use crate::model::{Plot, PlotData, Segment};
 use crate::syntax::ast::ExprKind;
 use crate::syntax::form::Item;
 
@@ -594,4 +594,41 @@ fn a_joint_turns_to_an_angle_about_its_own_axis_keeping_its_swing() {
         evaluation_errors("vector v = (1, 0, 0)\nrotate v local x to 20deg\n"),
         [ErrorKind::LocalAxisOfVector("v".into())]
     );
+}
+
+#[test]
+fn plot_expression_follows_any_number_or_angle_at_every_frame() {
+    // Issue 23's lessons could plot built-in quantities only.
+    let lesson = compiled(
+        "frame pilot\nframe target = q(z, 60deg) at (3, 0, 0)\nplot angle(pilot, target) as error\n\
+         plot norm(rotate(pilot, x) - (1, 0, 0))\nstep \"turn\"\nrotate pilot global z 60deg frames 20\n",
+    );
+    let series = |label: &str| {
+        let plot =
+            lesson.plots.iter().find(|p| matches!(&p.plot, Plot::Expression { label: l, .. } if l == label)).unwrap();
+        let PlotData::Series { first_tick, values } = &plot.data else { panic!("{plot:?}") };
+        (*first_tick, values.clone())
+    };
+    let (first, error) = series("error");
+    assert_eq!(first, 0);
+    // At step 0, at the tick between the steps, then at each of the 20 frames.
+    assert_eq!(error.len(), 22);
+    for (k, degrees) in error.iter().enumerate().skip(1) {
+        let turned = 3.0 * (k as f64 - 1.0);
+        assert!((degrees - (60.0 - turned)).abs() < 1e-9, "frame {k}: {degrees}");
+    }
+    // Without `as`, the legend names it as written; a number is plotted as it is.
+    let (_, chord) = series("norm(rotate(pilot, x) - (1, 0, 0))");
+    let last = chord.last().unwrap();
+    assert!((last - 2.0 * 30f64.to_radians().sin()).abs() < 1e-12, "{last}");
+    // What cannot be plotted is an error: a vector, a frame without its quantity, a value that
+    // cannot be computed at some frame.
+    let errors = evaluation_errors("frame b\nplot rotate(b, x)\n");
+    assert!(matches!(&errors[..], [ErrorKind::Type { expected: "a number or an angle, to plot", .. }]), "{errors:?}");
+    let errors = evaluation_errors("frame b\nplot b\n");
+    assert!(matches!(&errors[..], [ErrorKind::Expected { .. }]), "{errors:?}");
+    let errors = evaluation_errors(
+        "frame a\nframe b = q(z, 30deg) at (2, 0, 0)\nplot 1 / (angle(a, b) / 1rad)\nrotate a global z 30deg frames 10\n",
+    );
+    assert!(matches!(&errors[..], [ErrorKind::NotFinite(_)]), "{errors:?}");
 }

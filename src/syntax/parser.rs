@@ -74,6 +74,15 @@ impl<'a> Parser<'a> {
         }
     }
 
+    /// The token after the next, if it is a word: to tell `plot body speed` from `plot angle(…)`.
+    #[must_use]
+    pub fn peek_second_word(&self) -> Option<&str> {
+        match self.tokens.get(self.pos + 1).map(|t| &t.kind) {
+            Some(TokenKind::Word(word)) => Some(word),
+            _ => None,
+        }
+    }
+
     /// Whether the line (or the text) ends here.
     #[must_use]
     pub fn at_end_of_line(&self) -> bool {

@@ -294,6 +294,20 @@ fn plot_groups(lesson: &Lesson) -> Vec<PlotGroup> {
             Plot::Tilt { .. } => Some((0.0, 4.0)),
             // Errors span orders of magnitude as they grow: the view follows them.
             Plot::Drift { .. } => None,
+            // Zero and every value of the group, with a margin: a constant reads as the
+            // constant it is, not as its rounding noise stretched over the whole height.
+            Plot::Expression { .. } => {
+                let (low, high) = members
+                    .iter()
+                    .filter_map(|p| super::plot_extent(lesson, p))
+                    .fold((0.0_f64, 0.0_f64), |(low, high), (min, max)| (low.min(min), high.max(max)));
+                if low == 0.0 && high == 0.0 {
+                    Some((0.0, 1.0))
+                } else {
+                    let margin = 0.1 * (high - low);
+                    Some((if low < 0.0 { low - margin } else { 0.0 }, if high > 0.0 { high + margin } else { 0.0 }))
+                }
+            }
         };
         groups.push(PlotGroup { path: style.group, title: style.title, only_label, longest_label, range, ticks });
     }

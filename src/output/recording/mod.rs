@@ -744,12 +744,13 @@ impl Writer<'_> {
 
     fn plot(&self, plot: &PlotTrack, own_colors: &[Option<[u8; 3]>]) -> Result<(), RecordError> {
         let style = style::plot(&plot.plot);
-        let frame = self.lesson.frames.iter().position(|f| f.name == plot.plot.frame());
+        let frame = plot.plot.frame().and_then(|name| self.lesson.frames.iter().position(|f| f.name == name));
         let color = match &plot.plot {
             // A drift's series are told apart, each in one colour across its plots.
             crate::model::Plot::Drift { series, .. } => rgb(style::drift_color(*series)),
             // Yaw turns about z, pitch about y′, roll about x″: blue, green, red.
             crate::model::Plot::Angle { axis, .. } => rgb(style::BODY_AXIS_COLORS[2 - axis]),
+            crate::model::Plot::Expression { index, .. } => rgb(style::expression_color(*index, own_colors)),
             // A frame has one colour in every plot it is in.
             _ => rgb(frame.and_then(|f| own_colors[f]).unwrap_or(PLOT_COLORS[0])),
         };

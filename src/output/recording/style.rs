@@ -105,7 +105,7 @@ pub fn frame_colors(lesson: &crate::model::Lesson) -> Vec<Option<[u8; 3]>> {
     let mut plotted: Vec<usize> = Vec::new();
     let frame_of = |name: &str| lesson.frames.iter().position(|f| f.name == name);
     let followed =
-        lesson.plots.iter().filter(|p| !matches!(p.plot, Plot::Drift { .. })).filter_map(|p| frame_of(p.plot.frame()));
+        lesson.plots.iter().filter(|p| !matches!(p.plot, Plot::Drift { .. })).filter_map(|p| frame_of(p.plot.frame()?));
     let shared = lesson.component_plots.len() > 1;
     for index in followed.chain(lesson.component_plots.iter().copied().filter(|_| shared)) {
         if !plotted.contains(&index) {
@@ -260,6 +260,20 @@ pub fn plot(plot: &Plot) -> PlotStyle {
             title: "Tilt: degrees from the gravity the accelerometer measures".into(),
             label: frame.clone(),
         },
+        // One view for the angles, one for the numbers: two units are not drawn on one axis.
+        Plot::Expression { label, index, degrees } => {
+            let (group, title) = if *degrees {
+                ("expressions/degrees", "Plotted (degrees)")
+            } else {
+                ("expressions/numbers", "Plotted")
+            };
+            PlotStyle {
+                path: format!("plots/{group}/{index}"),
+                group: group.into(),
+                title: title.into(),
+                label: label.clone(),
+            }
+        }
         Plot::Drift { frame, series } => {
             let index = DriftSeries::ALL.iter().position(|s| s == series).unwrap_or(0);
             // One unit a plot: a matrix's entries and a quaternion's degrees are not drawn on
@@ -274,6 +288,15 @@ pub fn plot(plot: &Plot) -> PlotStyle {
             PlotStyle { path: format!("plots/{group}/{index}"), group, title, label: drift_label(*series).into() }
         }
     }
+}
+
+/// The colour of the `index`th expression plotted: the course's plot colours in turn, after
+/// those its frames took.
+#[must_use]
+pub fn expression_color(index: usize, taken: &[Option<[u8; 3]>]) -> [u8; 3] {
+    let free: Vec<[u8; 3]> = PLOT_COLORS.iter().copied().filter(|c| !taken.contains(&Some(*c))).collect();
+    let colors = if free.is_empty() { PLOT_COLORS.to_vec() } else { free };
+    colors[index % colors.len()]
 }
 
 /// A drift series's name in the legend: short, as its view's title says what is measured.

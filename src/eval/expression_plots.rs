@@ -1,0 +1,121 @@
+//! `plot EXPRESSION [as NAME]`: any number or angle the lesson can compute, plotted at every
+//! animation frame from the statement on, as the frames and vectors in it move.
+//!
+//! The expression is evaluated as `expect … throughout` evaluates its check: at each frame, with
+//! every frame and vector as it was then. It is evaluated step by step, when the next step
+//! starts and when the lesson ends, so that a name it uses is the one defined when it was
+//! written; and its work counts towards the same bound as `throughout`'s.
+
+use super::{Evaluator, Result};
+use crate::error::{Error, ErrorKind};
+use crate::model::{Plot, PlotData, PlotTrack};
+use crate::source::Span;
+use crate::syntax::ast::Expr;
+use crate::value::Value;
+
+/// A `plot EXPRESSION` being followed.
+#[derive(Debug, Clone)]
+pub struct ExpressionPlot {
+    /// What is plotted.
+    expr: Expr,
+    /// The statement.
+    span: Span,
+    /// Its plot, among the scene's.
+    plot: usize,
+    /// Whether it is an angle, plotted in degrees.
+    angle: bool,
+    /// The first tick not plotted yet.
+    next_tick: u64,
+}
+
+impl Evaluator<'_> {
+    /// Starts plotting `expr`, named `label` in the legend, from now on.
+    ///
+    /// # Errors
+    ///
+    /// If it cannot be computed now, or is not a number or an angle.
+    pub fn plot_expression(&mut self, expr: &Expr, label: String, span: Span) -> Result<()> {
+        let (value, angle) = match self.value(expr)? {
+            Value::Number(x) => (x, false),
+            Value::Angle(a) => (a.to_degrees(), true),
+            // `plot body` alone is a frame's plot with its quantity left out.
+            Value::Quat(_) if expr.word().is_some() => {
+                let kind = ErrorKind::Expected {
+                    expected: "`speed`, `norm`, `angles` or `components` after the frame's name".into(),
+                    found: "the end of the line".into(),
+                    suggestion: None,
+                };
+                return Err(Error::new(Span::new(expr.span.end, expr.span.end), kind));
+            }
+            other => {
+                let kind = ErrorKind::Type { expected: "a number or an angle, to plot", found: other.kind() };
+                return Err(Error::new(expr.span, kind));
+            }
+        };
+        let index = self.scene.expression_plots.len();
+        let plot = Plot::Expression { label, index, degrees: angle };
+        let first_tick = self.timeline.tick;
+        self.scene.plots.push(PlotTrack { plot, data: PlotData::Series { first_tick, values: vec![value] } });
+        let plot = self.scene.plots.len() - 1;
+        self.scene.expression_plots.push(ExpressionPlot {
+            expr: expr.clone(),
+            span,
+            plot,
+            angle,
+            next_tick: first_tick + 1,
+        });
+        Ok(())
+    }
+
+    /// Plots every expression followed up to the latest tick.
+    ///
+    /// # Errors
+    ///
+    /// The first expression that cannot be computed at a frame, which is followed no further;
+    /// or past the bound on the work of `throughout`s.
+    pub fn extend_expression_plots(&mut self) -> Result<()> {
+        let now = self.timeline.tick;
+        let mut plots = std::mem::take(&mut self.scene.expression_plots);
+        let mut outcome = Ok(());
+        plots.retain_mut(|plot| {
+            if outcome.is_err() || plot.next_tick > now {
+                return true;
+            }
+            let (first, frames) = (plot.next_tick, now - plot.next_tick + 1);
+            let terms = self.terms(&plot.expr);
+            let values = self.count_throughout(plot.span, frames, terms).and_then(|()| {
+                (first..=now)
+                    .map(|tick| match self.at_moment(tick, None, |ev| ev.value(&plot.expr))? {
+                        Value::Angle(a) if plot.angle => Ok(a.to_degrees()),
+                        Value::Number(x) if !plot.angle => Ok(x),
+                        other => {
+                            let expected = if plot.angle {
+                                "an angle, as it was at first"
+                            } else {
+                                "a number, as it was at first"
+                            };
+                            Err(Error::new(plot.expr.span, ErrorKind::Type { expected, found: other.kind() }))
+                        }
+                    })
+                    .collect::<Result<Vec<_>>>()
+            });
+            let values = match values {
+                Ok(values) => values,
+                Err(error) => {
+                    outcome = Err(error);
+                    return false;
+                }
+            };
+            let Some(PlotTrack { data: PlotData::Series { values: plotted, .. }, .. }) =
+                self.scene.plots.get_mut(plot.plot)
+            else {
+                unreachable!("an expression's plot is a series")
+            };
+            plotted.extend(values);
+            plot.next_tick = now + 1;
+            true
+        });
+        self.scene.expression_plots = plots;
+        outcome
+    }
+}
