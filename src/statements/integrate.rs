@@ -145,8 +145,12 @@ impl Statement for Integrate {
         ev.next_ticks(steps_span, steps)?;
         let dt = seconds / steps as f64;
         let start = ev.orientation(index);
-        let omega_at = |ev: &Evaluator<'_>, t: f64| -> Result<DVec3, Error> {
-            let omega = ev.with_bound("t", Value::Number(t), |ev| ev.vector_value(&self.omega))?;
+        // ω may name the frame itself: its orientation as integrated so far, for a closed loop
+        // (a controller that turns the frame towards a target).
+        let omega_at = |ev: &Evaluator<'_>, t: f64, q: DQuat| -> Result<DVec3, Error> {
+            let omega = ev.with_bound(&self.frame.text, Value::Quat(q), |ev| {
+                ev.with_bound("t", Value::Number(t), |ev| ev.vector_value(&self.omega))
+            })?;
             // An angular velocity in the world's axes, in the parent's, for a frame placed in one.
             Ok(match self.axes {
                 Axes::Body => omega,
@@ -163,7 +167,7 @@ impl Statement for Integrate {
         for k in 0..steps {
             let t = k as f64 * dt;
             let sampled = if self.method == Method::Exponential { t + dt / 2.0 } else { t };
-            let omega = omega_at(ev, sampled)?;
+            let omega = omega_at(ev, sampled, q)?;
             q = self.step(q, omega, dt);
             if !(q.is_finite() && q.length() > 0.0) {
                 return Err(Error::new(self.omega.span, ErrorKind::NotFinite(q.length())));

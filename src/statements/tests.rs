@@ -632,3 +632,22 @@ fn plot_expression_follows_any_number_or_angle_at_every_frame() {
     );
     assert!(matches!(&errors[..], [ErrorKind::NotFinite(_)]), "{errors:?}");
 }
+
+#[test]
+fn an_integrate_s_omega_may_name_the_frame_for_a_closed_loop() {
+    // Issue 23's drone turned towards its target in a `repeat` of `rotate pilot by
+    // align(q_target inv(pilot), 1)^0.3`. Now ω reads the frame's state: a proportional
+    // controller, ω = k rotvec(target · pilot⁻¹). Its axis stays put, so each exponential step
+    // of dt shrinks the error by exactly k dt of itself: θ_N = θ_0 (1 − k dt)^N.
+    let lesson = compiled(
+        "frame pilot\nlet target = q(z, 90deg) q(x, 30deg)\nlet start = angle(pilot, target)\n\
+         integrate pilot with 2 rotvec(align(target inv(pilot), 1)) in world by exponential for 4 seconds in 200 steps\n\
+         let left = angle(pilot, target)\n",
+    );
+    let angle = |name: &str| match lesson.steps[0].lets.iter().find(|l| l.name == name).map(|l| l.value) {
+        Some(Value::Angle(a)) => a,
+        other => panic!("{name}: {other:?}"),
+    };
+    let expected = angle("start") * (1.0 - 2.0 * 0.02_f64).powi(200);
+    assert!((angle("left") - expected).abs() < 1e-12, "{} against {expected}", angle("left"));
+}
