@@ -579,3 +579,35 @@ fn with_w_positive_pose(components: &[f64]) -> Vec<f64> {
     let sign = if components[0] < 0.0 { -1.0 } else { 1.0 };
     components.iter().enumerate().map(|(i, c)| if i < 4 { sign * c } else { *c }).collect()
 }
+
+#[test]
+fn values_json_gives_a_child_frame_s_world_pose_as_nalgebra_composes_it() {
+    let lesson = "frame shoulder = q((1, 2, 3), 40deg) at (1, 0, 0)\nframe elbow in shoulder = q((0, 1, 0), -70deg) at (0, 0, 2)\n\
+                  frame tool in elbow = q((1, 0, 1), 25deg) at (0.5, 0.5, 0)\nrotate shoulder global z 35deg\n";
+    let source = Source::new("arm.lesson", lesson);
+    let compiled = quatlesson::compile(&source).unwrap_or_else(|e| panic!("{e}"));
+    let json: serde_json::Value = serde_json::from_str(&quatlesson::output::values::json(&compiled)).unwrap();
+    let frames = &json["steps"][0]["frames"];
+    let iso = |axis: Vector3<f64>, degrees: f64, at: Vector3<f64>| {
+        Isometry3::from_parts(
+            Translation3::from(at),
+            UnitQuaternion::from_axis_angle(&Unit::new_normalize(axis), degrees.to_radians()),
+        )
+    };
+    let turn = Isometry3::rotation(Vector3::z() * 35f64.to_radians());
+    let shoulder = turn * iso(Vector3::new(1.0, 2.0, 3.0), 40.0, Vector3::new(0.0, 0.0, 0.0));
+    let shoulder = Isometry3::from_parts(Translation3::new(1.0, 0.0, 0.0), shoulder.rotation);
+    let elbow = shoulder * iso(Vector3::y(), -70.0, Vector3::new(0.0, 0.0, 2.0));
+    let tool = elbow * iso(Vector3::new(1.0, 0.0, 1.0), 25.0, Vector3::new(0.5, 0.5, 0.0));
+    // A frame in the world has no `world` of its own: its pose is it.
+    assert!(frames["shoulder"].get("world").is_none());
+    for (name, expected) in [("elbow", elbow), ("tool", tool)] {
+        let world = &frames[name]["world"];
+        assert_components(
+            name,
+            &with_w_positive_pose(&components(world)),
+            &with_w_positive_pose(&pose_components(&expected)),
+            1e-12,
+        );
+    }
+}

@@ -16,6 +16,7 @@ pub mod functions;
 mod geometry;
 mod moment;
 mod motion;
+mod traces;
 
 use std::collections::HashMap;
 
@@ -120,6 +121,8 @@ pub struct Scene {
     view: Option<(View, Span)>,
     /// The tables of samples read, with their names.
     tables: Vec<(String, crate::data::Table)>,
+    /// The frames `trace` follows.
+    traced: Vec<traces::Traced>,
     /// The `plot EXPRESSION`s followed.
     expression_plots: Vec<expression_plots::ExpressionPlot>,
     /// The values that stand for a plot's latest point (`FRAME_error`, a drift's errors): at a
@@ -374,12 +377,23 @@ impl<'a> Evaluator<'a> {
         if let Some(open) = self.timeline.together {
             return Err(Error::new(span, ErrorKind::StepInTogether { open: open.span }));
         }
-        self.extend_expression_plots()?;
+        self.catch_up()?;
         self.close_step();
         self.timeline.tick = self.next_ticks(span, 1)?;
         let index = self.timeline.steps.len();
         self.timeline.steps.push(Step { span: Some(span), ..Step::new(index, title.to_owned(), self.timeline.tick) });
         Ok(())
+    }
+
+    /// Draws what follows every frame (the expressions plotted, the paths traced) up to the
+    /// latest tick: at the end of each step, when what its names mean is still that step's.
+    ///
+    /// # Errors
+    ///
+    /// As [`Evaluator::extend_expression_plots`].
+    pub fn catch_up(&mut self) -> Result<()> {
+        self.extend_traces();
+        self.extend_expression_plots()
     }
 
     fn current_step(&mut self) -> &mut Step {

@@ -248,7 +248,7 @@ impl Evaluator<'_> {
         self.scene.frames.push(frame);
     }
 
-    fn push_path(&mut self, owner: String, frame: Option<usize>, tick: u64, strips: Vec<Strip>) {
+    pub(super) fn push_path(&mut self, owner: String, frame: Option<usize>, tick: u64, strips: Vec<Strip>) {
         if self.scene.paths.len() >= MAX_PATHS {
             return;
         }

@@ -245,6 +245,24 @@ struct JsonFrame<'a> {
     position: Xyz,
     #[serde(skip_serializing_if = "Option::is_none")]
     parent: Option<&'a str>,
+    /// For a frame placed in a parent, its pose in the world.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    world: Option<serde_json::Value>,
+}
+
+impl Frames<'_> {
+    /// A frame's pose in the world at the end of the step: its own, then each parent's.
+    fn world_pose(&self, frame: usize) -> crate::math::Pose {
+        let mut pose = crate::math::Pose::IDENTITY;
+        let mut at = Some(frame);
+        // Parents come before their children, so the chain ends.
+        while let Some(index) = at {
+            let own = crate::math::Pose { q: self.step.frames[index].value, p: self.step.positions[index] };
+            pose = own.then(pose);
+            at = self.lesson.frames[index].parent;
+        }
+        pose
+    }
 }
 
 impl Serialize for Frames<'_> {
@@ -252,7 +270,15 @@ impl Serialize for Frames<'_> {
         let mut map = serializer.serialize_map(Some(self.step.frames.len()))?;
         for (index, (Named { name, value: q }, p)) in self.step.frames.iter().zip(&self.step.positions).enumerate() {
             let parent = self.lesson.frames[index].parent.map(|parent| self.lesson.frames[parent].name.as_str());
-            let frame = JsonFrame { w: q.w, x: q.x, y: q.y, z: q.z, position: Xyz { x: p.x, y: p.y, z: p.z }, parent };
+            let world = parent.is_some().then(|| {
+                let pose = self.world_pose(index);
+                serde_json::json!({
+                    "orientation": { "w": pose.q.w, "x": pose.q.x, "y": pose.q.y, "z": pose.q.z },
+                    "position": { "x": pose.p.x, "y": pose.p.y, "z": pose.p.z },
+                })
+            });
+            let position = Xyz { x: p.x, y: p.y, z: p.z };
+            let frame = JsonFrame { w: q.w, x: q.x, y: q.y, z: q.z, position, parent, world };
             map.serialize_entry(name, &frame)?;
         }
         map.end()

@@ -110,6 +110,7 @@ statements! {
     slerp::Slerp,
     interpolate::Interpolate,
     plot::Plot,
+    trace::Trace,
     view::View,
     label::Label,
     together::Together,
@@ -330,7 +331,7 @@ pub fn evaluate(source: &Source, script: &Script, parse_failed: bool) -> Result<
     if let Some(error) = ev.unclosed_together() {
         errors.push(error);
     }
-    if let Err(error) = ev.extend_expression_plots() {
+    if let Err(error) = ev.catch_up() {
         errors.push(error);
     }
     let lesson = ev.finish();

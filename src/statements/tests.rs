@@ -651,3 +651,24 @@ fn an_integrate_s_omega_may_name_the_frame_for_a_closed_loop() {
     let expected = angle("start") * (1.0 - 2.0 * 0.02_f64).powi(200);
     assert!((angle("left") - expected).abs() < 1e-12, "{} against {expected}", angle("left"));
 }
+
+#[test]
+fn trace_draws_a_child_frame_s_world_path_as_its_parent_carries_it() {
+    // Issue 23's camera lesson turned a "boom" vector by hand beside the pivot to draw this.
+    let lesson = compiled(
+        "frame pivot\nframe camera in pivot = q(z, 90deg) at (3, 0, 1)\ntrace camera\ntrace camera\n\
+         step \"orbit\"\nrotate pivot global z 180deg\nstep \"rise\"\nmove pivot to (0, 0, 1)\nstep \"still\"\n\
+         rotate camera local z 30deg\n",
+    );
+    let traced: Vec<_> = lesson.paths.iter().filter(|p| p.owner == "camera" && p.frame.is_none()).collect();
+    // One path a motion that carries the origin (traced once, however often asked): the orbit
+    // and the rise, not the camera's turn on the spot.
+    assert_eq!(traced.len(), 2, "{traced:?}");
+    let orbit = &traced[0].strips[0].points;
+    assert!(orbit.iter().all(|p| (p.truncate().length() - 3.0).abs() < 1e-9 && (p.z - 1.0).abs() < 1e-12), "{orbit:?}");
+    assert!(orbit.first().unwrap().distance(glam::DVec3::new(3.0, 0.0, 1.0)) < 1e-12);
+    assert!(orbit.last().unwrap().distance(glam::DVec3::new(-3.0, 0.0, 1.0)) < 1e-9);
+    let rise = &traced[1].strips[0].points;
+    assert!(rise.last().unwrap().distance(glam::DVec3::new(-3.0, 0.0, 2.0)) < 1e-9, "{rise:?}");
+    assert!(orbit.len() <= crate::limits::MAX_PATH_POINTS as usize);
+}
