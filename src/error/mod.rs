@@ -233,6 +233,18 @@ pub enum ErrorKind {
         name: String,
         /// The nearest constant or function.
         suggestion: Option<String>,
+        /// Two names it is made of, `bi` of `b` and `i`: a product written without its space.
+        glued: Option<(String, String)>,
+        /// Where a later line defines it.
+        later: Option<Span>,
+    },
+    /// `90deg - atan2(2, 4) rad`: a unit after a space applies to the whole sum before it, so
+    /// the angle and the number being added are the teacher's two terms.
+    UnitOverSum {
+        /// The unit, as written.
+        unit: String,
+        /// The last term, as written.
+        term: String,
     },
     /// `sqrt(1, 2)`: the wrong number of arguments.
     ArgumentCount {
@@ -737,7 +749,7 @@ impl ErrorKind {
                     }
                     [] => "in a function of the lesson".into(),
                 };
-                if let ErrorKind::UnknownConstant { suggestion: None, .. } = **inner {
+                if let ErrorKind::UnknownConstant { suggestion: None, later: None, glued: None, .. } = **inner {
                     description.help = Some(
                         "a function's body sees its parameters and the lesson's names, not a caller's `t` or counter: pass it as a parameter, `define f(…, t) = …`".into(),
                     );
@@ -763,14 +775,22 @@ impl ErrorKind {
                 help: Some(format!("call it with its arguments, `{name}(…)`")),
                 ..text(format!("`{name}` is a function of the lesson, not a value"), "a function, not called")
             },
-            Self::UnknownConstant { name, suggestion } => Description {
-                help: did_you_mean(suggestion).or_else(|| {
-                    Some(
-                        "define it before this line, with `let`, `symbol`, `frame` or `vector`; or write `*` between factors"
-                            .into(),
-                    )
-                }),
+            Self::UnknownConstant { name, suggestion, glued, later } => Description {
+                earlier: later.map(|span| Earlier { span, label: "defined here, later" }),
+                help: match (later, glued) {
+                    (Some(_), _) => Some(format!("`{name}` is defined after this line: move its definition before it")),
+                    (None, Some((a, b))) => Some(format!("for the product of `{a}` and `{b}`, write `{a} {b}` or `{a} * {b}`")),
+                    (None, None) => did_you_mean(suggestion).or_else(|| {
+                        Some("define it before this line, with `let`, `symbol`, `frame` or `vector`".into())
+                    }),
+                },
                 ..text(format!("unknown name `{name}`"), "not defined")
+            },
+            Self::UnitOverSum { unit, term } => Description {
+                help: Some(format!(
+                    "a unit written after a space applies to the whole expression before it; for the last term alone, bracket it: `({term} {unit})`"
+                )),
+                ..text("cannot add or subtract an angle and a number".into(), &format!("`{unit}` applies to all of this"))
             },
             Self::ArgumentCount { function, takes, forms, found } => {
                 let counts: Vec<String> = takes.iter().map(ToString::to_string).collect();
@@ -1221,7 +1241,8 @@ mod tests {
             ErrorKind::SecondView { first: span },
             ErrorKind::NoViewDirection,
             ErrorKind::UnknownFunction { name: "det".into(), suggestion: None, functions: vec!["dot".into()] },
-            ErrorKind::UnknownConstant { name: "foo".into(), suggestion: None },
+            ErrorKind::UnknownConstant { name: "foo".into(), suggestion: None, glued: None, later: None },
+            ErrorKind::UnitOverSum { unit: "rad".into(), term: "atan2(2, 4)".into() },
             ErrorKind::BuiltinFunctionName { name: "sqrt".into() },
             ErrorKind::CallsItself { name: "f".into() },
             ErrorKind::DefinitionTooLarge { terms: 20_000, max: 10_000 },

@@ -7,9 +7,10 @@ use super::{Entity, Evaluator, Result, UNIT_TOLERANCE, arith, builtins};
 use crate::error::{Error, ErrorKind};
 use crate::limits::MAX_ANGLE_DEG;
 use crate::math;
+use crate::source::Span;
 use crate::syntax::ast::{Expr, ExprKind, Name, Unit};
 use crate::syntax::suggestion::suggest;
-use crate::value::{Kind, Value};
+use crate::value::{Kind, Operator, Value};
 
 impl Evaluator<'_> {
     /// The value of an expression, which must be finite.
@@ -159,7 +160,26 @@ impl Evaluator<'_> {
     }
 
     fn with_unit(&self, expr: &Expr, inner: &Expr, unit: Unit) -> Result<Value> {
-        match self.value_unchecked(inner)? {
+        let value = self.value_unchecked(inner).map_err(|error| {
+            let mixed = matches!(
+                *error.kind,
+                ErrorKind::Incompatible { op: Operator::Add | Operator::Sub, left: Kind::Angle, right: Kind::Number }
+                    | ErrorKind::Incompatible {
+                        op: Operator::Add | Operator::Sub,
+                        left: Kind::Number,
+                        right: Kind::Angle
+                    }
+            );
+            match &inner.kind {
+                ExprKind::Chain(_, rest) if mixed => {
+                    let term = rest.last().map_or("", |(_, term)| self.source().slice(term.span)).to_owned();
+                    let unit = self.source().slice(Span::new(inner.span.end, expr.span.end)).trim().to_owned();
+                    Error::new(error.span, ErrorKind::UnitOverSum { unit, term })
+                }
+                _ => error,
+            }
+        })?;
+        match value {
             Value::Number(x) => Ok(Value::Angle(x * unit.radians())),
             Value::Angle(_) => Err(Error::new(expr.span, ErrorKind::UnitTwice)),
             other => Err(type_error(inner, "a number", other)),
@@ -225,7 +245,16 @@ impl Evaluator<'_> {
                 let keywords = self.keywords.iter().copied().chain(Unit::WORDS.iter().map(|(w, _)| *w));
                 let names = self.names.entities.keys().map(String::as_str);
                 let suggestion = suggest(&name.text, builtin.chain(units).chain(keywords).chain(names));
-                Err(Error::new(name.span, ErrorKind::UnknownConstant { name: name.text.clone(), suggestion }))
+                let known = |part: &str| builtins::get(part).is_some() || self.names.entities.contains_key(part);
+                let glued = name
+                    .text
+                    .char_indices()
+                    .skip(1)
+                    .map(|(at, _)| name.text.split_at(at))
+                    .find(|(a, b)| known(a) && known(b))
+                    .map(|(a, b)| (a.to_owned(), b.to_owned()));
+                let kind = ErrorKind::UnknownConstant { name: name.text.clone(), suggestion, glued, later: None };
+                Err(Error::new(name.span, kind))
             }
         }
     }

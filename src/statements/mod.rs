@@ -125,6 +125,26 @@ statements! {
     expect::Expect,
 }
 
+impl StatementKind {
+    /// The name the statement defines, if it defines one.
+    #[must_use]
+    pub fn defines(&self) -> Option<&crate::syntax::ast::Name> {
+        match self {
+            Self::Let(s) => Some(&s.name),
+            Self::Frame(s) => Some(&s.name),
+            Self::Vector(s) => Some(&s.name),
+            Self::Symbol(s) => Some(&s.name),
+            Self::Define(s) => Some(&s.name),
+            Self::Data(s) => Some(&s.name),
+            Self::Drift(s) => Some(&s.name),
+            Self::Map(s) => Some(&s.name),
+            Self::Expand(s) => s.name.as_ref(),
+            Self::Repeat(s) => s.counter.as_ref(),
+            _ => None,
+        }
+    }
+}
+
 /// A whole lesson file, as written.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Script {
@@ -335,12 +355,26 @@ pub fn evaluate(source: &Source, script: &Script, parse_failed: bool) -> Result<
         errors.push(error);
     }
     let lesson = ev.finish();
+    for error in &mut errors {
+        point_to_later_definition(error, statements);
+    }
     if errors.is_empty() {
         Ok(lesson)
     } else {
         errors.sort_by_key(|error| error.span.start);
         errors.dedup();
         Err(errors)
+    }
+}
+
+/// An unknown name that a later line defines says where: a `say` before its `let`.
+fn point_to_later_definition(error: &mut Error, statements: &[StatementLine]) {
+    if let ErrorKind::UnknownConstant { name, later: later @ None, .. } = &mut *error.kind {
+        *later = statements
+            .iter()
+            .filter(|statement| statement.span.start > error.span.end)
+            .find_map(|statement| statement.kind.defines().filter(|defined| defined.text == *name))
+            .map(|defined| defined.span);
     }
 }
 
