@@ -51,6 +51,8 @@ pub enum WarningKind {
         pixels: f64,
         /// The first step at which they are.
         step: usize,
+        /// Whether the camera is the one placed to show the whole lesson, not a `view`'s.
+        automatic: bool,
     },
     /// A frame at the world origin: its axes and labels lie on the world's.
     AtOrigin {
@@ -111,8 +113,13 @@ impl WarningKind {
                     "drawn along another arrow",
                 )
             },
-            Self::LabelsTooClose { label, other, other_span, pixels, step } => Description {
+            Self::LabelsTooClose { label, other, other_span, pixels, step, automatic } => Description {
                 help: Some(format!("move one of them with `at (x, y, z)`, or choose a `view`; {SILENCE}")),
+                notes: if *automatic {
+                    vec!["with no `view`, the camera is placed to show every step's frames and vectors: a frame a later step adds moves it, and so what this warning measures; a `view` keeps it where it is".into()]
+                } else {
+                    Vec::new()
+                },
                 earlier: other_span.map(|span| Earlier { span, label: "the other label's statement" }),
                 ..text(
                     format!(

@@ -225,6 +225,7 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
                     other_span: span(other.owner),
                     pixels: ((pa.0 - pb.0).powi(2) + (pa.1 - pb.1).powi(2)).sqrt(),
                     step: step.index,
+                    automatic: lesson.view.is_none(),
                 };
                 out.push(Warning { span: at, kind });
             }
@@ -416,6 +417,21 @@ mod tests {
         );
         // The same labels, apart.
         assert_eq!(kinds(&text.replace("(0, 0.2, 4.05)", "(0, 0.2, 6)")), []);
+        // With no `view`, the warning says that the camera shows the whole lesson, so that a
+        // frame a later step adds may change it (issue 23's B10); with one, it does not.
+        let automatic = |found: &[WarningKind]| match found {
+            [WarningKind::LabelsTooClose { automatic, .. }] => *automatic,
+            other => panic!("{other:?}"),
+        };
+        assert!(automatic(&found));
+        let note = WarningKind::describe(&found[0]).notes.join(" ");
+        assert!(note.contains("a frame a later step adds moves it"), "{note}");
+        let with_view = kinds(&format!(
+            "view from (1, -1, 1)
+{text}"
+        ));
+        assert!(!automatic(&with_view));
+        assert!(WarningKind::describe(&with_view[0]).notes.is_empty());
     }
 
     #[test]
