@@ -302,11 +302,34 @@ fn serve_watch_shows_an_edit_within_two_seconds_and_keeps_the_last_good_recordin
     assert!(took < Duration::from_secs(2), "the edit took {took:?} to show");
     page.wait("document.getElementById('text').textContent.includes('Second version.')", Duration::from_secs(2));
     let second = page.recording();
+    // A new title is the page's heading and its tab's too (issue 23's B8).
+    std::fs::write(
+        dir.path().join("watched.lesson"),
+        lesson.replace("First version.", "Second version.").replace("\"Watched\"", "\"Renamed\""),
+    )
+    .unwrap();
+    page.wait("document.querySelector('h1').textContent.includes('Renamed')", Duration::from_secs(5));
+    page.wait("document.title.includes('Renamed')", Duration::from_secs(1));
+    let second = {
+        page.wait(
+            &format!("window.quatlesson.handle.get_active_recording_id() !== {second:?}"),
+            Duration::from_secs(5),
+        );
+        page.recording()
+    };
     // A lesson that no longer checks: its errors on the page, the last good recording kept.
     std::fs::write(dir.path().join("watched.lesson"), lesson.replace("global x", "globl x")).unwrap();
     page.wait("!document.getElementById('watch-errors').hidden", Duration::from_secs(5));
     let errors = page.eval("document.getElementById('watch-errors').textContent");
     assert!(errors.as_str().unwrap().contains("did you mean `global`?"), "{errors}");
+    // Where the teacher sees it, above the fold however the page is laid out.
+    let top = page.eval("document.getElementById('watch-errors').getBoundingClientRect().top");
+    let bottom = page.eval("document.getElementById('watch-errors').getBoundingClientRect().bottom");
+    let height = page.eval("window.innerHeight");
+    assert!(
+        top.as_f64().unwrap() >= 0.0 && bottom.as_f64().unwrap() <= height.as_f64().unwrap(),
+        "{top} {bottom} {height}"
+    );
     assert_eq!(page.recording(), second);
 }
 

@@ -373,7 +373,7 @@ body.lesson > header, body.lesson > footer { margin: 0; width: 100%; }
 .viewer { position: relative; min-height: 26rem; background: #0d1011; }
 .viewer canvas { position: absolute; inset: 0; width: 100%; height: 100%; }
 #viewer-status { position: absolute; top: 45%; width: 100%; text-align: center; color: #cad8de; margin: 0; }
-#watch-errors { white-space: pre-wrap; font: 0.9rem ui-monospace, monospace; background: #fff1f0; border: 1px solid #f0b5b0; padding: 0.75rem; max-width: none; margin: 0.5rem 1.25rem; }
+#watch-errors { white-space: pre-wrap; font: 0.9rem ui-monospace, monospace; background: #fff1f0; border: 1px solid #f0b5b0; padding: 0.75rem; max-width: none; margin: 0.5rem 1.25rem; max-height: 35vh; overflow: auto; }
 .text { overflow-y: auto; padding: 0 1.25rem 2rem; border-left: 1px solid var(--line); background: #fbfbfc; }
 .text .step { border-top: 1px solid var(--line); padding: 0.25rem 0.75rem 0.5rem; margin: 0 -0.75rem; }
 .text .step.current { background: var(--now); border-left: 4px solid #d9a400; }
@@ -986,7 +986,9 @@ pub(crate) const SCRIPT: &str = r##"// quatlesson: a lesson in the official Reru
       .then(function (response) { return response.text(); })
       .then(function (html) {
         const page = new DOMParser().parseFromString(html, "text/html");
-        for (const selector of ["#text", ".stepbar ol"]) {
+        // The title may have changed: the heading, and the tab.
+        document.title = page.title;
+        for (const selector of ["#text", ".stepbar ol", "body > header h1"]) {
           const fresh = page.querySelector(selector);
           const old = document.querySelector(selector);
           if (fresh && old) old.replaceWith(fresh);
