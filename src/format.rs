@@ -226,3 +226,39 @@ mod tests {
         assert_eq!(quat_with(DQuat::from_xyzw(1.0, 2.0, 3.0, 4.0), short), "(4, 1, 2, 3)");
     }
 }
+
+/// How a placeholder writes the numbers of its value, after a `:`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NumberFormat {
+    /// `:eN`: scientific notation, N digits after the point: `3.850e−16`.
+    Scientific(u8),
+    /// `:fN`: N digits after the point, however small: `0.000001`.
+    Fixed(u8),
+}
+
+impl NumberFormat {
+    /// The most digits a format may ask for.
+    pub const MAX_DIGITS: u8 = 17;
+
+    /// The format written `text` (`e3`, `f9`), if it is one.
+    #[must_use]
+    pub fn parse(text: &str) -> Option<Self> {
+        let (kind, digits) = text.split_at_checked(1)?;
+        let digits: u8 = digits.parse().ok().filter(|d| *d <= Self::MAX_DIGITS && !digits.starts_with('+'))?;
+        match kind {
+            "e" => Some(Self::Scientific(digits)),
+            "f" => Some(Self::Fixed(digits)),
+            _ => None,
+        }
+    }
+
+    /// `x` in this format, with the minus sign a reader sees.
+    #[must_use]
+    pub fn write(self, x: f64) -> String {
+        let text = match self {
+            Self::Scientific(d) => format!("{x:.*e}", usize::from(d)),
+            Self::Fixed(d) => format!("{x:.*}", usize::from(d)),
+        };
+        text.replace('-', "−")
+    }
+}

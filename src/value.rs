@@ -279,7 +279,7 @@ impl Value {
 
     /// Written with each number in `format`, for a placeholder that asks for one (`{{ x :e3 }}`).
     #[must_use]
-    pub fn formatted(&self, format: crate::syntax::ast::NumberFormat) -> String {
+    pub fn formatted(&self, format: crate::format::NumberFormat) -> String {
         self.write(|x| format.write(x))
     }
 

@@ -437,8 +437,11 @@ impl Writer {
             }
             0..=3 => {
                 let function = self.rng.pick(FUNCTIONS);
-                let arity =
-                    if self.hostile && self.rng.one_in(4) { self.rng.below(7) } else { *self.rng.pick(function.arity) };
+                let arity = if self.hostile && self.rng.one_in(4) {
+                    self.rng.below(7)
+                } else {
+                    *self.rng.pick(&function.arity.counts_up_to(6))
+                };
                 let args: Vec<String> = (0..arity)
                     .map(|n| match (function.name, n) {
                         ("euler", 0) | ("euler_angles", 1) => self.rng.pick(&["extrinsic", "intrinsic"]).to_string(),

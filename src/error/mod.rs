@@ -29,6 +29,19 @@ impl Error {
     }
 }
 
+/// A moment looked at, for messages.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Moment {
+    /// The animation frame of its step: 1 for the first that moves.
+    pub frame: u64,
+    /// How many the step has.
+    pub of: u64,
+    /// The step, by its number.
+    pub step: usize,
+    /// The time `t` then, if the step's motion has a clock.
+    pub time: Option<f64>,
+}
+
 /// A second place to point at, for "first defined here" notes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Earlier {
@@ -251,7 +264,11 @@ pub enum ErrorKind {
         /// The function.
         function: &'static str,
         /// The numbers of arguments it takes.
-        takes: &'static [usize],
+        takes: String,
+        /// The same, in a few words for the label.
+        short: String,
+        /// Whether the numbers taken call for "arguments", not "argument".
+        plural: bool,
         /// How it is written, in each of its forms.
         forms: &'static [&'static str],
         /// How many it was given.
@@ -508,7 +525,7 @@ pub enum ErrorKind {
     /// A check of `expect … throughout` that fails at one moment of the step.
     FailedAt {
         /// Where.
-        moment: crate::eval::Moment,
+        moment: Moment,
         /// How it fails there.
         failure: Box<ErrorKind>,
     },
@@ -656,7 +673,7 @@ impl ErrorKind {
             Self::BadNumberFormat { found } => Description {
                 help: Some(format!(
                     "write `:eN` for scientific notation or `:fN` for N digits after the point, N up to {}: `{{{{ x :e3 }}}}`",
-                    crate::syntax::ast::NumberFormat::MAX_DIGITS
+                    crate::format::NumberFormat::MAX_DIGITS
                 )),
                 ..text(format!("`{found}` is not a number format"), "not a number format")
             },
@@ -792,16 +809,15 @@ impl ErrorKind {
                 )),
                 ..text("cannot add or subtract an angle and a number".into(), &format!("`{unit}` applies to all of this"))
             },
-            Self::ArgumentCount { function, takes, forms, found } => {
-                let counts: Vec<String> = takes.iter().map(ToString::to_string).collect();
-                let counts = counts.join(" or ");
-                let last = takes.last().copied().unwrap_or(0);
+            Self::ArgumentCount { function, takes, short, plural: many, forms, found } => {
+                let counts = takes;
+                let last = if *many { 2 } else { 1 };
                 let forms: Vec<String> = forms.iter().map(|f| format!("`{f}`")).collect();
                 Description {
                     help: Some(format!("write it {}", forms.join(" or "))),
                     ..text(
                         format!("`{function}` takes {counts} argument{}, found {found}", plural(last)),
-                        &format!("takes {counts}, not {found}"),
+                        &format!("takes {short}, not {found}"),
                     )
                 }
             }
@@ -1257,7 +1273,14 @@ mod tests {
             ErrorKind::FunctionAsValue { name: "f".into() },
             ErrorKind::BrokenFunction { name: "f".into(), definition: span },
             ErrorKind::TooManyParameters { max: 16 },
-            ErrorKind::ArgumentCount { function: "euler", takes: &[3, 5], forms: &["euler(…)"], found: 4 },
+            ErrorKind::ArgumentCount {
+                function: "euler",
+                takes: "3 or 5".into(),
+                short: "3 or 5".into(),
+                plural: true,
+                forms: &["euler(…)"],
+                found: 4,
+            },
             ErrorKind::Incompatible { op: Operator::Add, left: Kind::Vector, right: Kind::Matrix },
             ErrorKind::DotOf { left: Kind::Angle, right: Kind::Vector },
             ErrorKind::AngleOf { left: Kind::Number, right: Kind::Quat },
@@ -1331,7 +1354,7 @@ mod tests {
                 tolerance: 1e-9,
             },
             ErrorKind::FailedAt {
-                moment: crate::eval::Moment { frame: 3, of: 10, step: 1, time: Some(0.2) },
+                moment: Moment { frame: 3, of: 10, step: 1, time: Some(0.2) },
                 failure: Box::new(ErrorKind::InequalityFailed {
                     left: Value::Number(2.0),
                     sign: "<",

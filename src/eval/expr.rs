@@ -2,7 +2,7 @@
 
 use glam::{DQuat, DVec3};
 
-use super::functions::{not_a_quaternion, type_error};
+use super::call::{not_a_quaternion, type_error};
 use super::{Entity, Evaluator, Result, UNIT_TOLERANCE, arith, builtins};
 use crate::error::{Error, ErrorKind};
 use crate::limits::MAX_ANGLE_DEG;

@@ -4,12 +4,14 @@
 
 use glam::{DMat3, DQuat, DVec3};
 
+pub use super::call::Arity;
+use super::call::{Call, type_error};
 use super::{Entity, Evaluator, Result, geometry};
-use crate::error::{Error, ErrorKind, QUATERNION};
+use crate::error::{Error, ErrorKind};
 use crate::math::{self, euler};
 use crate::model::Plot;
 use crate::syntax::ast::{Expr, ExprKind, Name};
-use crate::value::{Series, Value};
+use crate::value::Value;
 
 /// A function of the language.
 #[derive(Debug, Clone, Copy)]
@@ -21,90 +23,9 @@ pub struct Function {
     /// What it gives.
     pub summary: &'static str,
     /// The numbers of arguments it takes.
-    pub arity: &'static [usize],
+    pub arity: Arity,
     /// Computes it.
     eval: fn(&Call<'_>) -> Result<Value>,
-}
-
-/// A call being evaluated: its arguments, read as the function needs them.
-pub struct Call<'a> {
-    pub(super) ev: &'a Evaluator<'a>,
-    /// The whole call.
-    pub(super) expr: &'a Expr,
-    pub(super) args: &'a [Expr],
-}
-
-impl Call<'_> {
-    pub(super) fn value(&self, n: usize) -> Result<Value> {
-        self.ev.value(&self.args[n])
-    }
-
-    pub(super) fn number(&self, n: usize) -> Result<f64> {
-        self.ev.number(&self.args[n])
-    }
-
-    /// An angle, or a plain number of radians: what trigonometric functions take.
-    pub(super) fn radians(&self, n: usize) -> Result<f64> {
-        match self.value(n)? {
-            Value::Number(x) | Value::Angle(x) => Ok(x),
-            other => Err(type_error(&self.args[n], "an angle", other)),
-        }
-    }
-
-    pub(super) fn angle(&self, n: usize) -> Result<f64> {
-        self.ev.angle(&self.args[n])
-    }
-
-    pub(super) fn vector(&self, n: usize) -> Result<DVec3> {
-        self.ev.vector_value(&self.args[n])
-    }
-
-    pub(super) fn quat(&self, n: usize) -> Result<DQuat> {
-        self.ev.quat_value(&self.args[n])
-    }
-
-    pub(super) fn unit_quat(&self, n: usize) -> Result<DQuat> {
-        self.ev.unit_quat(&self.args[n])
-    }
-
-    pub(super) fn axis(&self, n: usize) -> Result<DVec3> {
-        self.ev.axis_value(&self.args[n])
-    }
-
-    pub(super) fn series(&self, n: usize) -> Result<Series> {
-        match self.value(n)? {
-            Value::Series(series) => Ok(series),
-            other => Err(type_error(&self.args[n], "a plotted series, such as `speeds(body)`", other)),
-        }
-    }
-
-    /// The frame or vector an argument names.
-    pub(super) fn entity(&self, n: usize, wanted: &'static str) -> Result<Entity> {
-        let expr = &self.args[n];
-        let name = match &expr.kind {
-            ExprKind::Name(name) => name,
-            _ => return Err(Error::new(expr.span, ErrorKind::Type { expected: wanted, found: self.value(n)?.kind() })),
-        };
-        self.ev.lookup(name, wanted)
-    }
-
-    pub(super) fn matrix(&self, n: usize) -> Result<DMat3> {
-        match self.value(n)? {
-            Value::Matrix(m) => Ok(m),
-            other => Err(type_error(&self.args[n], "a matrix", other)),
-        }
-    }
-
-    pub(super) fn order(&self, n: usize) -> Result<euler::Order> {
-        order_argument(&self.args[n])
-    }
-
-    pub(super) fn sequence(&self, n: usize) -> Result<euler::Sequence> {
-        let expr = &self.args[n];
-        expr.word()
-            .and_then(euler::Sequence::parse)
-            .ok_or_else(|| Error::new(expr.span, ErrorKind::BadSequence(expr.word().unwrap_or("").into())))
-    }
 }
 
 /// Every function, in the order the docs list them.
@@ -113,143 +34,155 @@ pub static FUNCTIONS: &[Function] = &[
         name: "sqrt",
         forms: &["sqrt(x)"],
         summary: "the square root",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: |c| number(c.number(0)?.sqrt()),
     },
     Function {
         name: "sin",
         forms: &["sin(angle)"],
         summary: "the sine of an angle (or of radians)",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: |c| number(c.radians(0)?.sin()),
     },
     Function {
         name: "cos",
         forms: &["cos(angle)"],
         summary: "the cosine",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: |c| number(c.radians(0)?.cos()),
     },
     Function {
         name: "tan",
         forms: &["tan(angle)"],
         summary: "the tangent",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: |c| number(c.radians(0)?.tan()),
     },
     Function {
         name: "asin",
         forms: &["asin(x)"],
         summary: "the arcsine, in radians",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: |c| number(c.number(0)?.asin()),
     },
     Function {
         name: "acos",
         forms: &["acos(x)"],
         summary: "the arccosine, in radians",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: |c| number(c.number(0)?.acos()),
     },
     Function {
         name: "atan",
         forms: &["atan(x)"],
         summary: "the arctangent, in radians",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: |c| number(c.number(0)?.atan()),
     },
     Function {
         name: "atan2",
         forms: &["atan2(y, x)"],
         summary: "atan2(y, x), in radians",
-        arity: &[2],
+        arity: Arity::OneOf(&[2]),
         eval: |c| number(c.number(0)?.atan2(c.number(1)?)),
     },
-    Function { name: "abs", forms: &["abs(x)"], summary: "the absolute value", arity: &[1], eval: abs },
+    Function { name: "abs", forms: &["abs(x)"], summary: "the absolute value", arity: Arity::OneOf(&[1]), eval: abs },
     Function {
         name: "exp",
         forms: &["exp(x)", "exp(q)"],
         summary: "e to a number, or the quaternion exponential e^q = e^w (cos|v| + v̂ sin|v|)",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: exp,
     },
-    Function { name: "q", forms: &["q(axis, angle)"], summary: "cos(θ/2) + û sin(θ/2)", arity: &[2], eval: q },
+    Function {
+        name: "q",
+        forms: &["q(axis, angle)"],
+        summary: "cos(θ/2) + û sin(θ/2)",
+        arity: Arity::OneOf(&[2]),
+        eval: q,
+    },
     Function {
         name: "conj",
         forms: &["conj(q)"],
         summary: "the conjugate w − x i − y j − z k",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: |c| Ok(Value::Quat(c.quat(0)?.conjugate())),
     },
-    Function { name: "inv", forms: &["inv(q)"], summary: "the inverse q* / |q|²", arity: &[1], eval: inv },
+    Function {
+        name: "inv",
+        forms: &["inv(q)"],
+        summary: "the inverse q* / |q|²",
+        arity: Arity::OneOf(&[1]),
+        eval: inv,
+    },
     Function {
         name: "norm",
         forms: &["norm(q)", "norm(v)"],
         summary: "the length of a quaternion or vector",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: norm,
     },
     Function {
         name: "normalize",
         forms: &["normalize(q)", "normalize(v)"],
         summary: "the quaternion or vector divided by its length",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: normalize,
     },
     Function {
         name: "dot",
         forms: &["dot(a, b)"],
         summary: "the dot product of two vectors or quaternions",
-        arity: &[2],
+        arity: Arity::OneOf(&[2]),
         eval: dot,
     },
     Function {
         name: "cross",
         forms: &["cross(a, b)"],
         summary: "the cross product of two vectors",
-        arity: &[2],
+        arity: Arity::OneOf(&[2]),
         eval: |c| Ok(Value::Vector(c.vector(0)?.cross(c.vector(1)?))),
     },
     Function {
         name: "angle",
         forms: &["angle(a, b)", "angle(q)"],
         summary: "between two vectors, or the rotation between two orientations; the rotation q turns by, the short way, 0° to 180°",
-        arity: &[1, 2],
+        arity: Arity::OneOf(&[1, 2]),
         eval: angle,
     },
     Function {
         name: "axis",
         forms: &["axis(q)"],
         summary: "the unit axis of a rotation quaternion",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: axis,
     },
     Function {
         name: "rotate",
         forms: &["rotate(q, v)"],
         summary: "the sandwich q v q⁻¹, a vector",
-        arity: &[2],
+        arity: Arity::OneOf(&[2]),
         eval: |c| Ok(Value::Vector(math::sandwich(c.quat(0)?, c.vector(1)?))),
     },
     Function {
         name: "rodrigues",
         forms: &["rodrigues(axis, angle, v)"],
         summary: "v turned by the Rodrigues formula",
-        arity: &[3],
+        arity: Arity::OneOf(&[3]),
         eval: |c| Ok(Value::Vector(math::rodrigues(c.axis(0)?, c.angle(1)?, c.vector(2)?))),
     },
     Function {
         name: "euler",
         forms: &["euler(extrinsic|intrinsic, SEQUENCE, angles)", "euler(extrinsic|intrinsic, SEQUENCE, θ1, θ2, θ3)"],
         summary: "the quaternion of three turns",
-        arity: &[3, 5],
+        arity: Arity::OneOf(&[3, 5]),
         eval: euler_quat,
     },
     Function {
         name: "euler_angles",
         forms: &["euler_angles(q, extrinsic|intrinsic, SEQUENCE)"],
         summary: "three angles that give q",
-        arity: &[3],
+        arity: Arity::OneOf(&[3]),
         eval: |c| {
             let q = c.unit_quat(0)?;
             Ok(Value::Angles(euler::from_quat(c.order(1)?, c.sequence(2)?, q)))
@@ -259,42 +192,42 @@ pub static FUNCTIONS: &[Function] = &[
         name: "slerp",
         forms: &["slerp(a, b, t)"],
         summary: "along the shortest arc",
-        arity: &[3],
+        arity: Arity::OneOf(&[3]),
         eval: |c| Ok(Value::Quat(math::slerp(c.unit_quat(0)?, c.unit_quat(1)?, c.number(2)?))),
     },
     Function {
         name: "nlerp",
         forms: &["nlerp(a, b, t)"],
         summary: "linear towards the nearer of ±b, normalised",
-        arity: &[3],
+        arity: Arity::OneOf(&[3]),
         eval: |c| lerp(c, true),
     },
     Function {
         name: "lerp",
         forms: &["lerp(a, b, t)"],
         summary: "linear towards the nearer of ±b, not normalised",
-        arity: &[3],
+        arity: Arity::OneOf(&[3]),
         eval: |c| lerp(c, false),
     },
     Function {
         name: "matrix",
         forms: &["matrix(q)"],
         summary: "the rotation matrix of a quaternion",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: |c| Ok(Value::Matrix(DMat3::from_quat(c.unit_quat(0)?))),
     },
     Function {
         name: "scalar",
         forms: &["scalar(q)"],
         summary: "a quaternion's scalar part w",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: |c| number(c.quat(0)?.w),
     },
     Function {
         name: "vec",
         forms: &["vec(q)"],
         summary: "a quaternion's vector part (x, y, z)",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: |c| {
             let q = c.quat(0)?;
             Ok(Value::Vector(DVec3::new(q.x, q.y, q.z)))
@@ -304,254 +237,227 @@ pub static FUNCTIONS: &[Function] = &[
         name: "speeds",
         forms: &["speeds(frame)"],
         summary: "what the frame's speed plot shows so far, the angle turned frame by frame: for `spread`, `max`, `min`, `mean`",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: |c| plotted(c, |frame| Plot::Speed { frame }, "speed", "speeds"),
     },
     Function {
         name: "norms",
         forms: &["norms(frame)"],
         summary: "what the frame's norm plot shows so far, frame by frame",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: |c| plotted(c, |frame| Plot::Norm { frame }, "norm", "norms"),
     },
     Function {
         name: "errors",
         forms: &["errors(frame)"],
         summary: "what an `integrate … against` plots so far, the frame's angle from the exact orientation step by step",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: |c| plotted(c, |frame| Plot::Integration { frame }, "error", "errors"),
     },
     Function {
         name: "count",
         forms: &["count(series)"],
         summary: "how many values a series has: the rows of a table's column, the points of a plot",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: |c| c.series(0).map(|s| Value::Number(s.count as f64)),
     },
     Function {
         name: "sample",
         forms: &["sample(table.column, k)"],
         summary: "row k of a table's column, from 1: a number, or a vector for three columns; angular velocities in rad/s, accelerations in g, times in seconds",
-        arity: &[2],
+        arity: Arity::OneOf(&[2]),
         eval: sample,
     },
     Function {
         name: "tilts",
         forms: &["tilts(frame)"],
         summary: "what an `integrate … fused with` plots so far, the frame's tilt from the gravity its accelerometer measures, sample by sample",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: |c| plotted(c, |frame| Plot::Tilt { frame }, "tilt", "tilts"),
     },
     Function {
         name: "spread",
         forms: &["spread(series)"],
         summary: "the greatest value of a plotted series less the least: 0 for a flat line",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: |c| c.series(0).map(|s| s.figure(s.max - s.min)),
     },
     Function {
         name: "max",
         forms: &["max(series)"],
         summary: "the greatest value of a plotted series",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: |c| c.series(0).map(|s| s.figure(s.max)),
     },
     Function {
         name: "min",
         forms: &["min(series)"],
         summary: "the least value of a plotted series",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: |c| c.series(0).map(|s| s.figure(s.min)),
     },
     Function {
         name: "mean",
         forms: &["mean(series)", "mean(q1, q2, …)"],
         summary: "the mean of a plotted series; or of orientations, by the eigenvector method, whatever their signs",
-        arity: &MANY,
+        arity: Arity::AtLeast(1),
         eval: geometry::mean,
     },
     Function {
         name: "least_angle",
         forms: &["least_angle(q1, q2, …)"],
         summary: "the least angle between any two of these orientations: more than 0° when no two of them are the same rotation",
-        arity: &TWO_OR_MORE,
+        arity: Arity::AtLeast(2),
         eval: geometry::least_angle,
     },
     Function {
         name: "f32",
         forms: &["f32(x)", "f32(v)", "f32(q)", "f32(M)"],
         summary: "a number, or each component of a vector, quaternion or matrix, rounded to single precision (f32, about 7 digits), as a program that stores it so holds it",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: geometry::single_precision,
     },
     Function {
         name: "weighted_mean",
         forms: &["weighted_mean(w1, q1, w2, q2, …)"],
         summary: "the mean of orientations, each counted by its weight",
-        arity: &EVEN,
+        arity: Arity::Pairs,
         eval: geometry::weighted_mean,
     },
     Function {
         name: "swept",
         forms: &["swept(frame)", "swept(vector)", "swept(frame, step)", "swept(frame, lesson)"],
         summary: "the angle a frame turned through, or a vector's direction swept, in its last motion (or in every motion of the step or of the lesson so far), summed frame by frame along the way",
-        arity: &[1, 2],
+        arity: Arity::OneOf(&[1, 2]),
         eval: swept,
     },
     Function {
         name: "log",
         forms: &["log(q)"],
         summary: "the logarithm, ln|q| + v̂ acos(w/|q|): exp(log(q)) = q, and log(q(û, θ)) = û θ/2",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: |c| Ok(Value::Quat(math::logs::log(c.quat(0)?))),
     },
     Function {
         name: "rotvec",
         forms: &["rotvec(q)"],
         summary: "the rotation vector θ û of a rotation, the short way: from_rotvec(rotvec(q)) = ±q",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: |c| Ok(Value::Vector(math::logs::rotvec(c.unit_quat(0)?))),
     },
     Function {
         name: "from_rotvec",
         forms: &["from_rotvec(v)"],
         summary: "the rotation by |v| about v: exp(v/2) = q(v, |v|)",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: |c| Ok(Value::Quat(math::logs::from_rotvec(c.vector(0)?))),
     },
     Function {
         name: "align",
         forms: &["align(q, reference)"],
         summary: "whichever of q and −q is nearer to the reference: the same rotation, on its side",
-        arity: &[2],
+        arity: Arity::OneOf(&[2]),
         eval: |c| Ok(Value::Quat(math::nearer(c.quat(1)?, c.quat(0)?))),
     },
     Function {
         name: "sign",
         forms: &["sign(x)"],
         summary: "1 for a positive number, −1 for a negative one, 0 for zero",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: geometry::sign,
     },
     Function {
         name: "columns",
         forms: &["columns(a, b, c)"],
         summary: "the matrix whose columns are the three vectors",
-        arity: &[3],
+        arity: Arity::OneOf(&[3]),
         eval: |c| Ok(Value::Matrix(DMat3::from_cols(c.vector(0)?, c.vector(1)?, c.vector(2)?))),
     },
     Function {
         name: "rows",
         forms: &["rows(a, b, c)"],
         summary: "the matrix whose rows are the three vectors",
-        arity: &[3],
+        arity: Arity::OneOf(&[3]),
         eval: |c| Ok(Value::Matrix(DMat3::from_cols(c.vector(0)?, c.vector(1)?, c.vector(2)?).transpose())),
     },
     Function {
         name: "transpose",
         forms: &["transpose(M)"],
         summary: "the matrix with rows and columns swapped: for a rotation, its inverse",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: |c| c.matrix(0).map(|m| Value::Matrix(m.transpose())),
     },
     Function {
         name: "det",
         forms: &["det(M)"],
         summary: "the determinant: 1 for a rotation, −1 for a reflection",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: |c| c.matrix(0).map(|m| Value::Number(m.determinant())),
     },
     Function {
         name: "entry",
         forms: &["entry(M, row, column)"],
         summary: "one entry of a matrix, rows and columns counted from 1",
-        arity: &[3],
+        arity: Arity::OneOf(&[3]),
         eval: geometry::entry,
     },
     Function {
         name: "quat",
         forms: &["quat(M)"],
         summary: "the unit quaternion of a rotation matrix (w ≥ 0), robust near 180°; a matrix that is not a rotation is an error",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: geometry::quat_of_matrix,
     },
     Function {
         name: "pose",
         forms: &["pose(q, p)", "pose(frame)"],
         summary: "an orientation q and a position p together; or a frame's, in its parent's coordinates. Poses compose by `*`",
-        arity: &[1, 2],
+        arity: Arity::OneOf(&[1, 2]),
         eval: geometry::pose,
     },
     Function {
         name: "dh",
         forms: &["dh(θ, d, a, α)"],
         summary: "the pose of a robot arm's link by its Denavit–Hartenberg parameters: Rot_z(θ) Trans_z(d) Trans_x(a) Rot_x(α)",
-        arity: &[4],
+        arity: Arity::OneOf(&[4]),
         eval: geometry::dh,
     },
     Function {
         name: "world_pose",
         forms: &["world_pose(frame)"],
         summary: "a frame's pose in the world: its own, carried by its parents'",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: |c| geometry::frame_pose(c).map(Value::Pose),
     },
     Function {
         name: "world_orientation",
         forms: &["world_orientation(frame)"],
         summary: "a frame's orientation in the world",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: |c| geometry::frame_pose(c).map(|p| Value::Quat(p.q)),
     },
     Function {
         name: "world_position",
         forms: &["world_position(frame)"],
         summary: "where a frame's origin is in the world",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: |c| geometry::frame_pose(c).map(|p| Value::Vector(p.p)),
     },
     Function {
         name: "position",
         forms: &["position(frame)"],
         summary: "where a frame's origin is, in its parent's coordinates",
-        arity: &[1],
+        arity: Arity::OneOf(&[1]),
         eval: geometry::position,
     },
     Function {
         name: "carry",
         forms: &["carry(frame, point)", "carry(pose, point)"],
         summary: "where a point fixed in a frame, given in its coordinates, is in the world (or in the coordinates a pose is given in): q p q⁻¹ + position",
-        arity: &[2],
+        arity: Arity::OneOf(&[2]),
         eval: geometry::carry,
     },
 ];
-
-/// Any number of arguments from 1 up to a generous limit.
-static MANY: [usize; 64] = counts(1);
-/// Any number of arguments from 2 up.
-static TWO_OR_MORE: [usize; 64] = counts(2);
-/// An even number of arguments, from 2 up.
-static EVEN: [usize; 32] = counts_even();
-
-const fn counts(from: usize) -> [usize; 64] {
-    let mut out = [0; 64];
-    let mut i = 0;
-    while i < 64 {
-        out[i] = from + i;
-        i += 1;
-    }
-    out
-}
-
-const fn counts_even() -> [usize; 32] {
-    let mut out = [0; 32];
-    let mut i = 0;
-    while i < 32 {
-        out[i] = 2 * (i + 1);
-        i += 1;
-    }
-    out
-}
 
 /// The function called `name`.
 #[must_use]
@@ -568,10 +474,12 @@ impl Evaluator<'_> {
         let Some(definition) = get(&function.text) else {
             return Err(self.unknown_function(function));
         };
-        if !definition.arity.contains(&args.len()) {
+        if !definition.arity.accepts(args.len()) {
             let error = ErrorKind::ArgumentCount {
                 function: definition.name,
-                takes: definition.arity,
+                takes: definition.arity.describe(),
+                short: definition.arity.short(),
+                plural: definition.arity.plural(),
                 forms: definition.forms,
                 found: args.len(),
             };
@@ -763,30 +671,4 @@ fn swept(c: &Call<'_>) -> Result<Value> {
         other => return Err(super::wrong_kind(c.args[0].word_name().expect("a name"), other, "frame or vector")),
     };
     swept.map(Value::Angle).ok_or_else(|| Error::new(c.args[0].span, ErrorKind::NeverMoved(name.clone())))
-}
-
-/// `extrinsic` or `intrinsic`, written as a word in a call.
-fn order_argument(expr: &Expr) -> Result<euler::Order> {
-    match expr.word() {
-        Some("extrinsic") => Ok(euler::Order::Extrinsic),
-        Some("intrinsic") => Ok(euler::Order::Intrinsic),
-        _ => Err(Error::new(
-            expr.span,
-            ErrorKind::Expected {
-                expected: "`extrinsic` or `intrinsic`".into(),
-                found: "something else".into(),
-                suggestion: None,
-            },
-        )),
-    }
-}
-
-/// An error for a value of the wrong kind.
-pub(crate) fn type_error(expr: &Expr, expected: &'static str, found: Value) -> Error {
-    Error::new(expr.span, ErrorKind::Type { expected, found: found.kind() })
-}
-
-/// The error for a vector where a quaternion is needed.
-pub(crate) fn not_a_quaternion(expr: &Expr, found: Value) -> Error {
-    type_error(expr, QUATERNION, found)
 }

@@ -4,7 +4,7 @@
 use glam::{DQuat, DVec3};
 
 use super::Result;
-use super::functions::{Call, type_error};
+use super::call::{Call, type_error};
 use super::{Entity, Evaluator};
 use crate::error::{Error, ErrorKind};
 use crate::math::{self, Pose};

@@ -9,6 +9,7 @@
 
 pub mod arith;
 pub mod builtins;
+mod call;
 mod definitions;
 mod expr;
 mod expression_plots;
@@ -34,7 +35,7 @@ use crate::syntax::ast::{Name, Narration};
 use crate::syntax::suggestion::suggest;
 use crate::value::{Series, Value};
 
-pub use moment::Moment;
+pub use crate::error::Moment;
 pub use motion::Quantity;
 
 /// The tolerance of an `expect` without `within`.

@@ -18,19 +18,6 @@ use crate::source::Span;
 use crate::syntax::ast::Name;
 use crate::value::Value;
 
-/// A moment looked at, for messages.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Moment {
-    /// The animation frame of its step: 1 for the first that moves.
-    pub frame: u64,
-    /// How many the step has.
-    pub of: u64,
-    /// The step, by its number.
-    pub step: usize,
-    /// The time `t` then, if the step's motion has a clock.
-    pub time: Option<f64>,
-}
-
 impl Evaluator<'_> {
     /// The ticks `throughout` looks at: those the current step's motions so far move at, or, in
     /// a step that has not moved yet, the last step's that did. Returns them with that step.

@@ -6,6 +6,7 @@
 //! chain of any length is as shallow as one of two terms: evaluating it, walking it and
 //! dropping it never recurse once per term.
 
+pub use crate::format::NumberFormat;
 use crate::source::Span;
 use crate::value::Operator;
 
@@ -146,41 +147,5 @@ impl Expr {
             ExprKind::Name(name) => Some(name),
             _ => None,
         }
-    }
-}
-
-/// How a placeholder writes the numbers of its value, after a `:`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum NumberFormat {
-    /// `:eN`: scientific notation, N digits after the point: `3.850e−16`.
-    Scientific(u8),
-    /// `:fN`: N digits after the point, however small: `0.000001`.
-    Fixed(u8),
-}
-
-impl NumberFormat {
-    /// The most digits a format may ask for.
-    pub const MAX_DIGITS: u8 = 17;
-
-    /// The format written `text` (`e3`, `f9`), if it is one.
-    #[must_use]
-    pub fn parse(text: &str) -> Option<Self> {
-        let (kind, digits) = text.split_at_checked(1)?;
-        let digits: u8 = digits.parse().ok().filter(|d| *d <= Self::MAX_DIGITS && !digits.starts_with('+'))?;
-        match kind {
-            "e" => Some(Self::Scientific(digits)),
-            "f" => Some(Self::Fixed(digits)),
-            _ => None,
-        }
-    }
-
-    /// `x` in this format, with the minus sign a reader sees.
-    #[must_use]
-    pub fn write(self, x: f64) -> String {
-        let text = match self {
-            Self::Scientific(d) => format!("{x:.*e}", usize::from(d)),
-            Self::Fixed(d) => format!("{x:.*}", usize::from(d)),
-        };
-        text.replace('-', "−")
     }
 }
