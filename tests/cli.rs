@@ -253,3 +253,33 @@ fn the_lessons_use_only_characters_the_viewer_draws_and_no_raw_tex() {
         }
     }
 }
+
+#[test]
+fn help_prints_a_command_a_statement_or_a_function_from_the_language_s_own_tables() {
+    use quatlesson::cli::help::help;
+    // Every statement's every form and every function's, as the tables that make the language
+    // hold them: what help says cannot drift from what the parser reads.
+    for syntax in quatlesson::statements::SYNTAXES {
+        let out = help(Some(syntax.keyword)).unwrap();
+        for form in syntax.forms {
+            assert!(out.contains(form), "help {} does not show {form}", syntax.keyword);
+        }
+        assert!(out.contains(syntax.summary));
+    }
+    for function in quatlesson::eval::functions::FUNCTIONS {
+        let out = help(Some(function.name)).unwrap();
+        assert!(function.forms.iter().all(|form| out.contains(form)), "{}", function.name);
+    }
+    // `slerp` is both, and says so.
+    let slerp = help(Some("slerp")).unwrap();
+    assert!(slerp.contains("statement `slerp`") && slerp.contains("function `slerp`"), "{slerp}");
+    assert!(help(Some("statements")).unwrap().contains("integrate"));
+    // Through the command line: a command's help is clap's, with the program's name in its usage;
+    // a typo is refused, with the nearest word.
+    let dir = folder_with(&[]);
+    let quiz = stdout(&quatlesson(dir.path(), &["help", "quiz"]));
+    assert!(quiz.contains("Usage: quatlesson quiz"), "{quiz}");
+    let typo = quatlesson(dir.path(), &["help", "rotat"]);
+    assert_eq!(code(&typo), 2);
+    assert!(stderr(&typo).contains("did you mean `rotate`?"), "{}", stderr(&typo));
+}

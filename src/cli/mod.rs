@@ -13,6 +13,7 @@ macro_rules! say {
 
 mod course;
 mod files;
+pub mod help;
 mod parallel;
 
 use std::io::{IsTerminal as _, Write as _};
@@ -40,7 +41,7 @@ const DEFAULT_TITLE: &str = "Quaternions for 3D rotations";
 
 /// Lessons on 3D rotations with quaternions, recorded for the Rerun viewer.
 #[derive(Debug, Parser)]
-#[command(name = "quatlesson", version, about, long_about = None)]
+#[command(name = "quatlesson", version, about, long_about = None, disable_help_subcommand = true)]
 pub struct Cli {
     /// When to colour error messages.
     #[arg(long, value_enum, default_value_t = ColorChoice::Auto, global = true)]
@@ -182,6 +183,13 @@ pub enum Command {
         #[arg(default_value = "lessons")]
         dir: PathBuf,
     },
+    /// Print the help of a command, or a statement's or a function's forms and what it does;
+    /// `help statements` and `help functions` list the language.
+    Help {
+        /// A command (`record`), a statement (`rotate`), a function (`slerp`), `statements` or
+        /// `functions`.
+        topic: Option<String>,
+    },
 }
 
 /// Runs the command line and returns the exit code.
@@ -288,6 +296,12 @@ impl Run {
 
     fn command(&mut self, command: Command) -> anyhow::Result<()> {
         match command {
+            Command::Help { topic } => {
+                let text = help::help(topic.as_deref())?;
+                if let Err(failure) = say(format_args!("{}", text.trim_end())) {
+                    self.fail(failure);
+                }
+            }
             Command::Record { lessons, out, out_dir, until_step, seconds_per_rotation } => {
                 let pace = pace(seconds_per_rotation)?;
                 let files = lesson_files(&lessons)?;
