@@ -242,9 +242,9 @@ impl Evaluator<'_> {
             None => {
                 let builtin = builtins::BUILTINS.iter().map(|b| b.name);
                 let units = ["deg", "rad"].into_iter();
-                let keywords = self.keywords.iter().copied().chain(Unit::WORDS.iter().map(|(w, _)| *w));
+                let words = self.stop_words.iter().copied().chain(Unit::WORDS.iter().map(|(w, _)| *w));
                 let names = self.names.entities.keys().map(String::as_str);
-                let suggestion = suggest(&name.text, builtin.chain(units).chain(keywords).chain(names));
+                let suggestion = suggest(&name.text, builtin.chain(units).chain(words).chain(names));
                 let known = |part: &str| builtins::get(part).is_some() || self.names.entities.contains_key(part);
                 let glued = name
                     .text

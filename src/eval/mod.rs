@@ -201,7 +201,7 @@ struct Together {
 pub struct Evaluator<'a> {
     source: &'a Source,
     /// The words that end an expression, for suggestions.
-    keywords: &'a [&'static str],
+    stop_words: &'a [&'static str],
     /// Set once anything went wrong: from then on the state may not be what the teacher meant,
     /// so `expect`s are no longer tested (their failures would only echo the first error).
     unreliable: bool,
@@ -229,10 +229,10 @@ impl<'a> Evaluator<'a> {
     /// A new lesson of `source`. `unreliable` says that some of its lines could not be read,
     /// so its `expect`s are not to be tested.
     #[must_use]
-    pub fn new(source: &'a Source, keywords: &'a [&'static str], unreliable: bool) -> Self {
+    pub fn new(source: &'a Source, stop_words: &'a [&'static str], unreliable: bool) -> Self {
         Self {
             source,
-            keywords,
+            stop_words,
             unreliable,
             title: None,
             names: Names::default(),
@@ -403,7 +403,8 @@ impl<'a> Evaluator<'a> {
 
     /// Records the state at the end of the current step.
     fn close_step(&mut self) {
-        let frames = self.scene.frames.iter().map(|f| Named { name: f.name.clone(), value: f.track.last() }).collect();
+        let frames =
+            self.scene.frames.iter().map(|f| Named { name: f.name.clone(), value: f.orientation.last() }).collect();
         let positions = self.scene.frames.iter().map(|f| f.position.last()).collect();
         let vectors =
             self.scene.vectors.iter().map(|v| Named { name: v.name.clone(), value: v.track.last() }).collect();
@@ -636,7 +637,7 @@ impl<'a> Evaluator<'a> {
     /// A frame's orientation now.
     #[must_use]
     pub fn orientation(&self, frame: usize) -> DQuat {
-        self.scene.frames[frame].track.last()
+        self.scene.frames[frame].orientation.last()
     }
 
     /// A vector's value now.
@@ -715,7 +716,7 @@ impl<'a> Evaluator<'a> {
     /// motion to look at.
     #[must_use]
     pub fn swept_by_frame(&self, frame: usize, span: Swept) -> Option<f64> {
-        let track = &self.scene.frames[frame].track;
+        let track = &self.scene.frames[frame].orientation;
         let angle = |a, b| math::rotation_angle_between(a, b);
         self.swept(track, SweptKey::Frame(frame), span, angle)
     }

@@ -106,8 +106,8 @@ impl Evaluator<'_> {
     pub fn frame_seen(&self, index: usize) -> Option<Pose> {
         let frame = &self.scene.frames[index];
         match self.moment.get() {
-            None => Some(Pose { q: frame.track.last(), p: frame.position.last() }),
-            Some(tick) => Some(Pose { q: frame.track.at(tick)?, p: frame.position.at(tick)? }),
+            None => Some(Pose { q: frame.orientation.last(), p: frame.position.last() }),
+            Some(tick) => Some(Pose { q: frame.orientation.at(tick)?, p: frame.position.at(tick)? }),
         }
     }
 

@@ -65,7 +65,7 @@ impl Evaluator<'_> {
     /// Past the limit on animation frames.
     pub fn animate_frame(&mut self, index: usize, span: Span, count: u64, curve: Turn, end: DQuat) -> Result<()> {
         let frame = &self.scene.frames[index];
-        let start_tick = self.motion_start(frame.track.last_tick());
+        let start_tick = self.motion_start(frame.orientation.last_tick());
         let end_tick = super::ticks_after(start_tick, span, count)?;
         // The tips are traced in the parent's coordinates, so that the path goes where the
         // parent later carries the frame.
@@ -82,7 +82,7 @@ impl Evaluator<'_> {
             })
             .collect();
         let (owner, parent) = (frame.name.clone(), frame.parent);
-        self.scene.frames[index].track.push_motion(start_tick, end_tick, curve, end);
+        self.scene.frames[index].orientation.push_motion(start_tick, end_tick, curve, end);
         self.push_path(owner, parent, start_tick, strips);
         self.take_motion(start_tick, end_tick);
         self.follow_motion(index, (start_tick + 1, end_tick));
@@ -169,7 +169,7 @@ impl Evaluator<'_> {
     pub fn animate_computed(&mut self, index: usize, values: Vec<DQuat>, traced: bool) -> u64 {
         let Some(&last) = values.last() else { return self.timeline.tick };
         let frame = &self.scene.frames[index];
-        let start = self.motion_start(frame.track.last_tick());
+        let start = self.motion_start(frame.orientation.last_tick());
         let end = start + values.len() as u64;
         let origin = frame.position.last();
         // The tips' paths, at most as many points as a rotation's.
@@ -177,7 +177,7 @@ impl Evaluator<'_> {
         let strips = (0..3)
             .map(|axis| Strip {
                 tracer: Tracer::Axis(axis),
-                points: std::iter::once(frame.track.last())
+                points: std::iter::once(frame.orientation.last())
                     .chain(values.iter().copied().step_by(stride))
                     .chain([last])
                     .map(|q| origin + math::local_to_world(math::normalized_or_identity(q), math::BODY_AXES[axis]))
@@ -185,7 +185,7 @@ impl Evaluator<'_> {
             })
             .collect();
         let (owner, parent) = (frame.name.clone(), frame.parent);
-        self.scene.frames[index].track.push_motion(start, end, Turn::Samples(values), last);
+        self.scene.frames[index].orientation.push_motion(start, end, Turn::Samples(values), last);
         if traced {
             self.push_path(owner, parent, start, strips);
         }
@@ -244,7 +244,7 @@ impl Evaluator<'_> {
             track.push_motion(start, start + moves, Turn::Samples(values[1..].to_vec()), last);
         }
         self.take_motion(start, start + moves);
-        frame.track = track;
+        frame.orientation = track;
         self.scene.frames.push(frame);
     }
 

@@ -113,10 +113,10 @@ impl Lesson {
         self.ticks = end;
         // What is defined after the cut goes. Frames are kept in the order they were defined, so
         // those that stay keep their indices, which the plots refer to them by.
-        self.frames.retain(|f| f.track.first_tick() < end);
+        self.frames.retain(|f| f.orientation.first_tick() < end);
         self.vectors.retain(|v| v.track.first_tick() < end);
         for frame in &mut self.frames {
-            frame.track.truncate(end);
+            frame.orientation.truncate(end);
             frame.position.truncate(end);
         }
         for vector in &mut self.vectors {
@@ -312,7 +312,7 @@ pub struct FrameTrack {
     /// Where its origin is, in its parent's coordinates, over time.
     pub position: Track<DVec3>,
     /// Its orientation, in its parent's coordinates, over time, from its definition on.
-    pub track: Track<DQuat>,
+    pub orientation: Track<DQuat>,
 }
 
 /// The pose of frame `frame` in the world: its own, carried by its parents'. At `tick`, or now
@@ -326,8 +326,8 @@ pub fn world_pose(frames: &[FrameTrack], frame: usize, tick: Option<u64>) -> Opt
         let f = &frames[index];
         // As the lesson holds them, not normalised: a frame in the world is exactly its own.
         let own = match tick {
-            Some(tick) => Pose { q: f.track.at(tick)?, p: f.position.at(tick)? },
-            None => Pose { q: f.track.last(), p: f.position.last() },
+            Some(tick) => Pose { q: f.orientation.at(tick)?, p: f.position.at(tick)? },
+            None => Pose { q: f.orientation.last(), p: f.position.last() },
         };
         pose = own.then(pose);
         at = f.parent;
@@ -542,7 +542,7 @@ impl PlotTrack {
                 values.get(usize::try_from(tick.checked_sub(*first_tick)?).ok()?).copied()
             }
             PlotData::Follows { frame, .. } => {
-                let track = &frames[*frame].track;
+                let track = &frames[*frame].orientation;
                 let now = track.at(tick)?;
                 match self.plot {
                     Plot::Speed { .. } => {

@@ -54,8 +54,13 @@ pub fn markdown(lesson: &Lesson, index: usize) -> String {
     // What this step moved or made; the rest is as the earlier steps left it.
     let ticks = lesson.ticks_of_step(index);
     // Tracks are in the order of definition, as are a step's values.
-    let frames: Vec<_> =
-        step.frames.iter().zip(&lesson.frames).filter(|(_, f)| f.track.changes_in(&ticks)).map(|(f, _)| f).collect();
+    let frames: Vec<_> = step
+        .frames
+        .iter()
+        .zip(&lesson.frames)
+        .filter(|(_, f)| f.orientation.changes_in(&ticks))
+        .map(|(f, _)| f)
+        .collect();
     let vectors: Vec<_> =
         step.vectors.iter().zip(&lesson.vectors).filter(|(_, v)| v.track.changes_in(&ticks)).map(|(v, _)| v).collect();
     if !frames.is_empty() || !vectors.is_empty() || !new_lets.is_empty() {

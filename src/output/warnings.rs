@@ -73,7 +73,7 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
     };
 
     for (index, frame) in lesson.frames.iter().enumerate() {
-        let defined_at = lesson.world_pose(index, frame.track.first_tick()).map_or(DVec3::ZERO, |pose| pose.p);
+        let defined_at = lesson.world_pose(index, frame.orientation.first_tick()).map_or(DVec3::ZERO, |pose| pose.p);
         if defined_at.length() < SAME_PLACE && !frame.drawn.overlapping {
             out.push(Warning { span: frame.drawn.span, kind: WarningKind::AtOrigin { frame: frame.name.clone() } });
             pair(Owner::World, Owner::Frame(index));

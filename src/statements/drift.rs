@@ -85,7 +85,7 @@ impl Statement for Drift {
             drawn,
             parent: None,
             position: Track::new(ev.tick(), position),
-            track: Track::new(0, DQuat::IDENTITY),
+            orientation: Track::new(0, DQuat::IDENTITY),
         };
         ev.push_computed_frame(frame, orientations);
         let definition = format!("drift {}", self.name.text);

@@ -63,7 +63,7 @@ impl Statement for Frame {
             drawn: Drawn { span, overlapping: self.overlapping, plain: self.plain },
             parent: *parent.as_ref().unwrap_or(&None),
             position: Track::new(ev.tick(), *position.as_ref().unwrap_or(&DVec3::ZERO)),
-            track: Track::new(ev.tick(), *q.as_ref().unwrap_or(&DQuat::IDENTITY)),
+            orientation: Track::new(ev.tick(), *q.as_ref().unwrap_or(&DQuat::IDENTITY)),
         };
         ev.push_frame(frame);
         parent?;

@@ -142,12 +142,12 @@ fn together_starts_its_motions_on_one_frame_and_goes_on_after_the_longest() {
     let firsts: Vec<u64> = lesson
         .frames
         .iter()
-        .map(|f| f.track.segments()[1].first_tick())
+        .map(|f| f.orientation.segments()[1].first_tick())
         .chain([lesson.vectors[0].track.segments()[1].first_tick()])
         .collect();
     assert_eq!(firsts, [start + 1; 3], "all three start on the frame after the step's");
     assert_eq!(lesson.motions, [(start + 1, start + 60), (start + 61, start + 65)], "one motion, then the next");
-    assert_eq!(lesson.frames[0].track.segments()[2].first_tick(), start + 61);
+    assert_eq!(lesson.frames[0].orientation.segments()[2].first_tick(), start + 61);
     assert_eq!(lesson.ticks, start + 66);
 }
 
@@ -158,8 +158,8 @@ fn in_together_each_things_motions_follow_each_other_and_others_play_at_once() {
          rotate a global y 90deg frames 10\nrotate b global z 90deg frames 30\nend\n",
     );
     let start = lesson.steps[1].first_tick;
-    let a: Vec<u64> = lesson.frames[0].track.segments().iter().map(Segment::first_tick).collect();
-    let b: Vec<u64> = lesson.frames[1].track.segments().iter().map(Segment::first_tick).collect();
+    let a: Vec<u64> = lesson.frames[0].orientation.segments().iter().map(Segment::first_tick).collect();
+    let b: Vec<u64> = lesson.frames[1].orientation.segments().iter().map(Segment::first_tick).collect();
     assert_eq!(a, [0, start + 1, start + 11], "a's second turn follows its first");
     assert_eq!(b, [0, start + 1], "b turns meanwhile");
     assert_eq!(lesson.motions, [(start + 1, start + 30)]);
@@ -319,7 +319,7 @@ fn follow_is_on_its_formula_at_every_frame_and_t_runs_on_its_clock() {
                 expect fixed = exact\n";
     let lesson = compiled(text);
     assert_eq!(lesson.check_count(), 2);
-    let track = &lesson.frames[0].track;
+    let track = &lesson.frames[0].orientation;
     let first = lesson.steps[1].first_tick;
     for k in 0..=20_u32 {
         let t = f64::from(k) * 0.2;

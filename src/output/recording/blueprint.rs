@@ -146,7 +146,7 @@ pub(crate) fn messages(
     }
     if !lesson.component_plots.is_empty() {
         view(&mut bp, PLOTS, "TimeSeries", "Quaternion components", "/values")?;
-        let moving = lesson.component_plots.iter().filter_map(|&f| motion_span(&lesson.frames[f].track));
+        let moving = lesson.component_plots.iter().filter_map(|&f| motion_span(&lesson.frames[f].orientation));
         let ticks = moving.reduce(|(a, b), (c, d)| (a.min(c), b.max(d)));
         let longest = lesson.component_plots.iter().map(|&f| lesson.frames[f].name.chars().count() + 2).max();
         time_range(&mut bp, PLOTS, time_axis(ticks), legend_room(longest.unwrap_or(0)))?;

@@ -594,7 +594,7 @@ impl Writer<'_> {
         let track = &self.lesson.frames[index];
         let name = &track.name;
         let path = style::frame(&self.lesson.frames, index);
-        if let Some(tick) = self.appears_at(track.track.first_tick()) {
+        if let Some(tick) = self.appears_at(track.orientation.first_tick()) {
             self.row(path.as_str(), tick, &TransformAxes3D::new(1.0))?;
             // The frame's own axes, drawn bolder than `TransformAxes3D` draws them, and labelled
             // just past their tips: child entities, so the frame's transform turns them.
@@ -646,7 +646,7 @@ impl Writer<'_> {
         // while shows as a flat line rather than nothing.
         let holds: Vec<u64> =
             self.lesson.steps.iter().map(|step| step.first_tick).chain([self.lesson.ticks - 1]).collect();
-        rows::rows(&track.track, self.window.clone(), self.hold, &holds, &mut |row| {
+        rows::rows(&track.orientation, self.window.clone(), self.hold, &holds, &mut |row| {
             if !row.held && !moves {
                 transforms.push(row.tick, (row.value, fixed))?;
             }
@@ -655,7 +655,7 @@ impl Writer<'_> {
         if moves {
             // The ticks either the orientation or the position has a row at, each row both.
             let mut ticks: Vec<u64> = Vec::new();
-            rows::rows::<_, RecordError>(&track.track, self.window.clone(), self.hold, &[], &mut |row| {
+            rows::rows::<_, RecordError>(&track.orientation, self.window.clone(), self.hold, &[], &mut |row| {
                 ticks.push(row.tick);
                 Ok(())
             })?;
@@ -666,7 +666,7 @@ impl Writer<'_> {
             ticks.sort_unstable();
             ticks.dedup();
             for tick in ticks {
-                let (Some(q), Some(p)) = (track.track.at(tick), track.position.at(tick)) else { continue };
+                let (Some(q), Some(p)) = (track.orientation.at(tick), track.position.at(tick)) else { continue };
                 transforms.push(tick, (q, p))?;
             }
         }
@@ -775,7 +775,7 @@ impl Writer<'_> {
             // A frame's quantity, at the ticks its orientation has rows; past the limit, their
             // envelope, as for computed values.
             PlotData::Follows { frame, motions } => {
-                let track = &self.lesson.frames[*frame].track;
+                let track = &self.lesson.frames[*frame].orientation;
                 let mut points = Vec::new();
                 for &(first, last) in motions {
                     let window = first.max(self.window.start)..(last + 1).min(self.window.end);
@@ -875,7 +875,7 @@ pub(crate) fn plot_extent(lesson: &Lesson, plot: &PlotTrack) -> Option<(f64, f64
     match &plot.data {
         PlotData::Series { values, .. } => values.iter().copied().for_each(&mut take),
         PlotData::Follows { frame, motions } => {
-            let track = &lesson.frames[*frame].track;
+            let track = &lesson.frames[*frame].orientation;
             for &(first, last) in motions {
                 let _ = rows::rows::<_, ()>(track, first..last + 1, false, &[], &mut |row| {
                     lesson.plot_value(plot, row.tick).into_iter().for_each(&mut take);

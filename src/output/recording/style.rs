@@ -116,7 +116,7 @@ pub fn frame_colors(lesson: &crate::model::Lesson) -> Vec<Option<[u8; 3]>> {
     let mut taken: Vec<[u8; 3]> = Vec::new();
     let mut others = PLOT_COLORS.iter().copied().cycle();
     for index in plotted {
-        let own = interpolation_color(&lesson.frames[index].track).filter(|c| !taken.contains(c));
+        let own = interpolation_color(&lesson.frames[index].orientation).filter(|c| !taken.contains(c));
         let color = own.unwrap_or_else(|| others.next().expect("cycles"));
         taken.push(color);
         colors[index] = Some(color);
