@@ -1,8 +1,8 @@
 //! What can be wrong with a lesson: every error is a [`Span`] and an [`ErrorKind`].
 //!
-//! The kinds ([`kind`]) carry typed payloads (values as [`crate::value::Value`]s, kinds as
+//! The kinds (`kind.rs`) carry typed payloads (values as [`crate::value::Value`]s, kinds as
 //! [`crate::value::Kind`]s); each kind's message, label, hint and notes are written in one
-//! place, [`ErrorKind::describe`] ([`describe`]). [`diagnostic`] turns a list of errors into the
+//! place, [`ErrorKind::describe`] (`describe.rs`). [`diagnostic`] turns a list of errors into the
 //! text a teacher reads.
 
 mod describe;
