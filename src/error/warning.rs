@@ -40,6 +40,18 @@ pub enum WarningKind {
         step: usize,
     },
     /// Two labels drawn too close to read, at the recording's camera.
+    /// An arrow in the colour a plotted frame has on its name and its plot lines: one colour,
+    /// two meanings.
+    SharedColor {
+        /// The arrow.
+        vector: String,
+        /// The frame.
+        frame: String,
+        /// Where the frame is defined.
+        frame_span: Span,
+        /// Their colour.
+        color: &'static str,
+    },
     LabelsTooClose {
         /// This label.
         label: String,
@@ -126,6 +138,14 @@ impl WarningKind {
                         "labels `{label}` and `{other}` are {pixels:.0} pixels apart at the recording's camera (step {step}): too close to read"
                     ),
                     "its label is drawn over another",
+                )
+            },
+            Self::SharedColor { vector, frame, frame_span, color } => Description {
+                help: Some("give the vector another colour with `color COLOR`: one colour, one meaning (lessons/README.md lists what each means)".into()),
+                earlier: Some(Earlier { span: *frame_span, label: "the frame with this colour" }),
+                ..text(
+                    format!("vector `{vector}` is drawn {color}, the colour of frame `{frame}`'s name and plot lines: one colour, two meanings"),
+                    "a plotted frame's colour",
                 )
             },
             Self::AxisColor { vector, color, axis } => Description {

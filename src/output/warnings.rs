@@ -238,6 +238,8 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
 /// Arrows whose colour says an axis they are not: red, green and blue mean x, y and z.
 fn colour_warnings(lesson: &Lesson) -> Vec<Warning> {
     let mut out = Vec::new();
+    // Each plotted frame's own colour, on its name and its lines in every plot.
+    let frame_colors = style::frame_colors(lesson);
     for vector in &lesson.vectors {
         let axis_name = |k: usize| ["x", "y", "z"][k];
         let along = vector.maps_axis.or_else(|| vector.track.at(vector.track.first_tick()).and_then(math::basis_axis));
@@ -246,6 +248,16 @@ fn colour_warnings(lesson: &Lesson) -> Vec<Warning> {
         {
             let kind =
                 WarningKind::AxisColor { vector: vector.name.clone(), color: vector.color.name(), axis: axis_name(k) };
+            out.push(Warning { span: vector.drawn.span, kind });
+        }
+        if let Some((frame, _)) = frame_colors.iter().enumerate().find(|(_, c)| **c == Some(style::rgb(vector.color))) {
+            let frame = &lesson.frames[frame];
+            let kind = WarningKind::SharedColor {
+                vector: vector.name.clone(),
+                frame: frame.name.clone(),
+                frame_span: frame.drawn.span,
+                color: vector.color.name(),
+            };
             out.push(Warning { span: vector.drawn.span, kind });
         }
         if let Some(k) = vector.maps_axis
@@ -387,6 +399,20 @@ mod tests {
         );
         // A mapped direction that is no axis takes the colours in turn.
         assert_eq!(kinds(&format!("{APART}map a local (1, 1, 0) as d at (0, 0, 2) color cyan\n")), []);
+    }
+
+    #[test]
+    fn an_arrow_in_a_plotted_frame_s_colour_is_warned_of() {
+        // Lesson 06's vector v was orange, the colour of SLERP and so of the frame it slerps.
+        let text = format!("{APART}vector v = (0, 1, 0) at (0, 0, 3)\nplot b speed\nslerp b to a frames 10\n");
+        let found = kinds(&text);
+        assert!(
+            matches!(&found[..], [WarningKind::SharedColor { vector, frame, color: "orange", .. }] if vector == "v" && frame == "b"),
+            "{found:?}"
+        );
+        assert_eq!(kinds(&text.replace("at (0, 0, 3)", "at (0, 0, 3) color gold")), []);
+        // A frame that is not plotted has no colour of its own to share.
+        assert_eq!(kinds(&text.replace("plot b speed\n", "")), []);
     }
 
     #[test]
