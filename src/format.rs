@@ -32,6 +32,27 @@ pub fn precise(x: f64) -> String {
     }
 }
 
+/// `x` with enough digits to show a difference of `difference` in it: fixed decimals, as
+/// [`fixed`] writes, but more of them where the difference is finer than they show (up to 17),
+/// and a small `x` in scientific notation with as many significant digits. For a failed check,
+/// whose sides, 6.1e−12 apart, must not read as the same number.
+#[must_use]
+pub fn showing(x: f64, difference: f64) -> String {
+    let finer = if difference > 0.0 && difference.is_finite() { (-difference.log10()).ceil() as i32 + 1 } else { 0 };
+    // Small, but not so small that it is rounding beside the difference: `2.2e-16` next to a
+    // difference of 1 is a zero.
+    if x != 0.0 && x.abs() < 1e-3 && x.abs() >= difference / 10.0 {
+        let significant = (x.abs().log10().floor() as i32 + finer).clamp(8, 16);
+        let text = format!("{x:.*e}", usize::try_from(significant).unwrap_or(8));
+        let (mantissa, exponent) = text.split_once('e').unwrap_or((&text, "0"));
+        let mantissa =
+            if mantissa.contains('.') { mantissa.trim_end_matches('0').trim_end_matches('.') } else { mantissa };
+        return format!("{mantissa}e{exponent}");
+    }
+    let decimals = usize::try_from(finer.clamp(DECIMALS as i32, 17)).unwrap_or(DECIMALS);
+    fold_negative_zero(format!("{x:.decimals$}"))
+}
+
 /// `x` with at most [`SHORT_DECIMALS`] decimals and no trailing zeros: `0.707107`, `0.5`, `1`.
 #[must_use]
 pub fn short(x: f64) -> String {

@@ -243,6 +243,17 @@ impl Value {
         self.write(crate::format::precise)
     }
 
+    /// Written after its label with enough digits to show a difference of `difference`:
+    /// [`crate::format::showing`].
+    #[must_use]
+    pub fn labelled_showing(&self, difference: f64) -> String {
+        let written = self.write(|x| crate::format::showing(x, difference));
+        match self.label() {
+            "" => written,
+            label => format!("{label} = {written}"),
+        }
+    }
+
     /// Written with fixed precision after its label: `(w, x, y, z) = (…)`.
     #[must_use]
     pub fn labelled(&self) -> String {

@@ -2,7 +2,7 @@
 //! one place.
 
 use super::{Description, Earlier, ErrorKind, QUATERNION};
-use crate::format::{fixed, magnitude, short};
+use crate::format::{magnitude, precise, short};
 use crate::value::{Kind, Operator, Value};
 
 impl ErrorKind {
@@ -159,6 +159,15 @@ impl ErrorKind {
                 }
                 description
             }
+            Self::MovesInTogether { name, statement } => Description {
+                help: Some(format!(
+                    "write the `{statement}` after the `together`, when `{name}` has moved, or give `{name}`'s motion as a formula of `t` in it"
+                )),
+                notes: vec![format!(
+                    "in a `together` the motions are laid out one line after another, so `{name}` would be read as it is before or after its own motion, not as it moves beside this one"
+                )],
+                ..text(format!("in a `together`, `{statement}` cannot read `{name}`, which may move beside it"), "may move alongside")
+            },
             Self::TooManyParameters { max } => Description {
                 help: Some("pass a vector or a quaternion where several numbers go together".into()),
                 ..text(format!("a function takes at most {max} parameters"), "one parameter too many")
@@ -530,9 +539,15 @@ impl ErrorKind {
                 "does not hold",
             ),
             Self::ExpectFailed { name, expected, actual, max_difference, tolerance, up_to_sign, negative_matches } => {
+                // An angle's values are written in degrees.
+                let shown = if matches!(expected, Value::Angle(_) | Value::Angles(_)) {
+                    max_difference.to_degrees()
+                } else {
+                    *max_difference
+                };
                 let mut notes = vec![
-                    format!("expected   {}", expected.labelled()),
-                    format!("actual     {}", actual.labelled()),
+                    format!("expected   {}", expected.labelled_showing(shown)),
+                    format!("actual     {}", actual.labelled_showing(shown)),
                     format!("difference {}", difference_text(&actual.minus(expected))),
                 ];
                 if *up_to_sign {
@@ -564,10 +579,14 @@ impl ErrorKind {
 fn difference_text(difference: &Value) -> String {
     match difference {
         Value::Matrix(_) => {
-            let components: Vec<String> = difference.components().into_iter().map(fixed).collect();
+            let components: Vec<String> = difference.components().into_iter().map(precise).collect();
             format!("{} = ({})", difference.label(), components.join(", "))
         }
-        other => other.labelled(),
+        // A small difference in scientific notation, not rounded away to zeros.
+        other => match other.label() {
+            "" => other.precise(),
+            label => format!("{label} = {}", other.precise()),
+        },
     }
 }
 

@@ -163,6 +163,14 @@ pub enum ErrorKind {
         /// What is wrong in the body.
         inner: Box<ErrorKind>,
     },
+    /// In a `together`, an `integrate`'s ω or a `follow`'s formula that names another frame or
+    /// vector: it would be read before or after the motions beside it, not as they move.
+    MovesInTogether {
+        /// The frame or vector.
+        name: String,
+        /// `integrate` or `follow`.
+        statement: &'static str,
+    },
     /// A `define` with more than [`crate::limits::MAX_PARAMETERS`] parameters.
     TooManyParameters {
         /// The limit.

@@ -90,6 +90,47 @@ impl Evaluator<'_> {
         terms
     }
 
+    /// In a `together`, the first frame or vector other than `own` that `expr` names, directly or
+    /// in the body of a function it calls: an expression evaluated step by step through a
+    /// motion (an `integrate`'s ω, a `follow`'s formula) would read it as it is when the line is
+    /// carried out, before or after the motions beside it, not as it moves alongside.
+    ///
+    /// # Errors
+    ///
+    /// That name, inside a `together`.
+    pub fn no_moving_names(&self, expr: &Expr, own: &str, statement: &'static str) -> Result<()> {
+        if !self.in_together() {
+            return Ok(());
+        }
+        let mut found: Option<crate::syntax::ast::Name> = None;
+        let mut seen = |e: &Expr, skip: &[String]| {
+            if let ExprKind::Name(name) = &e.kind
+                && found.is_none()
+                && name.text != own
+                && !skip.contains(&name.text)
+                && matches!(self.names.entities.get(&name.text), Some((Entity::Frame(_) | Entity::Vector(_), _)))
+            {
+                found = Some(name.clone());
+            }
+        };
+        expr.visit(&mut |e| seen(e, &[]));
+        for definition in &self.names.functions {
+            let called = std::cell::Cell::new(false);
+            expr.visit(&mut |e| {
+                if matches!(&e.kind, ExprKind::Call(f, _) if f.text == definition.name) {
+                    called.set(true);
+                }
+            });
+            if called.get() {
+                definition.body.visit(&mut |e| seen(e, &definition.parameters));
+            }
+        }
+        match found {
+            Some(name) => Err(Error::new(name.span, ErrorKind::MovesInTogether { name: name.text.clone(), statement })),
+            None => Ok(()),
+        }
+    }
+
     /// The function `name` the lesson defined, if it did.
     fn definition(&self, name: &str) -> Option<&Definition> {
         match self.names.entities.get(name) {

@@ -575,7 +575,7 @@ fn angle(c: &Call<'_>) -> Result<Value> {
         return Ok(Value::Angle(math::rotation_angle_between(DQuat::IDENTITY, q)));
     }
     match (c.value(0)?, c.value(1)?) {
-        (Value::Vector(a), Value::Vector(b)) => Ok(Value::Angle(a.angle_between(b))),
+        (Value::Vector(a), Value::Vector(b)) => Ok(Value::Angle(math::angle_between(a, b))),
         (Value::Quat(a), Value::Quat(b)) => Ok(Value::Angle(math::rotation_angle_between(a, b))),
         (a, b) => Err(Error::new(c.expr.span, ErrorKind::AngleOf { left: a.kind(), right: b.kind() })),
     }

@@ -386,6 +386,12 @@ impl<'a> Evaluator<'a> {
         Ok(())
     }
 
+    /// Whether a `together` is open.
+    #[must_use]
+    pub fn in_together(&self) -> bool {
+        self.timeline.together.is_some()
+    }
+
     /// Draws what follows every frame (the expressions plotted, the paths traced) up to the
     /// latest tick: at the end of each step, when what its names mean is still that step's.
     ///
@@ -726,7 +732,7 @@ impl<'a> Evaluator<'a> {
     #[must_use]
     pub fn swept_by_vector(&self, vector: usize, span: Swept) -> Option<f64> {
         let track = &self.scene.vectors[vector].track;
-        self.swept(track, SweptKey::Vector(vector), span, DVec3::angle_between)
+        self.swept(track, SweptKey::Vector(vector), span, math::angle_between)
     }
 
     /// The angle `track` swept, by `angle` between neighbouring ticks. Each motion's is worked

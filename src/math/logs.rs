@@ -9,12 +9,14 @@ use glam::{DQuat, DVec3};
 use super::exp;
 
 /// `log q = ln|q| + v̂ acos(w/|q|)`, with `exp(log q) = q`. The principal value: the vector part's
-/// length is from 0 to π. For a negative real `q` every direction would do; `i` is taken.
+/// length is from 0 to π. For a negative real `q` every direction would do; `i` is taken. The
+/// angle is computed as `atan2(|v|, w)`, which equals `acos(w/|q|)` but keeps every digit of a
+/// tiny angle, where `acos` near 1 loses half of them.
 #[must_use]
 pub fn log(q: DQuat) -> DQuat {
     let norm = q.length();
     let v = DVec3::new(q.x, q.y, q.z);
-    let angle = (q.w / norm).clamp(-1.0, 1.0).acos();
+    let angle = v.length().atan2(q.w);
     let direction = if v.length() > 0.0 {
         v / v.length()
     } else if q.w < 0.0 {

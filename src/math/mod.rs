@@ -213,6 +213,15 @@ pub fn rotate_local_right(world_from_body: DQuat, axis_in_body: DVec3, angle: f6
     Ok(world_from_body * quat_from_axis_angle(axis_in_body, angle)?)
 }
 
+/// The angle in radians between two vectors, in `[0, π]`: `atan2(|a × b|, a · b)`, which keeps
+/// every digit of a tiny angle, where `acos` of the normalised dot product (as glam's
+/// `angle_between` computes it) loses half of them: `acos` of `cos 1e-9` is 0. 0 if either has no
+/// length.
+#[must_use]
+pub fn angle_between(a: DVec3, b: DVec3) -> f64 {
+    a.cross(b).length().atan2(a.dot(b))
+}
+
 /// The angle in radians of the rotation that takes orientation `a` to orientation `b`,
 /// in `[0, π]`: the length of the shortest arc between them. `q` and `−q` count as one.
 ///

@@ -31,7 +31,7 @@ pub trait Moving: Copy + std::fmt::Debug + PartialEq {
 /// The angle between two quaternions as points of the 4D sphere, the short way: the arc a SLERP
 /// between them follows.
 fn arc(a: DQuat, b: DQuat) -> f64 {
-    (a.dot(b).abs() / (a.length() * b.length())).clamp(0.0, 1.0).acos()
+    crate::math::rotation_angle_between(a, b) / 2.0
 }
 
 /// The curves an orientation follows.

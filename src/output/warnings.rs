@@ -164,7 +164,7 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
                 let other_length = other.direction.length();
                 let along = vector.base.distance(other.base) < SAME_PLACE
                     && other_length > 1e-6
-                    && vector.direction.angle_between(other.direction).to_degrees() < SAME_DIRECTION_DEG;
+                    && math::angle_between(vector.direction, other.direction).to_degrees() < SAME_DIRECTION_DEG;
                 if along && !meant(other.owner) && pair(vector.owner, other.owner) {
                     let kind = WarningKind::AlongArrow {
                         vector: lesson.vectors[j].name.clone(),

@@ -135,6 +135,9 @@ impl Statement for Integrate {
             return self.evaluate_samples(ev, span);
         };
         let index = ev.frame(&self.frame)?;
+        for expr in std::iter::once(&self.omega).chain(&self.against) {
+            ev.no_moving_names(expr, &self.frame.text, "integrate")?;
+        }
         let seconds_span = seconds.span;
         let seconds = ev.number(seconds)?;
         if !(seconds.is_finite() && seconds > 0.0) {
@@ -259,7 +262,7 @@ impl Integrate {
             }
             if let Some((accel, _)) = fused {
                 let measured = vector(accel, k + 1);
-                tilts.push(if measured == DVec3::ZERO { 0.0 } else { measured.angle_between(up_in_body(q)).to_degrees() });
+                tilts.push(if measured == DVec3::ZERO { 0.0 } else { math::angle_between(measured, up_in_body(q)).to_degrees() });
             }
             if let Some(exact) = exact_at(ev, times[k + 1] - times[0]) {
                 errors.push(math::rotation_angle_between(q, exact?).to_degrees());

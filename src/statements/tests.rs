@@ -672,3 +672,47 @@ fn trace_draws_a_child_frame_s_world_path_as_its_parent_carries_it() {
     assert!(rise.last().unwrap().distance(glam::DVec3::new(-3.0, 0.0, 2.0)) < 1e-9, "{rise:?}");
     assert!(orbit.len() <= crate::limits::MAX_PATH_POINTS as usize);
 }
+
+#[test]
+fn tiny_angles_keep_their_digits_in_rotvec_log_and_the_angle_between_vectors() {
+    // The second trial's numbers: rotvec(q(x, 1e-7 rad)) had length 9.884e-8, 1.2 % short,
+    // and the angle between (1, 0, 0) and a vector 1e-9 rad from it was 0.
+    let lesson = compiled(
+        "let r = norm(rotvec(q(x, 1e-7 rad)))\nlet l = norm(vec(log(q(x, 1e-7 rad))))\n\
+         let a = angle((1, 0, 0), normalize((1, 1e-9, 0)))\nlet b = angle((1, 0, 0), (1, 1e-7, 0))\n",
+    );
+    let number = |name: &str| match lesson.steps[0].lets.iter().find(|l| l.name == name).map(|l| l.value) {
+        Some(Value::Number(x) | Value::Angle(x)) => x,
+        other => panic!("{name}: {other:?}"),
+    };
+    let relative = |got: f64, want: f64| ((got - want) / want).abs();
+    assert!(relative(number("r"), 1e-7) < 1e-12, "{}", number("r"));
+    assert!(relative(number("l"), 5e-8) < 1e-12, "{}", number("l"));
+    assert!(relative(number("a"), 1e-9) < 1e-12, "{}", number("a"));
+    assert!(relative(number("b"), 1e-7_f64.atan()) < 1e-12, "{}", number("b"));
+}
+
+#[test]
+fn an_integrate_in_a_together_cannot_read_a_frame_that_moves_beside_it() {
+    // The second trial's repro: ω read `late` and `early` as they were before their `follow`s
+    // (0.2 rad) or after them (8.2 rad), by the order of the lines, where 4.2 rad was right.
+    let text = "let h = 0.1\nframe early at (0, -3, 0)\nframe late = q(z, (h^2) rad) at (0, 3, 0)\nframe seen at (0, 0, 2)\n\
+                together\nfollow early with q(z, (t^2) rad) for 2 seconds in 20 steps\n\
+                follow late with q(z, ((t + h)^2) rad) for 2 seconds in 20 steps\n\
+                integrate seen with rotvec(late inv(early)) / h in world by exponential for 2 seconds in 20 steps\nend\n";
+    let errors = evaluation_errors(text);
+    assert!(
+        matches!(&errors[..], [ErrorKind::MovesInTogether { name, statement: "integrate" }] if name == "late"),
+        "{errors:?}"
+    );
+    // Through a function of the lesson's too; its own parameters are not the lesson's frames.
+    let through = text
+        .replace("together\n", "define quotient(a, b) = rotvec(b inv(a)) / h\ntogether\n")
+        .replace("rotvec(late inv(early)) / h", "quotient(early, late)");
+    assert!(matches!(&evaluation_errors(&through)[..], [ErrorKind::MovesInTogether { .. }]));
+    let own = "define spin(late) = rotvec(late)\nframe body\nframe late\ntogether\n\
+               integrate body with spin(q(z, 1 rad)) in world by exponential for 1 seconds in 10 steps\nend\n";
+    assert_eq!(evaluation_errors(own), []);
+    // Outside a `together` nothing moves beside it, and the frames are read as they are.
+    assert_eq!(evaluation_errors(&text.replace("together\n", "").replace("\nend\n", "\n")), []);
+}
