@@ -168,6 +168,10 @@ impl ErrorKind {
                 )],
                 ..text(format!("in a `together`, `{statement}` cannot read `{name}`, which may move beside it"), "may move alongside")
             },
+            Self::PoseAndAt => Description {
+                help: Some("leave out `at`, or give the frame the pose's orientation alone, `= POSE.orientation at (x, y, z)`".into()),
+                ..text("a frame given a pose has its position from it".into(), "a second position")
+            },
             Self::TooManyParameters { max } => Description {
                 help: Some("pass a vector or a quaternion where several numbers go together".into()),
                 ..text(format!("a function takes at most {max} parameters"), "one parameter too many")

@@ -171,6 +171,8 @@ pub enum ErrorKind {
         /// `integrate` or `follow`.
         statement: &'static str,
     },
+    /// `frame NAME = POSE at (x, y, z)`: a pose has its position already.
+    PoseAndAt,
     /// A `define` with more than [`crate::limits::MAX_PARAMETERS`] parameters.
     TooManyParameters {
         /// The limit.

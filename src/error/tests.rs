@@ -41,6 +41,7 @@ fn one_of_each() -> Vec<ErrorKind> {
         ErrorKind::FunctionAsValue { name: "f".into() },
         ErrorKind::BrokenFunction { name: "f".into(), definition: span },
         ErrorKind::TooManyParameters { max: 16 },
+        ErrorKind::PoseAndAt,
         ErrorKind::MovesInTogether { name: "late".into(), statement: "integrate" },
         ErrorKind::ArgumentCount {
             function: "euler",

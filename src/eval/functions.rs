@@ -11,7 +11,7 @@ use crate::error::{Error, ErrorKind};
 use crate::math::{self, euler};
 use crate::model::Plot;
 use crate::syntax::ast::{Expr, ExprKind, Name};
-use crate::value::Value;
+use crate::value::{Series, Value};
 
 /// A function of the language.
 #[derive(Debug, Clone, Copy)]
@@ -284,17 +284,17 @@ pub static FUNCTIONS: &[Function] = &[
     },
     Function {
         name: "max",
-        forms: &["max(series)"],
-        summary: "the greatest value of a plotted series",
-        arity: Arity::OneOf(&[1]),
-        eval: |c| c.series(0).map(|s| s.figure(s.max)),
+        forms: &["max(series)", "max(a, b, …)"],
+        summary: "the greatest value of a plotted series; or of two or more numbers, or angles",
+        arity: Arity::AtLeast(1),
+        eval: |c| extreme(c, f64::max, |s| s.max),
     },
     Function {
         name: "min",
-        forms: &["min(series)"],
-        summary: "the least value of a plotted series",
-        arity: Arity::OneOf(&[1]),
-        eval: |c| c.series(0).map(|s| s.figure(s.min)),
+        forms: &["min(series)", "min(a, b, …)"],
+        summary: "the least value of a plotted series; or of two or more numbers, or angles",
+        arity: Arity::AtLeast(1),
+        eval: |c| extreme(c, f64::min, |s| s.min),
     },
     Function {
         name: "mean",
@@ -494,6 +494,26 @@ fn number(x: f64) -> Result<Value> {
     Ok(Value::Number(x))
 }
 
+/// `max` or `min`: of a series' values, or of the arguments, all numbers or all angles.
+fn extreme(c: &Call<'_>, pick: fn(f64, f64) -> f64, of_series: fn(&Series) -> f64) -> Result<Value> {
+    if c.args.len() == 1 {
+        return c.series(0).map(|s| s.figure(of_series(&s)));
+    }
+    let first = c.value(0)?;
+    let mut best = match first {
+        Value::Number(x) | Value::Angle(x) => x,
+        other => return Err(type_error(&c.args[0], "a number or an angle", other)),
+    };
+    for n in 1..c.args.len() {
+        best = match (first, c.value(n)?) {
+            (Value::Number(_), Value::Number(x)) | (Value::Angle(_), Value::Angle(x)) => pick(best, x),
+            (Value::Angle(_), other) => return Err(type_error(&c.args[n], "an angle, as the first is", other)),
+            (_, other) => return Err(type_error(&c.args[n], "a number, as the first is", other)),
+        };
+    }
+    Ok(if matches!(first, Value::Angle(_)) { Value::Angle(best) } else { Value::Number(best) })
+}
+
 fn abs(c: &Call<'_>) -> Result<Value> {
     match c.value(0)? {
         Value::Number(x) => number(x.abs()),
@@ -577,6 +597,10 @@ fn angle(c: &Call<'_>) -> Result<Value> {
     match (c.value(0)?, c.value(1)?) {
         (Value::Vector(a), Value::Vector(b)) => Ok(Value::Angle(math::angle_between(a, b))),
         (Value::Quat(a), Value::Quat(b)) => Ok(Value::Angle(math::rotation_angle_between(a, b))),
+        // Where a unit quaternion is wanted, 1 and −1 are the identity.
+        (Value::Quat(_), Value::Number(_)) | (Value::Number(_), Value::Quat(_)) => {
+            Ok(Value::Angle(math::rotation_angle_between(c.unit_quat(0)?, c.unit_quat(1)?)))
+        }
         (a, b) => Err(Error::new(c.expr.span, ErrorKind::AngleOf { left: a.kind(), right: b.kind() })),
     }
 }

@@ -5,13 +5,15 @@
 use glam::{DQuat, DVec3};
 
 use super::{Statement, Syntax};
-use crate::error::Error;
+use crate::error::{Error, ErrorKind};
 use crate::eval::{Entity, Evaluator};
+use crate::math;
 use crate::model::{Drawn, FrameTrack, Track};
 use crate::syntax::TokenKind;
 use crate::syntax::ast::{Expr, Name};
 use crate::syntax::parser::Parser;
 use crate::source::Span;
+use crate::value::Value;
 
 /// `frame NAME [in PARENT] [= QUATERNION] [at POINT] [plain] [overlapping]`
 #[derive(Debug, Clone, PartialEq)]
@@ -53,8 +55,29 @@ impl Statement for Frame {
 
     fn evaluate(&self, ev: &mut Evaluator<'_>, span: Span) -> Result<(), Error> {
         let parent = self.parent.as_ref().map(|parent| ev.frame(parent)).transpose();
-        let q = self.value.as_ref().map_or(Ok(DQuat::IDENTITY), |value| ev.unit_quat(value));
-        let position = self.at.as_ref().map_or(Ok(DVec3::ZERO), |at| ev.vector_value(at));
+        // A pose, `dh(…)` or `pose(q, p)`, gives both the orientation and the position.
+        let pose = match &self.value {
+            Some(value) => match ev.value(value) {
+                Ok(Value::Pose(pose)) => Some(Ok(pose)),
+                Ok(_) => None,
+                Err(error) => Some(Err(error)),
+            },
+            None => None,
+        };
+        let (q, position) = match pose {
+            Some(pose) => {
+                let twice = match (&self.at, &pose) {
+                    (Some(at), Ok(_)) => Err(Error::new(at.span, ErrorKind::PoseAndAt)),
+                    _ => Ok(()),
+                };
+                let pose = pose.and_then(|pose| twice.map(|()| pose));
+                (pose.as_ref().map(|p| math::normalized(p.q)).map_err(Clone::clone), pose.map(|p| p.p))
+            }
+            None => (
+                self.value.as_ref().map_or(Ok(DQuat::IDENTITY), |value| ev.unit_quat(value)),
+                self.at.as_ref().map_or(Ok(DVec3::ZERO), |at| ev.vector_value(at)),
+            ),
+        };
         // The name is defined even if its value is wrong, so that later lines using it are not
         // reported too. A parent is always defined before: a chain of parents has no loop.
         ev.define(&self.name, Entity::Frame(ev.frames().len()))?;

@@ -716,3 +716,22 @@ fn an_integrate_in_a_together_cannot_read_a_frame_that_moves_beside_it() {
     // Outside a `together` nothing moves beside it, and the frames are read as they are.
     assert_eq!(evaluation_errors(&text.replace("together\n", "").replace("\nend\n", "\n")), []);
 }
+
+#[test]
+fn what_the_second_trial_could_not_write_directly() {
+    // A frame takes a pose, a link's `dh`; `angle` takes 1 for the identity; `max` and `min`
+    // take two or more numbers or angles.
+    let lesson = compiled(
+        "frame base at (1, 1, 0)\nframe link in base = dh(30deg, 0.5, 1, 90deg)\n\
+         expect position(link) = (cos(30deg), sin(30deg), 0.5)\nexpect link = q(z, 30deg) q(x, 90deg)\n\
+         expect angle(link, 1) = angle(q(z, 30deg) q(x, 90deg))\nexpect angle(-1, link) = angle(link)\n\
+         expect max(1, 3, 2) = 3\nexpect min(10deg, 5deg, 7deg) = 5deg\nexpect max(2, -4) = 2\n",
+    );
+    assert_eq!(lesson.steps[0].checks.len(), 7);
+    assert_eq!(
+        evaluation_errors("frame b\nframe l in b = dh(30deg, 0.5, 1, 90deg) at (1, 0, 0)\n"),
+        [ErrorKind::PoseAndAt]
+    );
+    let errors = evaluation_errors("let m = max(1, 2deg)\n");
+    assert!(matches!(&errors[..], [ErrorKind::Type { expected: "a number, as the first is", .. }]), "{errors:?}");
+}
