@@ -131,6 +131,15 @@ impl Evaluator<'_> {
         }
     }
 
+    /// The name of a frame or a vector.
+    fn entity_name(&self, entity: Entity) -> String {
+        match entity {
+            Entity::Frame(index) => self.scene.frames[index].name.clone(),
+            Entity::Vector(index) => self.scene.vectors[index].name.clone(),
+            _ => unreachable!("only frames and vectors are passed on by name"),
+        }
+    }
+
     /// The function `name` the lesson defined, if it did.
     fn definition(&self, name: &str) -> Option<&Definition> {
         match self.names.entities.get(name) {
@@ -191,10 +200,25 @@ impl Evaluator<'_> {
             Ok(values) => values,
             Err(error) => return Some(Err(error)),
         };
+        // A parameter whose argument names a frame or a vector stands for it too, where a
+        // function wants the frame itself (`world_orientation(c)`), not its value.
+        let aliases = definition
+            .parameters
+            .iter()
+            .zip(args)
+            .filter_map(|(parameter, arg)| {
+                let name = arg.word_name()?;
+                let entity = self.lookup(name, "frame or vector").ok()?;
+                matches!(entity, Entity::Frame(_) | Entity::Vector(_))
+                    .then(|| (parameter.clone(), self.entity_name(entity)))
+            })
+            .collect();
         let bound = definition.parameters.iter().cloned().zip(values).collect();
         let outer = self.bound.replace(bound);
+        let outer_aliases = self.aliases.replace(aliases);
         let result = self.value(&definition.body);
         self.bound.replace(outer);
+        self.aliases.replace(outer_aliases);
         Some(result.map_err(|error| within(error, &definition.name, call.span)))
     }
 }

@@ -212,6 +212,10 @@ pub struct Evaluator<'a> {
     /// Names bound for a while, newest last: `t` in an `integrate`'s angular velocity, a
     /// `repeat`'s count. They hide any `let` of the same name meanwhile.
     bound: std::cell::RefCell<Vec<(String, Value)>>,
+    /// Within the body of a lesson's function, its parameters whose arguments named a frame or a
+    /// vector, with that name: so that `world_orientation(c)` in `define f(c) = …` reads the
+    /// frame `f(camera)` passed, not a frame called `c`.
+    aliases: std::cell::RefCell<Vec<(String, String)>>,
     /// How many `repeat`s are being carried out.
     repeating: usize,
     /// The tick an `expect … throughout` is looking at, if one is: frames, vectors and the
@@ -246,6 +250,7 @@ impl<'a> Evaluator<'a> {
                 timed: Vec::new(),
             },
             bound: std::cell::RefCell::default(),
+            aliases: std::cell::RefCell::default(),
             repeating: 0,
             moment: std::cell::Cell::new(None),
             throughout_terms: 0,
@@ -593,7 +598,9 @@ impl<'a> Evaluator<'a> {
     ///
     /// If it is not defined; the nearest defined name is suggested.
     pub fn lookup(&self, name: &Name, wanted: &'static str) -> Result<Entity> {
-        match self.names.entities.get(&name.text) {
+        let aliased =
+            self.aliases.borrow().iter().rev().find(|(parameter, _)| *parameter == name.text).map(|(_, n)| n.clone());
+        match self.names.entities.get(aliased.as_ref().unwrap_or(&name.text)) {
             Some((entity, _)) => Ok(*entity),
             None => {
                 let suggestion = suggest(&name.text, self.names.entities.keys().map(String::as_str));

@@ -728,6 +728,14 @@ fn what_the_second_trial_could_not_write_directly() {
          expect max(1, 3, 2) = 3\nexpect min(10deg, 5deg, 7deg) = 5deg\nexpect max(2, -4) = 2\n",
     );
     assert_eq!(lesson.steps[0].checks.len(), 7);
+    // A frame passed to a function of the lesson is the frame to the functions that want one.
+    let lesson = compiled(
+        "frame pivot at (1, 1, 0)\nframe camera in pivot = q(z, 90deg) at (3, 0, 1)\n\
+         define forward(c) = rotate(world_orientation(c), z)\n\
+         define aim(c, p) = angle(forward(c), normalize(p - world_position(c)))\nrotate pivot global z 90deg\n\
+         expect forward(camera) = rotate(world_orientation(camera), z)\nexpect aim(camera, (1, 1, 1)) = angle(forward(camera), normalize((1, 1, 1) - world_position(camera)))\n",
+    );
+    assert_eq!(lesson.steps[0].checks.len(), 2);
     assert_eq!(
         evaluation_errors("frame b\nframe l in b = dh(30deg, 0.5, 1, 90deg) at (1, 0, 0)\n"),
         [ErrorKind::PoseAndAt]
