@@ -168,6 +168,16 @@ impl ErrorKind {
                 )],
                 ..text(format!("in a `together`, `{statement}` cannot read `{name}`, which may move beside it"), "may move alongside")
             },
+            Self::UnitEndedExpression { unit, found } => Description {
+                help: Some(format!(
+                    "a unit written after a space applies to the whole expression before it, and ends it: to go on, bracket it, `(… {unit}) - …`"
+                )),
+                ..text(format!("expected the end of the line, found {found}"), &format!("the expression ended at `{unit}`"))
+            },
+            Self::NotAnExpressionPlot { name } => Description {
+                help: Some(format!("name a plot with `plot EXPRESSION as {name}` before this line")),
+                ..text(format!("no `plot … as {name}` plots a series by this name"), "not a plot's name")
+            },
             Self::PoseAndAt => Description {
                 help: Some("leave out `at`, or give the frame the pose's orientation alone, `= POSE.orientation at (x, y, z)`".into()),
                 ..text("a frame given a pose has its position from it".into(), "a second position")

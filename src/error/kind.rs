@@ -171,6 +171,19 @@ pub enum ErrorKind {
         /// `integrate` or `follow`.
         statement: &'static str,
     },
+    /// `… atan2(y, x) rad - 60deg`: the unit after a space ended the expression, and an operator
+    /// follows.
+    UnitEndedExpression {
+        /// The unit.
+        unit: String,
+        /// What follows, as prose.
+        found: String,
+    },
+    /// `series(NAME)` where no `plot … as NAME` is.
+    NotAnExpressionPlot {
+        /// The name.
+        name: String,
+    },
     /// `frame NAME = POSE at (x, y, z)`: a pose has its position already.
     PoseAndAt,
     /// A `define` with more than [`crate::limits::MAX_PARAMETERS`] parameters.

@@ -42,6 +42,8 @@ fn one_of_each() -> Vec<ErrorKind> {
         ErrorKind::BrokenFunction { name: "f".into(), definition: span },
         ErrorKind::TooManyParameters { max: 16 },
         ErrorKind::PoseAndAt,
+        ErrorKind::UnitEndedExpression { unit: "rad".into(), found: "`-`".into() },
+        ErrorKind::NotAnExpressionPlot { name: "err".into() },
         ErrorKind::MovesInTogether { name: "late".into(), statement: "integrate" },
         ErrorKind::ArgumentCount {
             function: "euler",

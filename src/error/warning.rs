@@ -135,7 +135,7 @@ impl WarningKind {
                 earlier: other_span.map(|span| Earlier { span, label: "the other label's statement" }),
                 ..text(
                     format!(
-                        "labels `{label}` and `{other}` are {pixels:.0} pixels apart at the recording's camera (step {step}): too close to read"
+                        "labels `{label}` and `{other}` overlap at the recording's camera (step {step}): their middles are {pixels:.0} pixels apart, less than their words need"
                     ),
                     "its label is drawn over another",
                 )

@@ -6,11 +6,11 @@
 //! starts and when the lesson ends, so that a name it uses is the one defined when it was
 //! written; and its work counts towards the same bound as `throughout`'s.
 
-use super::{Evaluator, Result};
+use super::{Entity, Evaluator, Result};
 use crate::error::{Error, ErrorKind};
 use crate::model::{Plot, PlotData, PlotTrack};
 use crate::source::Span;
-use crate::syntax::ast::Expr;
+use crate::syntax::ast::{Expr, Name};
 use crate::value::Value;
 
 /// A `plot EXPRESSION` being followed.
@@ -26,15 +26,19 @@ pub struct ExpressionPlot {
     angle: bool,
     /// The first tick not plotted yet.
     next_tick: u64,
+    /// The value that stands for its latest point, if it was named.
+    name: Option<String>,
 }
 
 impl Evaluator<'_> {
-    /// Starts plotting `expr`, named `label` in the legend, from now on.
+    /// Starts plotting `expr`, named `label` in the legend, from now on. With a `name`, that
+    /// name is a value: the plot's latest point, and at each frame a `throughout` looks at, its
+    /// point then; `series(name)` gives all of them.
     ///
     /// # Errors
     ///
-    /// If it cannot be computed now, or is not a number or an angle.
-    pub fn plot_expression(&mut self, expr: &Expr, label: String, span: Span) -> Result<()> {
+    /// If it cannot be computed now, is not a number or an angle, or the name is taken.
+    pub fn plot_expression(&mut self, expr: &Expr, label: String, name: Option<&Name>, span: Span) -> Result<()> {
         let (value, angle) = match self.value(expr)? {
             Value::Number(x) => (x, false),
             Value::Angle(a) => (a.to_degrees(), true),
@@ -57,14 +61,34 @@ impl Evaluator<'_> {
         let first_tick = self.timeline.tick;
         self.scene.plots.push(PlotTrack { plot, data: PlotData::Series { first_tick, values: vec![value] } });
         let plot = self.scene.plots.len() - 1;
+        let named = name.map(|n| n.text.clone());
         self.scene.expression_plots.push(ExpressionPlot {
             expr: expr.clone(),
             span,
             plot,
             angle,
             next_tick: first_tick + 1,
+            name: named,
         });
+        if let Some(name) = name {
+            let now = if angle { Value::Angle(value.to_radians()) } else { Value::Number(value) };
+            let definition = self.source().slice(expr.span).to_owned();
+            self.define_value(name, Entity::Let(now), &definition)?;
+            self.sample_plot(&name.text, plot, if angle { 1f64.to_radians() } else { 1.0 }, angle);
+        }
         Ok(())
+    }
+
+    /// The values the expression plot named `name` has shown so far, if there is one.
+    #[must_use]
+    pub fn expression_series(&self, name: &str) -> Option<crate::value::Series> {
+        let plot = self.scene.expression_plots.iter().find(|p| p.name.as_deref() == Some(name))?;
+        let PlotTrack { data: PlotData::Series { values, .. }, .. } = &self.scene.plots[plot.plot] else { return None };
+        if plot.angle {
+            crate::value::Series::of(values.iter().map(|v| v.to_radians()), true)
+        } else {
+            crate::value::Series::of(values.iter().copied(), false)
+        }
     }
 
     /// Plots every expression followed up to the latest tick.
@@ -112,7 +136,12 @@ impl Evaluator<'_> {
                 unreachable!("an expression's plot is a series")
             };
             plotted.extend(values);
+            let latest = plotted.last().copied();
             plot.next_tick = now + 1;
+            if let (Some(name), Some(latest)) = (&plot.name, latest) {
+                let value = if plot.angle { Value::Angle(latest.to_radians()) } else { Value::Number(latest) };
+                self.set_value_of(name, value);
+            }
             true
         });
         self.scene.expression_plots = plots;

@@ -283,6 +283,13 @@ pub static FUNCTIONS: &[Function] = &[
         eval: |c| c.series(0).map(|s| s.figure(s.max - s.min)),
     },
     Function {
+        name: "series",
+        forms: &["series(NAME)"],
+        summary: "every value `plot EXPRESSION as NAME` has plotted so far, for `max`, `min`, `mean`, `spread` and `count`",
+        arity: Arity::OneOf(&[1]),
+        eval: expression_series,
+    },
+    Function {
         name: "max",
         forms: &["max(series)", "max(a, b, …)"],
         summary: "the greatest value of a plotted series; or of two or more numbers, or angles",
@@ -492,6 +499,17 @@ impl Evaluator<'_> {
 #[expect(clippy::unnecessary_wraps, reason = "the shape every function's result has")]
 fn number(x: f64) -> Result<Value> {
     Ok(Value::Number(x))
+}
+
+/// `series(NAME)`: an expression plot's values.
+fn expression_series(c: &Call<'_>) -> Result<Value> {
+    c.ev.whole_motion(c.expr.span, "series")?;
+    let arg = &c.args[0];
+    let Some(name) = arg.word() else { return Err(type_error(arg, "the name a `plot … as NAME` gave", c.value(0)?)) };
+    c.ev.expression_series(name).map(Value::Series).ok_or_else(|| {
+        let kind = ErrorKind::NotAnExpressionPlot { name: name.to_owned() };
+        Error::new(arg.span, kind)
+    })
 }
 
 /// `max` or `min`: of a series' values, or of the arguments, all numbers or all angles.

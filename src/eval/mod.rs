@@ -572,6 +572,13 @@ impl<'a> Evaluator<'a> {
         }
     }
 
+    /// Gives the value `name` (a `let`, or a plot's latest point) a new value, if it is one.
+    pub fn set_value_of(&mut self, name: &str, value: Value) {
+        if let Some((entity @ Entity::Let(_), _)) = self.names.entities.get_mut(name) {
+            *entity = Entity::Let(value);
+        }
+    }
+
     /// Gives the `let` `name` a new value; it must be one, checked by [`Evaluator::let_value`].
     pub fn set_value(&mut self, name: &Name, value: Value) {
         if let Some((entity @ Entity::Let(_), _)) = self.names.entities.get_mut(&name.text) {

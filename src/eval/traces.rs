@@ -32,8 +32,10 @@ impl Evaluator<'_> {
         let now = self.timeline.tick;
         let traced = std::mem::take(&mut self.scene.traced);
         for trace in &traced {
-            let motions: Vec<(u64, u64)> =
-                self.timeline.motions.iter().copied().filter(|&(first, _)| first >= trace.next_tick).collect();
+            // Motions are in tick order: those not traced yet are a tail, found without a walk
+            // through all of them at every statement.
+            let from = self.timeline.motions.partition_point(|&(first, _)| first < trace.next_tick);
+            let motions: Vec<(u64, u64)> = self.timeline.motions[from..].to_vec();
             for (first, last) in motions {
                 let at = |tick: u64| crate::model::world_pose(&self.scene.frames, trace.frame, Some(tick)).map(|p| p.p);
                 let ticks = last - first + 1;

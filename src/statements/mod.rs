@@ -244,6 +244,10 @@ fn statement(p: &mut Parser<'_>) -> Result<StatementLine, Error> {
     };
     let kind = parsed?;
     let span = Span::new(start, p.previous_end());
+    if let Some(unit) = p.unit_ended_expression() {
+        let found = p.peek().kind.describe();
+        return Err(Error::new(p.peek().span, ErrorKind::UnitEndedExpression { unit, found }));
+    }
     if !p.at_end_of_line() {
         return Err(p.expected("the end of the line", &options_after(kind.syntax())));
     }
@@ -331,6 +335,9 @@ pub fn evaluate(source: &Source, script: &Script, parse_failed: bool) -> Result<
             }
             kind => kind.evaluate(&mut ev, statement.span),
         };
+        // What follows every frame (expressions plotted, paths traced) is drawn up to now, so
+        // that the next line reads it; in a `together`, once its motions are all laid out.
+        let result = result.and_then(|()| if ev.in_together() { Ok(()) } else { ev.catch_up() });
         if let Err(error) = result {
             // A failed check changes nothing; any other error leaves the state unlike the
             // teacher meant it.

@@ -71,7 +71,7 @@ impl Statement for Plot {
             }
             Self::Expression { expr, name } => {
                 let label = name.as_ref().map_or_else(|| ev.source().slice(expr.span).to_owned(), |n| n.text.clone());
-                ev.plot_expression(expr, label, span)
+                ev.plot_expression(expr, label, name.as_ref(), span)
             }
         }
     }

@@ -743,3 +743,18 @@ fn what_the_second_trial_could_not_write_directly() {
     let errors = evaluation_errors("let m = max(1, 2deg)\n");
     assert!(matches!(&errors[..], [ErrorKind::Type { expected: "a number, as the first is", .. }]), "{errors:?}");
 }
+
+#[test]
+fn a_named_expression_plot_is_a_value_and_a_series_from_the_next_line_on() {
+    // The second trial: `plot angle(d, 1) as err` then `expect max(err) > 0deg` said "unknown
+    // name `err`".
+    let lesson = compiled(
+        "frame pilot\nframe target = q(z, 60deg) at (3, 0, 0)\nplot angle(pilot, target) as err\nstep \"turn\"\n\
+         rotate pilot global z 60deg frames 20\nexpect err = 0deg\nexpect max(series(err)) = 60deg\n\
+         expect min(series(err)) = 0deg\nexpect count(series(err)) = 22\nexpect err decreasing throughout\n\
+         expect err < 60.000001deg throughout\n",
+    );
+    assert_eq!(lesson.steps[1].checks.len(), 6);
+    let errors = evaluation_errors("let s = series(nothing)\n");
+    assert!(matches!(&errors[..], [ErrorKind::NotAnExpressionPlot { name }] if name == "nothing"), "{errors:?}");
+}

@@ -83,6 +83,21 @@ impl<'a> Parser<'a> {
         }
     }
 
+    /// The unit the last token taken is, if it was written after a space and so ended the
+    /// expression before it (`atan2(y, x) rad`), and an operator comes next: the teacher meant
+    /// to go on.
+    #[must_use]
+    pub fn unit_ended_expression(&self) -> Option<String> {
+        let last = self.tokens.get(self.pos.checked_sub(1)?)?;
+        let before = self.tokens.get(self.pos.checked_sub(2)?)?;
+        let TokenKind::Word(word) = &last.kind else { return None };
+        let operator = matches!(
+            self.peek_kind(),
+            TokenKind::Plus | TokenKind::Minus | TokenKind::Star | TokenKind::Slash | TokenKind::Caret
+        );
+        (Unit::from_word(word).is_some() && last.span.start > before.span.end && operator).then(|| word.clone())
+    }
+
     /// Whether the line (or the text) ends here.
     #[must_use]
     pub fn at_end_of_line(&self) -> bool {
