@@ -34,7 +34,10 @@ enum Owner {
 /// An arrow as drawn: from `base` along `direction`, its label at `label`.
 struct Arrow {
     owner: Owner,
+    /// What messages call it: "world X", "`body`'s x", "vector `v`".
     name: String,
+    /// The words of its label, as the recording draws them: "world X", "x", "v".
+    words: String,
     base: DVec3,
     direction: DVec3,
     label: DVec3,
@@ -119,6 +122,7 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
             .map(|((name, axis), _)| Arrow {
                 owner: Owner::World,
                 name: format!("world {name}"),
+                words: format!("world {name}"),
                 base: DVec3::ZERO,
                 direction: axis * style::WORLD_AXIS_LENGTH,
                 label: axis * style::WORLD_LABEL_AT,
@@ -130,6 +134,7 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
                 arrows.push(Arrow {
                     owner: Owner::Frame(i),
                     name: format!("`{}`'s {name}", frame.name),
+                    words: name.to_owned(),
                     base: placed_at[i],
                     direction,
                     label: placed_at[i] + direction * style::FRAME_LABEL_AT,
@@ -148,7 +153,14 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
                         None => (track.origin, named.value),
                     };
                 let label = style::vector_label_at(base, direction);
-                Arrow { owner: Owner::Vector(j), name: format!("vector `{}`", track.name), base, direction, label }
+                Arrow {
+                    owner: Owner::Vector(j),
+                    name: format!("vector `{}`", track.name),
+                    words: track.name.clone(),
+                    base,
+                    direction,
+                    label,
+                }
             })
             .collect();
 
@@ -188,7 +200,7 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
         let mut texts: Vec<Text> = arrows
             .iter()
             .filter(|a| a.direction.length() > 1e-6 && !plain(a.owner))
-            .map(|a| Text { owner: a.owner, words: label_words(&a.name), anchor: a.label })
+            .map(|a| Text { owner: a.owner, words: a.words.clone(), anchor: a.label })
             .collect();
         texts.extend(frames.iter().enumerate().map(|(i, f)| Text {
             owner: Owner::Frame(i),
@@ -294,14 +306,6 @@ fn still_steps(lesson: &Lesson) -> Vec<Warning> {
         }
     }
     out
-}
-
-/// The words an arrow's label shows: `world X`, `x`, `v`.
-fn label_words(name: &str) -> String {
-    match name.rsplit_once("'s ") {
-        Some((_, axis)) => axis.to_owned(),
-        None => name.trim_start_matches("vector ").trim_matches('`').to_owned(),
-    }
 }
 
 /// How wide a label of these words is drawn, in pixels.
