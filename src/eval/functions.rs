@@ -238,21 +238,21 @@ pub static FUNCTIONS: &[Function] = &[
         forms: &["speeds(frame)"],
         summary: "what the frame's speed plot shows so far, the angle turned frame by frame: for `spread`, `max`, `min`, `mean`",
         arity: Arity::OneOf(&[1]),
-        eval: |c| plotted(c, |frame| Plot::Speed { frame }, "speed", "speeds"),
+        eval: |c| frame_series(c, |frame| Plot::Speed { frame }, "speed", "speeds"),
     },
     Function {
         name: "norms",
         forms: &["norms(frame)"],
         summary: "what the frame's norm plot shows so far, frame by frame",
         arity: Arity::OneOf(&[1]),
-        eval: |c| plotted(c, |frame| Plot::Norm { frame }, "norm", "norms"),
+        eval: |c| frame_series(c, |frame| Plot::Norm { frame }, "norm", "norms"),
     },
     Function {
         name: "errors",
         forms: &["errors(frame)"],
         summary: "what an `integrate … against` plots so far, the frame's angle from the exact orientation step by step",
         arity: Arity::OneOf(&[1]),
-        eval: |c| plotted(c, |frame| Plot::Integration { frame }, "error", "errors"),
+        eval: |c| frame_series(c, |frame| Plot::Integration { frame }, "error", "errors"),
     },
     Function {
         name: "count",
@@ -273,7 +273,7 @@ pub static FUNCTIONS: &[Function] = &[
         forms: &["tilts(frame)"],
         summary: "what an `integrate … fused with` plots so far, the frame's tilt from the gravity its accelerometer measures, sample by sample",
         arity: Arity::OneOf(&[1]),
-        eval: |c| plotted(c, |frame| Plot::Tilt { frame }, "tilt", "tilts"),
+        eval: |c| frame_series(c, |frame| Plot::Tilt { frame }, "tilt", "tilts"),
     },
     Function {
         name: "spread",
@@ -655,12 +655,12 @@ fn lerp(c: &Call<'_>, normalise: bool) -> Result<Value> {
 
 /// `speeds(frame)`, `norms(frame)`, `errors(frame)`, `tilts(frame)`: the plot `of` the frame,
 /// which `plot FRAME WHAT` (or `integrate`) draws, as `function` sums it up.
-fn plotted(c: &Call<'_>, of: fn(String) -> Plot, what: &'static str, function: &'static str) -> Result<Value> {
+fn frame_series(c: &Call<'_>, of: fn(String) -> Plot, what: &'static str, function: &'static str) -> Result<Value> {
     c.ev.whole_motion(c.expr.span, function)?;
     match c.entity(0, "frame")? {
         Entity::Frame(index) => {
             let frame = c.ev.frames()[index].name.clone();
-            c.ev.plotted(&of(frame.clone()))
+            c.ev.series_of_plot(&of(frame.clone()))
                 .map(Value::Series)
                 .ok_or_else(|| Error::new(c.args[0].span, ErrorKind::NotPlotted { frame, what }))
         }

@@ -112,7 +112,7 @@ pub struct Scene {
     path_counts: HashMap<String, usize>,
     plots: Vec<PlotTrack>,
     /// For each frame, what `plot` asked to follow.
-    plotted: HashMap<usize, Vec<Quantity>>,
+    followed: HashMap<usize, Vec<Quantity>>,
     labels: Vec<SceneLabel>,
     /// The frames whose components `plot` asked for, in that order.
     components: Vec<usize>,
@@ -724,7 +724,7 @@ impl<'a> Evaluator<'a> {
     /// What a plot shows so far, summed up; `None` if there is no such plot or it has no value
     /// yet. A plot in degrees is a series of angles, as `expect` compares them.
     #[must_use]
-    pub fn plotted(&self, wanted: &Plot) -> Option<Series> {
+    pub fn series_of_plot(&self, wanted: &Plot) -> Option<Series> {
         // Every run that plots it: a second `integrate … against` of a frame adds to its line.
         let frames = &self.scene.frames;
         let values = self.scene.plots.iter().filter(|p| &p.plot == wanted).flat_map(|p| p.values(frames));
@@ -802,7 +802,7 @@ impl<'a> Evaluator<'a> {
 
     /// Follows a quantity of a frame in a plot, from its next motion on.
     pub fn follow(&mut self, frame: usize, quantity: Quantity) {
-        let wanted = self.scene.plotted.entry(frame).or_default();
+        let wanted = self.scene.followed.entry(frame).or_default();
         if !wanted.contains(&quantity) {
             wanted.push(quantity);
         }

@@ -91,7 +91,7 @@ impl Evaluator<'_> {
 
     /// Extends the plots that `plot` asked for of a frame over one more of its motions.
     fn follow_motion(&mut self, index: usize, motion: (u64, u64)) {
-        let Some(wanted) = self.scene.plotted.get(&index).cloned() else { return };
+        let Some(wanted) = self.scene.followed.get(&index).cloned() else { return };
         let name = self.scene.frames[index].name.clone();
         let plots = wanted.into_iter().flat_map(|quantity| match quantity {
             Quantity::Speed => vec![Plot::Speed { frame: name.clone() }],

@@ -188,7 +188,8 @@ impl Presenter<'_> {
         let footer = format!("step {} of {last} · {next} · ←/b back · number+Enter jump · q quit{jump}", self.index);
         execute!(out, cursor::MoveTo(0, rows.saturating_sub(1)))?;
         if self.color {
-            write!(out, "\u{1b}[7m{footer:<width$}\u{1b}[0m", width = usize::from(columns))?;
+            let footer = format!("{footer:<width$}", width = usize::from(columns));
+            write!(out, "{}", crossterm::style::Stylize::reverse(footer.as_str()))?;
         } else {
             write!(out, "{footer}")?;
         }

@@ -256,7 +256,8 @@ fn hint_or_answer(output: &mut dyn Write, question: &Question, tries: usize) -> 
 }
 
 fn mark(text: &str, color: bool) -> String {
-    if color { format!("\u{1b}[1;32m{text}\u{1b}[0m") } else { text.to_owned() }
+    use crossterm::style::Stylize as _;
+    if color { text.green().bold().to_string() } else { text.to_owned() }
 }
 
 /// A student's answer, read as an expression of the lesson language (constants, axes, units and

@@ -1,6 +1,9 @@
 //! Markdown → text for a terminal: headings, emphasis, lists, code and tables, wrapped to a
 //! width, styled with ANSI escapes when asked to, plain otherwise.
 
+use std::sync::LazyLock;
+
+use crossterm::style::{Attribute, Color, SetAttribute, SetForegroundColor};
 use pulldown_cmark::{Event, HeadingLevel, Options, Parser, Tag, TagEnd};
 
 /// When to use colour: also the command line's `--color`.
@@ -27,11 +30,14 @@ impl ColorChoice {
     }
 }
 
-const BOLD: &str = "\u{1b}[1m";
-const ITALIC: &str = "\u{1b}[3m";
-const CODE: &str = "\u{1b}[36m";
-const HEADING: &str = "\u{1b}[1;4m";
-const RESET: &str = "\u{1b}[0m";
+// The styles, as crossterm writes them, kept as text: the renderer's stack of styles is a list
+// of strings to print before a piece of text.
+static BOLD: LazyLock<String> = LazyLock::new(|| SetAttribute(Attribute::Bold).to_string());
+static ITALIC: LazyLock<String> = LazyLock::new(|| SetAttribute(Attribute::Italic).to_string());
+static CODE: LazyLock<String> = LazyLock::new(|| SetForegroundColor(Color::DarkCyan).to_string());
+static HEADING: LazyLock<String> =
+    LazyLock::new(|| format!("{}{}", SetAttribute(Attribute::Bold), SetAttribute(Attribute::Underlined)));
+static RESET: LazyLock<String> = LazyLock::new(|| SetAttribute(Attribute::Reset).to_string());
 
 /// Renders `markdown` for a terminal `width` columns wide.
 #[must_use]
@@ -82,14 +88,14 @@ impl Renderer {
             Event::Text(text) if self.in_code_block => {
                 for line in text.lines() {
                     let indent = "    ".repeat(self.lists.len() + 1);
-                    let styled = if self.color { format!("{CODE}{line}{RESET}") } else { line.to_owned() };
+                    let styled = if self.color { format!("{}{line}{}", *CODE, *RESET) } else { line.to_owned() };
                     self.text.push_str(&format!("{indent}{styled}\n"));
                 }
             }
             Event::Text(text) | Event::InlineMath(text) | Event::DisplayMath(text) => self.run(&text),
             Event::Html(text) | Event::InlineHtml(text) => self.run(&text),
             Event::Code(code) => {
-                self.styles.push(CODE);
+                self.styles.push(&CODE);
                 self.run(&code);
                 self.styles.pop();
             }
@@ -108,10 +114,10 @@ impl Renderer {
         match tag {
             Tag::Heading { .. } => {
                 self.flush_line();
-                self.styles.push(HEADING);
+                self.styles.push(&HEADING);
             }
-            Tag::Emphasis => self.styles.push(ITALIC),
-            Tag::Strong => self.styles.push(BOLD),
+            Tag::Emphasis => self.styles.push(&ITALIC),
+            Tag::Strong => self.styles.push(&BOLD),
             Tag::List(start) => {
                 self.flush_line();
                 self.lists.push(start);
@@ -203,7 +209,7 @@ impl Renderer {
                 .map(|(c, &width)| format!("{:<width$}", row.get(c).map_or("", |cell| cell.trim())))
                 .collect();
             let line = cells.join(" │ ");
-            let line = if index == 0 && self.color { format!("{BOLD}{}{RESET}", line.trim_end()) } else { line };
+            let line = if index == 0 && self.color { format!("{}{}{}", *BOLD, line.trim_end(), *RESET) } else { line };
             self.text.push_str(&format!("{indent}{}\n", line.trim_end()));
             if index == 0 {
                 let rule: Vec<String> = widths.iter().map(|&w| "─".repeat(w)).collect();
@@ -268,7 +274,7 @@ impl Renderer {
                 if style.is_empty() {
                     line.push_str(&piece);
                 } else {
-                    line.push_str(&format!("{style}{piece}{RESET}"));
+                    line.push_str(&format!("{style}{piece}{}", *RESET));
                 }
             }
             length += word_length;
@@ -310,6 +316,6 @@ mod tests {
     #[test]
     fn colour_is_escapes() {
         let text = render("**bold**", 40, true);
-        assert_eq!(text, format!("{BOLD}bold{RESET}\n"));
+        assert_eq!(text, format!("{}bold{}\n", *BOLD, *RESET));
     }
 }
