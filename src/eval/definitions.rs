@@ -114,15 +114,19 @@ impl Evaluator<'_> {
             }
         };
         expr.visit(&mut |e| seen(e, &[]));
-        for definition in &self.names.functions {
-            let called = std::cell::Cell::new(false);
-            expr.visit(&mut |e| {
-                if matches!(&e.kind, ExprKind::Call(f, _) if f.text == definition.name) {
-                    called.set(true);
-                }
-            });
-            if called.get() {
+        // The functions it calls, and those they call: a body calls only earlier definitions,
+        // so one pass from the last to the first finds them all.
+        let mut called: Vec<String> = Vec::new();
+        let calls = |e: &Expr, called: &mut Vec<String>| {
+            if let ExprKind::Call(f, _) = &e.kind {
+                called.push(f.text.clone());
+            }
+        };
+        expr.visit(&mut |e| calls(e, &mut called));
+        for definition in self.names.functions.iter().rev() {
+            if called.contains(&definition.name) {
                 definition.body.visit(&mut |e| seen(e, &definition.parameters));
+                definition.body.visit(&mut |e| calls(e, &mut called));
             }
         }
         match found {

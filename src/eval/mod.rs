@@ -383,7 +383,6 @@ impl<'a> Evaluator<'a> {
         if let Some(open) = self.timeline.together {
             return Err(Error::new(span, ErrorKind::StepInTogether { open: open.span }));
         }
-        self.catch_up()?;
         self.close_step();
         self.timeline.tick = self.next_ticks(span, 1)?;
         let index = self.timeline.steps.len();
@@ -398,7 +397,8 @@ impl<'a> Evaluator<'a> {
     }
 
     /// Draws what follows every frame (the expressions plotted, the paths traced) up to the
-    /// latest tick: at the end of each step, when what its names mean is still that step's.
+    /// latest tick: after every line (outside a `together`), so that the next line reads it and
+    /// what its names mean is still that line's.
     ///
     /// # Errors
     ///

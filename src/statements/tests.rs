@@ -710,6 +710,15 @@ fn an_integrate_in_a_together_cannot_read_a_frame_that_moves_beside_it() {
         .replace("together\n", "define quotient(a, b) = rotvec(b inv(a)) / h\ntogether\n")
         .replace("rotvec(late inv(early)) / h", "quotient(early, late)");
     assert!(matches!(&evaluation_errors(&through)[..], [ErrorKind::MovesInTogether { .. }]));
+    // And through a function that a function calls.
+    let deeper = text
+        .replace("together\n", "define late_now(a) = late a\ndefine quotient(a) = rotvec(late_now(a)) / h\ntogether\n")
+        .replace("rotvec(late inv(early)) / h", "quotient(1)");
+    let errors = evaluation_errors(&deeper);
+    assert!(
+        matches!(&errors[..], [ErrorKind::MovesInTogether { name, .. }] if name == "late" || name == "early"),
+        "{errors:?}"
+    );
     let own = "define spin(late) = rotvec(late)\nframe body\nframe late\ntogether\n\
                integrate body with spin(q(z, 1 rad)) in world by exponential for 1 seconds in 10 steps\nend\n";
     assert_eq!(evaluation_errors(own), []);
