@@ -28,7 +28,7 @@ use crate::limits::{MAX_NAMES, MAX_STEPS, MAX_TICKS};
 use crate::math;
 use crate::model::Plot;
 use crate::model::{
-    Check, Color, Eye, FrameTrack, Lesson, Named, Path, PlotTrack, Question, SceneLabel, Step, VectorTrack, View,
+    Check, Color, FrameTrack, Lesson, Named, Path, PlotTrack, Question, SceneLabel, Step, VectorTrack, View,
 };
 use crate::source::{Source, Span};
 use crate::syntax::ast::{Name, Narration};
@@ -713,11 +713,11 @@ impl<'a> Evaluator<'a> {
     /// # Errors
     ///
     /// If the lesson has a view already.
-    pub fn set_view(&mut self, eye: Eye, target: Option<DVec3>, span: Span) -> Result<()> {
+    pub fn set_view(&mut self, view: View, span: Span) -> Result<()> {
         if let Some((_, first)) = self.scene.view {
             return Err(Error::new(span, ErrorKind::SecondView { first }));
         }
-        self.scene.view = Some((View { eye, target }, span));
+        self.scene.view = Some((view, span));
         Ok(())
     }
 

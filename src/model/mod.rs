@@ -269,6 +269,9 @@ pub struct View {
     pub eye: Eye,
     /// What it looks at.
     pub target: Option<DVec3>,
+    /// Whether it is drawn without perspective, so that what is equal looks equal anywhere in
+    /// the view.
+    pub orthographic: bool,
 }
 
 /// Words drawn in the scene.

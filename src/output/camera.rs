@@ -1,6 +1,10 @@
 //! Where the class sees the scene from: the 3D view's eye, as the recording's layout places it,
 //! and where a point of the scene lands on the screen from there (for `check`'s warnings about
 //! labels too close to read).
+//!
+//! Rerun's 3D view has a perspective camera only. An orthographic `view` is a 2D view of a
+//! pinhole camera so far away, and so long in focus, that the perspective it has left is below
+//! a pixel: [`Camera::pinhole`].
 
 use glam::DVec3;
 
@@ -12,11 +16,18 @@ pub const FIELD_OF_VIEW: f64 = 55.0 * std::f64::consts::PI / 180.0;
 
 /// The narrowest the 3D view is drawn, its width over its height: beside the plots on a lesson's
 /// page, at 1600 × 900. The eye stands back far enough for what is drawn to fit across that.
-const NARROWEST: f64 = 0.9;
+pub const NARROWEST: f64 = 0.9;
 
 /// The size of the 3D view in the default layout, in pixels, at a 1400 × 900 window: what the
 /// warnings measure distances on the screen against.
 pub const VIEW_PIXELS: (f64, f64) = (820.0, 800.0);
+
+/// How far an orthographic view's pinhole stands back, in sizes of the scene: its perspective
+/// changes a length by at most the scene's depth over this, a thousandth.
+const FAR: f64 = 1000.0;
+
+/// The longer side of an orthographic view's image, in its pixels.
+const IMAGE_PIXELS: f64 = 1000.0;
 
 /// An eye looking at a point, with a direction up the screen.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -27,6 +38,46 @@ pub struct Camera {
     pub target: DVec3,
     /// Up the screen.
     pub up: DVec3,
+    /// Without perspective: half the width and half the height it shows around its target, in
+    /// the scene's units. `None` in perspective.
+    pub orthographic: Option<(f64, f64)>,
+}
+
+/// The camera an orthographic view is drawn through: where it is, how it is turned, and its
+/// lens, as Rerun's `Pinhole` takes them.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pinhole {
+    /// Where it is.
+    pub position: DVec3,
+    /// Its own x (right), y (down) and z (forward) in the world's coordinates.
+    pub axes: [DVec3; 3],
+    /// Its focal length, in pixels.
+    pub focal_length: f64,
+    /// Its image's width and height, in pixels.
+    pub resolution: (f64, f64),
+}
+
+impl Pinhole {
+    /// The part of the image a 2D view is told to show, x and y ranges in pixels: all of it, in
+    /// a view at least `narrowest` as wide as it is high. Rerun 0.36 fits a view's bounds by
+    /// their height alone (keeping the aspect ratio), so they are made tall enough that the
+    /// image's width fits too.
+    #[must_use]
+    pub fn view_bounds(&self, narrowest: f64) -> ([f64; 2], [f64; 2]) {
+        let (width, height) = self.resolution;
+        let shown = height.max(width / narrowest);
+        ([0.0, width], [(height - shown) / 2.0, (height + shown) / 2.0])
+    }
+
+    /// Where `point` lands in the image, in pixels from its top left; `None` behind the camera.
+    #[must_use]
+    pub fn image_point(&self, point: DVec3) -> Option<[f64; 2]> {
+        let r = point - self.position;
+        let [x, y, z] = self.axes.map(|axis| r.dot(axis));
+        (z > 1e-9).then(|| {
+            [self.focal_length * x / z + self.resolution.0 / 2.0, self.focal_length * y / z + self.resolution.1 / 2.0]
+        })
+    }
 }
 
 /// The camera of a lesson: its `view` (straight down, from the front or the side, or from a
@@ -59,6 +110,7 @@ pub fn camera(lesson: &Lesson) -> Camera {
             .fold(1.0, f64::max);
         (target - direction * back * 1.12, up)
     };
+    let orthographic = view.is_some_and(|v| v.orthographic);
     let (eye, up) = match view.map(|v| v.eye) {
         None => eye_from(DVec3::new(-1.0, 1.6, -0.9), DVec3::Z),
         Some(Eye::Top) => eye_from(-DVec3::Z, DVec3::Y),
@@ -70,7 +122,14 @@ pub fn camera(lesson: &Lesson) -> Camera {
             eye_from(looking, if looking.cross(DVec3::Z).length() < 1e-6 { DVec3::Y } else { DVec3::Z })
         }
     };
-    Camera { eye, target, up }
+    let camera = Camera { eye, target, up, orthographic: None };
+    if !orthographic {
+        return camera;
+    }
+    // Everything in view around the target, with a margin for the labels.
+    let (_, right, screen_up) = camera.basis();
+    let half = |axis: DVec3| 1.15 * points.iter().map(|p| (*p - target).dot(axis).abs()).fold(0.5, f64::max);
+    Camera { orthographic: Some((half(right), half(screen_up))), ..camera }
 }
 
 /// The world axes a lesson draws: not the one its `view` looks straight along, which would be a
@@ -120,13 +179,24 @@ fn drawn_points(lesson: &Lesson) -> Vec<DVec3> {
 }
 
 impl Camera {
+    /// Its forward, right and up directions.
+    fn basis(&self) -> (DVec3, DVec3, DVec3) {
+        let forward = (self.target - self.eye).normalize();
+        let right = forward.cross(self.up).normalize();
+        (forward, right, right.cross(forward))
+    }
+
     /// Where `point` lands in a view of `width` × `height` pixels, from its top left; `None`
     /// behind the eye.
     #[must_use]
     pub fn project(&self, point: DVec3, (width, height): (f64, f64)) -> Option<(f64, f64)> {
-        let forward = (self.target - self.eye).normalize();
-        let right = forward.cross(self.up).normalize();
-        let up = right.cross(forward);
+        let (forward, right, up) = self.basis();
+        if let Some((half_width, half_height)) = self.orthographic {
+            // What it shows, as large as fits.
+            let scale = (width / 2.0 / half_width).min(height / 2.0 / half_height);
+            let relative = point - self.target;
+            return Some((width / 2.0 + relative.dot(right) * scale, height / 2.0 - relative.dot(up) * scale));
+        }
         let relative = point - self.eye;
         let depth = relative.dot(forward);
         if depth <= 1e-6 {
@@ -134,6 +204,22 @@ impl Camera {
         }
         let scale = height / 2.0 / (FIELD_OF_VIEW / 2.0).tan() / depth;
         Some((width / 2.0 + relative.dot(right) * scale, height / 2.0 - relative.dot(up) * scale))
+    }
+
+    /// The camera an orthographic view is drawn through, [`FAR`] sizes of the scene back along
+    /// the eye's direction, its image just holding what the view shows; `None` in perspective.
+    #[must_use]
+    pub fn pinhole(&self) -> Option<Pinhole> {
+        let (half_width, half_height) = self.orthographic?;
+        let (forward, right, up) = self.basis();
+        let distance = FAR * half_width.hypot(half_height);
+        let pixels_per_unit = IMAGE_PIXELS / (2.0 * half_width.max(half_height));
+        Some(Pinhole {
+            position: self.target - forward * distance,
+            axes: [right, -up, forward],
+            focal_length: pixels_per_unit * distance,
+            resolution: ((2.0 * half_width * pixels_per_unit).round(), (2.0 * half_height * pixels_per_unit).round()),
+        })
     }
 }
 
@@ -143,7 +229,7 @@ mod tests {
 
     #[test]
     fn the_target_is_in_the_middle_and_up_is_up() {
-        let camera = Camera { eye: DVec3::new(0.0, -10.0, 0.0), target: DVec3::ZERO, up: DVec3::Z };
+        let camera = Camera { eye: DVec3::new(0.0, -10.0, 0.0), target: DVec3::ZERO, up: DVec3::Z, orthographic: None };
         let size = (800.0, 600.0);
         assert_eq!(camera.project(DVec3::ZERO, size), Some((400.0, 300.0)));
         let (x, y) = camera.project(DVec3::new(1.0, 0.0, 1.0), size).unwrap();
@@ -152,5 +238,30 @@ mod tests {
         // At distance d a unit spans h / (2 d tan(fov/2)) pixels.
         let expected = 300.0 / 10.0 / (FIELD_OF_VIEW / 2.0).tan();
         assert!((x - 400.0 - expected).abs() < 1e-9);
+    }
+
+    #[test]
+    fn an_orthographic_view_draws_what_is_equal_as_equal_at_any_depth() {
+        let source = crate::source::Source::new("t.lesson", "view front orthographic\nframe a at (-3, 0, 0)\n");
+        let camera = camera(&crate::compile(&source).unwrap());
+        let (half_width, half_height) = camera.orthographic.expect("orthographic");
+        assert!(half_width >= 1.0 && half_height >= 1.0, "the world's axes are in view: {half_width}, {half_height}");
+        let pinhole = camera.pinhole().expect("a pinhole");
+        let centre = pinhole.image_point(camera.target).unwrap();
+        assert!(
+            (centre[0] - pinhole.resolution.0 / 2.0).abs() < 1e-6
+                && (centre[1] - pinhole.resolution.1 / 2.0).abs() < 1e-6
+        );
+        // One unit to the right, near and far: the same place within a pixel.
+        let near = pinhole.image_point(camera.target + DVec3::new(1.0, -2.0, 0.0)).unwrap();
+        let far = pinhole.image_point(camera.target + DVec3::new(1.0, 2.0, 0.0)).unwrap();
+        assert!((near[0] - far[0]).abs() < 1.0 && (near[1] - far[1]).abs() < 1e-6, "{near:?} {far:?}");
+        assert!(near[0] > centre[0], "right is right");
+        let up = pinhole.image_point(camera.target + DVec3::Z).unwrap();
+        assert!(up[1] < centre[1], "up is up the image");
+        // `check` measures the same picture: equal offsets, equal distances on the screen.
+        let a = camera.project(camera.target + DVec3::new(1.0, -2.0, 0.0), VIEW_PIXELS).unwrap();
+        let b = camera.project(camera.target + DVec3::new(1.0, 2.0, 0.0), VIEW_PIXELS).unwrap();
+        assert_eq!(a, b);
     }
 }

@@ -222,10 +222,21 @@ fn view_and_label_are_kept_and_a_second_view_is_an_error() {
     let lesson = compiled("view top at (1, 2, 0)\nlabel \"row\" at (0, 0, 3) color blue\n");
     assert_eq!(
         lesson.view,
-        Some(crate::model::View { eye: crate::model::Eye::Top, target: Some(glam::DVec3::new(1.0, 2.0, 0.0)) })
+        Some(crate::model::View {
+            eye: crate::model::Eye::Top,
+            target: Some(glam::DVec3::new(1.0, 2.0, 0.0)),
+            orthographic: false
+        })
     );
     assert_eq!(lesson.labels.len(), 1);
     assert_eq!(lesson.labels[0].text, "row");
+    for text in [
+        "view front orthographic\n",
+        "view from (1, -2, 1) at (0, 0, 1) orthographic\n",
+        "view top orthographic at (0, 0, 1)\n",
+    ] {
+        assert!(compiled(text).view.is_some_and(|v| v.orthographic), "{text}");
+    }
     let found = evaluation_errors("view top\nview side\n");
     assert!(matches!(&found[..], [ErrorKind::SecondView { .. }]), "{found:?}");
     let found = evaluation_errors("view from (0, 0, 0)\n");

@@ -1,20 +1,23 @@
-//! `view top|front|side|from DIRECTION [at POINT]`: where the class looks at the scene from.
+//! `view top|front|side|from DIRECTION [at POINT] [orthographic]`: where the class looks at the
+//! scene from, and whether with perspective.
 
 use super::{Statement, Syntax};
 use crate::error::{Error, ErrorKind};
 use crate::eval::Evaluator;
-use crate::model::Eye;
+use crate::model::{self, Eye};
 use crate::syntax::ast::Expr;
 use crate::syntax::parser::Parser;
 use crate::source::Span;
 
-/// `view top|front|side|from DIRECTION [at POINT]`
+/// `view top|front|side|from DIRECTION [at POINT] [orthographic]`
 #[derive(Debug, Clone, PartialEq)]
 pub struct View {
     /// Where the eye is.
     pub eye: ViewEye,
     /// What it looks at; the middle of the scene if absent.
     pub at: Option<Expr>,
+    /// Whether without perspective.
+    pub orthographic: bool,
 }
 
 /// Where the eye of a `view` is.
@@ -33,8 +36,8 @@ pub enum ViewEye {
 impl Statement for View {
     const SYNTAX: Syntax = Syntax {
         keyword: "view",
-        forms: &["view top|front|side [at POINT]", "view from DIRECTION [at POINT]"],
-        summary: "where the class sees the scene from: straight down, from the front or side, or from a direction such as (1, -1.6, 0.9); as near as keeps all of it in view",
+        forms: &["view top|front|side [at POINT] [orthographic]", "view from DIRECTION [at POINT] [orthographic]"],
+        summary: "where the class sees the scene from: straight down, from the front or side, or from a direction such as (1, -1.6, 0.9); as near as keeps all of it in view; orthographic: without perspective, so that equal orientations look equal anywhere in the view",
     };
 
     fn parse(p: &mut Parser<'_>) -> Result<Self, Error> {
@@ -44,8 +47,13 @@ impl Statement for View {
             "side" => ViewEye::Side,
             _ => ViewEye::From(p.expr()?),
         };
-        let at = p.option("at")?;
-        Ok(Self { eye, at })
+        let mut at = p.option("at")?;
+        let orthographic = p.eat("orthographic");
+        // In either order.
+        if orthographic && at.is_none() {
+            at = p.option("at")?;
+        }
+        Ok(Self { eye, at, orthographic })
     }
 
     fn evaluate(&self, ev: &mut Evaluator<'_>, span: Span) -> Result<(), Error> {
@@ -62,6 +70,6 @@ impl Statement for View {
                 Eye::From(from)
             }
         };
-        ev.set_view(eye, target, span)
+        ev.set_view(model::View { eye, target, orthographic: self.orthographic }, span)
     }
 }

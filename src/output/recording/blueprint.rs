@@ -17,7 +17,7 @@ use rerun::components::Range1D;
 use rerun::external::re_log_types::{BlueprintActivationCommand, LogMsg, SetStoreInfo, StoreId, StoreInfo, StoreKind};
 use rerun::external::re_sdk_types::blueprint::archetypes::{
     ContainerBlueprint, EyeControls3D, PanelBlueprint, PlotLegend, ScalarAxis, TimeAxis, TimePanelBlueprint,
-    ViewBlueprint, ViewContents, ViewportBlueprint, VisibleTimeRanges,
+    ViewBlueprint, ViewContents, ViewportBlueprint, VisibleTimeRanges, VisualBounds2D,
 };
 use rerun::external::re_sdk_types::blueprint::components::{
     ColumnShare, ContainerKind, Corner2D, IncludedContent, LinkAxis, LockRangeDuringZoom, QueryExpression,
@@ -109,13 +109,33 @@ pub(crate) fn messages(
     let store_id = StoreId::new(StoreKind::Blueprint, APPLICATION_ID, blueprint_id);
     let mut bp =
         Messages { store_id: store_id.clone(), messages: vec![store_info(StoreKind::Blueprint, blueprint_id)] };
-    view(&mut bp, SCENE, "3D", "Scene", "/world")?;
     let camera = crate::output::camera::camera(lesson);
-    let eye_controls = EyeControls3D::new()
-        .with_position(camera.eye.as_vec3().to_array())
-        .with_look_target(camera.target.as_vec3().to_array())
-        .with_eye_up(camera.up.as_vec3().to_array());
-    bp.log(format!("{}/EyeControls3D", path("view", SCENE)), &eye_controls)?;
+    if camera.orthographic.is_some() {
+        // The 2D view of a far pinhole, which sees the whole world: 3D without perspective.
+        let origin = format!("/{}", super::style::EYE);
+        view_of(&mut bp, SCENE, "2D", "Scene (orthographic)", &origin, &["/world/**"])?;
+        // All of the camera's image, which holds everything the lesson draws, at once.
+        if let Some(pinhole) = camera.pinhole() {
+            // A lesson's page draws its scene narrower than the viewer's layout does, and
+            // fits it less tightly than the bounds say: measured on the page at 1600 × 900,
+            // three fifths of its height across holds it.
+            let narrowest = match layout {
+                Layout::Viewer => crate::output::camera::NARROWEST,
+                Layout::Page => 0.6,
+            };
+            let (x_range, y_range) = pinhole.view_bounds(narrowest);
+            let image = rerun::datatypes::Range2D { x_range: x_range.into(), y_range: y_range.into() };
+            let bounds = VisualBounds2D::new(rerun::blueprint::components::VisualBounds2D(image));
+            bp.log(format!("{}/VisualBounds2D", path("view", SCENE)), &bounds)?;
+        }
+    } else {
+        view(&mut bp, SCENE, "3D", "Scene", "/world")?;
+        let eye_controls = EyeControls3D::new()
+            .with_position(camera.eye.as_vec3().to_array())
+            .with_look_target(camera.target.as_vec3().to_array())
+            .with_eye_up(camera.up.as_vec3().to_array());
+        bp.log(format!("{}/EyeControls3D", path("view", SCENE)), &eye_controls)?;
+    }
     if layout == Layout::Viewer {
         view(&mut bp, NARRATION, "TextDocument", "Narration", "/narration")?;
     }
@@ -228,9 +248,22 @@ impl Messages {
 }
 
 fn view(bp: &mut Messages, id: u8, class: &str, name: &str, origin: &str) -> Result<(), RecordError> {
+    view_of(bp, id, class, name, origin, &["$origin/**"])
+}
+
+/// A view of what `contents` (a query over entity paths) selects, seen from `origin`.
+fn view_of(
+    bp: &mut Messages,
+    id: u8,
+    class: &str,
+    name: &str,
+    origin: &str,
+    contents: &[&str],
+) -> Result<(), RecordError> {
     let blueprint = ViewBlueprint::new(ViewClass(class.into())).with_display_name(name).with_space_origin(origin);
     bp.log(path("view", id), &blueprint)?;
-    bp.log(format!("{}/ViewContents", path("view", id)), &ViewContents::new([QueryExpression("$origin/**".into())]))
+    let contents = contents.iter().map(|c| QueryExpression((*c).into()));
+    bp.log(format!("{}/ViewContents", path("view", id)), &ViewContents::new(contents))
 }
 
 /// A group of plotted quantities, shown in one view.
@@ -512,5 +545,43 @@ mod tests {
         // Everything drawn is in view.
         let tip = camera.project(glam::DVec3::new(2.0, 1.0, 0.0), crate::output::camera::VIEW_PIXELS).unwrap();
         assert!((0.0..820.0).contains(&tip.0) && (0.0..800.0).contains(&tip.1), "{tip:?}");
+    }
+
+    #[test]
+    fn an_orthographic_view_is_a_2d_view_of_the_pinhole_that_shows_all_of_its_image() {
+        let text = "view front orthographic\nframe a at (-3, 0, 0)\nframe b at (3, 0, 0)\n";
+        let lesson = crate::compile(&Source::new("b.lesson", text)).unwrap();
+        let pinhole = crate::output::camera::camera(&lesson).pinhole().unwrap();
+        for layout in [Layout::Viewer, Layout::Page] {
+            let chunks = layout_for(text, Opening::AtStart, layout);
+            let scene = format!("/{}", path("view", SCENE));
+            let view = chunks.iter().find(|c| c.entity_path().to_string() == scene).unwrap();
+            let class = view.iter_component::<ViewClass>(ViewBlueprint::descriptor_class_identifier().component);
+            assert_eq!(class.map(|row| row[0].0.as_str().to_owned()).next().as_deref(), Some("2D"));
+            let origin = view.iter_component::<rerun::blueprint::components::ViewOrigin>(
+                ViewBlueprint::descriptor_space_origin().component,
+            );
+            assert_eq!(origin.map(|row| row[0].0.to_string()).next().as_deref(), Some("/world/eye"));
+            assert!(
+                !chunks.iter().any(|c| c.entity_path().to_string().ends_with("EyeControls3D")),
+                "no 3D eye in a 2D view"
+            );
+            // The bounds hold the whole image, and are tall enough for its width to fit a view
+            // as narrow as the layout's: the viewer fits them by their height.
+            let bounds = format!("{scene}/VisualBounds2D");
+            let chunk = chunks.iter().find(|c| c.entity_path().to_string() == bounds).unwrap();
+            let range = chunk
+                .iter_component::<rerun::blueprint::components::VisualBounds2D>(
+                    VisualBounds2D::descriptor_range().component,
+                )
+                .map(|row| row[0])
+                .next()
+                .unwrap();
+            let (x, y) = (range.0.x_range, range.0.y_range);
+            let (width, height) = pinhole.resolution;
+            assert!(x.0[0] <= 0.0 && x.0[1] >= width && y.0[0] <= 0.0 && y.0[1] >= height, "{range:?}");
+            let narrowest = if layout == Layout::Page { 0.6 } else { crate::output::camera::NARROWEST };
+            assert!((y.0[1] - y.0[0]) * narrowest >= width - 1e-9, "{range:?}");
+        }
     }
 }

@@ -18,6 +18,8 @@
 //! | `/world/vectors/NAME/label` | `Points3D`: the vector's name, just past its tip |
 //! | `/world/paths/NAME/K` | `LineStrips3D`: the curves traced by NAME's K-th motion |
 //! | `/world/labels/K` | `Points3D`: the K-th `label`'s words, at its point |
+//! | `/world/eye` | an orthographic `view`'s camera: `Transform3D` and `Pinhole` (static) |
+//! | `/world/eye/labels/…` | `Points2D`: there, every label above, in the camera's image |
 //! | `/narration` | a markdown `TextDocument` per step |
 //! | `/values/NAME` | `Scalars`: a frame's components w, x, y, z over time, four series |
 //! | `/plots/…` | `Scalars`: what `plot` and `drift` follow (speeds, norms, errors) |
@@ -39,7 +41,7 @@ use rerun::external::re_log_encoding::{EncodeError, Encoder, EncodingOptions};
 use rerun::external::re_log_types::{LogMsg, StoreId, StoreKind};
 use rerun::log::{Chunk, RowId};
 use rerun::{
-    Arrows3D, AsComponents, Color, EntityPath, LineStrips3D, Points3D, RecordingStream, Scalars,
+    Arrows3D, AsComponents, Color, EntityPath, LineStrips3D, Pinhole, Points2D, Points3D, RecordingStream, Scalars,
     SerializedComponentColumn, SeriesLines, TextDocument, TimeColumn, TimePoint, Timeline, Transform3D,
     TransformAxes3D, ViewCoordinates,
 };
@@ -54,6 +56,7 @@ pub use blueprint::{Layout, Opening};
 use self::style::{BODY_AXIS_COLORS, COMPONENTS, FRAME_NAME_COLOR, LABEL_COLOR, PLOT_COLORS, WORLD_AXES};
 use crate::model::{Lesson, PlotData, PlotTrack, SceneLabel, Tracer, VectorTrack};
 use crate::output::atomic::{self, WriteError};
+use crate::output::camera;
 use crate::output::timing::Pace;
 
 /// The application id of every recording.
@@ -387,8 +390,9 @@ pub fn live_point(step: usize, seconds: f64) -> TimePoint {
 
 /// A student's answer as a small recording of the lesson's own (`recording_id`), to be added to
 /// the open one: a ghost of the vector, or of a frame's axes for a quaternion, from `origin`, in
-/// its own colour and labelled "your answer", at `at`, cleared at `until`. `None` for an answer that is no
-/// vector or quaternion (a number, an angle: nothing to draw).
+/// its own colour and labelled "your answer", at `at`, cleared at `until`; the label also in the
+/// image of the `eye` an orthographic view looks through. `None` for an answer that is no vector
+/// or quaternion (a number, an angle: nothing to draw).
 ///
 /// # Errors
 ///
@@ -399,6 +403,7 @@ pub fn answer_rrd(
     until: Option<TimePoint>,
     origin: glam::DVec3,
     answer: &crate::value::Value,
+    eye: Option<&camera::Pinhole>,
 ) -> Result<Option<Vec<u8>>, RecordError> {
     use crate::value::Value;
     let axes: Vec<[f32; 3]> = match *answer {
@@ -428,13 +433,26 @@ pub fn answer_rrd(
     let mut encoder = Encoder::new_eager(CrateVersion::LOCAL, EncodingOptions::PROTOBUF_COMPRESSED, Vec::new())
         .map_err(RecordError::Encode)?;
     encoder.append(&blueprint::store_info(StoreKind::Recording, recording_id)).map_err(RecordError::Encode)?;
+    let label_path = format!("{ANSWER_PATH}/label");
     let mut chunks = vec![
         Chunk::builder(ANSWER_PATH).with_archetype(RowId::new(), at.clone(), &arrows).build()?,
-        Chunk::builder(format!("{ANSWER_PATH}/label")).with_archetype(RowId::new(), at, &label).build()?,
+        Chunk::builder(label_path.as_str()).with_archetype(RowId::new(), at.clone(), &label).build()?,
     ];
+    let twin = style::projected(&label_path);
+    if let Some(eye) = eye {
+        let tip = glam::Vec3::from_array(tips[0]).as_dvec3();
+        let seen = Points2D::new(image_points(eye, &[tip]))
+            .with_labels(["your answer"])
+            .with_colors([rgb(style::label_color(ghost))])
+            .with_radii([0.5]);
+        chunks.push(Chunk::builder(twin.as_str()).with_archetype(RowId::new(), at, &seen).build()?);
+    }
     if let Some(until) = until {
         let clear = rerun::Clear::recursive();
-        chunks.push(Chunk::builder(ANSWER_PATH).with_archetype(RowId::new(), until, &clear).build()?);
+        chunks.push(Chunk::builder(ANSWER_PATH).with_archetype(RowId::new(), until.clone(), &clear).build()?);
+        if eye.is_some() {
+            chunks.push(Chunk::builder(twin.as_str()).with_archetype(RowId::new(), until, &clear).build()?);
+        }
     }
     for chunk in chunks {
         let message = LogMsg::ArrowMsg(store_id.clone(), chunk.to_arrow_msg()?);
@@ -465,8 +483,8 @@ pub(crate) fn send_scene(lesson: &Lesson, out: &dyn Chunks) -> Result<(), Record
         Arrows3D::from_vectors(pick(axis_points(style::WORLD_AXIS_LENGTH))).with_colors(colors).with_radii([0.008]);
     // Labelled past their tips, where no frame's or vector's label is.
     let labels = Points3D::new(pick(axis_points(style::WORLD_LABEL_AT)))
-        .with_labels(names)
-        .with_colors(label_colors)
+        .with_labels(names.clone())
+        .with_colors(label_colors.clone())
         .with_radii([0.001]);
     let rows: [(EntityPath, &dyn AsComponents); 4] = [
         (EntityPath::properties(), &info),
@@ -477,7 +495,34 @@ pub(crate) fn send_scene(lesson: &Lesson, out: &dyn Chunks) -> Result<(), Record
     for (path, archetype) in rows {
         out.send(Chunk::builder(path).with_archetype(RowId::new(), TimePoint::default(), archetype).build()?)?;
     }
+    let Some(pinhole) = orthographic(lesson) else { return Ok(()) };
+    let at = Transform3D::from_translation_mat3x3(
+        to_f32(pinhole.position),
+        rerun::datatypes::Mat3x3::from(pinhole.axes.map(to_f32)),
+    );
+    let (width, height) = pinhole.resolution;
+    let lens =
+        Pinhole::from_focal_length_and_resolution([pinhole.focal_length as f32; 2], [width as f32, height as f32]);
+    let tips: Vec<glam::DVec3> =
+        pick(axis_points(style::WORLD_LABEL_AT)).into_iter().map(|p| glam::Vec3::from_array(p).as_dvec3()).collect();
+    let labels =
+        Points2D::new(image_points(&pinhole, &tips)).with_labels(names).with_colors(label_colors).with_radii([0.5]);
+    let rows: [(EntityPath, &dyn AsComponents); 3] =
+        [(style::EYE.into(), &at), (style::EYE.into(), &lens), (style::projected("world/axes/labels").into(), &labels)];
+    for (path, archetype) in rows {
+        out.send(Chunk::builder(path).with_archetype(RowId::new(), TimePoint::default(), archetype).build()?)?;
+    }
     Ok(())
+}
+
+/// The camera an orthographic view of `lesson` is drawn through; `None` in perspective.
+pub fn orthographic(lesson: &Lesson) -> Option<camera::Pinhole> {
+    lesson.view.is_some_and(|v| v.orthographic).then(|| camera::camera(lesson).pinhole()).flatten()
+}
+
+/// Where `points` land in the image of an orthographic view's camera.
+fn image_points(pinhole: &camera::Pinhole, points: &[glam::DVec3]) -> Vec<[f32; 2]> {
+    points.iter().map(|p| pinhole.image_point(*p).map_or([f32::NAN; 2], |q| q.map(|c| c as f32))).collect()
 }
 
 /// Where a tick of the lesson is shown on the timelines.
@@ -533,7 +578,94 @@ impl Writer<'_> {
         for plot in &self.lesson.plots {
             self.plot(plot, &own_colors)?;
         }
+        if let Some(pinhole) = orthographic(self.lesson) {
+            self.projected_labels(&pinhole, &own_colors)?;
+        }
         self.narration()
+    }
+
+    /// In an orthographic view, every label of the scene again, in its camera's image, where
+    /// its 3D twin is seen: Rerun's 2D view does not draw the labels of what it projects.
+    fn projected_labels(&self, pinhole: &camera::Pinhole, own_colors: &[Option<[u8; 3]>]) -> Result<(), RecordError> {
+        let lesson = self.lesson;
+        let axis_colors = BODY_AXIS_COLORS.map(style::label_color);
+        for (index, track) in lesson.frames.iter().enumerate() {
+            let path = style::frame(&lesson.frames, index);
+            let name_color = own_colors[index].map_or(FRAME_NAME_COLOR, style::label_color);
+            let words: Vec<&str> = if track.drawn.plain { vec![&track.name] } else { vec!["x", "y", "z", &track.name] };
+            let mut colors = if track.drawn.plain { vec![] } else { axis_colors.to_vec() };
+            colors.push(name_color);
+            let plain = track.drawn.plain;
+            let at = |tick: u64| {
+                let pose = lesson.world_pose(index, tick)?;
+                let axes = crate::math::BODY_AXES.map(|axis| pose.carry(axis * style::FRAME_LABEL_AT));
+                Some(if plain { vec![pose.p] } else { vec![axes[0], axes[1], axes[2], pose.p] })
+            };
+            self.projected(pinhole, &path, track.orientation.first_tick(), &words, &colors, &at)?;
+        }
+        for track in lesson.vectors.iter().filter(|v| !v.drawn.plain) {
+            let holder = track.frame.as_ref().and_then(|f| lesson.frames.iter().position(|t| &t.name == f));
+            let color = style::label_color(style::rgb(track.color));
+            let at = |tick: u64| {
+                let value = track.track.at(tick)?;
+                let pose = match holder {
+                    Some(frame) => lesson.world_pose(frame, tick)?,
+                    None => crate::math::Pose::IDENTITY,
+                };
+                let direction = crate::math::local_to_world(pose.q, value);
+                Some(vec![style::vector_label_at(pose.carry(track.origin), direction)])
+            };
+            let path = format!("{}/label", style::vector(&lesson.frames, track));
+            self.projected(pinhole, &path, track.track.first_tick(), &[&track.name], &[color], &at)?;
+        }
+        for (index, label) in lesson.labels.iter().enumerate() {
+            let color = style::label_color(label.color.map_or(LABEL_COLOR, style::rgb));
+            let at = |_| Some(vec![label.position]);
+            self.projected(pinhole, &style::label(index), label.tick, &[&label.text], &[color], &at)?;
+        }
+        Ok(())
+    }
+
+    /// The `words` labelling what is drawn at `path` from tick `first`, in the image of an
+    /// orthographic view's camera: at the points `at` gives in the world, in `colors`, a row
+    /// whenever they move.
+    fn projected(
+        &self,
+        pinhole: &camera::Pinhole,
+        path: &str,
+        first: u64,
+        words: &[&str],
+        colors: &[[u8; 3]],
+        at: &dyn Fn(u64) -> Option<Vec<glam::DVec3>>,
+    ) -> Result<(), RecordError> {
+        let twin = style::projected(path);
+        let image = |tick: u64| at(tick).map(|points| image_points(pinhole, &points));
+        let mut moves = Column::new(self, twin.clone(), |rows: &[Vec<[f32; 2]>]| {
+            Ok(Points2D::update_fields()
+                .with_positions(rows.iter().flatten().copied())
+                .columns(rows.iter().map(Vec::len))?
+                .collect())
+        });
+        let start = self.appears_at(first);
+        // Where they were before the window, if it goes on from there.
+        let mut last = match start {
+            None => self.window.start.checked_sub(1).and_then(image),
+            Some(_) => None,
+        };
+        for tick in self.window.clone().filter(|&tick| tick >= first) {
+            let Some(now) = image(tick) else { continue };
+            if start == Some(tick) {
+                let points = Points2D::new(now.clone())
+                    .with_labels(words.iter().copied())
+                    .with_colors(colors.iter().copied().map(rgb))
+                    .with_radii([0.5]);
+                self.row(twin.as_str(), tick, &points)?;
+            } else if last.as_ref() != Some(&now) {
+                moves.push(tick, now.clone())?;
+            }
+            last = Some(now);
+        }
+        moves.finish()
     }
 
     fn static_row(&self, path: impl Into<EntityPath>, archetype: &dyn AsComponents) -> Result<(), RecordError> {
@@ -594,8 +726,13 @@ impl Writer<'_> {
         let track = &self.lesson.frames[index];
         let name = &track.name;
         let path = style::frame(&self.lesson.frames, index);
+        let orthographic = self.lesson.view.is_some_and(|v| v.orthographic);
         if let Some(tick) = self.appears_at(track.orientation.first_tick()) {
-            self.row(path.as_str(), tick, &TransformAxes3D::new(1.0))?;
+            // Not in an orthographic view: seen through its far pinhole, Rerun 0.36 draws these
+            // thin lines out to the edge of the view.
+            if !orthographic {
+                self.row(path.as_str(), tick, &TransformAxes3D::new(1.0))?;
+            }
             // The frame's own axes, drawn bolder than `TransformAxes3D` draws them, and labelled
             // just past their tips: child entities, so the frame's transform turns them.
             let axes =
@@ -912,7 +1049,91 @@ fn to_f32(v: DVec3) -> [f32; 3] {
 
 #[cfg(test)]
 mod tests {
+    use std::cell::RefCell;
+
     use super::*;
+    use crate::source::Source;
+
+    /// The chunks a recording is made of.
+    struct Collected(RefCell<Vec<Chunk>>);
+
+    impl Chunks for Collected {
+        fn send(&self, chunk: Chunk) -> Result<(), RecordError> {
+            self.0.borrow_mut().push(chunk);
+            Ok(())
+        }
+    }
+
+    fn recorded(text: &str) -> (Lesson, Vec<Chunk>) {
+        let lesson = crate::compile(&Source::new("o.lesson", text)).unwrap();
+        let out = Collected(RefCell::new(Vec::new()));
+        send_lesson_to(&lesson, &out, Pace::default()).unwrap();
+        (lesson, out.0.into_inner())
+    }
+
+    fn paths(chunks: &[Chunk]) -> Vec<String> {
+        chunks.iter().map(|c| c.entity_path().to_string()).collect()
+    }
+
+    /// The positions of the points of `path`, row by row.
+    fn points_2d(chunks: &[Chunk], path: &str) -> Vec<Vec<[f32; 2]>> {
+        let component = Points2D::descriptor_positions().component;
+        chunks
+            .iter()
+            .filter(|c| c.entity_path().to_string() == path)
+            .flat_map(|c| c.iter_component::<rerun::components::Position2D>(component).map(|row| row.to_vec()))
+            .map(|row| row.iter().map(|p| [p.x(), p.y()]).collect())
+            .collect()
+    }
+
+    const TURNING: &str = "frame a at (-2, 0, 0)\nframe b at (2, 0, 0)\nvector v = (0, 1, 0) in b\n\
+                           label \"here\" at (0, 0, 2)\nstep \"turn\"\nrotate a global z 90deg frames 10\n";
+
+    #[test]
+    fn an_orthographic_view_is_a_far_pinhole_with_every_label_in_its_image() {
+        let (lesson, chunks) = recorded(&format!("view from (1, -1.6, 0.9) orthographic\n{TURNING}"));
+        let paths = paths(&chunks);
+        assert!(paths.iter().any(|p| p == "/world/eye"), "the camera: {paths:?}");
+        // Seen through the pinhole, Rerun draws a frame's thin transform axes to the view's edge.
+        let axes = TransformAxes3D::descriptor_axis_length().component;
+        assert!(!chunks.iter().any(|c| c.components().contains_key(&axes)), "no TransformAxes3D");
+        let pinhole = camera::camera(&lesson).pinhole().unwrap();
+        // Each label lands where its 3D twin is seen, at every row: the moving frame's x at the
+        // start and after its quarter turn, where the y was.
+        let a = points_2d(&chunks, "/world/eye/labels/frames/a");
+        assert_eq!(a.len(), 11, "a styled row and one for each frame of the motion");
+        let seen = |p: glam::DVec3| pinhole.image_point(p).unwrap().map(|c| c as f32);
+        let origin = glam::DVec3::new(-2.0, 0.0, 0.0);
+        let x_label = |row: &[[f32; 2]]| row[0];
+        assert_eq!(x_label(&a[0]), seen(origin + glam::DVec3::X * style::FRAME_LABEL_AT));
+        let turned = x_label(a.last().unwrap());
+        let expected = seen(origin + glam::DVec3::Y * style::FRAME_LABEL_AT);
+        assert!((turned[0] - expected[0]).abs() < 1e-2 && (turned[1] - expected[1]).abs() < 1e-2, "{turned:?}");
+        // A frame that never moves, its vector and a label: one row each.
+        for path in
+            ["/world/eye/labels/frames/b", "/world/eye/labels/frames/b/vectors/v/label", "/world/eye/labels/labels/0"]
+        {
+            assert_eq!(points_2d(&chunks, path).len(), 1, "{path}");
+        }
+        let here = points_2d(&chunks, "/world/eye/labels/labels/0");
+        assert_eq!(here[0][0], seen(glam::DVec3::new(0.0, 0.0, 2.0)));
+        // Everything the lesson draws is inside the image.
+        let (width, height) = pinhole.resolution;
+        for row in a.iter().chain(&points_2d(&chunks, "/world/eye/labels/axes/labels")) {
+            for p in row {
+                assert!((0.0..=width as f32).contains(&p[0]) && (0.0..=height as f32).contains(&p[1]), "{p:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn a_perspective_view_has_no_pinhole_and_no_projected_labels() {
+        let (_, chunks) = recorded(TURNING);
+        let paths = paths(&chunks);
+        assert!(!paths.iter().any(|p| p.starts_with("/world/eye")), "{paths:?}");
+        let axes = TransformAxes3D::descriptor_axis_length().component;
+        assert!(chunks.iter().any(|c| c.components().contains_key(&axes)), "TransformAxes3D");
+    }
 
     #[test]
     fn a_short_series_is_drawn_whole_and_a_long_one_as_its_envelope() {

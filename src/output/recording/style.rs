@@ -206,10 +206,33 @@ pub fn components(frame: &str) -> String {
     format!("values/{frame}")
 }
 
+/// Where an orthographic view's camera is: a pinhole, the 2D view's origin.
+pub const EYE: &str = "world/eye";
+
+/// Where the words labelling something drawn at `path` are shown in an orthographic view: in its
+/// camera's image, at the same path below it. Rerun's 2D view draws 3D shapes seen through a
+/// pinhole but not their labels, so each label has this twin in the image.
+#[must_use]
+pub fn projected(path: &str) -> String {
+    format!("{EYE}/labels/{}", path.strip_prefix("world/").unwrap_or(path))
+}
+
 /// The entity roots a live session clears when it shows a step: a student's answer drawn in
-/// their own browser (`world/answers`) goes with the step it answered.
-pub const SCENE_ROOTS: [&str; 7] =
-    ["world/frames", "world/vectors", "world/paths", "world/labels", "world/answers", "values", "plots"];
+/// their own browser (`world/answers`) goes with the step it answered. The labels an
+/// orthographic view shows of them go too.
+pub const SCENE_ROOTS: [&str; 11] = [
+    "world/frames",
+    "world/vectors",
+    "world/paths",
+    "world/labels",
+    "world/answers",
+    "world/eye/labels/frames",
+    "world/eye/labels/vectors",
+    "world/eye/labels/labels",
+    "world/eye/labels/answers",
+    "values",
+    "plots",
+];
 
 /// Where a plot is, its group (one view for each) and the group's title, and its legend.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -322,5 +345,22 @@ fn drift_label(series: DriftSeries) -> &'static str {
         DriftSeries::MatrixFromReference => "matrix: max|M − R|",
         DriftSeries::QuatAngleFromReference => "quaternion",
         DriftSeries::QuatFixedAngleFromReference => "quaternion, renormalised",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_live_session_clears_the_projected_labels_of_what_it_clears() {
+        for root in SCENE_ROOTS.iter().filter(|r| r.starts_with("world/") && !r.starts_with(EYE)) {
+            // Paths are lines: they have no labels to project.
+            if *root == "world/paths" {
+                continue;
+            }
+            assert!(SCENE_ROOTS.contains(&projected(root).as_str()), "{root}");
+        }
+        assert_eq!(projected("world/frames/a/axes/labels"), "world/eye/labels/frames/a/axes/labels");
     }
 }
