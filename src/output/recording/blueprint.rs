@@ -118,10 +118,10 @@ pub(crate) fn messages(
         if let Some(pinhole) = camera.pinhole() {
             // A lesson's page draws its scene narrower than the viewer's layout does, and
             // fits it less tightly than the bounds say: measured on the page at 1600 × 900,
-            // three fifths of its height across holds it.
+            // three quarters of its height across holds it.
             let narrowest = match layout {
                 Layout::Viewer => crate::output::camera::NARROWEST,
-                Layout::Page => 0.6,
+                Layout::Page => 0.75,
             };
             let (x_range, y_range) = pinhole.view_bounds(narrowest);
             let image = rerun::datatypes::Range2D { x_range: x_range.into(), y_range: y_range.into() };
@@ -580,7 +580,7 @@ mod tests {
             let (x, y) = (range.0.x_range, range.0.y_range);
             let (width, height) = pinhole.resolution;
             assert!(x.0[0] <= 0.0 && x.0[1] >= width && y.0[0] <= 0.0 && y.0[1] >= height, "{range:?}");
-            let narrowest = if layout == Layout::Page { 0.6 } else { crate::output::camera::NARROWEST };
+            let narrowest = if layout == Layout::Page { 0.75 } else { crate::output::camera::NARROWEST };
             assert!((y.0[1] - y.0[0]) * narrowest >= width - 1e-9, "{range:?}");
         }
     }
