@@ -9,7 +9,7 @@ use super::call::{Call, type_error};
 use super::{Entity, Evaluator, Result, geometry};
 use crate::error::{Error, ErrorKind};
 use crate::math::{self, euler};
-use crate::model::Plot;
+use crate::model::{Followed, Plot};
 use crate::syntax::ast::{Expr, ExprKind, Name};
 use crate::value::{Series, Value};
 
@@ -238,14 +238,18 @@ pub static FUNCTIONS: &[Function] = &[
         forms: &["speeds(frame)"],
         summary: "what the frame's speed plot shows so far, the angle turned frame by frame: for `spread`, `max`, `min`, `mean`",
         arity: Arity::OneOf(&[1]),
-        eval: |c| frame_series(c, |frame| Plot::Speed { frame }, "speed", "speeds"),
+        eval: |c| {
+            frame_series(c, |frame| Plot::Followed { frame, quantity: Followed::Speed, curve: 0 }, "speed", "speeds")
+        },
     },
     Function {
         name: "norms",
         forms: &["norms(frame)"],
         summary: "what the frame's norm plot shows so far, frame by frame",
         arity: Arity::OneOf(&[1]),
-        eval: |c| frame_series(c, |frame| Plot::Norm { frame }, "norm", "norms"),
+        eval: |c| {
+            frame_series(c, |frame| Plot::Followed { frame, quantity: Followed::Norm, curve: 0 }, "norm", "norms")
+        },
     },
     Function {
         name: "errors",

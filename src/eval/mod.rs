@@ -28,7 +28,7 @@ use crate::limits::{MAX_NAMES, MAX_STEPS, MAX_TICKS};
 use crate::math;
 use crate::model::Plot;
 use crate::model::{
-    Check, Color, FrameTrack, Lesson, Named, Path, PlotTrack, Question, SceneLabel, Step, VectorTrack, View,
+    Check, Color, Followed, FrameTrack, Lesson, Named, Path, PlotTrack, Question, SceneLabel, Step, VectorTrack, View,
 };
 use crate::source::{Source, Span};
 use crate::syntax::ast::{Name, Narration};
@@ -36,7 +36,6 @@ use crate::syntax::suggestion::suggest;
 use crate::value::{Series, Value};
 
 pub use crate::error::Moment;
-pub use motion::Quantity;
 
 /// The tolerance of an `expect` without `within`.
 pub const DEFAULT_TOLERANCE: f64 = 1e-9;
@@ -112,7 +111,7 @@ pub struct Scene {
     path_counts: HashMap<String, usize>,
     plots: Vec<PlotTrack>,
     /// For each frame, what `plot` asked to follow.
-    followed: HashMap<usize, Vec<Quantity>>,
+    followed: HashMap<usize, Vec<Followed>>,
     labels: Vec<SceneLabel>,
     /// The frames whose components `plot` asked for, in that order.
     components: Vec<usize>,
@@ -801,7 +800,7 @@ impl<'a> Evaluator<'a> {
     }
 
     /// Follows a quantity of a frame in a plot, from its next motion on.
-    pub fn follow(&mut self, frame: usize, quantity: Quantity) {
+    pub fn follow(&mut self, frame: usize, quantity: Followed) {
         let wanted = self.scene.followed.entry(frame).or_default();
         if !wanted.contains(&quantity) {
             wanted.push(quantity);

@@ -11,17 +11,6 @@ use crate::model::{FrameTrack, Movement, Moving, Path, Plot, PlotData, PlotTrack
 use crate::source::Span;
 use crate::syntax::ast::Expr;
 
-/// What `plot` follows of a frame.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Quantity {
-    /// The angle turned per animation frame, in degrees.
-    Speed,
-    /// The quaternion's norm.
-    Norm,
-    /// Its yaw, pitch and roll, three plots.
-    Angles,
-}
-
 impl Evaluator<'_> {
     /// `frames N`, or `default` frames if absent.
     ///
@@ -93,10 +82,9 @@ impl Evaluator<'_> {
     fn follow_motion(&mut self, index: usize, motion: (u64, u64)) {
         let Some(wanted) = self.scene.followed.get(&index).cloned() else { return };
         let name = self.scene.frames[index].name.clone();
-        let plots = wanted.into_iter().flat_map(|quantity| match quantity {
-            Quantity::Speed => vec![Plot::Speed { frame: name.clone() }],
-            Quantity::Norm => vec![Plot::Norm { frame: name.clone() }],
-            Quantity::Angles => (0..3).map(|axis| Plot::Angle { frame: name.clone(), axis }).collect(),
+        let plots = wanted.into_iter().flat_map(|quantity| {
+            let frame = name.clone();
+            (0..quantity.curves()).map(move |curve| Plot::Followed { frame: frame.clone(), quantity, curve })
         });
         for plot in plots {
             match self.scene.plots.iter_mut().find(|p| p.plot == plot) {

@@ -15,9 +15,11 @@ pub use crate::math::pose::Pose;
 use crate::value::Value;
 
 mod color;
+mod followed;
 pub mod track;
 
 pub use color::Color;
+pub use followed::{Followed, Range};
 pub use track::{Movement, Moving, Segment, Track, Turn};
 
 /// A lesson, evaluated.
@@ -361,27 +363,19 @@ pub struct VectorTrack {
 /// What a plot follows.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Plot {
-    /// A frame's angular speed: degrees turned per animation frame.
-    Speed {
+    /// One curve of a quantity `plot FRAME …` follows through a frame's motions.
+    Followed {
         /// The frame.
         frame: String,
-    },
-    /// A frame's norm `|q|`.
-    Norm {
-        /// The frame.
-        frame: String,
+        /// What of it.
+        quantity: Followed,
+        /// Which of the quantity's curves (a yaw, pitch or roll), from 0.
+        curve: usize,
     },
     /// How far an `integrate` strays from the exact orientation, in degrees.
     Integration {
         /// The frame integrated.
         frame: String,
-    },
-    /// One of a frame's yaw, pitch and roll (the intrinsic z, y′, x″ angles), in degrees.
-    Angle {
-        /// The frame.
-        frame: String,
-        /// 0 for yaw, 1 for pitch, 2 for roll.
-        axis: usize,
     },
     /// How far a frame integrated from a gyroscope tilts from the gravity its accelerometer
     /// measures, in degrees.
@@ -485,8 +479,8 @@ impl Plot {
     #[must_use]
     pub fn in_degrees(&self) -> bool {
         match self {
-            Self::Speed { .. } | Self::Integration { .. } | Self::Angle { .. } | Self::Tilt { .. } => true,
-            Self::Norm { .. } => false,
+            Self::Followed { quantity, .. } => quantity.in_degrees(),
+            Self::Integration { .. } | Self::Tilt { .. } => true,
             Self::Expression { degrees, .. } => *degrees,
             Self::Drift { series, .. } => series.is_angle(),
         }
@@ -496,11 +490,9 @@ impl Plot {
     #[must_use]
     pub fn frame(&self) -> Option<&str> {
         match self {
-            Self::Speed { frame }
-            | Self::Norm { frame }
+            Self::Followed { frame, .. }
             | Self::Drift { frame, .. }
             | Self::Integration { frame }
-            | Self::Angle { frame, .. }
             | Self::Tilt { frame } => Some(frame),
             Self::Expression { .. } => None,
         }
@@ -519,8 +511,8 @@ pub struct PlotTrack {
 /// Where a plot's values come from.
 #[derive(Debug, Clone, PartialEq)]
 pub enum PlotData {
-    /// A quantity of a frame ([`Plot::Speed`], [`Plot::Norm`]), at each tick of the motions it
-    /// follows: computed from the frame's track when asked for ([`Lesson::plot_value`]).
+    /// A quantity of a frame ([`Plot::Followed`]), at each tick of the motions it follows:
+    /// computed from the frame's track when asked for ([`Lesson::plot_value`]).
     Follows {
         /// The frame's index.
         frame: usize,
@@ -547,21 +539,9 @@ impl PlotTrack {
             PlotData::Follows { frame, .. } => {
                 let track = &frames[*frame].orientation;
                 let now = track.at(tick)?;
-                match self.plot {
-                    Plot::Speed { .. } => {
-                        let before = track.at(tick.checked_sub(1)?)?;
-                        Some(crate::math::rotation_angle_between(before, now).to_degrees())
-                    }
-                    Plot::Norm { .. } => Some(now.length()),
-                    Plot::Angle { axis, .. } => {
-                        let yaw_pitch_roll = crate::math::euler::Sequence([2, 1, 0]);
-                        let q = crate::math::normalized_or_identity(now);
-                        let angles =
-                            crate::math::euler::from_quat(crate::math::euler::Order::Intrinsic, yaw_pitch_roll, q);
-                        Some(angles[axis].to_degrees())
-                    }
-                    Plot::Drift { .. } | Plot::Integration { .. } | Plot::Tilt { .. } | Plot::Expression { .. } => None,
-                }
+                let Plot::Followed { quantity, curve, .. } = self.plot else { return None };
+                let before = if quantity.needs_before() { Some(track.at(tick.checked_sub(1)?)?) } else { None };
+                quantity.value(curve, before, now)
             }
         }
     }

@@ -4,13 +4,11 @@
 
 use super::{Statement, Syntax};
 use crate::error::Error;
-use crate::eval::{Evaluator, Quantity};
+use crate::eval::Evaluator;
+use crate::model::Followed;
 use crate::source::Span;
 use crate::syntax::ast::{Expr, Name};
 use crate::syntax::parser::Parser;
-
-/// The words that say what of a frame to plot.
-const QUANTITIES: [&str; 4] = ["speed", "norm", "angles", "components"];
 
 /// `plot FRAME speed|norm|angles|components` or `plot EXPRESSION [as NAME]`
 #[derive(Debug, Clone, PartialEq)]
@@ -20,7 +18,7 @@ pub enum Plot {
         /// The frame.
         frame: Name,
         /// What to plot; `None` for the components.
-        quantity: Option<Quantity>,
+        quantity: Option<Followed>,
     },
     /// An expression.
     Expression {
@@ -50,12 +48,10 @@ impl Statement for Plot {
             return Ok(Self::Expression { expr, name });
         }
         let frame = p.name("the frame to plot")?;
-        let quantity = match p.keyword(&QUANTITIES)? {
-            "speed" => Some(Quantity::Speed),
-            "norm" => Some(Quantity::Norm),
-            "angles" => Some(Quantity::Angles),
-            _ => None,
-        };
+        // Each quantity's word, and `components`.
+        let words: Vec<&str> = Followed::ALL.iter().map(|q| q.word()).chain(["components"]).collect();
+        let word = p.keyword(&words)?;
+        let quantity = Followed::ALL.into_iter().find(|q| q.word() == word);
         Ok(Self::Frame { frame, quantity })
     }
 

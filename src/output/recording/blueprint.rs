@@ -298,7 +298,7 @@ fn plot_groups(lesson: &Lesson) -> Vec<PlotGroup> {
         let longest_label =
             members.iter().map(|p| super::style::plot(&p.plot).label.chars().count()).max().unwrap_or(0);
         // The greatest value any plot of this kind shows.
-        let largest = |kind: fn(&Plot) -> bool| {
+        let largest = |kind: &dyn Fn(&Plot) -> bool| {
             lesson
                 .plots
                 .iter()
@@ -308,20 +308,16 @@ fn plot_groups(lesson: &Lesson) -> Vec<PlotGroup> {
                 .fold(0.0, f64::max)
         };
         let range = match plot.plot {
-            // From zero, so a speed reads as a speed, to a little above the fastest of the group.
-            Plot::Speed { .. } => {
-                let fastest = largest(|p| matches!(p, Plot::Speed { .. }));
-                Some((0.0, if fastest > 0.0 { 1.15 * fastest } else { 1.0 }))
+            // As the quantity says, over every frame's curves of it.
+            Plot::Followed { quantity, .. } => {
+                let of_it = largest(&|p| matches!(p, Plot::Followed { quantity: q, .. } if *q == quantity));
+                Some(quantity.range().for_largest(of_it))
             }
-            // From zero, so that a norm of 1 reads as 1, to a little above 1 or the longest.
-            Plot::Norm { .. } => Some((0.0, (1.05 * largest(|p| matches!(p, Plot::Norm { .. }))).max(1.1))),
             // From zero, to a little above the worst, but never finer than a thousandth of a
             // degree: an error of rounding alone is the flat line at zero it is.
             Plot::Integration { .. } => {
-                Some((0.0, (1.15 * largest(|p| matches!(p, Plot::Integration { .. }))).max(1e-3)))
+                Some((0.0, (1.15 * largest(&|p| matches!(p, Plot::Integration { .. }))).max(1e-3)))
             }
-            // Angles over their whole range, so that a wrap from +180° to −180° reads as one.
-            Plot::Angle { .. } => Some((-180.0, 180.0)),
             // From zero to a few degrees, where a body at rest tilts: while it turns the
             // accelerometer measures more than gravity, and those peaks run off the top.
             Plot::Tilt { .. } => Some((0.0, 4.0)),

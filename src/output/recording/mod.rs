@@ -885,8 +885,10 @@ impl Writer<'_> {
         let color = match &plot.plot {
             // A drift's series are told apart, each in one colour across its plots.
             crate::model::Plot::Drift { series, .. } => rgb(style::drift_color(*series)),
-            // Yaw turns about z, pitch about y′, roll about x″: blue, green, red.
-            crate::model::Plot::Angle { axis, .. } => rgb(style::BODY_AXIS_COLORS[2 - axis]),
+            // A curve in the colour of the axis it is about (yaw, pitch, roll).
+            crate::model::Plot::Followed { quantity, curve, .. } if quantity.axis_color(*curve).is_some() => {
+                rgb(style::BODY_AXIS_COLORS[quantity.axis_color(*curve).unwrap_or(0)])
+            }
             crate::model::Plot::Expression { index, .. } => rgb(style::expression_color(*index, own_colors)),
             // A frame has one colour in every plot it is in.
             _ => rgb(frame.and_then(|f| own_colors[f]).unwrap_or(PLOT_COLORS[0])),

@@ -252,30 +252,17 @@ pub struct PlotStyle {
 #[must_use]
 pub fn plot(plot: &Plot) -> PlotStyle {
     match plot {
-        Plot::Speed { frame } => PlotStyle {
-            path: format!("plots/speed/{frame}"),
-            group: "speed".into(),
-            title: "Degrees turned per frame".into(),
-            label: frame.clone(),
-        },
-        Plot::Norm { frame } => PlotStyle {
-            path: format!("plots/norm/{frame}"),
-            group: "norm".into(),
-            title: "Quaternion norm |q|".into(),
-            label: frame.clone(),
+        Plot::Followed { frame, quantity, curve } => PlotStyle {
+            path: format!("plots/{}", quantity.path(frame, *curve)),
+            group: quantity.group(frame),
+            title: quantity.title(frame),
+            label: quantity.label(frame, *curve),
         },
         Plot::Integration { frame } => PlotStyle {
             path: format!("plots/integration/{frame}"),
             group: "integration".into(),
             title: "Degrees from the exact orientation".into(),
             label: frame.clone(),
-        },
-        // One view a frame, its three angles coloured as the axes they turn about.
-        Plot::Angle { frame, axis } => PlotStyle {
-            path: format!("plots/angles/{frame}/{axis}"),
-            group: format!("angles/{frame}"),
-            title: format!("{frame}: yaw, pitch, roll (degrees)"),
-            label: ["yaw ψ (z)", "pitch θ (y′)", "roll φ (x″)"][*axis].into(),
         },
         Plot::Tilt { frame } => PlotStyle {
             path: format!("plots/tilt/{frame}"),
