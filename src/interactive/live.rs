@@ -22,11 +22,11 @@ use rerun::external::re_grpc_server::{MemoryLimit, PlaybackBehavior, ServerOptio
 
 use crate::interactive::server::{LiveSession, ServeError, Served, Server, addresses};
 use crate::model::Lesson;
-use crate::output::recording::style::SCENE_ROOTS;
 use crate::output::recording::{
     self, APPLICATION_ID, Chunks, Layout, Opening, RecordError, RrdFile, STEP_TIMELINE, Stamp, TIME_TIMELINE, Writer,
 };
 use crate::output::site::Site;
+use crate::output::style::SCENE_ROOTS;
 use crate::output::timing::{Clock, Pace};
 
 /// The address a viewer started with `rerun` listens at.

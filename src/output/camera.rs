@@ -9,7 +9,7 @@
 use glam::DVec3;
 
 use crate::model::{Eye, Lesson, Pose};
-use crate::output::recording::style;
+use crate::output::style;
 
 /// The viewer's vertical field of view, in radians (the 3D view's default).
 pub const FIELD_OF_VIEW: f64 = 55.0 * std::f64::consts::PI / 180.0;

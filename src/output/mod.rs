@@ -8,6 +8,7 @@ pub mod narration;
 pub mod recording;
 pub mod site;
 pub mod snapshot;
+pub mod style;
 pub mod timing;
 pub mod values;
 pub mod warnings;

@@ -9,7 +9,7 @@ use crate::error::warning::{Warning, WarningKind};
 use crate::math;
 use crate::model::{Color, Lesson, Pose};
 use crate::output::camera::{self, VIEW_PIXELS};
-use crate::output::recording::style;
+use crate::output::style;
 
 /// How near two points are to count as one place.
 const SAME_PLACE: f64 = 0.05;

@@ -29,6 +29,7 @@ use rerun::{AsComponents, EntityPath, RecordingStream, TimePoint, Timeline};
 
 use super::{APPLICATION_ID, RecordError, TIME_TIMELINE};
 use crate::model::{Lesson, Plot};
+use crate::output::style;
 use crate::output::timing::Pace;
 
 /// The ids of the layout's containers and views: fixed, so layouts compare equal run to run.
@@ -112,8 +113,8 @@ pub(crate) fn messages(
     let camera = crate::output::camera::camera(lesson);
     if camera.orthographic.is_some() {
         // The 2D view of a far pinhole, which sees the whole world: 3D without perspective.
-        let origin = format!("/{}", super::style::EYE);
-        view_of(&mut bp, SCENE, "2D", "Scene (orthographic)", &origin, &["/world/**"])?;
+        let everything = format!("{}/**", style::origin(style::WORLD));
+        view_of(&mut bp, SCENE, "2D", "Scene (orthographic)", &style::origin(style::EYE), &[&everything])?;
         // All of the camera's image, which holds everything the lesson draws, at once.
         if let Some(pinhole) = camera.pinhole() {
             // A lesson's page draws its scene narrower than the viewer's layout does, and
@@ -129,7 +130,7 @@ pub(crate) fn messages(
             bp.log(format!("{}/VisualBounds2D", path("view", SCENE)), &bounds)?;
         }
     } else {
-        view(&mut bp, SCENE, "3D", "Scene", "/world")?;
+        view(&mut bp, SCENE, "3D", "Scene", &style::origin(style::WORLD))?;
         let eye_controls = EyeControls3D::new()
             .with_position(camera.eye.as_vec3().to_array())
             .with_look_target(camera.target.as_vec3().to_array())
@@ -137,7 +138,7 @@ pub(crate) fn messages(
         bp.log(format!("{}/EyeControls3D", path("view", SCENE)), &eye_controls)?;
     }
     if layout == Layout::Viewer {
-        view(&mut bp, NARRATION, "TextDocument", "Narration", "/narration")?;
+        view(&mut bp, NARRATION, "TextDocument", "Narration", &style::origin(style::NARRATION))?;
     }
     // Every plot in view at once, under the narration: a plot that a step is about is never on
     // a hidden tab. Each has a fixed scalar range, so that a constant plots as the flat line it
@@ -154,7 +155,7 @@ pub(crate) fn messages(
             Some(label) => format!("{}: {label}", group.title),
             None => group.title.clone(),
         };
-        view(&mut bp, id, "TimeSeries", &title, &format!("/plots/{}", group.path))?;
+        view(&mut bp, id, "TimeSeries", &title, &style::origin(&style::plot_group(&group.path)))?;
         let room = if group.only_label.is_some() { 0.04 } else { legend_room(group.longest_label) };
         time_range(&mut bp, id, time_axis(group.ticks), room)?;
         up_to_now(&mut bp, id)?;
@@ -165,7 +166,7 @@ pub(crate) fn messages(
         plots.push(view_path(id));
     }
     if !lesson.component_plots.is_empty() {
-        view(&mut bp, PLOTS, "TimeSeries", "Quaternion components", "/values")?;
+        view(&mut bp, PLOTS, "TimeSeries", "Quaternion components", &style::origin(style::COMPONENTS_ROOT))?;
         let moving = lesson.component_plots.iter().filter_map(|&f| motion_span(&lesson.frames[f].orientation));
         let ticks = moving.reduce(|(a, b), (c, d)| (a.min(c), b.max(d)));
         let longest = lesson.component_plots.iter().map(|&f| lesson.frames[f].name.chars().count() + 2).max();
@@ -287,16 +288,14 @@ struct PlotGroup {
 fn plot_groups(lesson: &Lesson) -> Vec<PlotGroup> {
     let mut groups: Vec<PlotGroup> = Vec::new();
     for plot in &lesson.plots {
-        let style = super::style::plot(&plot.plot);
+        let style = style::plot(&plot.plot);
         if groups.iter().any(|g| g.path == style.group) || groups.len() >= usize::from(u8::MAX - FIRST_PLOT_VIEW) {
             continue;
         }
-        let members: Vec<_> =
-            lesson.plots.iter().filter(|p| super::style::plot(&p.plot).group == style.group).collect();
+        let members: Vec<_> = lesson.plots.iter().filter(|p| style::plot(&p.plot).group == style.group).collect();
         let ticks = members.iter().filter_map(|p| p.data.span()).reduce(|(a, b), (c, d)| (a.min(c), b.max(d)));
         let only_label = (members.len() == 1).then(|| style.label.clone());
-        let longest_label =
-            members.iter().map(|p| super::style::plot(&p.plot).label.chars().count()).max().unwrap_or(0);
+        let longest_label = members.iter().map(|p| style::plot(&p.plot).label.chars().count()).max().unwrap_or(0);
         // The greatest value any plot of this kind shows.
         let largest = |kind: &dyn Fn(&Plot) -> bool| {
             lesson

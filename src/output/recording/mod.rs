@@ -49,14 +49,15 @@ use tempfile::NamedTempFile;
 
 pub mod blueprint;
 mod rows;
-pub mod style;
 
 pub use blueprint::{Layout, Opening};
 
-use self::style::{BODY_AXIS_COLORS, COMPONENTS, FRAME_NAME_COLOR, LABEL_COLOR, PLOT_COLORS, WORLD_AXES};
 use crate::model::{Lesson, PlotData, PlotTrack, SceneLabel, Tracer, VectorTrack};
 use crate::output::atomic::{self, WriteError};
 use crate::output::camera;
+use crate::output::style::{
+    self, BODY_AXIS_COLORS, COMPONENTS, FRAME_NAME_COLOR, LABEL_COLOR, PLOT_COLORS, WORLD_AXES,
+};
 use crate::output::timing::Pace;
 
 /// The application id of every recording.
@@ -337,7 +338,7 @@ pub(crate) fn send_lesson_to(lesson: &Lesson, out: &dyn Chunks, pace: Pace) -> R
 }
 
 /// Where a student's answer is drawn, beside the lesson's own scene.
-pub const ANSWER_PATH: &str = "world/answers/your_answer";
+pub const ANSWER_PATH: &str = style::ANSWER;
 
 /// When a student's answer to a question of `step` is drawn in a recording of `lesson` made at
 /// `pace`: from the step's start to the next step's, if there is one.
@@ -433,7 +434,7 @@ pub fn answer_rrd(
     let mut encoder = Encoder::new_eager(CrateVersion::LOCAL, EncodingOptions::PROTOBUF_COMPRESSED, Vec::new())
         .map_err(RecordError::Encode)?;
     encoder.append(&blueprint::store_info(StoreKind::Recording, recording_id)).map_err(RecordError::Encode)?;
-    let label_path = format!("{ANSWER_PATH}/label");
+    let label_path = style::label_of(ANSWER_PATH);
     let mut chunks = vec![
         Chunk::builder(ANSWER_PATH).with_archetype(RowId::new(), at.clone(), &arrows).build()?,
         Chunk::builder(label_path.as_str()).with_archetype(RowId::new(), at.clone(), &label).build()?,
@@ -488,9 +489,9 @@ pub(crate) fn send_scene(lesson: &Lesson, out: &dyn Chunks) -> Result<(), Record
         .with_radii([0.001]);
     let rows: [(EntityPath, &dyn AsComponents); 4] = [
         (EntityPath::properties(), &info),
-        ("world".into(), &ViewCoordinates::RIGHT_HAND_Z_UP()),
-        ("world/axes".into(), &axes),
-        ("world/axes/labels".into(), &labels),
+        (style::WORLD.into(), &ViewCoordinates::RIGHT_HAND_Z_UP()),
+        (style::WORLD_AXES_PATH.into(), &axes),
+        (style::WORLD_AXIS_LABELS.into(), &labels),
     ];
     for (path, archetype) in rows {
         out.send(Chunk::builder(path).with_archetype(RowId::new(), TimePoint::default(), archetype).build()?)?;
@@ -507,8 +508,11 @@ pub(crate) fn send_scene(lesson: &Lesson, out: &dyn Chunks) -> Result<(), Record
         pick(axis_points(style::WORLD_LABEL_AT)).into_iter().map(|p| glam::Vec3::from_array(p).as_dvec3()).collect();
     let labels =
         Points2D::new(image_points(&pinhole, &tips)).with_labels(names).with_colors(label_colors).with_radii([0.5]);
-    let rows: [(EntityPath, &dyn AsComponents); 3] =
-        [(style::EYE.into(), &at), (style::EYE.into(), &lens), (style::projected("world/axes/labels").into(), &labels)];
+    let rows: [(EntityPath, &dyn AsComponents); 3] = [
+        (style::EYE.into(), &at),
+        (style::EYE.into(), &lens),
+        (style::projected(style::WORLD_AXIS_LABELS).into(), &labels),
+    ];
     for (path, archetype) in rows {
         out.send(Chunk::builder(path).with_archetype(RowId::new(), TimePoint::default(), archetype).build()?)?;
     }
@@ -615,7 +619,7 @@ impl Writer<'_> {
                 let direction = crate::math::local_to_world(pose.q, value);
                 Some(vec![style::vector_label_at(pose.carry(track.origin), direction)])
             };
-            let path = format!("{}/label", style::vector(&lesson.frames, track));
+            let path = style::label_of(&style::vector(&lesson.frames, track));
             self.projected(pinhole, &path, track.track.first_tick(), &[&track.name], &[color], &at)?;
         }
         for (index, label) in lesson.labels.iter().enumerate() {
@@ -737,19 +741,19 @@ impl Writer<'_> {
             // just past their tips: child entities, so the frame's transform turns them.
             let axes =
                 Arrows3D::from_vectors(axis_points(1.0)).with_colors(BODY_AXIS_COLORS.map(rgb)).with_radii([0.03]);
-            self.row(format!("{path}/axes"), tick, &axes)?;
+            self.row(style::frame_axes(&path), tick, &axes)?;
             if !track.drawn.plain {
                 let labels = Points3D::new(axis_points(style::FRAME_LABEL_AT))
                     .with_labels(["x", "y", "z"])
                     .with_colors(BODY_AXIS_COLORS.map(|c| rgb(style::label_color(c))))
                     .with_radii([0.001]);
-                self.row(format!("{path}/axes/labels"), tick, &labels)?;
+                self.row(style::frame_axis_labels(&path), tick, &labels)?;
             }
             let label = Points3D::new([[0.0, 0.0, 0.0]])
                 .with_labels([name.as_str()])
                 .with_radii([0.05])
                 .with_colors([rgb(own.map_or(FRAME_NAME_COLOR, style::label_color))]);
-            self.row(format!("{path}/name"), tick, &label)?;
+            self.row(style::frame_name(&path), tick, &label)?;
         }
         // The viewer reads a transform's components as one: a row without a translation stands
         // for none. A frame at its parent's origin that never moves needs none; one placed
@@ -822,7 +826,7 @@ impl Writer<'_> {
                 .collect())
         });
         // Labelled just past its tip, off the arrow and clear of its own colour.
-        let label_path = format!("{path}/label");
+        let label_path = style::label_of(&path);
         let origin = track.origin;
         let mut labels = Column::new(self, label_path.clone(), |values: &[DVec3]| {
             Ok(Points3D::update_fields()
@@ -933,7 +937,7 @@ impl Writer<'_> {
 
     /// Each step's text, at its first tick, as one column.
     fn narration(&self) -> Result<(), RecordError> {
-        let mut column = Column::new(self, "narration".into(), |texts: &[String]| {
+        let mut column = Column::new(self, style::NARRATION.into(), |texts: &[String]| {
             let documents = TextDocument::update_fields()
                 .with_many_text(texts.iter().map(String::as_str))
                 .with_many_media_type(std::iter::repeat_n(rerun::components::MediaType::markdown(), texts.len()));

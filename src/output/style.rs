@@ -1,5 +1,5 @@
-//! How a lesson looks in the viewer: the entity path of everything drawn, the colours, the
-//! labels and the titles of the plots. The only place that decides them.
+//! How a lesson looks, in the viewer and to `check`'s warnings: the entity path of everything
+//! drawn, the colours, the labels and the titles of the plots. The only place that decides them.
 
 use crate::model::{Color, DriftSeries, FrameTrack, Plot, VectorTrack};
 
@@ -159,6 +159,58 @@ pub fn rgb(color: Color) -> [u8; 3] {
     }
 }
 
+/// The world: its view coordinates, and everything the 3D scene draws, below it.
+pub const WORLD: &str = "world";
+/// The world's axes, X, Y and Z.
+pub const WORLD_AXES_PATH: &str = "world/axes";
+/// Their labels, past their tips.
+pub const WORLD_AXIS_LABELS: &str = "world/axes/labels";
+/// Each step's text.
+pub const NARRATION: &str = "narration";
+/// A student's answer, drawn beside the lesson's own scene.
+pub const ANSWER: &str = "world/answers/your_answer";
+/// Where the frames' quaternion components are plotted, one entity a frame ([`components`]).
+pub const COMPONENTS_ROOT: &str = "values";
+/// Where what `plot`, `drift` and `integrate` plot is, one group of views below it ([`plot`]).
+pub const PLOTS_ROOT: &str = "plots";
+
+/// The view origin of the scene, of a plot group, or of the components: an entity path as a
+/// blueprint names it, from the root.
+#[must_use]
+pub fn origin(path: &str) -> String {
+    format!("/{path}")
+}
+
+/// Where a frame's own axes are drawn, below its transform at `frame` ([`frame`]).
+#[must_use]
+pub fn frame_axes(frame: &str) -> String {
+    format!("{frame}/axes")
+}
+
+/// Where the labels `x`, `y`, `z` of a frame's axes are.
+#[must_use]
+pub fn frame_axis_labels(frame: &str) -> String {
+    format!("{frame}/axes/labels")
+}
+
+/// Where the dot and name at a frame's origin are.
+#[must_use]
+pub fn frame_name(frame: &str) -> String {
+    format!("{frame}/name")
+}
+
+/// Where the name of a vector drawn at `vector` ([`vector`]), or of the answer, is.
+#[must_use]
+pub fn label_of(arrow: &str) -> String {
+    format!("{arrow}/label")
+}
+
+/// Where a group of plots is, below [`PLOTS_ROOT`].
+#[must_use]
+pub fn plot_group(group: &str) -> String {
+    format!("{PLOTS_ROOT}/{group}")
+}
+
 /// Where frame `index`'s transform is: `world/frames/NAME` for a frame in the world, and under its
 /// parent's, `…/PARENT/frames/NAME`, for one placed in a parent, so that the viewer carries it
 /// with the parent's transform.
@@ -197,13 +249,13 @@ pub fn path(frames: &[FrameTrack], path: &crate::model::Path) -> String {
 /// Where the `index`-th `label` is.
 #[must_use]
 pub fn label(index: usize) -> String {
-    format!("world/labels/{index}")
+    format!("{WORLD}/labels/{index}")
 }
 
 /// Where a frame's quaternion components are plotted, as four series.
 #[must_use]
 pub fn components(frame: &str) -> String {
-    format!("values/{frame}")
+    format!("{COMPONENTS_ROOT}/{frame}")
 }
 
 /// Where an orthographic view's camera is: a pinhole, the 2D view's origin.
@@ -253,19 +305,19 @@ pub struct PlotStyle {
 pub fn plot(plot: &Plot) -> PlotStyle {
     match plot {
         Plot::Followed { frame, quantity, curve } => PlotStyle {
-            path: format!("plots/{}", quantity.path(frame, *curve)),
+            path: plot_group(&quantity.path(frame, *curve)),
             group: quantity.group(frame),
             title: quantity.title(frame),
             label: quantity.label(frame, *curve),
         },
         Plot::Integration { frame } => PlotStyle {
-            path: format!("plots/integration/{frame}"),
+            path: plot_group(&format!("integration/{frame}")),
             group: "integration".into(),
             title: "Degrees from the exact orientation".into(),
             label: frame.clone(),
         },
         Plot::Tilt { frame } => PlotStyle {
-            path: format!("plots/tilt/{frame}"),
+            path: plot_group(&format!("tilt/{frame}")),
             group: "tilt".into(),
             title: "Tilt: degrees from the gravity the accelerometer measures".into(),
             label: frame.clone(),
@@ -278,7 +330,7 @@ pub fn plot(plot: &Plot) -> PlotStyle {
                 ("expressions/numbers", "Plotted")
             };
             PlotStyle {
-                path: format!("plots/{group}/{index}"),
+                path: plot_group(&format!("{group}/{index}")),
                 group: group.into(),
                 title: title.into(),
                 label: label.clone(),
@@ -295,7 +347,12 @@ pub fn plot(plot: &Plot) -> PlotStyle {
             } else {
                 (format!("drift/{frame}/reference"), format!("{frame} in f32: degrees from f64's"))
             };
-            PlotStyle { path: format!("plots/{group}/{index}"), group, title, label: drift_label(*series).into() }
+            PlotStyle {
+                path: plot_group(&format!("{group}/{index}")),
+                group,
+                title,
+                label: drift_label(*series).into(),
+            }
         }
     }
 }
