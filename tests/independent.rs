@@ -397,7 +397,7 @@ proptest! {
         v in vector(),
         t in -3.0..3.0f64,
     ) {
-        use quatlesson::math::{self, Pose};
+        use quatlesson::math::{self, pose::Pose};
         let glam = |q: &UnitQuaternion<f64>| DQuat::from_xyzw(q.i, q.j, q.k, q.w);
         let dvec = |v: &Vector3<f64>| DVec3::new(v.x, v.y, v.z);
         let quat_parts = |q: DQuat| vec![q.w, q.x, q.y, q.z];

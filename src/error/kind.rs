@@ -1,7 +1,6 @@
 //! What can be wrong, as a typed kind: its payloads are values ([`Value`]) and kinds
 //! ([`Kind`]), never text already written. [`super::describe`] writes each kind's words.
 
-use super::Moment;
 use crate::math::AxisError;
 use crate::source::Span;
 use crate::value::{Kind, Operator, Value};
@@ -608,4 +607,17 @@ impl std::fmt::Display for ErrorKind {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(&self.describe().message)
     }
+}
+
+/// A moment looked at, for messages.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Moment {
+    /// The animation frame of its step: 1 for the first that moves.
+    pub frame: u64,
+    /// How many the step has.
+    pub of: u64,
+    /// The step, by its number.
+    pub step: usize,
+    /// The time `t` then, if the step's motion has a clock.
+    pub time: Option<f64>,
 }

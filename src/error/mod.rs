@@ -10,7 +10,7 @@ pub mod diagnostic;
 mod kind;
 pub mod warning;
 
-pub use kind::ErrorKind;
+pub use kind::{ErrorKind, Moment};
 
 use crate::source::Span;
 
@@ -29,19 +29,6 @@ impl Error {
     pub fn new(span: Span, kind: ErrorKind) -> Self {
         Self { span, kind: Box::new(kind) }
     }
-}
-
-/// A moment looked at, for messages.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Moment {
-    /// The animation frame of its step: 1 for the first that moves.
-    pub frame: u64,
-    /// How many the step has.
-    pub of: u64,
-    /// The step, by its number.
-    pub step: usize,
-    /// The time `t` then, if the step's motion has a clock.
-    pub time: Option<f64>,
 }
 
 /// A second place to point at, for "first defined here" notes.

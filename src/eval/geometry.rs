@@ -7,7 +7,7 @@ use super::Result;
 use super::call::{Call, type_error};
 use super::{Entity, Evaluator};
 use crate::error::{Error, ErrorKind};
-use crate::math::{self, Pose};
+use crate::math::{self, pose::Pose};
 use crate::value::Value;
 
 /// `mean(series)`, or `mean(q1, …, qn)`: the eigenvector mean, whatever the signs.

@@ -521,7 +521,7 @@ fn drawn_answer(served: &Served, rest: &str, target: &str) -> Response {
     }
     let Ok(value) = crate::evaluate_answer(&answer) else { return plain(StatusCode::BAD_REQUEST, "not an answer\n") };
     let origin = crate::output::recording::answer_origin(lesson, step, index);
-    let eye = crate::output::recording::orthographic(lesson);
+    let eye = crate::output::camera::orthographic(lesson);
     match crate::output::recording::answer_rrd(&id, at, until, origin, &value, eye.as_ref()) {
         Ok(Some(bytes)) => {
             let mut response = bytes.into_response();

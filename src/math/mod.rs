@@ -23,8 +23,6 @@ pub mod mean;
 pub mod pose;
 pub mod symbolic;
 
-pub use pose::Pose;
-
 /// Below this length a rotation axis has no direction.
 pub const MIN_AXIS_LENGTH: f64 = 1e-12;
 

@@ -132,6 +132,12 @@ pub fn camera(lesson: &Lesson) -> Camera {
     Camera { orthographic: Some((half(right), half(screen_up))), ..camera }
 }
 
+/// The camera an orthographic view of `lesson` is drawn through; `None` in perspective.
+#[must_use]
+pub fn orthographic(lesson: &Lesson) -> Option<Pinhole> {
+    lesson.view.is_some_and(|v| v.orthographic).then(|| camera(lesson).pinhole()).flatten()
+}
+
 /// The world axes a lesson draws: not the one its `view` looks straight along, which would be a
 /// point under its own label. `[X, Y, Z]`.
 #[must_use]

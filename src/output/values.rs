@@ -252,12 +252,12 @@ struct JsonFrame<'a> {
 
 impl Frames<'_> {
     /// A frame's pose in the world at the end of the step: its own, then each parent's.
-    fn world_pose(&self, frame: usize) -> crate::math::Pose {
-        let mut pose = crate::math::Pose::IDENTITY;
+    fn world_pose(&self, frame: usize) -> crate::math::pose::Pose {
+        let mut pose = crate::math::pose::Pose::IDENTITY;
         let mut at = Some(frame);
         // Parents come before their children, so the chain ends.
         while let Some(index) = at {
-            let own = crate::math::Pose { q: self.step.frames[index].value, p: self.step.positions[index] };
+            let own = crate::math::pose::Pose { q: self.step.frames[index].value, p: self.step.positions[index] };
             pose = own.then(pose);
             at = self.lesson.frames[index].parent;
         }

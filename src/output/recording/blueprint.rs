@@ -27,7 +27,7 @@ use rerun::external::re_sdk_types::datatypes::{Float32, Uuid};
 use rerun::log::{Chunk, RowId};
 use rerun::{AsComponents, EntityPath, RecordingStream, TimePoint, Timeline};
 
-use super::{APPLICATION_ID, RecordError, TIME_TIMELINE};
+use super::base::{APPLICATION_ID, RecordError, TIME_TIMELINE};
 use crate::model::{Lesson, Plot};
 use crate::output::style;
 use crate::output::timing::Pace;
@@ -302,7 +302,7 @@ fn plot_groups(lesson: &Lesson) -> Vec<PlotGroup> {
                 .plots
                 .iter()
                 .filter(|p| kind(&p.plot))
-                .filter_map(|p| super::plot_extent(lesson, p))
+                .filter_map(|p| super::base::plot_extent(lesson, p))
                 .map(|(_, max)| max)
                 .fold(0.0, f64::max)
         };
@@ -327,7 +327,7 @@ fn plot_groups(lesson: &Lesson) -> Vec<PlotGroup> {
             Plot::Expression { .. } => {
                 let (low, high) = members
                     .iter()
-                    .filter_map(|p| super::plot_extent(lesson, p))
+                    .filter_map(|p| super::base::plot_extent(lesson, p))
                     .fold((0.0_f64, 0.0_f64), |(low, high), (min, max)| (low.min(min), high.max(max)));
                 if low == 0.0 && high == 0.0 {
                     Some((0.0, 1.0))
@@ -346,7 +346,7 @@ fn plot_groups(lesson: &Lesson) -> Vec<PlotGroup> {
 fn up_to_now(bp: &mut Messages, id: u8) -> Result<(), RecordError> {
     use rerun::datatypes::TimeRangeBoundary::{CursorRelative, Infinite};
     let range = rerun::datatypes::VisibleTimeRange {
-        timeline: super::TIME_TIMELINE.into(),
+        timeline: super::base::TIME_TIMELINE.into(),
         range: rerun::datatypes::TimeRange { start: Infinite, end: CursorRelative(rerun::datatypes::TimeInt(0)) },
     };
     let ranges = VisibleTimeRanges::new([rerun::blueprint::components::VisibleTimeRange(range)]);
@@ -392,7 +392,7 @@ enum TimeWindow {
 /// after them for the legend.
 fn time_range(bp: &mut Messages, id: u8, window: TimeWindow, room: f64) -> Result<(), RecordError> {
     use rerun::datatypes::TimeRangeBoundary::{Absolute, CursorRelative};
-    let nanos = |s: f64| rerun::datatypes::TimeInt(super::seconds_to_nanos(s));
+    let nanos = |s: f64| rerun::datatypes::TimeInt(super::base::seconds_to_nanos(s));
     let (start, end) = match window {
         TimeWindow::Recent(seconds) => (CursorRelative(nanos(-seconds)), CursorRelative(nanos(0.25))),
         TimeWindow::Span(first, last) => {

@@ -1,0 +1,523 @@
+//! The part of a lesson in a window of ticks, as chunks: its frames, vectors, labels, paths,
+//! plots and narration, each entity's rows sent in columns.
+
+use glam::{DQuat, DVec3};
+use rerun::log::{Chunk, RowId};
+use rerun::{
+    Arrows3D, AsComponents, EntityPath, LineStrips3D, Points2D, Points3D, Scalars, SerializedComponentColumn,
+    SeriesLines, TextDocument, TimeColumn, TimePoint, Timeline, Transform3D, TransformAxes3D,
+};
+
+use super::base::{
+    FRAME_TIMELINE, ROWS_PER_CHUNK, RecordError, STEP_TIMELINE, TIME_TIMELINE, axis_points, image_points, rgb,
+    seconds_to_nanos, to_f32,
+};
+use super::rows;
+use super::sinks::Chunks;
+use crate::model::{Lesson, PlotData, PlotTrack, SceneLabel, Tracer, VectorTrack};
+use crate::output::camera;
+use crate::output::style::{self, BODY_AXIS_COLORS, COMPONENTS, FRAME_NAME_COLOR, LABEL_COLOR, PLOT_COLORS};
+
+/// Where a tick of the lesson is shown on the timelines.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stamp {
+    /// The `step` timeline.
+    pub step: i64,
+    /// The `frame` timeline.
+    pub frame: i64,
+    /// The `time` timeline, in seconds.
+    pub seconds: f64,
+}
+
+/// Sends the part of a lesson that falls in a window of ticks, at the times `stamp` gives them.
+///
+/// A recording sends the whole lesson at once; a live session sends one tick at a time, as the
+/// presenter reaches it, and at the start of a step re-sends (`hold`) the state the lesson is in
+/// there, so that going back shows the earlier state again.
+pub(crate) struct Writer<'a> {
+    /// The lesson.
+    pub lesson: &'a Lesson,
+    /// Where the chunks go.
+    pub out: &'a dyn Chunks,
+    /// Where each tick is shown on the timelines.
+    pub stamp: &'a dyn Fn(u64) -> Stamp,
+    /// The ticks to send.
+    pub window: std::ops::Range<u64>,
+    /// Whether to re-send the state held at the window's start.
+    pub hold: bool,
+}
+
+impl Writer<'_> {
+    /// Sends the window.
+    pub(crate) fn send(&self) -> Result<(), RecordError> {
+        let plotted = &self.lesson.component_plots;
+        let own_colors = style::frame_colors(self.lesson);
+        for (index, own) in own_colors.iter().enumerate() {
+            let alone = plotted.len() == 1;
+            let colors = plotted
+                .contains(&index)
+                .then(|| style::component_colors(own.unwrap_or(style::COMPONENT_COLORS[0]), alone));
+            self.frame(index, colors, *own)?;
+        }
+        for (index, label) in self.lesson.labels.iter().enumerate() {
+            self.label(index, label)?;
+        }
+        for track in &self.lesson.vectors {
+            self.vector(track)?;
+        }
+        for path in &self.lesson.paths {
+            self.path(path)?;
+        }
+        for plot in &self.lesson.plots {
+            self.plot(plot, &own_colors)?;
+        }
+        if let Some(pinhole) = camera::orthographic(self.lesson) {
+            self.projected_labels(&pinhole, &own_colors)?;
+        }
+        self.narration()
+    }
+
+    /// In an orthographic view, every label of the scene again, in its camera's image, where
+    /// its 3D twin is seen: Rerun's 2D view does not draw the labels of what it projects.
+    fn projected_labels(&self, pinhole: &camera::Pinhole, own_colors: &[Option<[u8; 3]>]) -> Result<(), RecordError> {
+        let lesson = self.lesson;
+        let axis_colors = BODY_AXIS_COLORS.map(style::label_color);
+        for (index, track) in lesson.frames.iter().enumerate() {
+            let path = style::frame(&lesson.frames, index);
+            let name_color = own_colors[index].map_or(FRAME_NAME_COLOR, style::label_color);
+            let words: Vec<&str> = if track.drawn.plain { vec![&track.name] } else { vec!["x", "y", "z", &track.name] };
+            let mut colors = if track.drawn.plain { vec![] } else { axis_colors.to_vec() };
+            colors.push(name_color);
+            let plain = track.drawn.plain;
+            let at = |tick: u64| {
+                let pose = lesson.world_pose(index, tick)?;
+                let axes = crate::math::BODY_AXES.map(|axis| pose.carry(axis * style::FRAME_LABEL_AT));
+                Some(if plain { vec![pose.p] } else { vec![axes[0], axes[1], axes[2], pose.p] })
+            };
+            self.projected(pinhole, &path, track.orientation.first_tick(), &words, &colors, &at)?;
+        }
+        for track in lesson.vectors.iter().filter(|v| !v.drawn.plain) {
+            let holder = track.frame.as_ref().and_then(|f| lesson.frames.iter().position(|t| &t.name == f));
+            let color = style::label_color(style::rgb(track.color));
+            let at = |tick: u64| {
+                let value = track.track.at(tick)?;
+                let pose = match holder {
+                    Some(frame) => lesson.world_pose(frame, tick)?,
+                    None => crate::math::pose::Pose::IDENTITY,
+                };
+                let direction = crate::math::local_to_world(pose.q, value);
+                Some(vec![style::vector_label_at(pose.carry(track.origin), direction)])
+            };
+            let path = style::label_of(&style::vector(&lesson.frames, track));
+            self.projected(pinhole, &path, track.track.first_tick(), &[&track.name], &[color], &at)?;
+        }
+        for (index, label) in lesson.labels.iter().enumerate() {
+            let color = style::label_color(label.color.map_or(LABEL_COLOR, style::rgb));
+            let at = |_| Some(vec![label.position]);
+            self.projected(pinhole, &style::label(index), label.tick, &[&label.text], &[color], &at)?;
+        }
+        Ok(())
+    }
+
+    /// The `words` labelling what is drawn at `path` from tick `first`, in the image of an
+    /// orthographic view's camera: at the points `at` gives in the world, in `colors`, a row
+    /// whenever they move.
+    fn projected(
+        &self,
+        pinhole: &camera::Pinhole,
+        path: &str,
+        first: u64,
+        words: &[&str],
+        colors: &[[u8; 3]],
+        at: &dyn Fn(u64) -> Option<Vec<glam::DVec3>>,
+    ) -> Result<(), RecordError> {
+        let twin = style::projected(path);
+        let image = |tick: u64| at(tick).map(|points| image_points(pinhole, &points));
+        let mut moves = Column::new(self, twin.clone(), |rows: &[Vec<[f32; 2]>]| {
+            Ok(Points2D::update_fields()
+                .with_positions(rows.iter().flatten().copied())
+                .columns(rows.iter().map(Vec::len))?
+                .collect())
+        });
+        let start = self.appears_at(first);
+        // Where they were before the window, if it goes on from there.
+        let mut last = match start {
+            None => self.window.start.checked_sub(1).and_then(image),
+            Some(_) => None,
+        };
+        for tick in self.window.clone().filter(|&tick| tick >= first) {
+            let Some(now) = image(tick) else { continue };
+            if start == Some(tick) {
+                let points = Points2D::new(now.clone())
+                    .with_labels(words.iter().copied())
+                    .with_colors(colors.iter().copied().map(rgb))
+                    .with_radii([0.5]);
+                self.row(twin.as_str(), tick, &points)?;
+            } else if last.as_ref() != Some(&now) {
+                moves.push(tick, now.clone())?;
+            }
+            last = Some(now);
+        }
+        moves.finish()
+    }
+
+    fn static_row(&self, path: impl Into<EntityPath>, archetype: &dyn AsComponents) -> Result<(), RecordError> {
+        if !self.window.contains(&0) && !self.hold {
+            return Ok(()); // sent with the window that starts the lesson
+        }
+        self.out.send(Chunk::builder(path).with_archetype(RowId::new(), TimePoint::default(), archetype).build()?)
+    }
+
+    fn timepoint(&self, tick: u64) -> TimePoint {
+        let stamp = (self.stamp)(tick);
+        TimePoint::default()
+            .with(Timeline::new_sequence(STEP_TIMELINE), stamp.step)
+            .with(Timeline::new_sequence(FRAME_TIMELINE), stamp.frame)
+            .with(Timeline::new_duration(TIME_TIMELINE), seconds_to_nanos(stamp.seconds))
+    }
+
+    fn row(&self, path: impl Into<EntityPath>, tick: u64, archetype: &dyn AsComponents) -> Result<(), RecordError> {
+        self.out.send(Chunk::builder(path).with_archetype(RowId::new(), self.timepoint(tick), archetype).build()?)
+    }
+
+    /// Where a thing that starts at `first` is shown from, in this window: its first tick, or the
+    /// window's start if it existed before and is held; `None` if it is not in the window.
+    fn appears_at(&self, first: u64) -> Option<u64> {
+        if self.window.contains(&first) {
+            Some(first)
+        } else if self.hold && first < self.window.start {
+            Some(self.window.start)
+        } else {
+            None
+        }
+    }
+
+    /// Sends one chunk: one column per component, one row per tick.
+    fn columns<T>(
+        &self,
+        path: &str,
+        ticks: &[u64],
+        values: &[T],
+        to_columns: impl Fn(&[T]) -> Result<Vec<SerializedComponentColumn>, RecordError>,
+    ) -> Result<(), RecordError> {
+        let stamps: Vec<Stamp> = ticks.iter().map(|&t| (self.stamp)(t)).collect();
+        let steps = TimeColumn::new_sequence(STEP_TIMELINE, stamps.iter().map(|s| s.step));
+        let frames = TimeColumn::new_sequence(FRAME_TIMELINE, stamps.iter().map(|s| s.frame));
+        let time = TimeColumn::new_duration_secs(TIME_TIMELINE, stamps.iter().map(|s| s.seconds));
+        let chunk = Chunk::from_auto_row_ids(
+            rerun::log::ChunkId::new(),
+            path.into(),
+            [steps, frames, time].into_iter().map(|c| (*c.timeline().name(), c)).collect(),
+            to_columns(values)?.into_iter().map(|c| (c.descriptor, c.list_array)).collect(),
+        )?;
+        self.out.send(chunk)
+    }
+
+    /// A frame: its axes and its name (in its `own` colour, if it has one in the plots), its
+    /// transform, and, with `colors`, its components plotted.
+    fn frame(&self, index: usize, colors: Option<[[u8; 3]; 4]>, own: Option<[u8; 3]>) -> Result<(), RecordError> {
+        let track = &self.lesson.frames[index];
+        let name = &track.name;
+        let path = style::frame(&self.lesson.frames, index);
+        let orthographic = self.lesson.view.is_some_and(|v| v.orthographic);
+        if let Some(tick) = self.appears_at(track.orientation.first_tick()) {
+            // Not in an orthographic view: seen through its far pinhole, Rerun 0.36 draws these
+            // thin lines out to the edge of the view.
+            if !orthographic {
+                self.row(path.as_str(), tick, &TransformAxes3D::new(1.0))?;
+            }
+            // The frame's own axes, drawn bolder than `TransformAxes3D` draws them, and labelled
+            // just past their tips: child entities, so the frame's transform turns them.
+            let axes =
+                Arrows3D::from_vectors(axis_points(1.0)).with_colors(BODY_AXIS_COLORS.map(rgb)).with_radii([0.03]);
+            self.row(style::frame_axes(&path), tick, &axes)?;
+            if !track.drawn.plain {
+                let labels = Points3D::new(axis_points(style::FRAME_LABEL_AT))
+                    .with_labels(["x", "y", "z"])
+                    .with_colors(BODY_AXIS_COLORS.map(|c| rgb(style::label_color(c))))
+                    .with_radii([0.001]);
+                self.row(style::frame_axis_labels(&path), tick, &labels)?;
+            }
+            let label = Points3D::new([[0.0, 0.0, 0.0]])
+                .with_labels([name.as_str()])
+                .with_radii([0.05])
+                .with_colors([rgb(own.map_or(FRAME_NAME_COLOR, style::label_color))]);
+            self.row(style::frame_name(&path), tick, &label)?;
+        }
+        // The viewer reads a transform's components as one: a row without a translation stands
+        // for none. A frame at its parent's origin that never moves needs none; one placed
+        // elsewhere repeats it in every row (constant, it compresses to almost nothing). A
+        // quaternion off the unit sphere (plain LERP) is drawn as the rotation it stands for.
+        let moves = track.position.segments().len() > 1;
+        let fixed = track.position.last();
+        let position = (moves || fixed != DVec3::ZERO).then_some(&track.position);
+        let mut transforms = Column::new(self, path, |rows: &[(DQuat, DVec3)]| {
+            let quats = rows.iter().map(|(q, _)| {
+                rerun::Quaternion::from_xyzw(crate::math::normalized_or_identity(*q).as_quat().to_array())
+            });
+            let mut transforms = Transform3D::update_fields().with_many_quaternion(quats);
+            if position.is_some() {
+                transforms = transforms.with_many_translation(rows.iter().map(|(_, p)| to_f32(*p)));
+            }
+            Ok(transforms.columns_of_unit_batches()?.collect())
+        });
+        // The components, four series of one entity, so that its timelines are stored once.
+        let series = style::components(name);
+        if let Some(colors) = colors {
+            let names = COMPONENTS.map(|component| format!("{name} {component}"));
+            self.static_row(series.as_str(), &SeriesLines::new().with_names(names).with_colors(colors.map(rgb)))?;
+        }
+        let mut components = Column::new(self, series, |quats: &[DQuat]| {
+            let scalars = quats.iter().flat_map(|q| [q.w, q.x, q.y, q.z]);
+            Ok(Scalars::new(scalars).columns(std::iter::repeat_n(COMPONENTS.len(), quats.len()))?.collect())
+        });
+        let plotted = colors.is_some();
+        // The plots also get a point at each step's start, so a frame that stands still for a
+        // while shows as a flat line rather than nothing.
+        let holds: Vec<u64> =
+            self.lesson.steps.iter().map(|step| step.first_tick).chain([self.lesson.ticks - 1]).collect();
+        rows::rows(&track.orientation, self.window.clone(), self.hold, &holds, &mut |row| {
+            if !row.held && !moves {
+                transforms.push(row.tick, (row.value, fixed))?;
+            }
+            if plotted { components.push(row.tick, row.value) } else { Ok(()) }
+        })?;
+        if moves {
+            // The ticks either the orientation or the position has a row at, each row both.
+            let mut ticks: Vec<u64> = Vec::new();
+            rows::rows::<_, RecordError>(&track.orientation, self.window.clone(), self.hold, &[], &mut |row| {
+                ticks.push(row.tick);
+                Ok(())
+            })?;
+            rows::rows::<_, RecordError>(&track.position, self.window.clone(), self.hold, &[], &mut |row| {
+                ticks.push(row.tick);
+                Ok(())
+            })?;
+            ticks.sort_unstable();
+            ticks.dedup();
+            for tick in ticks {
+                let (Some(q), Some(p)) = (track.orientation.at(tick), track.position.at(tick)) else { continue };
+                transforms.push(tick, (q, p))?;
+            }
+        }
+        transforms.finish()?;
+        components.finish()
+    }
+
+    fn vector(&self, track: &VectorTrack) -> Result<(), RecordError> {
+        // A vector given in a frame's coordinates is the frame's child: its transform carries it.
+        let path = style::vector(&self.lesson.frames, track);
+        let mut styled = self.appears_at(track.track.first_tick()).is_none();
+        let mut arrows = Column::new(self, path.clone(), |values: &[DVec3]| {
+            Ok(Arrows3D::update_fields()
+                .with_vectors(values.iter().copied().map(to_f32))
+                .columns_of_unit_batches()?
+                .collect())
+        });
+        // Labelled just past its tip, off the arrow and clear of its own colour.
+        let label_path = style::label_of(&path);
+        let origin = track.origin;
+        let mut labels = Column::new(self, label_path.clone(), |values: &[DVec3]| {
+            Ok(Points3D::update_fields()
+                .with_positions(values.iter().map(|v| to_f32(style::vector_label_at(origin, *v))))
+                .columns_of_unit_batches()?
+                .collect())
+        });
+        let color = rgb(style::rgb(track.color));
+        let named = !track.drawn.plain;
+        rows::rows(&track.track, self.window.clone(), self.hold, &[], &mut |row| {
+            if styled {
+                arrows.push(row.tick, row.value)?;
+                return if named { labels.push(row.tick, row.value) } else { Ok(()) };
+            }
+            styled = true;
+            let style = Arrows3D::from_vectors([to_f32(row.value)])
+                .with_origins([to_f32(origin)])
+                .with_colors([color])
+                .with_radii([0.02]);
+            self.row(path.as_str(), row.tick, &style)?;
+            if !named {
+                return Ok(());
+            }
+            let label = Points3D::new([to_f32(style::vector_label_at(origin, row.value))])
+                .with_labels([track.name.as_str()])
+                .with_colors([rgb(style::label_color(style::rgb(track.color)))])
+                .with_radii([0.001]);
+            self.row(label_path.as_str(), row.tick, &label)
+        })?;
+        arrows.finish()?;
+        labels.finish()
+    }
+
+    /// Words in the scene: a point too small to see, labelled.
+    fn label(&self, index: usize, label: &SceneLabel) -> Result<(), RecordError> {
+        let Some(tick) = self.appears_at(label.tick) else { return Ok(()) };
+        let color = label.color.map_or(LABEL_COLOR, style::rgb);
+        let points = Points3D::new([to_f32(label.position)])
+            .with_labels([label.text.as_str()])
+            .with_radii([0.001])
+            .with_colors([rgb(style::label_color(color))]);
+        self.row(style::label(index), tick, &points)
+    }
+
+    fn path(&self, path: &crate::model::Path) -> Result<(), RecordError> {
+        let Some(tick) = self.appears_at(path.tick) else { return Ok(()) };
+        let colors = path.strips.iter().map(|strip| match strip.tracer {
+            Tracer::Axis(axis) => rgb(BODY_AXIS_COLORS[axis]),
+            Tracer::Vector(color) => rgb(style::rgb(color)),
+            Tracer::Origin => rgb(FRAME_NAME_COLOR),
+        });
+        let strips = path.strips.iter().map(|strip| strip.points.iter().copied().map(to_f32).collect::<Vec<_>>());
+        let lines = LineStrips3D::new(strips).with_colors(colors).with_radii([0.006]);
+        self.row(style::path(&self.lesson.frames, path), tick, &lines)
+    }
+
+    fn plot(&self, plot: &PlotTrack, own_colors: &[Option<[u8; 3]>]) -> Result<(), RecordError> {
+        let style = style::plot(&plot.plot);
+        let frame = plot.plot.frame().and_then(|name| self.lesson.frames.iter().position(|f| f.name == name));
+        let color = match &plot.plot {
+            // A drift's series are told apart, each in one colour across its plots.
+            crate::model::Plot::Drift { series, .. } => rgb(style::drift_color(*series)),
+            // A curve in the colour of the axis it is about (yaw, pitch, roll).
+            crate::model::Plot::Followed { quantity, curve, .. } if quantity.axis_color(*curve).is_some() => {
+                rgb(style::BODY_AXIS_COLORS[quantity.axis_color(*curve).unwrap_or(0)])
+            }
+            crate::model::Plot::Expression { index, .. } => rgb(style::expression_color(*index, own_colors)),
+            // A frame has one colour in every plot it is in.
+            _ => rgb(frame.and_then(|f| own_colors[f]).unwrap_or(PLOT_COLORS[0])),
+        };
+        let width = style::line_width(frame.and_then(|f| own_colors[f]).unwrap_or(PLOT_COLORS[0]));
+        self.static_row(
+            style.path.as_str(),
+            &SeriesLines::new().with_names([style.label.as_str()]).with_colors([color]).with_widths([width]),
+        )?;
+        let mut column = Column::new(self, style.path, |values: &[f64]| {
+            Ok(Scalars::new(values.iter().copied()).columns_of_unit_batches()?.collect())
+        });
+        match &plot.data {
+            PlotData::Series { first_tick, values } => {
+                let points: Vec<(u64, f64)> = (*first_tick..)
+                    .zip(values.iter().copied())
+                    .filter(|(tick, _)| self.window.contains(tick))
+                    .collect();
+                for (tick, value) in envelope(&points) {
+                    column.push(tick, value)?;
+                }
+            }
+            // A frame's quantity, at the ticks its orientation has rows; past the limit, their
+            // envelope, as for computed values.
+            PlotData::Follows { frame, motions } => {
+                let track = &self.lesson.frames[*frame].orientation;
+                let mut points = Vec::new();
+                for &(first, last) in motions {
+                    let window = first.max(self.window.start)..(last + 1).min(self.window.end);
+                    rows::rows(track, window, false, &[], &mut |row| {
+                        points.extend(self.lesson.plot_value(plot, row.tick).map(|value| (row.tick, value)));
+                        Ok::<(), RecordError>(())
+                    })?;
+                }
+                for (tick, value) in envelope(&points) {
+                    column.push(tick, value)?;
+                }
+            }
+        }
+        column.finish()
+    }
+
+    /// Each step's text, at its first tick, as one column.
+    fn narration(&self) -> Result<(), RecordError> {
+        let mut column = Column::new(self, style::NARRATION.into(), |texts: &[String]| {
+            let documents = TextDocument::update_fields()
+                .with_many_text(texts.iter().map(String::as_str))
+                .with_many_media_type(std::iter::repeat_n(rerun::components::MediaType::markdown(), texts.len()));
+            Ok(documents.columns_of_unit_batches()?.collect())
+        });
+        for step in self.lesson.steps.iter().filter(|s| self.window.contains(&s.first_tick)) {
+            column.push(step.first_tick, crate::output::narration::markdown(self.lesson, step.index))?;
+        }
+        column.finish()
+    }
+}
+
+/// The most points a plot is drawn with: more than a plot is pixels wide, even on a wide
+/// screen.
+const MAX_SERIES_POINTS: usize = 4096;
+
+/// A plot's points, or, past [`MAX_SERIES_POINTS`], the least and the greatest of each run of
+/// neighbours, in tick order: the curve's envelope, every peak kept, as the eye sees it.
+fn envelope(points: &[(u64, f64)]) -> impl Iterator<Item = (u64, f64)> + '_ {
+    let run = if points.len() <= MAX_SERIES_POINTS { 1 } else { points.len().div_ceil(MAX_SERIES_POINTS / 2) };
+    points.chunks(run).flat_map(move |chunk| {
+        if run == 1 {
+            return vec![chunk[0]];
+        }
+        let (least, greatest) = chunk.iter().enumerate().fold((0, 0), |(lo, hi), (k, (_, x))| {
+            (if *x < chunk[lo].1 { k } else { lo }, if *x > chunk[hi].1 { k } else { hi })
+        });
+        match least.cmp(&greatest) {
+            std::cmp::Ordering::Equal => vec![chunk[least]],
+            std::cmp::Ordering::Less => vec![chunk[least], chunk[greatest]],
+            std::cmp::Ordering::Greater => vec![chunk[greatest], chunk[least]],
+        }
+    })
+}
+
+/// One entity's temporal rows, sent in chunks of [`ROWS_PER_CHUNK`] as they come: one column per
+/// component, made by `encode`.
+struct Column<'w, T, F> {
+    writer: &'w Writer<'w>,
+    path: String,
+    ticks: Vec<u64>,
+    values: Vec<T>,
+    encode: F,
+}
+
+impl<'w, T, F> Column<'w, T, F>
+where
+    F: Fn(&[T]) -> Result<Vec<SerializedComponentColumn>, RecordError>,
+{
+    fn new(writer: &'w Writer<'w>, path: String, encode: F) -> Self {
+        Self { writer, path, ticks: Vec::new(), values: Vec::new(), encode }
+    }
+
+    fn push(&mut self, tick: u64, value: T) -> Result<(), RecordError> {
+        self.ticks.push(tick);
+        self.values.push(value);
+        if self.ticks.len() == ROWS_PER_CHUNK { self.flush() } else { Ok(()) }
+    }
+
+    fn flush(&mut self) -> Result<(), RecordError> {
+        if !self.ticks.is_empty() {
+            self.writer.columns(&self.path, &self.ticks, &self.values, &self.encode)?;
+            self.ticks.clear();
+            self.values.clear();
+        }
+        Ok(())
+    }
+
+    fn finish(mut self) -> Result<(), RecordError> {
+        self.flush()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_short_series_is_drawn_whole_and_a_long_one_as_its_envelope() {
+        let short: Vec<f64> = (0..MAX_SERIES_POINTS as u32).map(f64::from).collect();
+        let whole: Vec<(u64, f64)> = (5..).zip(short.iter().copied()).collect();
+        assert_eq!(envelope(&whole).collect::<Vec<_>>(), whole);
+        // A noisy line with one spike: thinned to the limit, the spike and the extremes stay, in
+        // tick order.
+        let long: Vec<f64> = (0..100_000).map(|k| if k == 61_234 { 50.0 } else { f64::from(k % 7) }).collect();
+        let long: Vec<(u64, f64)> = (0..).zip(long).collect();
+        let points: Vec<(u64, f64)> = envelope(&long).collect();
+        assert!(points.len() <= MAX_SERIES_POINTS, "{}", points.len());
+        assert!(points.windows(2).all(|w| w[0].0 < w[1].0), "in tick order");
+        assert!(points.contains(&(61_234, 50.0)), "the spike is kept");
+        let (low, high) = points.iter().fold((f64::MAX, f64::MIN), |(lo, hi), (_, x)| (lo.min(*x), hi.max(*x)));
+        assert_eq!((low, high), (0.0, 50.0));
+    }
+}
