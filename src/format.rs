@@ -168,7 +168,19 @@ pub fn magnitude(x: f64) -> String {
 /// `1 step`, `2 steps`: a count with its noun, singular or plural as it needs.
 #[must_use]
 pub fn count(n: usize, singular: &str, plural: &str) -> String {
-    format!("{n} {}", if n == 1 { singular } else { plural })
+    format!("{n} {}", noun(n, singular, plural))
+}
+
+/// The noun for `n` things: `singular` for one, `plural` otherwise.
+#[must_use]
+pub fn noun<'a>(n: usize, singular: &'a str, plural: &'a str) -> &'a str {
+    if n == 1 { singular } else { plural }
+}
+
+/// Words as code, in backticks, between `separator`s: "`a`, `b`".
+#[must_use]
+pub fn ticked<S: AsRef<str>>(words: impl IntoIterator<Item = S>, separator: &str) -> String {
+    words.into_iter().map(|w| format!("`{}`", w.as_ref())).collect::<Vec<_>>().join(separator)
 }
 
 fn fold_negative_zero(text: String) -> String {
@@ -240,6 +252,8 @@ mod tests {
         assert_eq!(count(1, "step", "steps"), "1 step");
         assert_eq!(count(0, "step", "steps"), "0 steps");
         assert_eq!(count(2, "check holds", "checks hold"), "2 checks hold");
+        assert_eq!(ticked(["a", "b"], ", "), "`a`, `b`");
+        assert_eq!(ticked(Vec::<String>::new(), ", "), "");
     }
 
     #[test]

@@ -2,7 +2,7 @@
 //! one place.
 
 use super::{Description, Earlier, ErrorKind, QUATERNION};
-use crate::format::{magnitude, precise, short};
+use crate::format::{magnitude, noun, precise, short, ticked};
 use crate::value::{Kind, Operator, Value};
 
 impl ErrorKind {
@@ -37,8 +37,7 @@ impl ErrorKind {
             Self::BadNumber(literal) => text(format!("`{literal}` is not a number"), "not a number"),
             Self::UnknownStatement { found, suggestion, statements } => Description {
                 help: did_you_mean(suggestion).or_else(|| {
-                    let all: Vec<String> = statements.iter().map(|s| format!("`{s}`")).collect();
-                    Some(format!("a line starts with one of {}", all.join(", ")))
+                    Some(format!("a line starts with one of {}", ticked(statements, ", ")))
                 }),
                 ..text(format!("unknown statement `{found}`"), "not a statement")
             },
@@ -99,10 +98,10 @@ impl ErrorKind {
             },
             Self::UnknownFunction { name, suggestion, functions } => Description {
                 help: Some({
-                    let all: Vec<String> = functions.iter().map(|f| format!("`{f}`")).collect();
+                    let all = ticked(functions, ", ");
                     match did_you_mean(suggestion) {
-                        Some(hint) => format!("{hint} The functions are {}", all.join(", ")),
-                        None => format!("the functions are {}", all.join(", ")),
+                        Some(hint) => format!("{hint} The functions are {all}"),
+                        None => format!("the functions are {all}"),
                     }
                 }),
                 ..text(format!("unknown function `{name}`"), "no function has this name")
@@ -131,7 +130,7 @@ impl ErrorKind {
                     earlier: Some(Earlier { span: *definition, label: "defined here" }),
                     help: Some(format!("write it `{name}({})`", parameters.join(", "))),
                     ..text(
-                        format!("`{name}` takes {count} argument{}, found {found}", plural(count)),
+                        format!("`{name}` takes {}, found {found}", crate::format::count(count, "argument", "arguments")),
                         &format!("takes {count}, not {found}"),
                     )
                 }
@@ -141,8 +140,7 @@ impl ErrorKind {
                 let called = match through.as_slice() {
                     [only] => format!("in `{only}`, called from this line"),
                     [first, rest @ ..] => {
-                        let rest: Vec<String> = rest.iter().map(|f| format!("`{f}`")).collect();
-                        format!("in {}, called by `{first}`, called from this line", rest.join(", called by "))
+                        format!("in {}, called by `{first}`, called from this line", ticked(rest, ", called by "))
                     }
                     [] => "in a function of the lesson".into(),
                 };
@@ -215,11 +213,10 @@ impl ErrorKind {
             Self::ArgumentCount { function, takes, short, plural: many, forms, found } => {
                 let counts = takes;
                 let last = if *many { 2 } else { 1 };
-                let forms: Vec<String> = forms.iter().map(|f| format!("`{f}`")).collect();
                 Description {
-                    help: Some(format!("write it {}", forms.join(" or "))),
+                    help: Some(format!("write it {}", ticked(forms.iter(), " or "))),
                     ..text(
-                        format!("`{function}` takes {counts} argument{}, found {found}", plural(last)),
+                        format!("`{function}` takes {counts} {}, found {found}", noun(last, "argument", "arguments")),
                         &format!("takes {short}, not {found}"),
                     )
                 }
@@ -334,8 +331,7 @@ impl ErrorKind {
                         _ => format!("{} has no components", kind.article()),
                     }
                 } else {
-                    let all: Vec<String> = components.iter().map(|c| format!("`.{c}`")).collect();
-                    format!("{} has {}", kind.article(), all.join(", "))
+                    format!("{} has {}", kind.article(), ticked(components.iter().map(|c| format!(".{c}")), ", "))
                 }),
                 ..text(format!("{} has no component `{name}`", kind.article()), "no such component")
             },
@@ -509,7 +505,7 @@ impl ErrorKind {
             },
             Self::ColumnNumber(found) => text(format!("columns are numbered from 1, as the header lists them, not {}", short(*found)), "not a column"),
             Self::UnknownDataUnit { found, units } => Description {
-                help: Some(format!("the units are {}", units.iter().map(|u| format!("`{u}`")).collect::<Vec<_>>().join(", "))),
+                help: Some(format!("the units are {}", ticked(units, ", "))),
                 ..text(format!("`{found}` is not a unit a column can be in"), "not a unit")
             },
             Self::NoColumnNamed { table, name, columns } => Description {
@@ -611,8 +607,4 @@ fn describe_char(c: char) -> String {
         c if c.is_control() || c.is_whitespace() => format!("U+{:04X}", u32::from(c)),
         c => format!("`{c}`"),
     }
-}
-
-fn plural(n: usize) -> &'static str {
-    if n == 1 { "" } else { "s" }
 }

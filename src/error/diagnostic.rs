@@ -24,11 +24,10 @@ impl LessonErrors {
     pub fn render(&self, color: bool) -> String {
         let mut out = self.render_messages(color);
         let count = self.errors.len();
-        let plural = if count == 1 { "" } else { "s" };
         if count >= MAX_ERRORS {
             out.push_str(&format!("{}: {count} errors; stopped reading there\n", self.source.name()));
         } else {
-            out.push_str(&format!("{}: {count} error{plural}\n", self.source.name()));
+            out.push_str(&format!("{}: {}\n", self.source.name(), crate::format::count(count, "error", "errors")));
         }
         out
     }

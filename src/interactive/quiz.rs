@@ -120,13 +120,7 @@ pub fn run(lesson: &Lesson, input: &mut dyn BufRead, output: &mut dyn Write, sty
         writeln!(output, "quiz: {} asks no questions: a lesson asks them with `ask`.", lesson.title)?;
         return Ok(score);
     }
-    writeln!(
-        output,
-        "quiz: {} ({} question{})",
-        lesson.title,
-        questions.len(),
-        if questions.len() == 1 { "" } else { "s" }
-    )?;
+    writeln!(output, "quiz: {} ({})", lesson.title, crate::format::count(questions.len(), "question", "questions"))?;
     writeln!(
         output,
         "Answer with a number, an angle (90deg), a vector (x, y, z) or a quaternion (w, x, y, z);\n\

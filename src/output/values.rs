@@ -7,7 +7,6 @@
 
 use glam::DVec3;
 use serde::Serialize;
-use serde::ser::SerializeMap as _;
 
 use crate::format::{fixed, quat_with, vec3_with};
 use crate::model::{Lesson, Named};
@@ -198,9 +197,9 @@ struct JsonColumn<'a> {
 struct JsonStep<'a> {
     step: usize,
     title: &'a str,
-    frames: Frames<'a>,
-    vectors: InOrder<'a, DVec3>,
-    values: InOrder<'a, Value>,
+    frames: InOrder,
+    vectors: InOrder,
+    values: InOrder,
     checks: Vec<JsonCheck<'a>>,
 }
 
@@ -226,14 +225,12 @@ struct Xyz {
     z: f64,
 }
 
-/// Named values as a JSON object whose keys keep the lesson's order.
-struct InOrder<'a, T>(&'a [Named<T>]);
+/// Named things as a JSON object whose keys keep the lesson's order (serde_json's
+/// `preserve_order`).
+type InOrder = serde_json::Map<String, serde_json::Value>;
 
-/// A step's frames as a JSON object in the lesson's order: each its orientation `w, x, y, z`,
-/// its `position`, and its `parent` if it has one.
-struct Frames<'a> {
-    lesson: &'a Lesson,
-    step: &'a crate::model::Step,
+fn in_order<T: Serialize>(items: impl IntoIterator<Item = (String, T)>) -> InOrder {
+    items.into_iter().map(|(name, item)| (name, serde_json::to_value(item).expect("plain numbers"))).collect()
 }
 
 #[derive(Serialize)]
@@ -247,83 +244,83 @@ struct JsonFrame<'a> {
     parent: Option<&'a str>,
     /// For a frame placed in a parent, its pose in the world.
     #[serde(skip_serializing_if = "Option::is_none")]
-    world: Option<serde_json::Value>,
+    world: Option<JsonPose>,
 }
 
-impl Frames<'_> {
-    /// A frame's pose in the world at the end of the step: its own, then each parent's.
-    fn world_pose(&self, frame: usize) -> crate::math::pose::Pose {
+#[derive(Serialize)]
+struct JsonPose {
+    orientation: Wxyz,
+    position: Xyz,
+}
+
+/// A value of the lesson: a number as itself, anything else as an object of its parts.
+#[derive(Serialize)]
+#[serde(untagged)]
+enum JsonValue {
+    Number(f64),
+    Angle { rad: f64 },
+    Angles { rad: [f64; 3] },
+    Vector(Xyz),
+    Quat(Wxyz),
+    Matrix { rows: Vec<[f64; 3]> },
+    Pose(JsonPose),
+    Series { count: usize, min: f64, max: f64, mean: f64 },
+}
+
+impl From<DVec3> for Xyz {
+    fn from(v: DVec3) -> Self {
+        Self { x: v.x, y: v.y, z: v.z }
+    }
+}
+
+impl From<glam::DQuat> for Wxyz {
+    fn from(q: glam::DQuat) -> Self {
+        Self { w: q.w, x: q.x, y: q.y, z: q.z }
+    }
+}
+
+impl From<crate::math::pose::Pose> for JsonPose {
+    fn from(pose: crate::math::pose::Pose) -> Self {
+        Self { orientation: pose.q.into(), position: pose.p.into() }
+    }
+}
+
+impl From<&Value> for JsonValue {
+    fn from(value: &Value) -> Self {
+        match *value {
+            Value::Number(n) => Self::Number(n),
+            Value::Angle(rad) => Self::Angle { rad },
+            Value::Angles(rad) => Self::Angles { rad },
+            Value::Vector(v) => Self::Vector(v.into()),
+            Value::Quat(q) => Self::Quat(q.into()),
+            Value::Matrix(m) => Self::Matrix { rows: (0..3).map(|r| m.row(r).to_array()).collect() },
+            Value::Pose(p) => Self::Pose(p.into()),
+            Value::Series(s) => Self::Series { count: s.count, min: s.min, max: s.max, mean: s.mean },
+        }
+    }
+}
+
+/// A step's frames, in the lesson's order: each its orientation `w, x, y, z`, its `position`,
+/// and, placed in a parent, its `parent` and its pose in the `world`.
+fn frames(lesson: &Lesson, step: &crate::model::Step) -> InOrder {
+    // A frame's pose in the world at the end of the step: its own, then each parent's.
+    let world_pose = |frame: usize| {
         let mut pose = crate::math::pose::Pose::IDENTITY;
         let mut at = Some(frame);
         // Parents come before their children, so the chain ends.
         while let Some(index) = at {
-            let own = crate::math::pose::Pose { q: self.step.frames[index].value, p: self.step.positions[index] };
+            let own = crate::math::pose::Pose { q: step.frames[index].value, p: step.positions[index] };
             pose = own.then(pose);
-            at = self.lesson.frames[index].parent;
+            at = lesson.frames[index].parent;
         }
         pose
-    }
-}
-
-impl Serialize for Frames<'_> {
-    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let mut map = serializer.serialize_map(Some(self.step.frames.len()))?;
-        for (index, (Named { name, value: q }, p)) in self.step.frames.iter().zip(&self.step.positions).enumerate() {
-            let parent = self.lesson.frames[index].parent.map(|parent| self.lesson.frames[parent].name.as_str());
-            let world = parent.is_some().then(|| {
-                let pose = self.world_pose(index);
-                serde_json::json!({
-                    "orientation": { "w": pose.q.w, "x": pose.q.x, "y": pose.q.y, "z": pose.q.z },
-                    "position": { "x": pose.p.x, "y": pose.p.y, "z": pose.p.z },
-                })
-            });
-            let position = Xyz { x: p.x, y: p.y, z: p.z };
-            let frame = JsonFrame { w: q.w, x: q.x, y: q.y, z: q.z, position, parent, world };
-            map.serialize_entry(name, &frame)?;
-        }
-        map.end()
-    }
-}
-
-impl Serialize for InOrder<'_, DVec3> {
-    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let mut map = serializer.serialize_map(Some(self.0.len()))?;
-        for Named { name, value: v } in self.0 {
-            map.serialize_entry(name, &Xyz { x: v.x, y: v.y, z: v.z })?;
-        }
-        map.end()
-    }
-}
-
-impl Serialize for InOrder<'_, Value> {
-    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let mut map = serializer.serialize_map(Some(self.0.len()))?;
-        for Named { name, value } in self.0 {
-            match *value {
-                Value::Number(n) => map.serialize_entry(name, &n)?,
-                Value::Angle(a) => map.serialize_entry(name, &serde_json::json!({ "rad": a }))?,
-                Value::Vector(v) => map.serialize_entry(name, &Xyz { x: v.x, y: v.y, z: v.z })?,
-                Value::Quat(q) => map.serialize_entry(name, &Wxyz { w: q.w, x: q.x, y: q.y, z: q.z })?,
-                Value::Angles(a) => map.serialize_entry(name, &serde_json::json!({ "rad": a }))?,
-                Value::Matrix(m) => {
-                    let rows: Vec<[f64; 3]> = (0..3).map(|r| m.row(r).to_array()).collect();
-                    map.serialize_entry(name, &serde_json::json!({ "rows": rows }))?;
-                }
-                Value::Pose(p) => map.serialize_entry(
-                    name,
-                    &serde_json::json!({
-                        "orientation": { "w": p.q.w, "x": p.q.x, "y": p.q.y, "z": p.q.z },
-                        "position": { "x": p.p.x, "y": p.p.y, "z": p.p.z },
-                    }),
-                )?,
-                Value::Series(s) => map.serialize_entry(
-                    name,
-                    &serde_json::json!({ "count": s.count, "min": s.min, "max": s.max, "mean": s.mean }),
-                )?,
-            }
-        }
-        map.end()
-    }
+    };
+    in_order(step.frames.iter().zip(&step.positions).enumerate().map(|(index, (Named { name, value: q }, p))| {
+        let parent = lesson.frames[index].parent.map(|parent| lesson.frames[parent].name.as_str());
+        let world = parent.is_some().then(|| world_pose(index).into());
+        let frame = JsonFrame { w: q.w, x: q.x, y: q.y, z: q.z, position: (*p).into(), parent, world };
+        (name.clone(), frame)
+    }))
 }
 
 impl<'a> From<&'a Lesson> for JsonLesson<'a> {
@@ -334,9 +331,9 @@ impl<'a> From<&'a Lesson> for JsonLesson<'a> {
             .map(|step| JsonStep {
                 step: step.index,
                 title: &step.title,
-                frames: Frames { lesson, step },
-                vectors: InOrder(&step.vectors),
-                values: InOrder(&step.lets),
+                frames: frames(lesson, step),
+                vectors: in_order(step.vectors.iter().map(|v| (v.name.clone(), Xyz::from(v.value)))),
+                values: in_order(step.lets.iter().map(|v| (v.name.clone(), JsonValue::from(&v.value)))),
                 checks: step
                     .checks
                     .iter()

@@ -561,12 +561,11 @@ fn chain(first: Expr, rest: Vec<(Operator, Expr)>) -> Expr {
 /// "`a`", "`a` or `b`", "one of `a`, `b` or `c`".
 #[must_use]
 pub fn one_of(words: &[&str]) -> String {
-    let quoted: Vec<String> = words.iter().map(|w| format!("`{w}`")).collect();
-    match quoted.as_slice() {
+    match words {
         [] => String::new(),
-        [one] => one.clone(),
-        [first, second] => format!("{first} or {second}"),
-        [init @ .., last] => format!("one of {} or {last}", init.join(", ")),
+        [one] => format!("`{one}`"),
+        [first, second] => format!("`{first}` or `{second}`"),
+        [init @ .., last] => format!("one of {} or `{last}`", crate::format::ticked(init, ", ")),
     }
 }
 
