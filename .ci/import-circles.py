@@ -60,7 +60,7 @@ for mod, p in files.items():
             if path.endswith('::*'): path = path[:-3]
             r = resolve(mod, path)
             if r is not None and r != mod: edges[mod].add(r)
-    for m in re.finditer(r'\b((?:crate|super)(?:::[A-Za-z_][A-Za-z_0-9]*)+)', text):
+    for m in re.finditer(r'(?<![A-Za-z_0-9:])((?:[a-z_][a-z_0-9]*)(?:::[A-Za-z_][A-Za-z_0-9]*)+)', text):
         r = resolve(mod, m.group(1))
         if r is not None and r != mod: edges[mod].add(r)
 # Tarjan

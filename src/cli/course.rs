@@ -12,8 +12,8 @@ use std::time::{Duration, Instant};
 use anyhow::{Context as _, bail};
 use notify::Watcher as _;
 
-use super::Failure;
 use super::files::{lesson_files, lessons_in, read_lesson, read_served_lesson, stem};
+use super::outcome::Failure;
 use crate::format::count;
 use crate::interactive::server::{self, Served, Server, Watched};
 use crate::interactive::terminal::ColorChoice;

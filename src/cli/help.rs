@@ -21,7 +21,7 @@ const REFERENCE: &str = "lessons/README.md";
 ///
 /// If the topic is none of these.
 pub fn help(topic: Option<&str>) -> anyhow::Result<String> {
-    let mut cli = super::Cli::command();
+    let mut cli = super::args::Cli::command();
     // Built, so that a command's usage line names the program: `quatlesson quiz …`.
     cli.build();
     let Some(topic) = topic else {

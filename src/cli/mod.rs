@@ -8,189 +8,36 @@
 
 /// [`say`] with `format!` arguments.
 macro_rules! say {
-    ($($arg:tt)*) => { crate::cli::say(format_args!($($arg)*)) };
+    ($($arg:tt)*) => { crate::cli::outcome::say(format_args!($($arg)*)) };
 }
 
+mod args;
 mod course;
 mod files;
 pub mod help;
+mod outcome;
 mod parallel;
 
 use std::io::{IsTerminal as _, Write as _};
-use std::net::IpAddr;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use anyhow::{Context as _, bail};
-use clap::{Parser, Subcommand};
+use clap::Parser;
 
+pub use self::args::{Cli, Command};
 use self::files::{create_dir, lesson_files, read_lesson, recording_name};
-use crate::error::diagnostic::{LessonErrors, LessonWarnings};
+use self::outcome::{Failure, Outcome, is_closed_pipe, say};
+use crate::error::diagnostic::LessonWarnings;
 use crate::format::count;
-use crate::interactive::live::{DEFAULT_URL, Live, Viewer};
+use crate::interactive::live::{Live, Viewer};
 use crate::interactive::terminal::ColorChoice;
 use crate::model::Lesson;
-use crate::output::timing::{DEFAULT_SECONDS_PER_ROTATION, Pace};
+use crate::output::timing::Pace;
 use crate::output::{recording, snapshot, values};
 use crate::source::Source;
-
-/// The title of a course's site, unless one is given.
-const DEFAULT_TITLE: &str = "Quaternions for 3D rotations";
-
-/// Lessons on 3D rotations with quaternions, recorded for the Rerun viewer.
-#[derive(Debug, Parser)]
-#[command(name = "quatlesson", version, about, long_about = None, disable_help_subcommand = true)]
-pub struct Cli {
-    /// When to colour error messages.
-    #[arg(long, value_enum, default_value_t = ColorChoice::Auto, global = true)]
-    pub color: ColorChoice,
-    /// What to do.
-    #[command(subcommand)]
-    pub command: Command,
-}
-
-/// The subcommands.
-#[derive(Debug, Subcommand)]
-pub enum Command {
-    /// Record lessons as Rerun recordings (.rrd), one per lesson.
-    Record {
-        /// Lesson files, or folders whose .lesson files are all recorded.
-        #[arg(required = true)]
-        lessons: Vec<PathBuf>,
-        /// The recording to write (one lesson only).
-        #[arg(short, long, value_name = "OUT.rrd", conflicts_with = "out_dir")]
-        out: Option<PathBuf>,
-        /// The folder to write recordings to, as <lesson-file-stem>.rrd.
-        #[arg(long, value_name = "DIR", default_value = "recordings")]
-        out_dir: PathBuf,
-        /// Stop the recording at the end of this step; the viewer then opens it there.
-        #[arg(long, value_name = "STEP")]
-        until_step: Option<usize>,
-        /// How long each rotation takes on the `time` timeline.
-        #[arg(long, value_name = "SECONDS", default_value_t = DEFAULT_SECONDS_PER_ROTATION)]
-        seconds_per_rotation: f64,
-    },
-    /// Parse and evaluate lessons and test every `expect`; write nothing. Warns, as a compiler
-    /// does, about what will look wrong in a lesson's picture: frames drawn on top of each other,
-    /// a vector along another arrow, labels too close to read, a frame at the world origin, red,
-    /// green or blue on what is not x, y or z, a step that changes nothing on screen
-    Check {
-        /// Lesson files or folders.
-        #[arg(required = true)]
-        lessons: Vec<PathBuf>,
-        /// Exit with 1 if there is any warning.
-        #[arg(long)]
-        deny_warnings: bool,
-    },
-    /// Print the state at the end of each step.
-    Values {
-        /// The lesson file.
-        lesson: PathBuf,
-        /// Print JSON, at full precision, instead of text.
-        #[arg(long)]
-        json: bool,
-    },
-    /// Compare each lesson's values with the snapshot kept beside it (NAME.values).
-    Snapshot {
-        /// Write the snapshots instead of comparing.
-        #[arg(long)]
-        update: bool,
-        /// Lesson files or folders.
-        #[arg(required = true)]
-        lessons: Vec<PathBuf>,
-    },
-    /// Write the course as a static site: an index, a page per lesson with the web viewer on
-    /// its recording and its text, downloads. Any web host serves it, from any folder.
-    Site {
-        /// Lesson files, or folders of them, in teaching order.
-        #[arg(required = true)]
-        lessons: Vec<PathBuf>,
-        /// The folder to write the site to.
-        #[arg(short, long, value_name = "DIR")]
-        out: PathBuf,
-        /// The course's title, on the index.
-        #[arg(long, default_value = DEFAULT_TITLE)]
-        title: String,
-        /// How long each rotation takes on the `time` timeline.
-        #[arg(long, value_name = "SECONDS", default_value_t = DEFAULT_SECONDS_PER_ROTATION)]
-        seconds_per_rotation: f64,
-    },
-    /// Build the course's site and serve it for a class, on 127.0.0.1 unless told otherwise.
-    Serve {
-        /// Lesson files, or folders of them, in teaching order.
-        #[arg(required = true)]
-        lessons: Vec<PathBuf>,
-        /// The address to listen at: 0.0.0.0 for every network of the machine (a classroom).
-        #[arg(long, default_value = "127.0.0.1")]
-        bind: IpAddr,
-        /// The port to listen at.
-        #[arg(long, default_value_t = 8000)]
-        port: u16,
-        /// Re-record a lesson when its file changes; its open page shows the new recording.
-        #[arg(long)]
-        watch: bool,
-        /// The course's title, on the index.
-        #[arg(long, default_value = DEFAULT_TITLE)]
-        title: String,
-        /// How long each rotation takes on the `time` timeline.
-        #[arg(long, value_name = "SECONDS", default_value_t = DEFAULT_SECONDS_PER_ROTATION)]
-        seconds_per_rotation: f64,
-    },
-    /// Present a lesson step by step in the terminal, optionally live in a Rerun viewer.
-    ///
-    /// Keys: Enter or → next step, ← or b back, a number then Enter jumps, q quits. Without a
-    /// terminal on standard input it prints every step in order and exits.
-    Play {
-        /// The lesson file.
-        lesson: PathBuf,
-        /// Stream each step to a running Rerun viewer as it is shown.
-        #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = DEFAULT_URL, conflicts_with = "spawn")]
-        connect: Option<String>,
-        /// Start a Rerun viewer (`rerun` must be on the PATH) and stream to it.
-        #[arg(long, conflicts_with = "web")]
-        spawn: bool,
-        /// Put the presentation on every screen in the room: students open the printed address
-        /// in a browser, and each step reaches them as it is shown.
-        #[arg(long, conflicts_with = "connect")]
-        web: bool,
-        /// With --web, the address to listen at: 0.0.0.0 for every network of the machine.
-        #[arg(long, default_value = "127.0.0.1", requires = "web")]
-        bind: IpAddr,
-        /// With --web, the port of the page and of the live stream it follows (read-only).
-        #[arg(long, default_value_t = 9090, requires = "web")]
-        port: u16,
-        /// Also save the session, as presented, to this recording.
-        #[arg(long, value_name = "FILE.rrd")]
-        save: Option<PathBuf>,
-        /// How long each rotation takes when it is streamed.
-        #[arg(long, value_name = "SECONDS", default_value_t = DEFAULT_SECONDS_PER_ROTATION)]
-        seconds_per_rotation: f64,
-    },
-    /// Ask a lesson's questions and check the answers typed (or piped) in.
-    Quiz {
-        /// The lesson file.
-        lesson: PathBuf,
-        /// Print the score as one line of JSON on standard output, for a grade book; the
-        /// questions and the replies go to standard error.
-        #[arg(long)]
-        json: bool,
-    },
-    /// List lessons with their titles and step counts.
-    List {
-        /// The folder.
-        #[arg(default_value = "lessons")]
-        dir: PathBuf,
-    },
-    /// Print the help of a command, or a statement's or a function's forms and what it does;
-    /// `help statements` and `help functions` list the language.
-    Help {
-        /// A command (`record`), a statement (`rotate`), a function (`slerp`), `statements` or
-        /// `functions`.
-        topic: Option<String>,
-    },
-}
 
 /// Runs the command line and returns the exit code.
 #[must_use]
@@ -201,52 +48,6 @@ pub fn main() -> ExitCode {
         run.fail(Failure::Command(error));
     }
     ExitCode::from(run.worst as u8)
-}
-
-/// How a run ended, worst last.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-enum Outcome {
-    Success = 0,
-    LessonWrong = 1,
-    CommandFailed = 2,
-    /// Stopped by Ctrl-C or a kill, after cleaning up.
-    Interrupted = 130,
-}
-
-/// Why one lesson's work did not happen.
-pub(crate) enum Failure {
-    /// The lesson is wrong.
-    Lesson(Box<LessonErrors>),
-    /// The command could not do its work.
-    Command(anyhow::Error),
-    /// Nothing more to do: standard output was closed (the reader has all it wants) or Ctrl-C
-    /// was pressed. Not reported.
-    Stop,
-}
-
-impl From<anyhow::Error> for Failure {
-    fn from(error: anyhow::Error) -> Self {
-        if is_closed_pipe(&error) { Self::Stop } else { Self::Command(error) }
-    }
-}
-
-/// Whether an error comes from writing to a reader that stopped reading.
-fn is_closed_pipe(error: &anyhow::Error) -> bool {
-    error
-        .chain()
-        .any(|cause| cause.downcast_ref::<std::io::Error>().is_some_and(|e| e.kind() == std::io::ErrorKind::BrokenPipe))
-}
-
-/// Writes a line to standard output; a closed pipe is [`Failure::Stop`].
-pub(crate) fn say(line: std::fmt::Arguments<'_>) -> Result<(), Failure> {
-    let mut stdout = std::io::stdout().lock();
-    writeln!(stdout, "{line}").and_then(|()| stdout.flush()).map_err(|error| {
-        if error.kind() == std::io::ErrorKind::BrokenPipe {
-            Failure::Stop
-        } else {
-            Failure::Command(anyhow::Error::new(error).context("cannot write to standard output"))
-        }
-    })
 }
 
 struct Run {

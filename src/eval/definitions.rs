@@ -9,6 +9,7 @@
 //! bounded, so that `f2(x) = f1(x) + f1(x)`, `f3(x) = f2(x) + f2(x)`, … cannot double the work
 //! of a call forty times over.
 
+use super::state::Definition;
 use super::{Entity, Evaluator, Result, functions};
 use crate::error::{Error, ErrorKind};
 use crate::limits::{MAX_DEFINITION_DEPTH, MAX_DEFINITION_TERMS, MAX_PARAMETERS};
@@ -16,25 +17,6 @@ use crate::source::Span;
 use crate::syntax::ast::{Expr, ExprKind, Name};
 use crate::syntax::suggestion::suggest;
 use crate::value::Value;
-
-/// A function a lesson defined.
-#[derive(Debug, Clone)]
-pub struct Definition {
-    /// Its name.
-    pub name: String,
-    /// Where its name is written.
-    pub span: Span,
-    /// Its parameters' names.
-    pub parameters: Vec<String>,
-    /// What it computes.
-    pub body: Expr,
-    /// The terms one call evaluates, with those of the functions it calls.
-    pub terms: u64,
-    /// How deeply it calls definitions: 1 if it calls none.
-    pub depth: usize,
-    /// Whether its definition has an error, reported there: it cannot be called.
-    pub broken: bool,
-}
 
 impl Evaluator<'_> {
     /// Defines the function `name`.

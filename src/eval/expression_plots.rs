@@ -6,29 +6,13 @@
 //! starts and when the lesson ends, so that a name it uses is the one defined when it was
 //! written; and its work counts towards the same bound as `throughout`'s.
 
+use super::state::ExpressionPlot;
 use super::{Entity, Evaluator, Result};
 use crate::error::{Error, ErrorKind};
 use crate::model::{Plot, PlotData, PlotTrack};
 use crate::source::Span;
 use crate::syntax::ast::{Expr, Name};
 use crate::value::Value;
-
-/// A `plot EXPRESSION` being followed.
-#[derive(Debug, Clone)]
-pub struct ExpressionPlot {
-    /// What is plotted.
-    expr: Expr,
-    /// The statement.
-    span: Span,
-    /// Its plot, among the scene's.
-    plot: usize,
-    /// Whether it is an angle, plotted in degrees.
-    angle: bool,
-    /// The first tick not plotted yet.
-    next_tick: u64,
-    /// The value that stands for its latest point, if it was named.
-    name: Option<String>,
-}
 
 impl Evaluator<'_> {
     /// Starts plotting `expr`, named `label` in the legend, from now on. With a `name`, that

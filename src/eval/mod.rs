@@ -17,6 +17,7 @@ pub mod functions;
 mod geometry;
 mod moment;
 mod motion;
+mod state;
 mod traces;
 
 use std::collections::HashMap;
@@ -27,15 +28,15 @@ use crate::error::{Error, ErrorKind};
 use crate::limits::{MAX_NAMES, MAX_STEPS, MAX_TICKS};
 use crate::math;
 use crate::model::Plot;
-use crate::model::{
-    Check, Color, Followed, FrameTrack, Lesson, Named, Path, PlotTrack, Question, SceneLabel, Step, VectorTrack, View,
-};
+use crate::model::{Check, Color, Followed, FrameTrack, Lesson, Named, Question, SceneLabel, Step, VectorTrack, View};
 use crate::source::{Source, Span};
 use crate::syntax::ast::{Name, Narration};
 use crate::syntax::suggestion::suggest;
 use crate::value::{Series, Value};
 
 pub use crate::error::Moment;
+pub use state::{Clock, Entity, Names, Scene, Swept, Timeline};
+use state::{Sampled, SweptKey, Together};
 
 /// The tolerance of an `expect` without `within`.
 pub const DEFAULT_TOLERANCE: f64 = 1e-9;
@@ -58,143 +59,6 @@ pub const FIRST_STEP_TITLE: &str = "Start";
 
 /// The result of evaluating one part.
 pub type Result<T> = std::result::Result<T, Error>;
-
-/// What a name stands for.
-#[derive(Debug, Clone, Copy)]
-pub enum Entity {
-    /// The frame with this index.
-    Frame(usize),
-    /// The vector with this index.
-    Vector(usize),
-    /// A `let`.
-    Let(Value),
-    /// A `symbol`: a number that `expand` keeps as a letter.
-    Symbol(f64),
-    /// A table of samples, `data`, with this index.
-    Table(usize),
-    /// A function the lesson defined, `define`, with this index.
-    Function(usize),
-}
-
-impl Entity {
-    /// What it is, for messages.
-    #[must_use]
-    pub fn noun(self) -> &'static str {
-        match self {
-            Self::Frame(_) => "frame",
-            Self::Vector(_) => "vector",
-            Self::Let(_) => "value",
-            Self::Symbol(_) => "symbol",
-            Self::Table(_) => "table",
-            Self::Function(_) => "function",
-        }
-    }
-}
-
-/// Every name a lesson has defined.
-#[derive(Debug, Default)]
-pub struct Names {
-    entities: HashMap<String, (Entity, Span)>,
-    /// `let`s and `symbol`s in the order defined, with the text of their definitions.
-    values: Vec<(String, String)>,
-    /// The functions `define` defined, in order.
-    functions: Vec<definitions::Definition>,
-}
-
-/// What the lesson draws: frames, vectors, the paths they traced and the plots that follow them.
-#[derive(Debug, Default)]
-pub struct Scene {
-    frames: Vec<FrameTrack>,
-    vectors: Vec<VectorTrack>,
-    paths: Vec<Path>,
-    /// How many paths each frame or vector has traced.
-    path_counts: HashMap<String, usize>,
-    plots: Vec<PlotTrack>,
-    /// For each frame, what `plot` asked to follow.
-    followed: HashMap<usize, Vec<Followed>>,
-    labels: Vec<SceneLabel>,
-    /// The frames whose components `plot` asked for, in that order.
-    components: Vec<usize>,
-    /// The `let`s marked `quiet`.
-    quiet: Vec<String>,
-    /// The `view`, and where it was written.
-    view: Option<(View, Span)>,
-    /// The tables of samples read, with their names.
-    tables: Vec<(String, crate::data::Table)>,
-    /// The frames `trace` follows.
-    traced: Vec<traces::Traced>,
-    /// The `plot EXPRESSION`s followed.
-    expression_plots: Vec<expression_plots::ExpressionPlot>,
-    /// The values that stand for a plot's latest point (`FRAME_error`, a drift's errors): at a
-    /// moment `throughout` looks at, they are the plot's value then.
-    sampled: HashMap<String, Sampled>,
-}
-
-/// A value that is a plot's latest point.
-#[derive(Debug, Clone, Copy)]
-struct Sampled {
-    /// The plot, an index into the scene's.
-    plot: usize,
-    /// What the plot's values are multiplied by (degrees to radians).
-    scale: f64,
-    /// Whether it is an angle.
-    angle: bool,
-}
-
-/// The time of a motion that has one (`integrate`, `follow`): `t` is 0 at `start` and grows by
-/// `dt` a tick.
-#[derive(Debug, Clone, Copy)]
-pub struct Clock {
-    /// The tick at which `t` is 0.
-    pub start: u64,
-    /// Seconds a tick.
-    pub dt: f64,
-}
-
-/// The lesson's steps and ticks.
-#[derive(Debug)]
-pub struct Timeline {
-    steps: Vec<Step>,
-    /// The latest tick taken.
-    tick: u64,
-    /// The ticks of each animated motion, first and last.
-    motions: Vec<(u64, u64)>,
-    /// The `together` open, if one is.
-    together: Option<Together>,
-    /// The clock of the latest motion that has one.
-    clock: Option<Clock>,
-    /// Motions that last a given time (a log replayed at its own speed): first tick, last, seconds.
-    timed: Vec<(u64, u64, f64)>,
-}
-
-/// Over what `swept` sums.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Swept {
-    /// The last motion, `swept(f)`.
-    LastMotion,
-    /// Every motion of the step so far, `swept(f, step)`.
-    Step,
-    /// Every motion of the lesson so far, `swept(f, lesson)`.
-    Lesson,
-}
-
-/// Whose swept angles are kept.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-enum SweptKey {
-    Frame(usize),
-    Vector(usize),
-}
-
-/// Motions playing at once: each starts at `start`; the lesson goes on from `end`.
-#[derive(Debug, Clone, Copy)]
-struct Together {
-    /// The `together` statement.
-    span: Span,
-    /// The tick the motions start after.
-    start: u64,
-    /// The last tick of the longest so far.
-    end: u64,
-}
 
 /// The state of a lesson being evaluated.
 pub struct Evaluator<'a> {

@@ -4,17 +4,9 @@
 //! boom, placed in a turning pivot, traces nothing of its own, and this is its path.
 
 use super::Evaluator;
+use super::state::Traced;
 use crate::limits::MAX_PATH_POINTS;
 use crate::model::{Strip, Tracer};
-
-/// A frame being traced.
-#[derive(Debug, Clone, Copy)]
-pub struct Traced {
-    /// The frame.
-    frame: usize,
-    /// The first tick not traced yet.
-    next_tick: u64,
-}
 
 impl Evaluator<'_> {
     /// Traces the frame `index` from now on (a frame traced already goes on as it was).

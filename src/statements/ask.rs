@@ -1,6 +1,6 @@
 //! `ask "QUESTION" answer VALUE`: a question for the class, answered at the next step.
 
-use super::{Statement, Syntax};
+use super::statement::{Statement, Syntax};
 use crate::error::Error;
 use crate::eval::{ANSWER_TOLERANCE, Evaluator};
 use crate::model::Question;

@@ -1,7 +1,7 @@
 //! `data NAME from FILE with COLUMN = columns FIRST to LAST in UNIT, …`: a table of samples, such
 //! as a real IMU's log, read from a CSV file beside the lesson (see [`crate::data`]).
 
-use super::{Statement, Syntax};
+use super::statement::{Statement, Syntax};
 use crate::data::{self, ColumnSpec, DataError, Quantity, Unit};
 use crate::error::{Error, ErrorKind};
 use crate::eval::{Entity, Evaluator};

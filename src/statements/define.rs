@@ -3,7 +3,7 @@
 //! arguments and every other name as it is then; it may call the functions defined before it,
 //! but not itself.
 
-use super::{Statement, Syntax};
+use super::statement::{Statement, Syntax};
 use crate::error::Error;
 use crate::eval::Evaluator;
 use crate::source::Span;

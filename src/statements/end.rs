@@ -1,6 +1,6 @@
 //! `end`: closes [`super::together`].
 
-use super::{Statement, Syntax};
+use super::statement::{Statement, Syntax};
 use crate::error::Error;
 use crate::eval::Evaluator;
 use crate::syntax::parser::Parser;

@@ -1,6 +1,6 @@
 //! `euler FRAME extrinsic|intrinsic SEQUENCE ANGLES`: three turns, one after the other.
 
-use super::{Statement, Syntax};
+use super::statement::{Statement, Syntax};
 use crate::error::{Error, ErrorKind};
 use crate::eval::Evaluator;
 use crate::math::{self, euler};

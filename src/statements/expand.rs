@@ -4,7 +4,7 @@ use std::fmt::Write as _;
 
 use glam::DQuat;
 
-use super::{Statement, Syntax};
+use super::statement::{Statement, Syntax};
 use crate::error::{Error, ErrorKind};
 use crate::eval::{Entity, Evaluator};
 use crate::format::short;

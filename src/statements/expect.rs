@@ -1,7 +1,7 @@
 //! `expect LEFT = RIGHT`: a check, tested on every run; with `throughout`, at every animation
 //! frame of its step's motions so far, not only at their end (see [`crate::eval::Moment`]).
 
-use super::{Statement, Syntax};
+use super::statement::{Statement, Syntax};
 use crate::error::{Error, ErrorKind};
 use crate::eval::{DEFAULT_TOLERANCE, Evaluator, Moment};
 use crate::syntax::TokenKind;

@@ -4,7 +4,7 @@
 
 use glam::DQuat;
 
-use super::{Statement, Syntax};
+use super::statement::{Statement, Syntax};
 use crate::error::{Error, ErrorKind};
 use crate::eval::{Evaluator, UNIT_TOLERANCE};
 use crate::limits::MAX_TICKS;

@@ -31,7 +31,7 @@
 
 use glam::{DQuat, DVec3};
 
-use super::{Statement, Syntax};
+use super::statement::{Statement, Syntax};
 use crate::error::{Error, ErrorKind};
 use crate::eval::{Entity, Evaluator};
 use crate::limits::MAX_TICKS;

@@ -3,7 +3,7 @@
 use glam::DQuat;
 
 use super::euler::sequence_of;
-use super::{Statement, Syntax};
+use super::statement::{Statement, Syntax};
 use crate::error::Error;
 use crate::eval::Evaluator;
 use crate::math::{self, euler};

@@ -2,7 +2,7 @@
 //! row of frames, a name for a point, a step's result. Its `{{ expression }}` placeholders are
 //! filled in as a `say`'s are, with the values when it is drawn.
 
-use super::{Statement, Syntax};
+use super::statement::{Statement, Syntax};
 use crate::error::Error;
 use crate::eval::Evaluator;
 use crate::statements::vector::color_named;

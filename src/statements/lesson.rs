@@ -1,6 +1,6 @@
 //! `lesson "TITLE"`: the lesson's title.
 
-use super::{Statement, Syntax};
+use super::statement::{Statement, Syntax};
 use crate::error::Error;
 use crate::eval::Evaluator;
 use crate::syntax::ast::Text;

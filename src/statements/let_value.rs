@@ -1,7 +1,7 @@
 //! `let NAME = VALUE [quiet]`: a named value, not drawn; `quiet` keeps a working value out of the
 //! narration's list of what a step changed.
 
-use super::{Statement, Syntax};
+use super::statement::{Statement, Syntax};
 use crate::error::Error;
 use crate::eval::{Entity, Evaluator};
 use crate::syntax::ast::{Expr, Name};

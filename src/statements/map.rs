@@ -4,7 +4,7 @@
 use glam::DVec3;
 
 use super::vector::color_named;
-use super::{Statement, Syntax};
+use super::statement::{Statement, Syntax};
 use crate::error::Error;
 use crate::eval::{Entity, Evaluator};
 use crate::math;

@@ -16,36 +16,8 @@ use crate::syntax::parser::Parser;
 use crate::syntax::suggestion::suggest;
 use crate::value::Value;
 
-/// How a statement is written: what help shows, and what the grammar is derived from.
-#[derive(Debug, Clone, Copy)]
-pub struct Syntax {
-    /// The word it starts with.
-    pub keyword: &'static str,
-    /// Its forms, in the notation of [`crate::syntax::form`].
-    pub forms: &'static [&'static str],
-    /// What it does, in a line.
-    pub summary: &'static str,
-}
-
-/// A statement of the language.
-pub trait Statement: Sized {
-    /// How it is written.
-    const SYNTAX: Syntax;
-
-    /// Reads the rest of its line, after the keyword.
-    ///
-    /// # Errors
-    ///
-    /// If the line is not one of its forms.
-    fn parse(p: &mut Parser<'_>) -> Result<Self, Error>;
-
-    /// Carries it out; `span` is the whole statement's.
-    ///
-    /// # Errors
-    ///
-    /// If a value cannot be computed, a name is wrong, a limit is passed or a check fails.
-    fn evaluate(&self, ev: &mut Evaluator<'_>, span: Span) -> Result<(), Error>;
-}
+mod statement;
+pub use statement::{Statement, Syntax};
 
 /// Declares the statements: each `module::Type` implements [`Statement`].
 macro_rules! statements {

@@ -1,7 +1,7 @@
 //! `move FRAME to POINT [frames N]`, `move FRAME by VECTOR [frames N]`: a frame's origin moved in a
 //! straight line, in its parent's coordinates, carrying its children.
 
-use super::{Statement, Syntax};
+use super::statement::{Statement, Syntax};
 use crate::error::Error;
 use crate::eval::Evaluator;
 use crate::model::Movement;

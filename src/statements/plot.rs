@@ -2,7 +2,7 @@
 //! quaternion's components chosen for the components plot; `plot EXPRESSION [as NAME]`: any
 //! number or angle, at every frame from here on.
 
-use super::{Statement, Syntax};
+use super::statement::{Statement, Syntax};
 use crate::error::Error;
 use crate::eval::Evaluator;
 use crate::model::Followed;

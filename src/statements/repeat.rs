@@ -5,7 +5,7 @@
 //! Carried out by [`super::evaluate`], which holds the blocks that are open; limited by
 //! [`crate::limits::MAX_REPEAT`] and [`crate::limits::MAX_EVALUATIONS`].
 
-use super::{Statement, Syntax};
+use super::statement::{Statement, Syntax};
 use crate::error::Error;
 use crate::eval::Evaluator;
 use crate::syntax::ast::{Expr, Name};

@@ -2,7 +2,7 @@
 
 use glam::DQuat;
 
-use super::{Statement, Syntax};
+use super::statement::{Statement, Syntax};
 use crate::error::{Error, ErrorKind};
 use crate::eval::{Entity, Evaluator, wrong_kind};
 use crate::math;

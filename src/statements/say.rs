@@ -1,6 +1,6 @@
 //! `say "MARKDOWN"`: narration for the current step.
 
-use super::{Statement, Syntax};
+use super::statement::{Statement, Syntax};
 use crate::error::Error;
 use crate::eval::Evaluator;
 use crate::syntax::ast::Narration;

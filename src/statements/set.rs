@@ -2,7 +2,7 @@
 //! from one time round a `repeat` to the next (an iteration's estimate, a running sum), since a
 //! `let` cannot be defined again.
 
-use super::{Statement, Syntax};
+use super::statement::{Statement, Syntax};
 use crate::error::{Error, ErrorKind};
 use crate::eval::Evaluator;
 use crate::syntax::ast::{Expr, Name};

@@ -1,7 +1,7 @@
 //! `slerp FRAME to OTHER`: a frame moved along the great arc to another's orientation.
 
 use super::interpolate::{Interpolate, Method};
-use super::{Statement, Syntax};
+use super::statement::{Statement, Syntax};
 use crate::error::Error;
 use crate::eval::Evaluator;
 use crate::syntax::parser::Parser;

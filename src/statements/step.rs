@@ -1,6 +1,6 @@
 //! `step "TITLE"`: a new step on the timeline.
 
-use super::{Statement, Syntax};
+use super::statement::{Statement, Syntax};
 use crate::error::Error;
 use crate::eval::Evaluator;
 use crate::syntax::ast::Text;

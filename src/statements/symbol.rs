@@ -1,6 +1,6 @@
 //! `symbol NAME = NUMBER`: a named number that `expand` keeps as a letter.
 
-use super::{Statement, Syntax};
+use super::statement::{Statement, Syntax};
 use crate::error::Error;
 use crate::eval::{Entity, Evaluator};
 use crate::syntax::ast::{Expr, Name};

@@ -2,7 +2,7 @@
 //! animation frame (and one after another, if a thing moves more than once), so a class sees
 //! them side by side and their plots lie over each other.
 
-use super::{Statement, Syntax};
+use super::statement::{Statement, Syntax};
 use crate::error::Error;
 use crate::eval::Evaluator;
 use crate::syntax::parser::Parser;

@@ -1,7 +1,7 @@
 //! `trace FRAME`: draws the path a frame's origin takes in the world from here on, however it
 //! moves; what a frame placed in a moving parent needs, as it traces no path of its own.
 
-use super::{Statement, Syntax};
+use super::statement::{Statement, Syntax};
 use crate::error::Error;
 use crate::eval::Evaluator;
 use crate::source::Span;

@@ -2,7 +2,7 @@
 
 use glam::DVec3;
 
-use super::{Statement, Syntax};
+use super::statement::{Statement, Syntax};
 use crate::error::{Error, ErrorKind};
 use crate::eval::{Entity, Evaluator};
 use crate::model::{Color, Drawn, Track, VectorTrack};

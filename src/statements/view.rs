@@ -1,7 +1,7 @@
 //! `view top|front|side|from DIRECTION [at POINT] [orthographic]`: where the class looks at the
 //! scene from, and whether with perspective.
 
-use super::{Statement, Syntax};
+use super::statement::{Statement, Syntax};
 use crate::error::{Error, ErrorKind};
 use crate::eval::Evaluator;
 use crate::model::{self, Eye};

@@ -13,7 +13,7 @@ use std::borrow::Cow;
 use std::io::Write as _;
 use std::sync::OnceLock;
 
-use super::SiteFile;
+use super::file::SiteFile;
 
 /// zstd's level for the viewer: as small as its time allows (about 3 s for the WebAssembly). Its
 /// window stays within the 8 MiB browsers decode.

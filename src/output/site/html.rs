@@ -5,7 +5,7 @@ use std::fmt::Write as _;
 use pulldown_cmark::{Event, HeadingLevel, Options, Parser, Tag, TagEnd};
 use pulldown_cmark_escape::escape_html;
 
-use super::{CONTENT_SECURITY_POLICY, CourseLesson, SiteOptions};
+use super::course::{CONTENT_SECURITY_POLICY, CourseLesson, PAGE_RECORDINGS, SiteOptions, viewer_dir};
 use crate::format::count;
 
 /// Text, escaped for HTML.
@@ -196,7 +196,7 @@ pub(crate) fn lesson(lessons: &[CourseLesson], index: usize, options: &SiteOptio
     let model = &lesson.lesson;
     let stem = url_stem(&lesson.stem);
     let name = escaped(&lesson.stem);
-    let viewer = super::viewer_dir();
+    let viewer = viewer_dir();
     let mut out = head(&model.title, "../");
     let mut watch = if options.watch { format!(" data-watch=\"/__watch/{stem}.json\"") } else { String::new() };
     if options.served {
@@ -219,7 +219,7 @@ pub(crate) fn lesson(lessons: &[CourseLesson], index: usize, options: &SiteOptio
         title = escaped(&model.title),
         steps = count(model.last_step(), "step", "steps"),
         bar = step_bar(model),
-        page = super::PAGE_RECORDINGS,
+        page = PAGE_RECORDINGS,
     );
     for (step, (start, end)) in lesson.spans().into_iter().enumerate() {
         let _ = write!(
@@ -234,7 +234,7 @@ pub(crate) fn lesson(lessons: &[CourseLesson], index: usize, options: &SiteOptio
         "</article>\n</div>\n<footer>{}</footer>\n<script src=\"../{viewer}/re_viewer.js\"></script>\n\
          <script src=\"../site.js\"></script>\n</body>\n</html>\n",
         neighbours(lessons, index),
-        viewer = super::viewer_dir(),
+        viewer = viewer_dir(),
     );
     out
 }
@@ -304,7 +304,7 @@ pub(crate) fn removed(title: &str) -> String {
 /// The one page of a live session: the viewer, following the presenter through the server the
 /// page came from.
 pub(crate) fn live(lesson: &crate::model::Lesson) -> String {
-    let viewer = super::viewer_dir();
+    let viewer = viewer_dir();
     let mut out = head(&lesson.title, "");
     let _ = write!(
         out,

@@ -9,117 +9,20 @@
 //! font or script from elsewhere.
 
 mod compress;
+mod course;
+mod file;
 mod html;
+
+use course::viewer;
+pub use course::{CONTENT_SECURITY_POLICY, CourseLesson, PAGE_RECORDINGS, SiteOptions, VIEWER_DIR, viewer_dir};
+use file::file;
+pub use file::{SiteFile, content_type};
 
 use std::borrow::Cow;
 use std::path::Path;
-use std::sync::LazyLock;
-
-use re_web_viewer_server::WebViewerData;
 
 use crate::model::Lesson;
 use crate::output::atomic::{self, WriteError};
-use crate::source::Source;
-
-/// The folder, under `lessons/`, of the recordings the pages show: a lesson's own name cannot
-/// hold a `/`, so none of them can be mistaken for a lesson's download.
-pub const PAGE_RECORDINGS: &str = "page";
-
-/// A lesson of the course, evaluated and recorded.
-#[derive(Debug, Clone)]
-pub struct CourseLesson {
-    /// The lesson.
-    pub lesson: Lesson,
-    /// Its text.
-    pub source: Source,
-    /// Its file's name without `.lesson`: the name of its page, recording and download.
-    pub stem: String,
-    /// Its recording, the bytes `record` writes: the download, for a viewer of its own.
-    pub recording: Vec<u8>,
-    /// The same recording with the page's layout, which leaves the narration to the page: what
-    /// the page's viewer shows.
-    pub page_recording: Vec<u8>,
-    /// The pace its page's recording was made at: when each step plays on that recording's
-    /// `time` timeline.
-    pub pace: crate::output::timing::Pace,
-}
-
-impl CourseLesson {
-    /// Each step's span on the recording's `time` timeline, in seconds: when it is shown, and
-    /// when its last motion ends (its start, if it has none). The page plays a step from one to
-    /// the other.
-    #[must_use]
-    pub fn spans(&self) -> Vec<(f64, f64)> {
-        let clock = self.pace.clock(&self.lesson);
-        (0..self.lesson.steps.len())
-            .map(|step| {
-                let ticks = self.lesson.ticks_of_step(step);
-                let start = clock.seconds(ticks.start);
-                let end = ticks
-                    .end
-                    .checked_sub(1)
-                    .filter(|last| *last >= ticks.start)
-                    .map_or(start, |last| clock.seconds(last));
-                (start, end.max(start))
-            })
-            .collect()
-    }
-}
-
-/// One file of the site.
-#[derive(Debug, Clone)]
-pub struct SiteFile {
-    /// Its path in the site, with `/` between folders and no leading `/`.
-    pub path: String,
-    /// Its bytes.
-    pub bytes: Cow<'static, [u8]>,
-}
-
-impl SiteFile {
-    /// The media type a server sends it with.
-    #[must_use]
-    pub fn content_type(&self) -> &'static str {
-        content_type(&self.path)
-    }
-}
-
-/// The media type a file of the site at `path` is sent with.
-#[must_use]
-pub fn content_type(path: &str) -> &'static str {
-    match path.rsplit('.').next() {
-        Some("html") => "text/html; charset=utf-8",
-        Some("css") => "text/css; charset=utf-8",
-        Some("js") => "text/javascript; charset=utf-8",
-        Some("wasm") => "application/wasm",
-        Some("json") => "application/json",
-        Some("ico") => "image/x-icon",
-        Some("lesson") => "text/plain; charset=utf-8",
-        _ => "application/octet-stream",
-    }
-}
-
-/// How the site is built.
-#[derive(Debug, Clone, Default, PartialEq, Eq)]
-pub struct SiteOptions {
-    /// The course's title, on the index.
-    pub title: String,
-    /// Whether the pages watch for new recordings (`serve --watch`): they ask the server for
-    /// each lesson's version and load a new recording when it changes.
-    pub watch: bool,
-    /// Whether a quatlesson server serves the pages (`serve`): it draws a student's answer into
-    /// the scene.
-    pub served: bool,
-}
-
-/// The Content-Security-Policy of every page: its own origin, and nothing else. WebAssembly
-/// needs `'wasm-unsafe-eval'` to be compiled; the viewer draws into blobs and workers.
-pub const CONTENT_SECURITY_POLICY: &str = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; \
-     style-src 'self'; img-src 'self' data: blob:; font-src 'self'; connect-src 'self'; \
-     worker-src 'self' blob:; object-src 'none'; base-uri 'none'; form-action 'none'";
-
-/// The folder of the viewer's files. Inside it, they sit in a folder named by their hash
-/// ([`viewer_dir`]), so that a browser may keep them for good: new files, a new name.
-pub const VIEWER_DIR: &str = "viewer/";
 
 /// A whole site, in memory.
 #[derive(Debug, Clone, Default)]
@@ -221,31 +124,6 @@ impl Site {
         }
         Ok(())
     }
-}
-
-fn file(path: &str, bytes: Vec<u8>) -> SiteFile {
-    SiteFile { path: path.to_owned(), bytes: Cow::Owned(bytes) }
-}
-
-/// The official web viewer as the rerun crate ships it, if it does.
-fn viewer() -> Option<&'static WebViewerData> {
-    static VIEWER: LazyLock<Option<WebViewerData>> = LazyLock::new(|| WebViewerData::load(None).ok());
-    VIEWER.as_ref()
-}
-
-/// The folder the viewer's files are in, named by their hash: `viewer/0123456789ab`.
-#[must_use]
-pub fn viewer_dir() -> &'static str {
-    static DIR: LazyLock<String> = LazyLock::new(|| {
-        use std::hash::{Hash as _, Hasher as _};
-        let mut hasher = std::hash::DefaultHasher::new();
-        if let Some(viewer) = viewer() {
-            viewer.viewer_js().hash(&mut hasher);
-            viewer.viewer_wasm().hash(&mut hasher);
-        }
-        format!("{VIEWER_DIR}{:012x}", hasher.finish() >> 16)
-    });
-    &DIR
 }
 
 /// The official web viewer, byte for byte as the rerun crate ships it: its script, its
