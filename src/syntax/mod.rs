@@ -3,6 +3,7 @@
 //! [`crate::statements`], on top of the [`parser::Parser`] defined here.
 
 pub mod ast;
+mod expression;
 pub mod form;
 pub mod lexer;
 pub mod parser;
