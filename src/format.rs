@@ -83,8 +83,9 @@ pub fn readable(x: f64) -> String {
 /// A matrix row under row, its columns aligned on the right: a Markdown code block, which a
 /// viewer, a page and a terminal all show as it is written.
 #[must_use]
-pub fn matrix_rows(m: glam::DMat3) -> String {
-    let cells: Vec<[String; 3]> = (0..3).map(|r| m.row(r).to_array().map(|x| readable(x).replace('-', "−"))).collect();
+pub fn matrix_rows(rows: &[Vec<f64>]) -> String {
+    let cells: Vec<Vec<String>> =
+        rows.iter().map(|row| row.iter().map(|&x| readable(x).replace('-', "−")).collect()).collect();
     let width = cells.iter().flatten().map(|c| c.chars().count()).max().unwrap_or(1);
     let rows: Vec<String> =
         cells.iter().map(|row| row.iter().map(|c| format!("{c:>width$}")).collect::<Vec<_>>().join("   ")).collect();
@@ -200,6 +201,12 @@ pub fn quat_with(q: DQuat, number: impl Fn(f64) -> String) -> String {
 #[must_use]
 pub fn vec3_with(v: DVec3, number: impl Fn(f64) -> String) -> String {
     format!("({}, {}, {})", number(v.x), number(v.y), number(v.z))
+}
+
+/// Numbers in parentheses, each written by `number`: a matrix's row.
+#[must_use]
+pub fn tuple_with(values: &[f64], number: impl Fn(f64) -> String) -> String {
+    format!("({})", values.iter().map(|&x| number(x)).collect::<Vec<_>>().join(", "))
 }
 
 #[cfg(test)]

@@ -4,7 +4,7 @@
 //! a number the scalar `w`, and a complex number `a + b i` the quaternion `a + b i + 0 j + 0 k`.
 //! The arithmetic between values is [`crate::eval::arith`].
 
-use glam::{DMat3, DQuat, DVec3};
+use glam::{DMat3, DMat4, DQuat, DVec3};
 
 use crate::format::{fixed, readable};
 use crate::math::pose::Pose;
@@ -24,6 +24,8 @@ pub enum Value {
     Angles([f64; 3]),
     /// A 3×3 matrix.
     Matrix(DMat3),
+    /// A 4×4 homogeneous matrix: a rotation and a translation, `matrix4(pose)`.
+    Matrix4(DMat4),
     /// What a plot holds: its values, summed up.
     Series(Series),
     /// An orientation and a position: where a frame is, and how it is turned.
@@ -82,6 +84,8 @@ pub enum Kind {
     Angles,
     /// A matrix.
     Matrix,
+    /// A 4×4 matrix.
+    Matrix4,
     /// A plotted series.
     Series,
     /// A pose.
@@ -99,6 +103,7 @@ impl Kind {
             Self::Quat => "a quaternion",
             Self::Angles => "three angles",
             Self::Matrix => "a matrix",
+            Self::Matrix4 => "a 4×4 matrix",
             Self::Series => "a plotted series",
             Self::Pose => "a pose",
         }
@@ -114,6 +119,7 @@ impl Kind {
             Self::Quat => "quaternions",
             Self::Angles => "sets of three angles",
             Self::Matrix => "matrices",
+            Self::Matrix4 => "4×4 matrices",
             Self::Series => "plotted series",
             Self::Pose => "poses",
         }
@@ -159,6 +165,7 @@ impl Value {
             Self::Quat(_) => Kind::Quat,
             Self::Angles(_) => Kind::Angles,
             Self::Matrix(_) => Kind::Matrix,
+            Self::Matrix4(_) => Kind::Matrix4,
             Self::Series(_) => Kind::Series,
             Self::Pose(_) => Kind::Pose,
         }
@@ -184,7 +191,7 @@ impl Value {
             Self::Vector(v) => v.to_array().to_vec(),
             Self::Quat(q) => vec![q.w, q.x, q.y, q.z],
             Self::Angles(a) => a.to_vec(),
-            Self::Matrix(m) => m.transpose().to_cols_array().to_vec(),
+            Self::Matrix(_) | Self::Matrix4(_) => self.rows().into_iter().flatten().flatten().collect(),
             Self::Series(s) => vec![s.min, s.max, s.mean],
             Self::Pose(p) => vec![p.q.w, p.q.x, p.q.y, p.q.z, p.p.x, p.p.y, p.p.z],
         }
@@ -196,7 +203,7 @@ impl Value {
         match self {
             Self::Vector(_) => "(x, y, z)",
             Self::Quat(_) => "(w, x, y, z)",
-            Self::Matrix(_) => "(row by row)",
+            Self::Matrix(_) | Self::Matrix4(_) => "(row by row)",
             Self::Series(_) => "(least, greatest, mean)",
             Self::Pose(_) => "(w, x, y, z) at (x, y, z)",
             Self::Number(_) | Self::Angle(_) | Self::Angles(_) => "",
@@ -225,6 +232,7 @@ impl Value {
             (Self::Quat(a), Self::Quat(b)) => Self::Quat(a - b),
             (Self::Angles(a), Self::Angles(b)) => Self::Angles([0, 1, 2].map(|i| a[i] - b[i])),
             (Self::Matrix(a), Self::Matrix(b)) => Self::Matrix(a - b),
+            (Self::Matrix4(a), Self::Matrix4(b)) => Self::Matrix4(a - b),
             (Self::Pose(a), Self::Pose(b)) => Self::Pose(Pose { q: a.q - b.q, p: a.p - b.p }),
             (a, _) => a,
         }
@@ -280,8 +288,13 @@ impl Value {
                 crate::format::vec3_with(p.p, readable)
             ),
             // Rows and columns cannot be mistaken for each other.
-            Self::Matrix(m) => {
-                let rows: Vec<String> = (0..3).map(|r| crate::format::vec3_with(m.row(r), readable)).collect();
+            Self::Matrix(_) | Self::Matrix4(_) => {
+                let rows: Vec<String> = self
+                    .rows()
+                    .unwrap_or_default()
+                    .iter()
+                    .map(|row| crate::format::tuple_with(row, readable))
+                    .collect();
                 format!("the matrix with rows {}", rows.join(", "))
             }
             _ => self.write(readable),
@@ -302,8 +315,9 @@ impl Value {
             Self::Vector(v) => crate::format::vec3_with(v, number),
             Self::Quat(q) => crate::format::quat_with(q, number),
             Self::Angles(a) => format!("({}, {}, {})", degrees(a[0]), degrees(a[1]), degrees(a[2])),
-            Self::Matrix(m) => {
-                let rows: Vec<String> = (0..3).map(|r| crate::format::vec3_with(m.row(r), number)).collect();
+            Self::Matrix(_) | Self::Matrix4(_) => {
+                let rows: Vec<String> =
+                    self.rows().unwrap_or_default().iter().map(|row| crate::format::tuple_with(row, number)).collect();
                 format!("[{}]", rows.join(", "))
             }
             Self::Series(s) => {
@@ -313,6 +327,16 @@ impl Value {
             Self::Pose(p) => {
                 format!("{} at {}", crate::format::quat_with(p.q, number), crate::format::vec3_with(p.p, number))
             }
+        }
+    }
+
+    /// A matrix's rows, of either size; `None` for what is not a matrix.
+    #[must_use]
+    pub fn rows(&self) -> Option<Vec<Vec<f64>>> {
+        match *self {
+            Self::Matrix(m) => Some((0..3).map(|r| m.row(r).to_array().to_vec()).collect()),
+            Self::Matrix4(m) => Some((0..4).map(|r| m.row(r).to_array().to_vec()).collect()),
+            _ => None,
         }
     }
 
@@ -338,6 +362,7 @@ impl Value {
             Self::Quat(q) => Self::Quat(-q),
             Self::Angles(a) => Self::Angles(a.map(|x| -x)),
             Self::Matrix(m) => Self::Matrix(-m),
+            Self::Matrix4(m) => Self::Matrix4(-m),
             Self::Series(s) => Self::Series(Series { min: -s.max, max: -s.min, mean: -s.mean, ..s }),
             Self::Pose(p) => Self::Pose(Pose { q: -p.q, ..p }),
         }

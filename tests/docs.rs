@@ -70,3 +70,18 @@ fn the_example_of_define_runs_and_its_checks_hold() {
         .unwrap_or_else(|errors| panic!("{}", errors.render(false)));
     assert_eq!(lesson.steps.iter().map(|step| step.checks.len()).sum::<usize>(), 2);
 }
+
+#[test]
+fn the_example_of_poses_and_their_4x4_matrices_runs_and_its_checks_hold() {
+    let reference = reference();
+    let table = reference.find("| `matrix4(pose)`, `matrix4(q)` |").expect("matrix4 in the reference of poses");
+    let block = reference[table..].split("```").nth(1).expect("an example after the table");
+    // The chain of frames the example names, as the section before it builds one.
+    let text = format!(
+        "frame shoulder = q(z, 30deg) at (0, 0, 1)\nframe elbow in shoulder = q(y, 45deg) at (1, 0, 0)\n\
+         frame tool in elbow = q(x, 60deg) at (0.8, 0, 0)\nstep \"chain\"\n{block}"
+    );
+    let lesson = quatlesson::compile(&quatlesson::source::Source::new("poses.lesson", &text))
+        .unwrap_or_else(|errors| panic!("{}", errors.render(false)));
+    assert_eq!(lesson.check_count(), 6);
+}

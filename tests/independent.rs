@@ -287,6 +287,10 @@ fn rows_of(m: &Matrix3<f64>) -> Vec<f64> {
     (0..3).flat_map(|r| (0..3).map(move |c| m[(r, c)])).collect()
 }
 
+fn rows_of_4(m: &Matrix4<f64>) -> Vec<f64> {
+    (0..4).flat_map(|r| (0..4).map(move |c| m[(r, c)])).collect()
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(150))]
 
@@ -325,7 +329,10 @@ proptest! {
              let r_log = log({p})\nlet r_pow = align({a}, (1, 0, 0, 0))^{t}\nlet r_rotvec = rotvec({a})\n\
              let r_from_rotvec = from_rotvec({v})\n\
              let r_mean = weighted_mean({w1}, {a}, {w2}, -{b}, {w3}, {c})\nlet r_mean_plain = mean({a}, {b}, -{c})\n\
-             let r_w = {a}.w\nlet r_vz = {v}.z\nlet r_pose_position_y = world_pose(tool).position.y\n",
+             let r_w = {a}.w\nlet r_vz = {v}.z\nlet r_pose_position_y = world_pose(tool).position.y\n\
+             let r_m4 = matrix4(pose({a}, {p1}))\nlet r_m4_q = matrix4({b})\n\
+             let r_m4_compose = matrix4(pose({a}, {p1})) * matrix4(pose({b}, {p2}))\n\
+             let r_m4_point = matrix4(pose({a}, {p1})) * {v}\nlet r_m4_entry = entry(matrix4(pose({a}, {p1})), 2, 4)\n",
             a = quat_text(&a), b = quat_text(&b), c = quat_text(&c), p = quat_text(&p),
             p1 = vec_text(&p1), p2 = vec_text(&p2), p3 = vec_text(&p3), v = vec_text(&v),
             half_m = matrix_text(half.to_rotation_matrix().matrix()), general = matrix_text(&general),
@@ -385,6 +392,13 @@ proptest! {
         check("r_w", vec![a.w], exact);
         check("r_vz", vec![v.z], exact);
         check("r_pose_position_y", vec![chain.translation.y], 1e-12);
+
+        // 4×4 homogeneous matrices, against Isometry3::to_homogeneous.
+        check("r_m4", rows_of_4(&s_iso.to_homogeneous()), 1e-12);
+        check("r_m4_q", rows_of_4(&b.to_homogeneous()), 1e-12);
+        check("r_m4_compose", rows_of_4(&(s_iso * e_iso).to_homogeneous()), 1e-12);
+        check("r_m4_point", s_iso.transform_point(&Point3::from(v)).coords.iter().copied().collect(), 1e-12);
+        check("r_m4_entry", vec![p1.y], 1e-12);
     }
 
     /// The same, in Rust, at the math module the language evaluates with.

@@ -314,8 +314,14 @@ impl ErrorKind {
                 format!("a time must be a finite number of seconds, more than 0, not {}", short(*found)),
                 "not a time",
             ),
-            Self::NoEntry(found) => {
-                text(format!("a 3×3 matrix's rows and columns are 1, 2 and 3, not {}", short(*found)), "not 1, 2 or 3")
+            Self::NoEntry { found, size } => {
+                let all: Vec<String> = (1..=*size).map(|i| i.to_string()).collect();
+                let (init, last) = all.split_at(all.len() - 1);
+                let (init, last) = (init.join(", "), &last[0]);
+                text(
+                    format!("a {size}×{size} matrix's rows and columns are {init} and {last}, not {}", short(*found)),
+                    &format!("not {init} or {last}"),
+                )
             }
             Self::BadWeight(found) => {
                 text(format!("a weight must be a finite number, 0 or more, not {}", short(*found)), "not a weight")
@@ -588,7 +594,7 @@ impl ErrorKind {
 /// components row by row.
 fn difference_text(difference: &Value) -> String {
     match difference {
-        Value::Matrix(_) => {
+        Value::Matrix(_) | Value::Matrix4(_) => {
             let components: Vec<String> = difference.components().into_iter().map(precise).collect();
             format!("{} = ({})", difference.label(), components.join(", "))
         }

@@ -331,8 +331,13 @@ pub enum ErrorKind {
         /// Its determinant.
         det: f64,
     },
-    /// `entry(M, 4, 1)`.
-    NoEntry(f64),
+    /// `entry(M, 4, 1)` of a 3×3 matrix.
+    NoEntry {
+        /// The row or column asked for.
+        found: f64,
+        /// How many rows and columns the matrix has.
+        size: usize,
+    },
     /// A negative or infinite weight in `weighted_mean`.
     BadWeight(f64),
     /// A mean of no weight at all.

@@ -73,7 +73,7 @@ fn one_of_each() -> Vec<ErrorKind> {
         ErrorKind::NoDirection { what: "vector", length: 0.0 },
         ErrorKind::NoAxis,
         ErrorKind::NotRotation { orthogonality: 0.1, det: 1.0 },
-        ErrorKind::NoEntry(4.0),
+        ErrorKind::NoEntry { found: 4.0, size: 3 },
         ErrorKind::BadDuration(0.0),
         ErrorKind::BadWeight(-1.0),
         ErrorKind::NoMean,

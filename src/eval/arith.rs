@@ -25,6 +25,7 @@ pub fn binary(op: Operator, left: Value, right: Value) -> Result<Value, Box<Erro
                 (Vector(a), Vector(b)) => Vector(a + sign * b),
                 (Angles(a), Angles(b)) => Angles([0, 1, 2].map(|i| a[i] + sign * b[i])),
                 (Matrix(a), Matrix(b)) => Matrix(a + b * sign),
+                (Value::Matrix4(a), Value::Matrix4(b)) => Value::Matrix4(a + b * sign),
                 (Angle(_), _) | (_, Angle(_)) => return Err(cannot()),
                 _ => match (left.as_quat(), right.as_quat()) {
                     (Some(a), Some(b)) => Quat(a + b * sign),
@@ -43,6 +44,13 @@ pub fn binary(op: Operator, left: Value, right: Value) -> Result<Value, Box<Erro
         (Operator::Mul, Number(s), Matrix(m)) | (Operator::Mul, Matrix(m), Number(s)) => Matrix(m * s),
         (Operator::Mul, Matrix(a), Matrix(b)) => Matrix(a * b),
         (Operator::Mul, Matrix(m), Vector(v)) => Vector(m * v),
+        (Operator::Mul, Number(s), Value::Matrix4(m)) | (Operator::Mul, Value::Matrix4(m), Number(s)) => {
+            Value::Matrix4(m * s)
+        }
+        (Operator::Mul, Value::Matrix4(a), Value::Matrix4(b)) => Value::Matrix4(a * b),
+        // A point, (x, y, z, 1): turned and moved.
+        (Operator::Mul, Value::Matrix4(m), Vector(v)) => Vector(m.transform_point3(v)),
+        (Operator::Mul, Value::Matrix4(_), _) | (Operator::Mul, _, Value::Matrix4(_)) => return Err(cannot()),
         // One pose after another, the second in the first's coordinates.
         (Operator::Mul, Value::Pose(a), Value::Pose(b)) => Value::Pose(a.then(b)),
         (Operator::Mul, Value::Pose(_), _) | (Operator::Mul, _, Value::Pose(_)) => return Err(cannot()),
@@ -56,6 +64,7 @@ pub fn binary(op: Operator, left: Value, right: Value) -> Result<Value, Box<Erro
         (Operator::Div, Vector(v), Number(s)) => Vector(v / s),
         (Operator::Div, Angles(a), Number(s)) => Angles(a.map(|x| x / s)),
         (Operator::Div, Matrix(m), Number(s)) => Matrix(m * (1.0 / s)),
+        (Operator::Div, Value::Matrix4(m), Number(s)) => Value::Matrix4(m * (1.0 / s)),
         (Operator::Div, Angle(_), _) | (Operator::Div, _, Angle(_)) => return Err(cannot()),
         (Operator::Div, _, Number(s)) if left.as_quat().is_some() => Quat(left.as_quat().expect("checked") / s),
         (Operator::Div, _, _) => match (left.as_quat(), right.as_quat()) {

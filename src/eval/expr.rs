@@ -326,6 +326,6 @@ fn components_of(kind: Kind) -> &'static [&'static str] {
         Kind::Angles => &["1", "2", "3"],
         Kind::Series => &["min", "max", "mean"],
         Kind::Pose => &["orientation", "position"],
-        Kind::Number | Kind::Angle | Kind::Matrix => &[],
+        Kind::Number | Kind::Angle | Kind::Matrix | Kind::Matrix4 => &[],
     }
 }

@@ -406,9 +406,16 @@ pub static FUNCTIONS: &[Function] = &[
         eval: |c| c.matrix(0).map(|m| Value::Number(m.determinant())),
     },
     Function {
+        name: "matrix4",
+        forms: &["matrix4(pose)", "matrix4(q)"],
+        summary: "the 4×4 homogeneous matrix of a pose (or of a rotation at the origin): its rotation matrix, its position in the last column, (0, 0, 0, 1) below; M · (x, y, z) moves a point",
+        arity: Arity::OneOf(&[1]),
+        eval: geometry::homogeneous,
+    },
+    Function {
         name: "entry",
         forms: &["entry(M, row, column)"],
-        summary: "one entry of a matrix, rows and columns counted from 1",
+        summary: "one entry of a matrix, 3×3 or 4×4, rows and columns counted from 1",
         arity: Arity::OneOf(&[3]),
         eval: geometry::entry,
     },

@@ -53,6 +53,7 @@ pub(super) fn single_precision(c: &Call<'_>) -> Result<Value> {
         Value::Vector(v) => Ok(Value::Vector(glam::DVec3::new(round(v.x), round(v.y), round(v.z)))),
         Value::Quat(q) => Ok(Value::Quat(glam::DQuat::from_xyzw(round(q.x), round(q.y), round(q.z), round(q.w)))),
         Value::Matrix(m) => Ok(Value::Matrix(glam::DMat3::from_cols_array(&m.to_cols_array().map(round)))),
+        Value::Matrix4(m) => Ok(Value::Matrix4(glam::DMat4::from_cols_array(&m.to_cols_array().map(round)))),
         other => Err(type_error(&c.args[0], "a number, a vector, a quaternion or a matrix", other)),
     }
 }
@@ -78,17 +79,30 @@ pub(super) fn sign(c: &Call<'_>) -> Result<Value> {
 
 /// `entry(M, row, column)`, from 1.
 pub(super) fn entry(c: &Call<'_>) -> Result<Value> {
-    let m = c.matrix(0)?;
+    let value = c.value(0)?;
+    let Some(rows) = value.rows() else { return Err(type_error(&c.args[0], "a matrix", value)) };
     let index = |n: usize| -> Result<usize> {
         let i = c.number(n)?;
-        if i.fract() != 0.0 || !(1.0..=3.0).contains(&i) {
-            return Err(Error::new(c.args[n].span, ErrorKind::NoEntry(i)));
+        if i.fract() != 0.0 || !(1.0..=rows.len() as f64).contains(&i) {
+            return Err(Error::new(c.args[n].span, ErrorKind::NoEntry { found: i, size: rows.len() }));
         }
-        #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "1, 2 or 3, checked")]
+        #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "from 1 to the size, checked")]
         Ok(i as usize - 1)
     };
     let (row, column) = (index(1)?, index(2)?);
-    Ok(Value::Number(m.col(column)[row]))
+    Ok(Value::Number(rows[row][column]))
+}
+
+/// `matrix4(pose)`, `matrix4(q)`: the 4×4 homogeneous matrix of a pose, or of a rotation at the
+/// origin: the rotation matrix in the top left, the position in the last column, `(0, 0, 0, 1)`
+/// below.
+pub(super) fn homogeneous(c: &Call<'_>) -> Result<Value> {
+    let pose = match c.value(0)? {
+        Value::Pose(pose) => pose,
+        Value::Quat(_) => Pose { q: c.unit_quat(0)?, p: glam::DVec3::ZERO },
+        other => return Err(type_error(&c.args[0], "a pose or a quaternion", other)),
+    };
+    Ok(Value::Matrix4(glam::DMat4::from_rotation_translation(math::normalized_or_identity(pose.q), pose.p)))
 }
 
 /// `quat(M)`.

@@ -292,10 +292,10 @@ impl<'a> Evaluator<'a> {
                     text.push_str(piece);
                 }
                 // A matrix that ends its line is set out row under row, after the line's words.
-                (Value::Matrix(m), None) if set_out && ends_line(piece) => {
+                (matrix @ (Value::Matrix(_) | Value::Matrix4(_)), None) if set_out && ends_line(piece) => {
                     text.truncate(text.trim_end().len());
                     text.push_str("\n\n");
-                    text.push_str(&crate::format::matrix_rows(m));
+                    text.push_str(&crate::format::matrix_rows(&matrix.rows().unwrap_or_default()));
                     let rest = piece.strip_prefix(['.', ',', ':', ';']).unwrap_or(piece);
                     text.push_str(if rest.starts_with('\n') { "\n" } else { "\n\n" });
                     text.push_str(rest.trim_start_matches(' '));

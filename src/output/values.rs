@@ -262,7 +262,7 @@ enum JsonValue {
     Angles { rad: [f64; 3] },
     Vector(Xyz),
     Quat(Wxyz),
-    Matrix { rows: Vec<[f64; 3]> },
+    Matrix { rows: Vec<Vec<f64>> },
     Pose(JsonPose),
     Series { count: usize, min: f64, max: f64, mean: f64 },
 }
@@ -293,7 +293,7 @@ impl From<&Value> for JsonValue {
             Value::Angles(rad) => Self::Angles { rad },
             Value::Vector(v) => Self::Vector(v.into()),
             Value::Quat(q) => Self::Quat(q.into()),
-            Value::Matrix(m) => Self::Matrix { rows: (0..3).map(|r| m.row(r).to_array()).collect() },
+            Value::Matrix(_) | Value::Matrix4(_) => Self::Matrix { rows: value.rows().unwrap_or_default() },
             Value::Pose(p) => Self::Pose(p.into()),
             Value::Series(s) => Self::Series { count: s.count, min: s.min, max: s.max, mean: s.mean },
         }
