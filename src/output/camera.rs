@@ -18,6 +18,11 @@ pub const FIELD_OF_VIEW: f64 = 55.0 * std::f64::consts::PI / 180.0;
 /// page, at 1600 × 900. The eye stands back far enough for what is drawn to fit across that.
 pub const NARROWEST: f64 = 0.9;
 
+/// How narrow, width over height, an orthographic view's bounds are made for a lesson's page:
+/// measured on the page at 1600 × 900, three quarters of its height across holds the scene
+/// (the page fits the view less tightly than its bounds say).
+pub const PAGE_NARROWEST: f64 = 0.75;
+
 /// The size of the 3D view in the default layout, in pixels, at a 1400 × 900 window: what the
 /// warnings measure distances on the screen against.
 pub const VIEW_PIXELS: (f64, f64) = (820.0, 800.0);
@@ -198,8 +203,10 @@ impl Camera {
     pub fn project(&self, point: DVec3, (width, height): (f64, f64)) -> Option<(f64, f64)> {
         let (forward, right, up) = self.basis();
         if let Some((half_width, half_height)) = self.orthographic {
-            // What it shows, as large as fits.
-            let scale = (width / 2.0 / half_width).min(height / 2.0 / half_height);
+            // As a lesson's page shows it, the smallest it is drawn: its height holds the
+            // image's, or its width over the page's narrowest ([`PAGE_NARROWEST`]).
+            let shown = (2.0 * half_height).max(2.0 * half_width / PAGE_NARROWEST);
+            let scale = height / shown;
             let relative = point - self.target;
             return Some((width / 2.0 + relative.dot(right) * scale, height / 2.0 - relative.dot(up) * scale));
         }

@@ -117,12 +117,10 @@ pub(crate) fn messages(
         view_of(&mut bp, SCENE, "2D", "Scene (orthographic)", &style::origin(style::EYE), &[&everything])?;
         // All of the camera's image, which holds everything the lesson draws, at once.
         if let Some(pinhole) = camera.pinhole() {
-            // A lesson's page draws its scene narrower than the viewer's layout does, and
-            // fits it less tightly than the bounds say: measured on the page at 1600 × 900,
-            // three quarters of its height across holds it.
+            // A lesson's page draws its scene narrower than the viewer's layout does.
             let narrowest = match layout {
                 Layout::Viewer => crate::output::camera::NARROWEST,
-                Layout::Page => 0.75,
+                Layout::Page => crate::output::camera::PAGE_NARROWEST,
             };
             let (x_range, y_range) = pinhole.view_bounds(narrowest);
             let image = rerun::datatypes::Range2D { x_range: x_range.into(), y_range: y_range.into() };
@@ -575,7 +573,11 @@ mod tests {
             let (x, y) = (range.0.x_range, range.0.y_range);
             let (width, height) = pinhole.resolution;
             assert!(x.0[0] <= 0.0 && x.0[1] >= width && y.0[0] <= 0.0 && y.0[1] >= height, "{range:?}");
-            let narrowest = if layout == Layout::Page { 0.75 } else { crate::output::camera::NARROWEST };
+            let narrowest = if layout == Layout::Page {
+                crate::output::camera::PAGE_NARROWEST
+            } else {
+                crate::output::camera::NARROWEST
+            };
             assert!((y.0[1] - y.0[0]) * narrowest >= width - 1e-9, "{range:?}");
         }
     }
