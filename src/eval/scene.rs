@@ -141,7 +141,13 @@ impl Evaluator<'_> {
     /// Draws words in the scene from now on.
     pub fn push_label(&mut self, text: String, position: DVec3, color: Option<Color>, span: Span) {
         let tick = self.timeline.tick;
-        self.scene.labels.push(SceneLabel { text, position, tick, color, span });
+        // A label at the point of an earlier one replaces it: a step's result updated in place.
+        for earlier in self.scene.labels.iter_mut().filter(|l| l.until.is_none()) {
+            if earlier.position.distance(position) < 1e-9 {
+                earlier.until = Some(tick);
+            }
+        }
+        self.scene.labels.push(SceneLabel { text, position, tick, until: None, color, span });
     }
     /// Follows a quantity of a frame in a plot, from its next motion on.
     pub fn follow(&mut self, frame: usize, quantity: Followed) {

@@ -126,6 +126,10 @@ impl Lesson {
         }
         self.paths.retain(|p| p.tick < end);
         self.labels.retain(|l| l.tick < end);
+        // A label replaced by one that is gone now stays.
+        for label in &mut self.labels {
+            label.until = label.until.filter(|&until| until < end);
+        }
         let frames = self.frames.len();
         self.component_plots.retain(|&frame| frame < frames);
         for plot in &mut self.plots {
@@ -285,6 +289,8 @@ pub struct SceneLabel {
     pub position: DVec3,
     /// From when.
     pub tick: u64,
+    /// Until when, if a later label at the same point replaces them then.
+    pub until: Option<u64>,
     /// Their colour, if not the default.
     pub color: Option<Color>,
     /// The statement that draws them.

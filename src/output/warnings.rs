@@ -207,7 +207,8 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
             words: f.name.clone(),
             anchor: placed_at[i],
         }));
-        texts.extend(lesson.labels.iter().enumerate().filter(|(_, l)| l.tick <= end).map(|(i, l)| Text {
+        let shown = |l: &&crate::model::SceneLabel| l.tick <= end && l.until.is_none_or(|until| until > end);
+        texts.extend(lesson.labels.iter().enumerate().filter(|(_, l)| shown(l)).map(|(i, l)| Text {
             owner: Owner::Label(i),
             words: l.text.clone(),
             anchor: l.position,

@@ -1,6 +1,7 @@
 //! `label TEXT at POINT [color COLOR]`: words in the scene, from this step on: a heading over a
 //! row of frames, a name for a point, a step's result. Its `{{ expression }}` placeholders are
-//! filled in as a `say`'s are, with the values when it is drawn.
+//! filled in as a `say`'s are, with the values when it is drawn. A label at the point of an
+//! earlier one replaces it.
 
 use super::statement::{Statement, Syntax};
 use crate::error::Error;
@@ -25,7 +26,7 @@ impl Statement for Label {
     const SYNTAX: Syntax = Syntax {
         keyword: "label",
         forms: &["label TEXT at POINT [color COLOR]"],
-        summary: "words drawn in the scene at a point, from this step on, with `{{ expression }}` placeholders",
+        summary: "words drawn in the scene at a point, from this step on, with `{{ expression }}` placeholders; a label at the point of an earlier one replaces it",
     };
 
     fn parse(p: &mut Parser<'_>) -> Result<Self, Error> {

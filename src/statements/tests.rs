@@ -230,6 +230,13 @@ fn view_and_label_are_kept_and_a_second_view_is_an_error() {
     );
     assert_eq!(lesson.labels.len(), 1);
     assert_eq!(lesson.labels[0].text, "row");
+    // A label at the point of an earlier one replaces it from then on; one elsewhere does not.
+    let lesson = compiled(
+        "frame b\nlabel \"1\" at (0, 0, 2)\nlabel \"far\" at (0, 3, 2)\nstep \"turn\"\nrotate b global z 90deg\n\
+         label \"2\" at (0, 0, 2)\n",
+    );
+    let second = lesson.labels[2].tick;
+    assert_eq!(lesson.labels.iter().map(|l| l.until).collect::<Vec<_>>(), [Some(second), None, None]);
     for text in [
         "view front orthographic\n",
         "view from (1, -2, 1) at (0, 0, 1) orthographic\n",

@@ -291,6 +291,29 @@ mod tests {
     }
 
     #[test]
+    fn a_label_replaced_by_a_later_one_at_its_point_is_cleared_then() {
+        let text = "view front orthographic\nframe b\nlabel \"q = 1\" at (0, 0, 2)\nstep \"turn\"\n\
+                    rotate b global z 360deg\nlabel \"q = -1\" at (0, 0, 2)\n";
+        let (lesson, chunks) = recorded(text);
+        let until = lesson.labels[0].until.expect("replaced");
+        let clear = rerun::Clear::descriptor_is_recursive().component;
+        for path in ["/world/labels/0", "/world/eye/labels/labels/0"] {
+            let cleared: Vec<i64> = chunks
+                .iter()
+                .filter(|c| c.entity_path().to_string() == path && c.components().contains_key(&clear))
+                .flat_map(|c| c.timelines()[&rerun::TimelineName::from_static_str(FRAME_TIMELINE)].times_raw().to_vec())
+                .collect();
+            assert_eq!(cleared, [until as i64], "{path}");
+        }
+        // The second is drawn, and never cleared.
+        assert!(
+            !chunks
+                .iter()
+                .any(|c| c.entity_path().to_string() == "/world/labels/1" && c.components().contains_key(&clear))
+        );
+    }
+
+    #[test]
     fn a_perspective_view_has_no_pinhole_and_no_projected_labels() {
         let (_, chunks) = recorded(TURNING);
         let paths = paths(&chunks);

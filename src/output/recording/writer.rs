@@ -113,7 +113,7 @@ impl Writer<'_> {
         }
         for (index, label) in lesson.labels.iter().enumerate() {
             let color = style::label_color(label.color.map_or(LABEL_COLOR, style::rgb));
-            let at = |_| Some(vec![label.position]);
+            let at = |tick: u64| label.until.is_none_or(|until| tick < until).then(|| vec![label.position]);
             self.projected(pinhole, &style::label(index), label.tick, &[&label.text], &[color], &at)?;
         }
         Ok(())
@@ -351,13 +351,22 @@ impl Writer<'_> {
 
     /// Words in the scene: a point too small to see, labelled.
     fn label(&self, index: usize, label: &SceneLabel) -> Result<(), RecordError> {
-        let Some(tick) = self.appears_at(label.tick) else { return Ok(()) };
-        let color = label.color.map_or(LABEL_COLOR, style::rgb);
-        let points = Points3D::new([to_f32(label.position)])
-            .with_labels([label.text.as_str()])
-            .with_radii([0.001])
-            .with_colors([rgb(style::label_color(color))]);
-        self.row(style::label(index), tick, &points)
+        if let Some(tick) = self.appears_at(label.tick).filter(|&tick| label.until.is_none_or(|until| tick < until)) {
+            let color = label.color.map_or(LABEL_COLOR, style::rgb);
+            let points = Points3D::new([to_f32(label.position)])
+                .with_labels([label.text.as_str()])
+                .with_radii([0.001])
+                .with_colors([rgb(style::label_color(color))]);
+            self.row(style::label(index), tick, &points)?;
+        }
+        // Replaced by a later label at its point: gone from then on, in an orthographic view too.
+        if let Some(until) = label.until.filter(|until| self.window.contains(until)) {
+            self.row(style::label(index), until, &rerun::Clear::flat())?;
+            if camera::orthographic(self.lesson).is_some() {
+                self.row(style::projected(&style::label(index)), until, &rerun::Clear::flat())?;
+            }
+        }
+        Ok(())
     }
 
     fn path(&self, path: &crate::model::Path) -> Result<(), RecordError> {
