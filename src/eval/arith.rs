@@ -49,7 +49,7 @@ pub fn binary(op: Operator, left: Value, right: Value) -> Result<Value, Box<Erro
         }
         (Operator::Mul, Value::Matrix4(a), Value::Matrix4(b)) => Value::Matrix4(a * b),
         // A point, (x, y, z, 1): turned and moved.
-        (Operator::Mul, Value::Matrix4(m), Vector(v)) => Vector(m.transform_point3(v)),
+        (Operator::Mul, Value::Matrix4(m), Vector(v)) => Vector((m * v.extend(1.0)).truncate()),
         (Operator::Mul, Value::Matrix4(_), _) | (Operator::Mul, _, Value::Matrix4(_)) => return Err(cannot()),
         // One pose after another, the second in the first's coordinates.
         (Operator::Mul, Value::Pose(a), Value::Pose(b)) => Value::Pose(a.then(b)),

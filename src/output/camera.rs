@@ -46,6 +46,9 @@ pub struct Camera {
     /// Without perspective: half the width and half the height it shows around its target, in
     /// the scene's units. `None` in perspective.
     pub orthographic: Option<(f64, f64)>,
+    /// How far what it shows reaches towards or away from the eye, from the target: what an
+    /// orthographic view's far pinhole must stand back beyond. 0 in perspective.
+    pub depth: f64,
 }
 
 /// The camera an orthographic view is drawn through: where it is, how it is turned, and its
@@ -127,14 +130,14 @@ pub fn camera(lesson: &Lesson) -> Camera {
             eye_from(looking, if looking.cross(DVec3::Z).length() < 1e-6 { DVec3::Y } else { DVec3::Z })
         }
     };
-    let camera = Camera { eye, target, up, orthographic: None };
+    let camera = Camera { eye, target, up, orthographic: None, depth: 0.0 };
     if !orthographic {
         return camera;
     }
     // Everything in view around the target, with a margin for the labels.
-    let (_, right, screen_up) = camera.basis();
+    let (forward, right, screen_up) = camera.basis();
     let half = |axis: DVec3| 1.15 * points.iter().map(|p| (*p - target).dot(axis).abs()).fold(0.5, f64::max);
-    Camera { orthographic: Some((half(right), half(screen_up))), ..camera }
+    Camera { orthographic: Some((half(right), half(screen_up))), depth: half(forward), ..camera }
 }
 
 /// The camera an orthographic view of `lesson` is drawn through; `None` in perspective.
@@ -225,7 +228,9 @@ impl Camera {
     pub fn pinhole(&self) -> Option<Pinhole> {
         let (half_width, half_height) = self.orthographic?;
         let (forward, right, up) = self.basis();
-        let distance = FAR * half_width.hypot(half_height);
+        // Far beyond the scene's depth as well as its breadth, so that nothing is behind it and
+        // the nearest and farthest differ in scale by a thousandth at most.
+        let distance = FAR * half_width.hypot(half_height).max(self.depth);
         let pixels_per_unit = IMAGE_PIXELS / (2.0 * half_width.max(half_height));
         Some(Pinhole {
             position: self.target - forward * distance,
@@ -242,7 +247,13 @@ mod tests {
 
     #[test]
     fn the_target_is_in_the_middle_and_up_is_up() {
-        let camera = Camera { eye: DVec3::new(0.0, -10.0, 0.0), target: DVec3::ZERO, up: DVec3::Z, orthographic: None };
+        let camera = Camera {
+            eye: DVec3::new(0.0, -10.0, 0.0),
+            target: DVec3::ZERO,
+            up: DVec3::Z,
+            orthographic: None,
+            depth: 0.0,
+        };
         let size = (800.0, 600.0);
         assert_eq!(camera.project(DVec3::ZERO, size), Some((400.0, 300.0)));
         let (x, y) = camera.project(DVec3::new(1.0, 0.0, 1.0), size).unwrap();
@@ -270,6 +281,16 @@ mod tests {
         let far = pinhole.image_point(camera.target + DVec3::new(1.0, 2.0, 0.0)).unwrap();
         assert!((near[0] - far[0]).abs() < 1.0 && (near[1] - far[1]).abs() < 1e-6, "{near:?} {far:?}");
         assert!(near[0] > centre[0], "right is right");
+        // A row of frames that runs away from the eye, deeper than it is wide: the camera stands
+        // back beyond it, and the far end is drawn the size of the near within a thousandth.
+        let source = crate::source::Source::new("t.lesson", "view front orthographic\nframe a at (0, 60, 0)\n");
+        let deep = super::camera(&crate::compile(&source).unwrap());
+        let pinhole = deep.pinhole().unwrap();
+        let size = |y: f64| {
+            let [a, b] = [DVec3::new(0.0, y, 0.0), DVec3::new(1.0, y, 0.0)].map(|p| pinhole.image_point(p).unwrap());
+            b[0] - a[0]
+        };
+        assert!((size(60.0) / size(0.0) - 1.0).abs() < 2e-3, "{} {}", size(0.0), size(60.0));
         let up = pinhole.image_point(camera.target + DVec3::Z).unwrap();
         assert!(up[1] < centre[1], "up is up the image");
         // `check` measures the same picture: equal offsets, equal distances on the screen.

@@ -218,6 +218,14 @@ fn a_series_needs_a_plot_and_an_angle_swept_needs_a_motion() {
 }
 
 #[test]
+fn a_4x4_matrix_moves_a_point_whatever_its_last_row() {
+    // Scaled, its last row is (0, 0, 0, 2): the point is its first three rows applied to
+    // (x, y, z, 1), and nothing asserts the row away.
+    let lesson = compiled("let m = 2 * matrix4(q(z, 90deg))\nexpect m * (1, 0, 0) = (0, 2, 0)\n");
+    assert_eq!(lesson.check_count(), 1);
+}
+
+#[test]
 fn view_and_label_are_kept_and_a_second_view_is_an_error() {
     let lesson = compiled("view top at (1, 2, 0)\nlabel \"row\" at (0, 0, 3) color blue\n");
     assert_eq!(

@@ -291,6 +291,20 @@ mod tests {
     }
 
     #[test]
+    fn a_long_motion_s_projected_labels_are_thinned_as_its_transform_is() {
+        let (_, chunks) =
+            recorded("view front orthographic\nframe a\nstep \"s\"\nrotate a global z 90deg frames 100000\n");
+        let labels = points_2d(&chunks, "/world/eye/labels/frames/a").len();
+        let transforms: usize = chunks
+            .iter()
+            .filter(|c| c.entity_path().to_string() == "/world/frames/a")
+            .filter(|c| c.components().contains_key(&Transform3D::descriptor_quaternion().component))
+            .map(|c| c.num_rows())
+            .sum();
+        assert!(labels <= transforms + 1 && labels < 5_000, "{labels} label rows for {transforms} transforms");
+    }
+
+    #[test]
     fn a_label_replaced_by_a_later_one_at_its_point_is_cleared_then() {
         let text = "view front orthographic\nframe b\nlabel \"q = 1\" at (0, 0, 2)\nstep \"turn\"\n\
                     rotate b global z 360deg\nlabel \"q = -1\" at (0, 0, 2)\n";

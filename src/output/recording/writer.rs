@@ -59,8 +59,9 @@ impl Writer<'_> {
                 .then(|| style::component_colors(own.unwrap_or(style::COMPONENT_COLORS[0]), alone));
             self.frame(index, colors, *own)?;
         }
+        let pinhole = camera::orthographic(self.lesson);
         for (index, label) in self.lesson.labels.iter().enumerate() {
-            self.label(index, label)?;
+            self.label(index, label, pinhole.is_some())?;
         }
         for track in &self.lesson.vectors {
             self.vector(track)?;
@@ -71,7 +72,7 @@ impl Writer<'_> {
         for plot in &self.lesson.plots {
             self.plot(plot, &own_colors)?;
         }
-        if let Some(pinhole) = camera::orthographic(self.lesson) {
+        if let Some(pinhole) = pinhole {
             self.projected_labels(&pinhole, &own_colors)?;
         }
         self.narration()
@@ -94,7 +95,9 @@ impl Writer<'_> {
                 let axes = crate::math::BODY_AXES.map(|axis| pose.carry(axis * style::FRAME_LABEL_AT));
                 Some(if plain { vec![pose.p] } else { vec![axes[0], axes[1], axes[2], pose.p] })
             };
-            self.projected(pinhole, &path, track.orientation.first_tick(), &words, &colors, &at)?;
+            let mut ticks = Vec::new();
+            self.chain_ticks(Some(index), &mut ticks);
+            self.projected(pinhole, &path, track.orientation.first_tick(), ticks, &words, &colors, &at)?;
         }
         for track in lesson.vectors.iter().filter(|v| !v.drawn.plain) {
             let holder = track.frame.as_ref().and_then(|f| lesson.frames.iter().position(|t| &t.name == f));
@@ -109,30 +112,60 @@ impl Writer<'_> {
                 Some(vec![style::vector_label_at(pose.carry(track.origin), direction)])
             };
             let path = style::label_of(&style::vector(&lesson.frames, track));
-            self.projected(pinhole, &path, track.track.first_tick(), &[&track.name], &[color], &at)?;
+            let mut ticks = Vec::new();
+            self.track_ticks(&track.track, &mut ticks);
+            self.chain_ticks(holder, &mut ticks);
+            self.projected(pinhole, &path, track.track.first_tick(), ticks, &[&track.name], &[color], &at)?;
         }
         for (index, label) in lesson.labels.iter().enumerate() {
             let color = style::label_color(label.color.map_or(LABEL_COLOR, style::rgb));
             let at = |tick: u64| label.until.is_none_or(|until| tick < until).then(|| vec![label.position]);
-            self.projected(pinhole, &style::label(index), label.tick, &[&label.text], &[color], &at)?;
+            // Still: only where it appears.
+            self.projected(pinhole, &style::label(index), label.tick, Vec::new(), &[&label.text], &[color], &at)?;
         }
         Ok(())
     }
 
+    /// The ticks of the window at which `track` has a row, as the 3D scene draws it: thinned
+    /// where it changes slowly.
+    fn track_ticks<T: crate::model::Moving>(&self, track: &crate::model::Track<T>, ticks: &mut Vec<u64>) {
+        let _ = rows::rows::<_, ()>(track, self.window.clone(), self.hold, &[], &mut |row| {
+            ticks.push(row.tick);
+            Ok(())
+        });
+    }
+
+    /// The ticks at which frame `frame`, or any frame that carries it, has a row.
+    fn chain_ticks(&self, mut frame: Option<usize>, ticks: &mut Vec<u64>) {
+        while let Some(index) = frame {
+            let track = &self.lesson.frames[index];
+            self.track_ticks(&track.orientation, ticks);
+            self.track_ticks(&track.position, ticks);
+            frame = track.parent;
+        }
+    }
+
     /// The `words` labelling what is drawn at `path` from tick `first`, in the image of an
-    /// orthographic view's camera: at the points `at` gives in the world, in `colors`, a row
-    /// whenever they move.
+    /// orthographic view's camera: at the points `at` gives in the world, in `colors`, at its
+    /// first tick in the window and at each of `ticks` (those at which what carries it has a
+    /// row) where they moved.
+    #[expect(clippy::too_many_arguments, reason = "one label's words, colours, place and rows")]
     fn projected(
         &self,
         pinhole: &camera::Pinhole,
         path: &str,
         first: u64,
+        mut ticks: Vec<u64>,
         words: &[&str],
         colors: &[[u8; 3]],
         at: &dyn Fn(u64) -> Option<Vec<glam::DVec3>>,
     ) -> Result<(), RecordError> {
         let twin = style::projected(path);
-        let image = |tick: u64| at(tick).map(|points| image_points(pinhole, &points));
+        // A point the camera cannot see (behind it, or a quaternion of zero length): no row.
+        let image = |tick: u64| {
+            let points = image_points(pinhole, &at(tick)?);
+            points.iter().flatten().all(|c| c.is_finite()).then_some(points)
+        };
         let mut moves = Column::new(self, twin.clone(), |rows: &[Vec<[f32; 2]>]| {
             Ok(Points2D::update_fields()
                 .with_positions(rows.iter().flatten().copied())
@@ -145,7 +178,11 @@ impl Writer<'_> {
             None => self.window.start.checked_sub(1).and_then(image),
             Some(_) => None,
         };
-        for tick in self.window.clone().filter(|&tick| tick >= first) {
+        ticks.extend(start);
+        ticks.retain(|&tick| tick >= first && self.window.contains(&tick));
+        ticks.sort_unstable();
+        ticks.dedup();
+        for tick in ticks {
             let Some(now) = image(tick) else { continue };
             if start == Some(tick) {
                 let points = Points2D::new(now.clone())
@@ -350,7 +387,7 @@ impl Writer<'_> {
     }
 
     /// Words in the scene: a point too small to see, labelled.
-    fn label(&self, index: usize, label: &SceneLabel) -> Result<(), RecordError> {
+    fn label(&self, index: usize, label: &SceneLabel, orthographic: bool) -> Result<(), RecordError> {
         if let Some(tick) = self.appears_at(label.tick).filter(|&tick| label.until.is_none_or(|until| tick < until)) {
             let color = label.color.map_or(LABEL_COLOR, style::rgb);
             let points = Points3D::new([to_f32(label.position)])
@@ -362,7 +399,7 @@ impl Writer<'_> {
         // Replaced by a later label at its point: gone from then on, in an orthographic view too.
         if let Some(until) = label.until.filter(|until| self.window.contains(until)) {
             self.row(style::label(index), until, &rerun::Clear::flat())?;
-            if camera::orthographic(self.lesson).is_some() {
+            if orthographic {
                 self.row(style::projected(&style::label(index)), until, &rerun::Clear::flat())?;
             }
         }
