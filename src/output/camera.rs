@@ -174,7 +174,7 @@ fn drawn_points(lesson: &Lesson) -> Vec<DVec3> {
         let poses: Vec<Option<Pose>> = (0..step.frames.len()).map(|f| lesson.world_pose(f, end)).collect();
         for pose in poses.iter().flatten() {
             points.push(pose.p);
-            points.extend(crate::math::BODY_AXES.map(|axis| pose.carry(axis * style::FRAME_LABEL_AT)));
+            points.extend(style::frame_label_points(*pose));
         }
         for (vector, state) in lesson.vectors.iter().zip(&step.vectors) {
             let holder = vector
@@ -183,9 +183,8 @@ fn drawn_points(lesson: &Lesson) -> Vec<DVec3> {
                 .and_then(|f| lesson.frames.iter().position(|t| &t.name == f))
                 .and_then(|f| poses.get(f).copied().flatten())
                 .unwrap_or(Pose::IDENTITY);
-            let base = holder.carry(vector.origin);
-            let direction = crate::math::local_to_world(holder.q, state.value);
-            points.extend([base, style::vector_label_at(base, direction)]);
+            let (base, label) = style::vector_in_world(holder, vector.origin, state.value);
+            points.extend([base, label]);
         }
     }
     points.extend(lesson.labels.iter().map(|l| l.position));

@@ -1,6 +1,7 @@
 //! How a lesson looks, in the viewer and to `check`'s warnings: the entity path of everything
 //! drawn, the colours, the labels and the titles of the plots. The only place that decides them.
 
+use crate::math::pose::Pose;
 use crate::model::{Color, DriftSeries, FrameTrack, Plot, VectorTrack};
 
 // Labels are drawn in their entity's colour on a box of the viewer's background: every colour
@@ -23,6 +24,21 @@ pub const VECTOR_LABEL_BEYOND: f64 = 0.18;
 #[must_use]
 pub fn vector_label_at(origin: glam::DVec3, v: glam::DVec3) -> glam::DVec3 {
     origin + v + v.normalize_or_zero() * VECTOR_LABEL_BEYOND
+}
+
+/// Where the labels `x`, `y`, `z` of a frame at `pose` in the world are.
+#[must_use]
+pub fn frame_label_points(pose: Pose) -> [glam::DVec3; 3] {
+    crate::math::BODY_AXES.map(|axis| pose.carry(axis * FRAME_LABEL_AT))
+}
+
+/// Where a vector of value `value`, drawn from `origin` in the coordinates of a frame at
+/// `holder` in the world (the identity for the world's own), starts and has its name, in the
+/// world.
+#[must_use]
+pub fn vector_in_world(holder: Pose, origin: glam::DVec3, value: glam::DVec3) -> (glam::DVec3, glam::DVec3) {
+    let base = holder.carry(origin);
+    (base, vector_label_at(base, crate::math::local_to_world(holder.q, value)))
 }
 
 /// The world axes' colours and labels.

@@ -92,7 +92,7 @@ impl Writer<'_> {
             let plain = track.drawn.plain;
             let at = |tick: u64| {
                 let pose = lesson.world_pose(index, tick)?;
-                let axes = crate::math::BODY_AXES.map(|axis| pose.carry(axis * style::FRAME_LABEL_AT));
+                let axes = style::frame_label_points(pose);
                 Some(if plain { vec![pose.p] } else { vec![axes[0], axes[1], axes[2], pose.p] })
             };
             let mut ticks = Vec::new();
@@ -108,8 +108,7 @@ impl Writer<'_> {
                     Some(frame) => lesson.world_pose(frame, tick)?,
                     None => crate::math::pose::Pose::IDENTITY,
                 };
-                let direction = crate::math::local_to_world(pose.q, value);
-                Some(vec![style::vector_label_at(pose.carry(track.origin), direction)])
+                Some(vec![style::vector_in_world(pose, track.origin, value).1])
             };
             let path = style::label_of(&style::vector(&lesson.frames, track));
             let mut ticks = Vec::new();
