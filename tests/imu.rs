@@ -84,6 +84,47 @@ fn the_real_log_integrates_and_filters_as_nalgebra_steps_the_same_samples() {
     }
 }
 
+/// Every step of the real log, read back at its tick as a recording, a plot or a claim reads it
+/// (the integration is kept as its recurrence and stepped again on demand), is nalgebra's step:
+/// the orientation to 1e-12 and the tilt plotted to 1e-9, forwards, backwards and at random.
+#[test]
+fn each_step_read_back_at_its_tick_is_the_step_nalgebra_takes() {
+    let log = real_log();
+    let lesson = format!("{}/lessons/imu-check.lesson", env!("CARGO_MANIFEST_DIR"));
+    let text = format!(
+        "{READ}frame body\nstep \"Replay\"\nintegrate body with imu.gyro at imu.time in body by exponential fused with imu.accel gain 0.5\n"
+    );
+    let lesson = quatlesson::compile(&Source::new(&lesson, &text)).unwrap_or_else(|e| panic!("{}", e.render(false)));
+    // nalgebra's orientation after each step, and its tilt there.
+    let mut q = Quaternion::identity();
+    let mut theirs = Vec::new();
+    let up = |q: &Quaternion<f64>| UnitQuaternion::from_quaternion(*q).inverse_transform_vector(&Vector3::z());
+    for pair in log.windows(2) {
+        let ((t0, g0, a0), (t1, g1, a1)) = (pair[0], pair[1]);
+        let omega = (g0 + g1) / 2.0 + 0.5 * a0.normalize().cross(&up(&q));
+        let half = omega * ((t1 - t0) / 2.0);
+        let n = half.norm();
+        q *= if n == 0.0 { Quaternion::identity() } else { Quaternion::from_parts(n.cos(), half * (n.sin() / n)) };
+        theirs.push((q, a1.angle(&up(&q)).to_degrees()));
+    }
+    let body = &lesson.frames[0].orientation;
+    let tilt =
+        lesson.plots.iter().find(|p| matches!(p.plot, quatlesson::model::Plot::Tilt { .. })).expect("a tilt plot");
+    let (first, _) = tilt.data.span().expect("tilts");
+    assert_eq!(tilt.data.span(), Some((first, first + theirs.len() as u64 - 1)));
+    let n = theirs.len() as u64;
+    let order = (0..n).chain((0..n).rev()).chain((0..2_000).map(|k| (k * 7_919) % n));
+    for k in order {
+        let tick = first + k;
+        let (q, tilt_theirs) = theirs[k as usize];
+        let ours = body.at(tick).unwrap();
+        let off = (Quaternion::new(ours.w, ours.x, ours.y, ours.z).coords - q.coords).abs().max();
+        assert!(off < 1e-12, "step {k}: orientation off by {off:e}");
+        let tilt_ours = lesson.plot_value(tilt, tick).unwrap();
+        assert!((tilt_ours - tilt_theirs).abs() < 1e-9, "step {k}: tilt {tilt_ours} against {tilt_theirs}");
+    }
+}
+
 /// A synthetic log of `n` samples every `dt`, the body truly at `truth(t)`, its gyroscope
 /// reading `gyro(t)` and its accelerometer the true up in its axes plus `accel_noise(k)`.
 fn synthetic(

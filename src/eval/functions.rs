@@ -693,10 +693,9 @@ fn sample(c: &Call<'_>) -> Result<Value> {
     if k.fract() != 0.0 || !(1.0..=rows as f64).contains(&k) {
         return Err(Error::new(c.args[1].span, ErrorKind::SampleIndex { found: k, rows }));
     }
-    Ok(match *c.ev.table(table).sample(column, k as usize - 1) {
-        [x] => Value::Number(x),
-        [x, y, z] => Value::Vector(DVec3::new(x, y, z)),
-        _ => unreachable!("a column is one number or three"),
+    Ok(match c.ev.table(table).sample(column, k as usize - 1) {
+        crate::data::Sample::Number(x) => Value::Number(x),
+        crate::data::Sample::Vector(v) => Value::Vector(v),
     })
 }
 

@@ -167,9 +167,9 @@ impl<'a> Evaluator<'a> {
                 .into_iter()
                 .map(|(name, table)| crate::model::TableRead {
                     name,
-                    file: table.file,
+                    file: table.file.clone(),
                     rows: table.rows,
-                    columns: table.columns.into_iter().map(|(spec, _)| spec).collect(),
+                    columns: table.columns.iter().map(|(spec, _)| spec.clone()).collect(),
                 })
                 .collect(),
             labels: self.scene.labels,

@@ -100,7 +100,12 @@ impl Evaluator<'_> {
 
     /// Adds a plot of values computed elsewhere, one per tick from `first_tick` on.
     pub fn plot_series(&mut self, plot: Plot, first_tick: u64, values: Vec<f64>) {
-        self.scene.plots.push(PlotTrack { plot, data: PlotData::Series { first_tick, values } });
+        self.push_plot(PlotTrack { plot, data: PlotData::Series { first_tick, values } });
+    }
+
+    /// Adds a plot.
+    pub fn push_plot(&mut self, plot: PlotTrack) {
+        self.scene.plots.push(plot);
     }
 
     /// Moves a vector along `curve` over the next `count` ticks, as [`Evaluator::animate_frame`]
@@ -153,8 +158,8 @@ impl Evaluator<'_> {
     }
 
     /// Moves an existing frame through orientations computed elsewhere (an `integrate`), one a
-    /// tick, as one motion, tracing its tips' paths if `traced`. Returns the tick of the first.
-    pub fn animate_computed(&mut self, index: usize, values: Vec<DQuat>, traced: bool) -> u64 {
+    /// tick, as one motion, tracing its tips' paths. Returns the tick of the first.
+    pub fn animate_computed(&mut self, index: usize, values: Vec<DQuat>) -> u64 {
         let Some(&last) = values.last() else { return self.timeline.tick };
         let frame = &self.scene.frames[index];
         let start = self.motion_start(frame.orientation.last_tick());
@@ -174,9 +179,29 @@ impl Evaluator<'_> {
             .collect();
         let (owner, parent) = (frame.name.clone(), frame.parent);
         self.scene.frames[index].orientation.push_motion(start, end, Turn::Samples(values), last);
-        if traced {
-            self.push_path(owner, parent, start, strips);
+        self.push_path(owner, parent, start, strips);
+        self.take_motion(start, end);
+        self.follow_motion(index, (start + 1, end));
+        start + 1
+    }
+
+    /// Moves an existing frame through an integration of a table's samples, one step a tick, as
+    /// one motion. A log's minutes of turning would trace a tangle of paths: it is drawn
+    /// untraced. Returns the tick of the first step.
+    pub fn animate_integrated(
+        &mut self,
+        index: usize,
+        integration: std::sync::Arc<crate::model::integration::Integration>,
+    ) -> u64 {
+        let steps = integration.steps() as u64;
+        if steps == 0 {
+            return self.timeline.tick;
         }
+        let last = integration.last();
+        let start = self.motion_start(self.scene.frames[index].orientation.last_tick());
+        let end = start + steps;
+        let curve = Turn::Integrated(integration);
+        self.scene.frames[index].orientation.push_motion(start, end, curve, last);
         self.take_motion(start, end);
         self.follow_motion(index, (start + 1, end));
         start + 1

@@ -51,13 +51,18 @@ impl Evaluator<'_> {
     }
     /// Adds a table of samples; returns its index.
     pub fn push_table(&mut self, name: &str, table: crate::data::Table) -> usize {
-        self.scene.tables.push((name.to_owned(), table));
+        self.scene.tables.push((name.to_owned(), std::sync::Arc::new(table)));
         self.scene.tables.len() - 1
     }
     /// The table with this index.
     #[must_use]
     pub fn table(&self, index: usize) -> &crate::data::Table {
         &self.scene.tables[index].1
+    }
+    /// The table with this index, shared: an integration steps through it when asked.
+    #[must_use]
+    pub fn shared_table(&self, index: usize) -> std::sync::Arc<crate::data::Table> {
+        self.scene.tables[index].1.clone()
     }
     /// Adds a vector; its index is the next.
     pub fn push_vector(&mut self, vector: VectorTrack) {

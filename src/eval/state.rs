@@ -70,7 +70,7 @@ pub struct Scene {
     /// The `view`, and where it was written.
     pub(super) view: Option<(View, Span)>,
     /// The tables of samples read, with their names.
-    pub(super) tables: Vec<(String, crate::data::Table)>,
+    pub(super) tables: Vec<(String, std::sync::Arc<crate::data::Table>)>,
     /// The frames `trace` follows.
     pub(super) traced: Vec<Traced>,
     /// The `plot EXPRESSION`s followed.

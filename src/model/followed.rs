@@ -67,18 +67,25 @@ impl Followed {
         }
     }
 
-    /// The value of curve `curve` at a tick where the frame's quaternion is `now`, and was
+    /// The value of curve `curve` at a tick where the frame's quantity is `now`, and was
     /// `before` a tick earlier (if it existed then). `None` where it has none.
     #[must_use]
     pub fn value(self, curve: usize, before: Option<DQuat>, now: DQuat) -> Option<f64> {
+        self.values(before, now).get(curve).copied().flatten()
+    }
+
+    /// The values of all its curves at once (as [`Followed::value`]), the first
+    /// [`Followed::curves`] of three.
+    #[must_use]
+    pub fn values(self, before: Option<DQuat>, now: DQuat) -> [Option<f64>; 3] {
         match self {
-            Self::Speed => Some(math::rotation_angle_between(before?, now).to_degrees()),
-            Self::Norm => Some(now.length()),
+            Self::Speed => [before.map(|before| math::rotation_angle_between(before, now).to_degrees()), None, None],
+            Self::Norm => [Some(now.length()), None, None],
             Self::Angles => {
                 let yaw_pitch_roll = math::euler::Sequence([2, 1, 0]);
                 let q = math::normalized_or_identity(now);
                 let angles = math::euler::from_quat(math::euler::Order::Intrinsic, yaw_pitch_roll, q);
-                Some(angles[curve].to_degrees())
+                angles.map(|angle| Some(angle.to_degrees()))
             }
         }
     }
@@ -153,11 +160,13 @@ impl Followed {
 }
 
 impl Range {
-    /// The range for a view whose greatest value is `largest`.
+    /// The range for a view whose greatest value is `largest()`, which is found only if the
+    /// range depends on it: finding it walks every plot of the view.
     #[must_use]
-    pub fn for_largest(self, largest: f64) -> (f64, f64) {
+    pub fn for_largest(self, largest: impl FnOnce() -> f64) -> (f64, f64) {
         match self {
             Self::FromZero { headroom, at_least, if_zero } => {
+                let largest = largest();
                 (0.0, if largest > 0.0 { (headroom * largest).max(at_least) } else { if_zero })
             }
             Self::Fixed(low, high) => (low, high),

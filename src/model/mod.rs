@@ -15,12 +15,16 @@ pub use crate::math::pose::Pose;
 use crate::value::Value;
 
 mod color;
+pub mod envelope;
 mod followed;
+pub mod integration;
+pub mod moving;
 pub mod track;
 
 pub use color::Color;
 pub use followed::{Followed, Range};
-pub use track::{Movement, Moving, Segment, Track, Turn};
+pub use moving::Moving;
+pub use track::{Movement, Segment, Track, Turn};
 
 /// A lesson, evaluated.
 #[derive(Debug, Clone, PartialEq)]
@@ -137,6 +141,10 @@ impl Lesson {
                 PlotData::Follows { motions, .. } => motions.retain(|(first, _)| *first < end),
                 PlotData::Series { first_tick, values } => {
                     values.truncate(usize::try_from(end.saturating_sub(*first_tick)).unwrap_or(usize::MAX));
+                }
+                PlotData::Tilt { last_tick, drawn, .. } => {
+                    *last_tick = (*last_tick).min(end.saturating_sub(1));
+                    drawn.retain(|&(tick, _)| tick < end);
                 }
             }
         }
@@ -532,6 +540,19 @@ pub enum PlotData {
         /// The values.
         values: Vec<f64>,
     },
+    /// How far a body integrated from a log tilts from the gravity its accelerometer measures,
+    /// at each step of the integration from `first_tick` to `last_tick`: found again from the
+    /// integration at any tick asked for, and drawn as the envelope found as it ran.
+    Tilt {
+        /// The tick of the first step.
+        first_tick: u64,
+        /// The tick of the last.
+        last_tick: u64,
+        /// The points drawn ([`envelope`]).
+        drawn: Vec<(u64, f64)>,
+        /// The integration.
+        integration: std::sync::Arc<integration::Integration>,
+    },
 }
 
 impl PlotTrack {
@@ -541,6 +562,13 @@ impl PlotTrack {
         match &self.data {
             PlotData::Series { first_tick, values } => {
                 values.get(usize::try_from(tick.checked_sub(*first_tick)?).ok()?).copied()
+            }
+            PlotData::Tilt { first_tick, last_tick, integration, .. } => {
+                let k = usize::try_from(tick.checked_sub(*first_tick)? + 1).ok()?;
+                if tick > *last_tick {
+                    return None;
+                }
+                integration.source().tilt(k, integration.after(k))
             }
             PlotData::Follows { frame, .. } => {
                 let track = &frames[*frame].orientation;
@@ -556,6 +584,7 @@ impl PlotTrack {
     pub fn values<'a>(&'a self, frames: &'a [FrameTrack]) -> impl Iterator<Item = f64> + 'a {
         let ticks: Box<dyn Iterator<Item = u64>> = match &self.data {
             PlotData::Series { first_tick, values } => Box::new(*first_tick..*first_tick + values.len() as u64),
+            PlotData::Tilt { first_tick, last_tick, .. } => Box::new(*first_tick..=*last_tick),
             PlotData::Follows { motions, .. } => Box::new(motions.iter().flat_map(|&(first, last)| first..=last)),
         };
         ticks.filter_map(move |tick| self.value(frames, tick))
@@ -571,6 +600,7 @@ impl PlotData {
             Self::Series { first_tick, values } => {
                 (!values.is_empty()).then(|| (*first_tick, first_tick + values.len() as u64 - 1))
             }
+            Self::Tilt { first_tick, last_tick, .. } => (first_tick <= last_tick).then_some((*first_tick, *last_tick)),
         }
     }
 
@@ -580,6 +610,7 @@ impl PlotData {
         match self {
             Self::Follows { motions, .. } => motions.is_empty(),
             Self::Series { values, .. } => values.is_empty(),
+            Self::Tilt { first_tick, last_tick, .. } => first_tick > last_tick,
         }
     }
 }

@@ -10,28 +10,19 @@ use glam::{DQuat, DVec3};
 
 use crate::math::{self, euler};
 
-/// Something that moves along curves: a frame's orientation, a vector.
-pub trait Moving: Copy + std::fmt::Debug + PartialEq {
-    /// The curves it moves along.
-    type Curve: Clone + std::fmt::Debug + PartialEq;
-
-    /// The point of `curve` at `t` in `(0, 1)`.
-    fn at(curve: &Self::Curve, t: f64) -> Self;
-
-    /// How far apart two values look: how far the tip of a unit axis or vector moves between
-    /// them, in the scene's units.
-    fn distance(a: Self, b: Self) -> f64;
-
-    /// At most how far apart, by [`Moving::distance`], two neighbouring ticks of `curve` are when
-    /// it is spread over `ticks` ticks from `from`: a bound from the curve's own terms, so that
-    /// a million ticks need not be visited to know it. Infinite when nothing smaller holds.
-    fn max_step(curve: &Self::Curve, ticks: u64, from: Self) -> f64;
-}
+pub use super::moving::{Moving, SHOWN_CHANGE};
 
 /// The angle between two quaternions as points of the 4D sphere, the short way: the arc a SLERP
 /// between them follows.
 fn arc(a: DQuat, b: DQuat) -> f64 {
     crate::math::rotation_angle_between(a, b) / 2.0
+}
+
+/// Which of `len` values, from 1, one a tick, stands at `t` of a motion over them.
+fn sample_index(t: f64, len: usize) -> usize {
+    #[expect(clippy::cast_possible_truncation, clippy::cast_sign_loss, reason = "clamped to 1..=len")]
+    let k = ((t * len as f64).round() as usize).clamp(1, len);
+    k
 }
 
 /// The curves an orientation follows.
@@ -90,6 +81,8 @@ pub enum Turn {
     },
     /// Computed elsewhere, one value per tick (a drift): `values[k]` at the `k + 1`-th tick.
     Samples(Vec<DQuat>),
+    /// Integrated from a table's samples, one step a tick: after `k` steps at the `k`-th.
+    Integrated(std::sync::Arc<super::integration::Integration>),
 }
 
 impl Moving for DQuat {
@@ -108,10 +101,8 @@ impl Moving for DQuat {
                 let angles = [0, 1, 2].map(|i| from[i] + t * (to[i] - from[i]));
                 euler::to_quat(euler::Order::Intrinsic, *sequence, angles)
             }
-            Turn::Samples(values) => {
-                let k = ((t * values.len() as f64).round() as usize).clamp(1, values.len());
-                values[k - 1]
-            }
+            Turn::Samples(values) => values[sample_index(t, values.len()) - 1],
+            Turn::Integrated(integration) => integration.after(sample_index(t, integration.steps())),
         }
     }
 
@@ -119,6 +110,13 @@ impl Moving for DQuat {
     /// θ / 2 (`|Δq| = 2 sin(θ/4)`); a change of norm (plain LERP) counts as it shows in the plots.
     fn distance(a: DQuat, b: DQuat) -> f64 {
         2.0 * (a - b).length()
+    }
+
+    fn drawn(curve: &Turn, k: u64) -> Option<bool> {
+        match curve {
+            Turn::Integrated(integration) => Some(usize::try_from(k).is_ok_and(|k| integration.drawn(k))),
+            _ => None,
+        }
     }
 
     /// Turning by δ moves a quaternion by at most δ/2 times its length (its chord is shorter
@@ -144,6 +142,7 @@ impl Moving for DQuat {
             }
             // Each elementary turn adds at most its own rate to the body's.
             Turn::EulerAngles { from, to, .. } => (0..3).map(|i| (to[i] - from[i]).abs()).sum::<f64>() / n,
+            Turn::Integrated(integration) => integration.max_step(),
             Turn::Samples(values) => std::iter::once(from)
                 .chain(values.iter().copied())
                 .zip(values.iter().copied())

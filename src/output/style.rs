@@ -104,7 +104,7 @@ fn interpolation_color(track: &crate::model::Track<glam::DQuat>) -> Option<[u8; 
             Turn::Nlerp { .. } => Some(NLERP_COLOR),
             Turn::Lerp { .. } => Some(LERP_COLOR),
             Turn::EulerAngles { .. } => Some(EULER_COLOR),
-            Turn::About { .. } | Turn::By { .. } | Turn::Samples(_) => None,
+            Turn::About { .. } | Turn::By { .. } | Turn::Samples(_) | Turn::Integrated(_) => None,
         }),
     });
     let first = colors.next()??;

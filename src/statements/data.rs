@@ -118,8 +118,8 @@ impl Statement for Data {
         let seconds = table
             .columns
             .iter()
-            .find(|(spec, _)| spec.unit.quantity() == Quantity::Time)
-            .map(|(_, times)| times[times.len() - 1] - times[0]);
+            .position(|(spec, _)| spec.unit.quantity() == Quantity::Time)
+            .map(|time| table.number(time, table.rows - 1, 0) - table.number(time, 0, 0));
         let index = ev.push_table(&self.name.text, table);
         ev.define(&self.name, Entity::Table(index))?;
         let definition = format!("data {}", self.name.text);

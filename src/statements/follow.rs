@@ -72,7 +72,7 @@ impl Statement for Follow {
         for k in 1..=steps {
             orientations.push(at(k as f64 * dt)?);
         }
-        let first = ev.animate_computed(index, orientations, true);
+        let first = ev.animate_computed(index, orientations);
         ev.start_clock(first - 1, dt);
         Ok(())
     }

@@ -36,7 +36,9 @@ use crate::error::{Error, ErrorKind};
 use crate::eval::{Entity, Evaluator};
 use crate::limits::MAX_TICKS;
 use crate::math;
-use crate::model::Plot;
+use crate::model::envelope::Envelope;
+use crate::model::{Plot, PlotData, PlotTrack};
+use crate::model::integration::{Integration, Source};
 use crate::data::Quantity;
 use crate::syntax::ast::{Expr, ExprKind, Name};
 use crate::syntax::parser::Parser;
@@ -66,25 +68,7 @@ pub struct Integrate {
     pub against: Option<Expr>,
 }
 
-/// Whose axes an angular velocity is given in.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Axes {
-    /// The body's own, as a gyroscope on it measures: `q̇ = ½ q ω`.
-    Body,
-    /// The world's: `q̇ = ½ ω q`.
-    World,
-}
-
-/// How a step is taken.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Method {
-    /// `q ← q + q̇ dt`.
-    Euler,
-    /// `q ← (q + q̇ dt) / |q + q̇ dt|`.
-    Renormalised,
-    /// `q ← q exp(ω dt / 2)`.
-    Exponential,
-}
+pub use crate::model::integration::{Axes, Method};
 
 impl Statement for Integrate {
     const SYNTAX: Syntax = Syntax {
@@ -180,7 +164,7 @@ impl Statement for Integrate {
             }
             orientations.push(q);
         }
-        let first_tick = ev.animate_computed(index, orientations, true);
+        let first_tick = ev.animate_computed(index, orientations);
         ev.start_clock(first_tick - 1, dt);
         self.plot_errors(ev, first_tick, errors)
     }
@@ -190,14 +174,7 @@ impl Integrate {
     /// One step of `dt` at the angular velocity `omega` (in the frame's parent's axes for
     /// `in world`), by the statement's method.
     fn step(&self, q: DQuat, omega: DVec3, dt: f64) -> DQuat {
-        let w = math::pure(omega);
-        let q = match (self.method, self.axes) {
-            (Method::Exponential, Axes::Body) => q * math::exp(w * (dt / 2.0)),
-            (Method::Exponential, Axes::World) => math::exp(w * (dt / 2.0)) * q,
-            (_, Axes::Body) => q + q * w * (dt / 2.0),
-            (_, Axes::World) => q + w * q * (dt / 2.0),
-        };
-        if self.method == Method::Renormalised { q.normalize() } else { q }
+        crate::model::integration::step(self.method, self.axes, q, omega, dt)
     }
 
     /// `integrate FRAME with GYRO at TIME …`: one step a sample of a table.
@@ -230,52 +207,50 @@ impl Integrate {
             let against = self.against.as_ref()?;
             Some(ev.with_bound("t", Value::Number(t), |ev| ev.unit_quat(against)))
         };
-        let data = ev.table(table);
-        let vector = |column: usize, k: usize| DVec3::from_slice(data.sample(column, k));
-        let times: &[f64] = &data.columns[time].1;
-        // The world's up as the body sees it, and the tilt from the gravity measured.
-        let parent = ev.parent_pose(index).q;
-        let up_in_body = |q: DQuat| math::sandwich(math::inverse(parent * math::normalized_or_identity(q)), DVec3::Z);
-        let mut q = ev.orientation(index);
-        let mut orientations = Vec::with_capacity(rows - 1);
-        let (mut errors, mut tilts) = (Vec::new(), Vec::new());
-        for k in 0..rows - 1 {
-            let dt = times[k + 1] - times[k];
-            // ω at the step's start, or the mean of the two samples around its middle; the pull
-            // compares the accelerometer with the body where the step starts.
-            let omega = if self.method == Method::Exponential {
-                0.5 * (vector(gyro, k) + vector(gyro, k + 1))
-            } else {
-                vector(gyro, k)
-            };
-            let accel = fused.map(|(a, _)| vector(a, k));
-            let mut omega = match self.axes {
-                Axes::Body => omega,
-                Axes::World => ev.world_to_parent(index, omega),
-            };
-            if let (Some(accel), Some((_, gain))) = (accel, fused) {
-                omega += gain * accel.normalize_or_zero().cross(up_in_body(q));
+        let source = Source {
+            table: ev.shared_table(table),
+            gyro,
+            time,
+            fused,
+            axes: self.axes,
+            method: self.method,
+            parent: ev.parent_pose(index).q,
+        };
+        let t0 = source.table.number(time, 0, 0);
+        let mut errors = Vec::new();
+        // The tilt at each step, as its envelope: step `k` is drawn at `k` ticks after the first.
+        let (mut tilt_drawn, mut last_tilt) = (Vec::new(), None);
+        let mut tilts = Envelope::new(0, steps - 1);
+        let mut each = |k: usize, q: DQuat| {
+            if let Some(tilt) = source.tilt(k + 1, q) {
+                last_tilt = Some(tilt);
+                tilts.push(k as u64, tilt, &mut |k, tilt| {
+                    tilt_drawn.push((k, tilt));
+                    Ok::<(), Error>(())
+                })?;
             }
-            q = self.step(q, omega, dt);
-            if !(q.is_finite() && q.length() > 0.0) {
-                return Err(Error::new(self.omega.span, ErrorKind::NotFinite(q.length())));
-            }
-            if let Some((accel, _)) = fused {
-                let measured = vector(accel, k + 1);
-                tilts.push(if measured == DVec3::ZERO { 0.0 } else { math::angle_between(measured, up_in_body(q)).to_degrees() });
-            }
-            if let Some(exact) = exact_at(ev, times[k + 1] - times[0]) {
+            if let Some(exact) = exact_at(ev, source.table.number(time, k + 1, 0) - t0) {
                 errors.push(math::rotation_angle_between(q, exact?).to_degrees());
             }
-            orientations.push(q);
-        }
-        let seconds = times[rows - 1] - times[0];
-        // A log's minutes of turning would trace a tangle of paths: it is drawn untraced.
-        let first_tick = ev.animate_computed(index, orientations, false);
+            Ok(())
+        };
+        let not_finite = |_, length| Error::new(self.omega.span, ErrorKind::NotFinite(length));
+        let integration = Integration::run(source.clone(), ev.orientation(index), &mut each, &not_finite)?;
+        tilts.finish(&mut |k, tilt| {
+            tilt_drawn.push((k, tilt));
+            Ok::<(), Error>(())
+        })?;
+        let seconds = source.table.number(time, rows - 1, 0) - t0;
+        let integration = std::sync::Arc::new(integration);
+        let first_tick = ev.animate_integrated(index, integration.clone());
+        let last_tick = first_tick + steps - 1;
         // Replayed at the log's own speed.
-        ev.time_motion(first_tick, first_tick + steps - 1, seconds);
+        ev.time_motion(first_tick, last_tick, seconds);
         self.plot_errors(ev, first_tick, errors)?;
-        self.plot_named(ev, Plot::Tilt { frame: self.frame.text.clone() }, "tilt", first_tick, tilts)
+        let Some(last_tilt) = last_tilt else { return Ok(()) };
+        let drawn = tilt_drawn.into_iter().map(|(k, tilt)| (first_tick + k, tilt)).collect();
+        let data = PlotData::Tilt { first_tick, last_tick, drawn, integration };
+        self.plot_data(ev, Plot::Tilt { frame: self.frame.text.clone() }, "tilt", data, last_tilt)
     }
 
     /// Plots the errors against the exact orientation, in degrees, and gives `FRAME_error` the
@@ -286,10 +261,15 @@ impl Integrate {
 
     /// Plots `values`, in degrees, from `first_tick`, and gives `FRAME_SUFFIX` the last.
     fn plot_named(&self, ev: &mut Evaluator<'_>, plot: Plot, suffix: &str, first_tick: u64, values: Vec<f64>) -> Result<(), Error> {
-        let name = &self.frame.text;
         let Some(&last) = values.last() else { return Ok(()) };
+        self.plot_data(ev, plot, suffix, PlotData::Series { first_tick, values }, last)
+    }
+
+    /// Plots `data`, in degrees, and gives `FRAME_SUFFIX` its last value, `last`.
+    fn plot_data(&self, ev: &mut Evaluator<'_>, plot: Plot, suffix: &str, data: PlotData, last: f64) -> Result<(), Error> {
+        let name = &self.frame.text;
         let index = ev.next_plot();
-        ev.plot_series(plot, first_tick, values);
+        ev.push_plot(PlotTrack { plot, data });
         let value_name = Name { text: format!("{name}_{suffix}"), span: self.frame.span };
         ev.sample_plot(&value_name.text, index, 1f64.to_radians(), true);
         let value = Value::Angle(last.to_radians());

@@ -20,8 +20,9 @@ pub const FRAME_TIMELINE: &str = "frame";
 /// The duration timeline, in seconds, that paces the lesson for a class pressing play.
 pub const TIME_TIMELINE: &str = "time";
 
-/// Rows per chunk for long animations.
-pub(crate) const ROWS_PER_CHUNK: usize = 1 << 16;
+/// Rows per chunk for long animations: about a megabyte of transforms and their timelines, so
+/// that the chunk being encoded, with its copies in the encoder, stays a few megabytes.
+pub(crate) const ROWS_PER_CHUNK: usize = 1 << 14;
 
 /// Why a recording could not be written.
 #[derive(Debug, thiserror::Error)]
@@ -60,6 +61,8 @@ pub(crate) fn plot_extent(lesson: &Lesson, plot: &PlotTrack) -> Option<(f64, f64
     let mut take = |value: f64| extent = Some(extent.map_or((value, value), |(lo, hi)| (lo.min(value), hi.max(value))));
     match &plot.data {
         PlotData::Series { values, .. } => values.iter().copied().for_each(&mut take),
+        // Its envelope holds its least and its greatest.
+        PlotData::Tilt { drawn, .. } => drawn.iter().map(|&(_, value)| value).for_each(&mut take),
         PlotData::Follows { frame, motions } => {
             let track = &lesson.frames[*frame].orientation;
             for &(first, last) in motions {

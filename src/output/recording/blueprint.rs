@@ -306,10 +306,11 @@ fn plot_groups(lesson: &Lesson) -> Vec<PlotGroup> {
         };
         let range = match plot.plot {
             // As the quantity says, over every frame's curves of it.
-            Plot::Followed { quantity, .. } => {
-                let of_it = largest(&|p| matches!(p, Plot::Followed { quantity: q, .. } if *q == quantity));
-                Some(quantity.range().for_largest(of_it))
-            }
+            Plot::Followed { quantity, .. } => Some(
+                quantity
+                    .range()
+                    .for_largest(|| largest(&|p| matches!(p, Plot::Followed { quantity: q, .. } if *q == quantity))),
+            ),
             // From zero, to a little above the worst, but never finer than a thousandth of a
             // degree: an error of rounding alone is the flat line at zero it is.
             Plot::Integration { .. } => {

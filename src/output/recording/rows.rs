@@ -11,16 +11,15 @@
 //! and a live session, which sends a tick at a time as the presenter reaches it, send the same
 //! rows. They are found as they are written, never collected, and only they are evaluated: a
 //! track of any length takes the same memory, and about the same time.
+//!
+//! A motion computed step by step, a log integrated, chose its rows as it was computed, each
+//! that moved past [`SHOWN_CHANGE`] from the last ([`Moving::drawn`]): its rests take none.
 
 use std::ops::Range;
 
 use crate::model::{Moving, Segment, Track};
 
-/// The most that neighbouring rows of a motion may differ: the tip of a unit axis (or of a
-/// vector, relative to its length when longer than 1) moves this far, about 0.23° of turn. With
-/// the default camera a unit is about 250 pixels, so rows are about a pixel apart, and a
-/// quaternion's components change by at most 0.002 between them, under a pixel in its plot.
-pub const SHOWN_CHANGE: f64 = 0.004;
+pub use crate::model::moving::SHOWN_CHANGE;
 
 /// One row of a track.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -76,6 +75,13 @@ pub(crate) fn rows<T: Moving, E>(
         }
         match segment {
             Segment::Set { tick, value } => rows.push(Row { tick: *tick, value: *value, held: false })?,
+            // Rows chosen as the motion was computed: those the eye tells apart.
+            Segment::Motion { start, end, curve, .. } if T::drawn(curve, 0).is_some() => {
+                let ticks = (start + 1).max(window.start)..(end + 1).min(window.end);
+                for tick in ticks.filter(|tick| T::drawn(curve, tick - start) == Some(true)) {
+                    rows.push(Row { tick, value: segment.at(tick), held: false })?;
+                }
+            }
             Segment::Motion { start, end, max_step, .. } => {
                 let every = every(*max_step, end - start);
                 // The first row tick at or after the window's start.
@@ -171,6 +177,53 @@ mod tests {
         let rows = collect(&track, 200_000..200_010, true, &[]);
         assert_eq!(rows, [Row { tick: 200_000, value: track.last(), held: false }]);
         assert!(collect(&track, 200_000..200_010, false, &[]).is_empty(), "no change in the window");
+    }
+
+    #[test]
+    fn an_integrated_log_has_rows_where_it_moved_as_far_as_the_eye_sees_and_none_at_rest() {
+        use crate::data::{ColumnSpec, Unit};
+        use crate::model::integration::{Axes, Integration, Method, Source};
+        // 100 Hz: a second turning at 15°/s about z, a second at rest, a second turning again.
+        let mut csv = String::from("t,gx,gy,gz\n");
+        for k in 0..300 {
+            let turning = !(100..200).contains(&k);
+            csv.push_str(&format!("{:.2},0,0,{}\n", f64::from(k) * 0.01, if turning { 15 } else { 0 }));
+        }
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("log.csv");
+        std::fs::write(&path, csv).unwrap();
+        let spec = |name: &str, first, width, unit| ColumnSpec { name: name.into(), first, width, unit };
+        let columns = [spec("time", 1, 1, Unit::Seconds), spec("gyro", 2, 3, Unit::DegreesPerSecond)];
+        let table = std::sync::Arc::new(crate::data::read(&path, "log.csv", &columns).unwrap());
+        let source = Source {
+            table,
+            gyro: 1,
+            time: 0,
+            fused: None,
+            axes: Axes::Body,
+            method: Method::Euler,
+            parent: DQuat::IDENTITY,
+        };
+        let integration = Integration::run::<()>(source, DQuat::IDENTITY, &mut |_, _| Ok(()), &|_, _| ()).unwrap();
+        let last = integration.last();
+        let mut track = Track::new(0, DQuat::IDENTITY);
+        track.push_motion(0, 299, Turn::Integrated(std::sync::Arc::new(integration)), last);
+        let rows = collect(&track, 0..300, false, &[]);
+        // 0.15° a sample: a row every other sample while it turns (0.23° apart at most), none at
+        // rest.
+        let at_rest = rows.iter().filter(|r| (102..200).contains(&r.tick)).count();
+        assert_eq!(at_rest, 0, "{rows:?}");
+        assert!((90..=110).contains(&rows.len()), "{} rows", rows.len());
+        assert_eq!(rows.last().map(|r| (r.tick, r.value)), Some((299, last)), "the end exactly");
+        // Every tick is shown within the threshold by the row before it.
+        for tick in 1..300 {
+            let shown = rows.iter().rev().find(|r| r.tick <= tick).map_or(DQuat::IDENTITY, |r| r.value);
+            assert!(DQuat::distance(shown, track.at(tick).unwrap()) <= SHOWN_CHANGE, "tick {tick}");
+        }
+        // A live session, a tick at a time, sends the same rows.
+        let one_by_one: Vec<Row<DQuat>> =
+            (0..300).flat_map(|tick| collect(&track, tick..tick + 1, false, &[])).collect();
+        assert_eq!(one_by_one, rows);
     }
 
     #[test]

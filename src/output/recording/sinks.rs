@@ -25,15 +25,22 @@ pub(crate) trait Chunks {
 }
 
 /// An `.rrd` being encoded, chunk by chunk as they are made: nothing of the recording is held
-/// but the chunk being encoded.
-pub(crate) struct RrdEncoder<'a, W: std::io::Write> {
-    store_id: StoreId,
-    encoder: std::cell::RefCell<Encoder<W>>,
+/// but the few chunks on their way.
+///
+/// The encoding (Arrow IPC, compression, the write) runs on a thread of its own while the next
+/// chunks are made: one encoder takes them in the order they were sent, so the file is the same
+/// as if they were encoded one by one.
+pub(crate) struct RrdEncoder<'a, W: std::io::Write + Send + 'static> {
+    chunks: std::sync::mpsc::SyncSender<Chunk>,
+    encoding: std::thread::JoinHandle<Result<Encoder<W>, RecordError>>,
     /// Once set (by Ctrl-C), encoding stops.
     cancel: Option<&'a AtomicBool>,
 }
 
-impl<'a, W: std::io::Write> RrdEncoder<'a, W> {
+/// How many chunks may wait to be encoded: a few megabytes.
+const CHUNKS_ON_THEIR_WAY: usize = 4;
+
+impl<'a, W: std::io::Write + Send + 'static> RrdEncoder<'a, W> {
     /// Starts the `.rrd` of `lesson`: its store info and its layout, as the SDK makes them.
     ///
     /// # Errors
@@ -57,29 +64,50 @@ impl<'a, W: std::io::Write> RrdEncoder<'a, W> {
         for message in start.chain([LogMsg::BlueprintActivationCommand(activation)]) {
             encoder.append(&message).map_err(RecordError::Encode)?;
         }
-        Ok(Self { store_id, encoder: std::cell::RefCell::new(encoder), cancel })
+        let (chunks, received) = std::sync::mpsc::sync_channel::<Chunk>(CHUNKS_ON_THEIR_WAY);
+        let encoding = std::thread::Builder::new()
+            .name("rrd encoder".into())
+            .spawn(move || {
+                let mut failed = None;
+                // After a failure the rest is received and dropped: the first error is the one
+                // `finish` reports.
+                for chunk in received {
+                    if failed.is_none() {
+                        let message = chunk
+                            .to_arrow_msg()
+                            .map_err(RecordError::from)
+                            .map(|msg| LogMsg::ArrowMsg(store_id.clone(), msg));
+                        if let Err(error) = message.and_then(|m| encoder.append(&m).map_err(RecordError::Encode)) {
+                            failed = Some(error);
+                        }
+                    }
+                }
+                failed.map_or(Ok(encoder), Err)
+            })
+            .map_err(|e| RecordError::Encode(EncodeError::Write(e)))?;
+        Ok(Self { chunks, encoding, cancel })
     }
 
     /// Writes the footer, and returns the writer.
     ///
     /// # Errors
     ///
-    /// [`RecordError`] if the footer cannot be written.
+    /// [`RecordError`] if a chunk or the footer cannot be written.
     pub(crate) fn finish(self) -> Result<W, RecordError> {
-        let mut encoder = self.encoder.into_inner();
+        drop(self.chunks);
+        let mut encoder = self.encoding.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic))?;
         encoder.finish().map_err(RecordError::Encode)?;
         encoder.into_inner().map_err(RecordError::Encode)
     }
 }
 
-impl<W: std::io::Write> Chunks for RrdEncoder<'_, W> {
+impl<W: std::io::Write + Send + 'static> Chunks for RrdEncoder<'_, W> {
     fn send(&self, chunk: Chunk) -> Result<(), RecordError> {
         if self.cancel.is_some_and(|cancel| cancel.load(Ordering::Relaxed)) {
             return Err(RecordError::Cancelled);
         }
-        let message = LogMsg::ArrowMsg(self.store_id.clone(), chunk.to_arrow_msg()?);
-        self.encoder.borrow_mut().append(&message).map_err(RecordError::Encode)?;
-        Ok(())
+        // The encoder only stops taking chunks by panicking, which `finish` passes on.
+        self.chunks.send(chunk).map_err(|_| RecordError::Cancelled)
     }
 }
 

@@ -14,6 +14,7 @@ use super::base::{
 };
 use super::rows;
 use super::sinks::Chunks;
+use crate::model::envelope::Envelope;
 use crate::model::{Lesson, PlotData, PlotTrack, SceneLabel, Tracer, VectorTrack};
 use crate::output::camera;
 use crate::output::style::{self, BODY_AXIS_COLORS, COMPONENTS, FRAME_NAME_COLOR, LABEL_COLOR, PLOT_COLORS};
@@ -69,8 +70,22 @@ impl Writer<'_> {
         for path in &self.lesson.paths {
             self.path(path)?;
         }
-        for plot in &self.lesson.plots {
-            self.plot(plot, &own_colors)?;
+        let plots = &self.lesson.plots;
+        let mut sent = vec![false; plots.len()];
+        for (index, plot) in plots.iter().enumerate() {
+            if sent[index] {
+                continue;
+            }
+            // The curves of one quantity of a frame (its yaw, pitch and roll) in one walk.
+            let group: Vec<&PlotTrack> = (index..plots.len())
+                .filter(|&other| {
+                    let same = other == index || same_walk(plot, &plots[other]);
+                    sent[other] |= same;
+                    same
+                })
+                .map(|other| &plots[other])
+                .collect();
+            self.plots(&group, &own_colors)?;
         }
         if let Some(pinhole) = pinhole {
             self.projected_labels(&pinhole, &own_colors)?;
@@ -417,7 +432,74 @@ impl Writer<'_> {
         self.row(style::path(&self.lesson.frames, path), tick, &lines)
     }
 
-    fn plot(&self, plot: &PlotTrack, own_colors: &[Option<[u8; 3]>]) -> Result<(), RecordError> {
+    /// The plots of `group`: one, or the curves of a quantity that one walk along a frame's
+    /// track gives ([`same_walk`]).
+    fn plots(&self, group: &[&PlotTrack], own_colors: &[Option<[u8; 3]>]) -> Result<(), RecordError> {
+        let mut columns = Vec::with_capacity(group.len());
+        for plot in group {
+            columns.push(Column::new(self, self.plot_style(plot, own_colors)?, scalars));
+        }
+        let Some(span) = group[0].data.span() else { return Ok(()) };
+        let window = span.0.max(self.window.start)..(span.1 + 1).min(self.window.end);
+        if window.is_empty() {
+            return Ok(());
+        }
+        let mut envelopes: Vec<Envelope> = group.iter().map(|_| Envelope::new(window.start, window.end - 1)).collect();
+        match &group[0].data {
+            // Drawn as it was found: its envelope over the whole integration.
+            PlotData::Tilt { drawn, .. } => {
+                for &(tick, value) in drawn.iter().filter(|(tick, _)| window.contains(tick)) {
+                    columns[0].push(tick, value)?;
+                }
+            }
+            PlotData::Series { first_tick, values } => {
+                let (column, envelope) = (&mut columns[0], &mut envelopes[0]);
+                for (tick, value) in (*first_tick..).zip(values.iter().copied()).filter(|(t, _)| window.contains(t)) {
+                    envelope.push(tick, value, &mut |tick, value| column.push(tick, value))?;
+                }
+            }
+            // A frame's quantity, at the ticks its orientation has rows.
+            PlotData::Follows { frame, motions } => {
+                let track = &self.lesson.frames[*frame].orientation;
+                let curves: Vec<(crate::model::Followed, usize)> = group
+                    .iter()
+                    .filter_map(|p| match p.plot {
+                        crate::model::Plot::Followed { quantity, curve, .. } => Some((quantity, curve)),
+                        _ => None,
+                    })
+                    .collect();
+                let Some(&(quantity, _)) = curves.first() else { return Ok(()) };
+                for &(first, last) in motions {
+                    let window = first.max(window.start)..(last + 1).min(window.end);
+                    rows::rows(track, window, false, &[], &mut |row| {
+                        let before = match quantity.needs_before() {
+                            true => match row.tick.checked_sub(1).and_then(|tick| track.at(tick)) {
+                                Some(before) => Some(before),
+                                None => return Ok(()),
+                            },
+                            false => None,
+                        };
+                        let values = quantity.values(before, row.value);
+                        for ((column, envelope), &(_, curve)) in columns.iter_mut().zip(&mut envelopes).zip(&curves) {
+                            if let Some(value) = values[curve] {
+                                envelope.push(row.tick, value, &mut |tick, value| column.push(tick, value))?;
+                            }
+                        }
+                        Ok::<(), RecordError>(())
+                    })?;
+                }
+            }
+        }
+        for (column, envelope) in columns.into_iter().zip(envelopes) {
+            let mut column = column;
+            envelope.finish(&mut |tick, value| column.push(tick, value))?;
+            column.finish()?;
+        }
+        Ok(())
+    }
+
+    /// Sends a plot's style; returns the path its points go to.
+    fn plot_style(&self, plot: &PlotTrack, own_colors: &[Option<[u8; 3]>]) -> Result<String, RecordError> {
         let style = style::plot(&plot.plot);
         let frame = plot.plot.frame().and_then(|name| self.lesson.frames.iter().position(|f| f.name == name));
         let color = match &plot.plot {
@@ -436,37 +518,7 @@ impl Writer<'_> {
             style.path.as_str(),
             &SeriesLines::new().with_names([style.label.as_str()]).with_colors([color]).with_widths([width]),
         )?;
-        let mut column = Column::new(self, style.path, |values: &[f64]| {
-            Ok(Scalars::new(values.iter().copied()).columns_of_unit_batches()?.collect())
-        });
-        match &plot.data {
-            PlotData::Series { first_tick, values } => {
-                let points: Vec<(u64, f64)> = (*first_tick..)
-                    .zip(values.iter().copied())
-                    .filter(|(tick, _)| self.window.contains(tick))
-                    .collect();
-                for (tick, value) in envelope(&points) {
-                    column.push(tick, value)?;
-                }
-            }
-            // A frame's quantity, at the ticks its orientation has rows; past the limit, their
-            // envelope, as for computed values.
-            PlotData::Follows { frame, motions } => {
-                let track = &self.lesson.frames[*frame].orientation;
-                let mut points = Vec::new();
-                for &(first, last) in motions {
-                    let window = first.max(self.window.start)..(last + 1).min(self.window.end);
-                    rows::rows(track, window, false, &[], &mut |row| {
-                        points.extend(self.lesson.plot_value(plot, row.tick).map(|value| (row.tick, value)));
-                        Ok::<(), RecordError>(())
-                    })?;
-                }
-                for (tick, value) in envelope(&points) {
-                    column.push(tick, value)?;
-                }
-            }
-        }
-        column.finish()
+        Ok(style.path)
     }
 
     /// Each step's text, at its first tick, as one column.
@@ -484,27 +536,21 @@ impl Writer<'_> {
     }
 }
 
-/// The most points a plot is drawn with: more than a plot is pixels wide, even on a wide
-/// screen.
-const MAX_SERIES_POINTS: usize = 4096;
+/// A plot's points, as a column of scalars.
+fn scalars(values: &[f64]) -> Result<Vec<SerializedComponentColumn>, RecordError> {
+    Ok(Scalars::new(values.iter().copied()).columns_of_unit_batches()?.collect())
+}
 
-/// A plot's points, or, past [`MAX_SERIES_POINTS`], the least and the greatest of each run of
-/// neighbours, in tick order: the curve's envelope, every peak kept, as the eye sees it.
-fn envelope(points: &[(u64, f64)]) -> impl Iterator<Item = (u64, f64)> + '_ {
-    let run = if points.len() <= MAX_SERIES_POINTS { 1 } else { points.len().div_ceil(MAX_SERIES_POINTS / 2) };
-    points.chunks(run).flat_map(move |chunk| {
-        if run == 1 {
-            return vec![chunk[0]];
+/// Whether two plots are curves of one quantity of one frame through the same motions, which
+/// one walk along the frame's track gives.
+fn same_walk(a: &PlotTrack, b: &PlotTrack) -> bool {
+    use crate::model::Plot::Followed;
+    match (&a.plot, &b.plot) {
+        (Followed { frame, quantity, .. }, Followed { frame: other, quantity: same, .. }) => {
+            frame == other && quantity == same && a.data == b.data
         }
-        let (least, greatest) = chunk.iter().enumerate().fold((0, 0), |(lo, hi), (k, (_, x))| {
-            (if *x < chunk[lo].1 { k } else { lo }, if *x > chunk[hi].1 { k } else { hi })
-        });
-        match least.cmp(&greatest) {
-            std::cmp::Ordering::Equal => vec![chunk[least]],
-            std::cmp::Ordering::Less => vec![chunk[least], chunk[greatest]],
-            std::cmp::Ordering::Greater => vec![chunk[greatest], chunk[least]],
-        }
-    })
+        _ => false,
+    }
 }
 
 /// One entity's temporal rows, sent in chunks of [`ROWS_PER_CHUNK`] as they come: one column per
@@ -542,27 +588,5 @@ where
 
     fn finish(mut self) -> Result<(), RecordError> {
         self.flush()
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn a_short_series_is_drawn_whole_and_a_long_one_as_its_envelope() {
-        let short: Vec<f64> = (0..MAX_SERIES_POINTS as u32).map(f64::from).collect();
-        let whole: Vec<(u64, f64)> = (5..).zip(short.iter().copied()).collect();
-        assert_eq!(envelope(&whole).collect::<Vec<_>>(), whole);
-        // A noisy line with one spike: thinned to the limit, the spike and the extremes stay, in
-        // tick order.
-        let long: Vec<f64> = (0..100_000).map(|k| if k == 61_234 { 50.0 } else { f64::from(k % 7) }).collect();
-        let long: Vec<(u64, f64)> = (0..).zip(long).collect();
-        let points: Vec<(u64, f64)> = envelope(&long).collect();
-        assert!(points.len() <= MAX_SERIES_POINTS, "{}", points.len());
-        assert!(points.windows(2).all(|w| w[0].0 < w[1].0), "in tick order");
-        assert!(points.contains(&(61_234, 50.0)), "the spike is kept");
-        let (low, high) = points.iter().fold((f64::MAX, f64::MIN), |(lo, hi), (_, x)| (lo.min(*x), hi.max(*x)));
-        assert_eq!((low, high), (0.0, 50.0));
     }
 }
