@@ -33,22 +33,26 @@ fn slerp(frames: u64) -> String {
     )
 }
 
-/// A log of `rows` samples at 100 Hz, as an IMU writes it: the sensor turning about a wandering
-/// axis, its accelerometer reading gravity in its axes.
-fn imu_log(rows: u64) -> String {
-    let mut text = String::from(
-        "Time (s),Gyroscope X (deg/s),Gyroscope Y (deg/s),Gyroscope Z (deg/s),Accelerometer X (g),Accelerometer Y (g),Accelerometer Z (g)\n",
-    );
+/// Writes a log of `rows` samples at 100 Hz to `path`, as an IMU writes it: the sensor turning
+/// about a wandering axis, its accelerometer reading gravity in its axes.
+///
+/// Written as it is made, never held: a child's peak memory, as `wait4` reports it, is at least
+/// the peak of the process that started it (Linux carries it over the `exec`), so the bench
+/// must not hold a log of seventy megabytes while it times one.
+fn write_imu_log(rows: u64, path: &Path) {
+    use std::io::Write;
+    let mut out = std::io::BufWriter::new(std::fs::File::create(path).unwrap());
+    out.write_all(
+        b"Time (s),Gyroscope X (deg/s),Gyroscope Y (deg/s),Gyroscope Z (deg/s),Accelerometer X (g),Accelerometer Y (g),Accelerometer Z (g)\n",
+    )
+    .unwrap();
     for k in 0..rows {
         let t = k as f64 * 0.01;
         let (gx, gy, gz) = (30.0 * (0.3 * t).sin(), 20.0 * (0.17 * t).cos(), 45.0 * (0.05 * t).sin());
         let (ax, ay) = (0.1 * (0.2 * t).sin(), 0.1 * (0.3 * t).cos());
-        text.push_str(&format!(
-            "{t:.6},{gx:.6},{gy:.6},{gz:.6},{ax:.6},{ay:.6},{:.6}\n",
-            (1.0 - ax * ax - ay * ay).sqrt()
-        ));
+        writeln!(out, "{t:.6},{gx:.6},{gy:.6},{gz:.6},{ax:.6},{ay:.6},{:.6}", (1.0 - ax * ax - ay * ay).sqrt()).unwrap();
     }
-    text
+    out.flush().unwrap();
 }
 
 struct Run {
@@ -141,7 +145,7 @@ fn main() {
     // A gyroscope's log of so many rows read, integrated, filtered and recorded.
     for rows in SIZES.into_iter().filter(|&f| !quick || f <= 10_000) {
         let csv = format!("imu-{rows}.csv");
-        std::fs::write(dir.path().join(&csv), imu_log(rows)).unwrap();
+        write_imu_log(rows, &dir.path().join(&csv));
         let name = format!("imu-{rows}.lesson");
         let lesson = format!(
             "lesson \"{rows} samples\"\ndata imu from \"{csv}\" with time = column 1 in s, gyro = columns 2 to 4 in deg/s, \
