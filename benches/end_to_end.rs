@@ -50,7 +50,8 @@ fn write_imu_log(rows: u64, path: &Path) {
         let t = k as f64 * 0.01;
         let (gx, gy, gz) = (30.0 * (0.3 * t).sin(), 20.0 * (0.17 * t).cos(), 45.0 * (0.05 * t).sin());
         let (ax, ay) = (0.1 * (0.2 * t).sin(), 0.1 * (0.3 * t).cos());
-        writeln!(out, "{t:.6},{gx:.6},{gy:.6},{gz:.6},{ax:.6},{ay:.6},{:.6}", (1.0 - ax * ax - ay * ay).sqrt()).unwrap();
+        writeln!(out, "{t:.6},{gx:.6},{gy:.6},{gz:.6},{ax:.6},{ay:.6},{:.6}", (1.0 - ax * ax - ay * ay).sqrt())
+            .unwrap();
     }
     out.flush().unwrap();
 }

@@ -147,15 +147,29 @@ pub(crate) fn messages(
     // leaves after the last point, clear of the curves; a plot of one quantity has none, its
     // title names it.
     let mut plots = Vec::new();
-    for (n, group) in plot_groups(lesson).into_iter().enumerate() {
+    let groups = plot_groups(lesson);
+    let components = (!lesson.component_plots.is_empty()).then(|| {
+        let moving = lesson.component_plots.iter().filter_map(|&f| motion_span(&lesson.frames[f].orientation));
+        let ticks = moving.reduce(|(a, b), (c, d)| (a.min(c), b.max(d)));
+        let longest = lesson.component_plots.iter().map(|&f| lesson.frames[f].name.chars().count() + 2).max();
+        (ticks, legend_room(longest.unwrap_or(0)))
+    });
+    // Plots of the same motions share one time axis, so that a moment is at one place in each.
+    let axes: Vec<(Option<(u64, u64)>, f64)> = groups
+        .iter()
+        .map(|group| (group.ticks, if group.only_label.is_some() { 0.04 } else { legend_room(group.longest_label) }))
+        .chain(components)
+        .collect();
+    let shared = shared_axes(&axes);
+    for (n, group) in groups.into_iter().enumerate() {
         let id = FIRST_PLOT_VIEW + n as u8;
         let title = match &group.only_label {
             Some(label) => format!("{}: {label}", group.title),
             None => group.title.clone(),
         };
         view(&mut bp, id, "TimeSeries", &title, &style::origin(&style::plot_group(&group.path)))?;
-        let room = if group.only_label.is_some() { 0.04 } else { legend_room(group.longest_label) };
-        time_range(&mut bp, id, time_axis(group.ticks), room)?;
+        let (ticks, room) = shared[n];
+        time_range(&mut bp, id, time_axis(ticks), room)?;
         up_to_now(&mut bp, id)?;
         legend(&mut bp, id, group.only_label.is_none())?;
         if let Some(range) = group.range {
@@ -165,10 +179,8 @@ pub(crate) fn messages(
     }
     if !lesson.component_plots.is_empty() {
         view(&mut bp, PLOTS, "TimeSeries", "Quaternion components", &style::origin(style::COMPONENTS_ROOT))?;
-        let moving = lesson.component_plots.iter().filter_map(|&f| motion_span(&lesson.frames[f].orientation));
-        let ticks = moving.reduce(|(a, b), (c, d)| (a.min(c), b.max(d)));
-        let longest = lesson.component_plots.iter().map(|&f| lesson.frames[f].name.chars().count() + 2).max();
-        time_range(&mut bp, PLOTS, time_axis(ticks), legend_room(longest.unwrap_or(0)))?;
+        let (ticks, room) = shared[shared.len() - 1];
+        time_range(&mut bp, PLOTS, time_axis(ticks), room)?;
         up_to_now(&mut bp, PLOTS)?;
         legend(&mut bp, PLOTS, true)?;
         scalar_range(&mut bp, PLOTS, (-1.05, 1.05))?;
@@ -377,6 +389,31 @@ fn legend_room(longest: usize) -> f64 {
     (LEGEND_ROOM + 0.025 * longest.saturating_sub(SHORT_NAME) as f64).min(MOST_LEGEND_ROOM)
 }
 
+/// The time axis of each plot view, given the ticks it plots and the room its legend needs:
+/// views whose ticks overlap, directly or through others, share the span of them all and the
+/// most room any of them needs.
+fn shared_axes(axes: &[(Option<(u64, u64)>, f64)]) -> Vec<(Option<(u64, u64)>, f64)> {
+    let mut shared = axes.to_vec();
+    // Merged until nothing changes: at most one pass per view.
+    for _ in 0..axes.len() {
+        let mut changed = false;
+        for i in 0..shared.len() {
+            for j in 0..shared.len() {
+                let (Some((a, b)), Some((c, d))) = (shared[i].0, shared[j].0) else { continue };
+                if i != j && a <= d && c <= b {
+                    let merged = (Some((a.min(c), b.max(d))), shared[i].1.max(shared[j].1));
+                    changed |= shared[i] != merged;
+                    shared[i] = merged;
+                }
+            }
+        }
+        if !changed {
+            break;
+        }
+    }
+    shared
+}
+
 /// What a plot's time axis shows.
 #[derive(Debug, Clone, Copy)]
 enum TimeWindow {
@@ -442,6 +479,25 @@ mod tests {
 
     use super::*;
     use crate::source::Source;
+
+    #[test]
+    fn plots_of_the_same_motions_share_a_time_axis_and_others_keep_their_own() {
+        // Two plots of one motion (one with a legend), one overlapping the second only, one of a
+        // later motion, one of nothing.
+        let axes = [
+            (Some((10, 50)), 0.04),
+            (Some((12, 60)), 0.3),
+            (Some((55, 70)), 0.04),
+            (Some((90, 99)), 0.04),
+            (None, 0.3),
+        ];
+        let shared = shared_axes(&axes);
+        assert_eq!(shared[0], (Some((10, 70)), 0.3), "through the second, the third's span too");
+        assert_eq!(shared[1], shared[0]);
+        assert_eq!(shared[2], shared[0]);
+        assert_eq!(shared[3], (Some((90, 99)), 0.04), "a later motion keeps its own");
+        assert_eq!(shared[4], (None, 0.3));
+    }
 
     /// The layout's chunks, by entity path.
     fn layout(text: &str, opening: Opening) -> Vec<Chunk> {
