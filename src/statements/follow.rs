@@ -74,6 +74,8 @@ impl Statement for Follow {
         }
         let first = ev.animate_computed(index, orientations);
         ev.start_clock(first - 1, dt);
+        // Played on its own clock, as an `integrate` beside it is.
+        ev.time_motion(first, first + steps - 1, seconds);
         Ok(())
     }
 }

@@ -166,6 +166,8 @@ impl Statement for Integrate {
         }
         let first_tick = ev.animate_computed(index, orientations);
         ev.start_clock(first_tick - 1, dt);
+        // Played on its own clock: SECONDS seconds, as the plots' time axes and the narration say.
+        ev.time_motion(first_tick, first_tick + steps - 1, seconds);
         self.plot_errors(ev, first_tick, errors)
     }
 }
