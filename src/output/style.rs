@@ -67,6 +67,16 @@ pub const PLOT_COLORS: [[u8; 3]; 6] =
 pub fn line_width(color: [u8; 3]) -> f32 {
     if color == LERP_COLOR { 5.0 } else { 2.0 }
 }
+
+/// How wide the `k`-th of `n` curves of one view is drawn: the first widest, each later one
+/// narrower, so that curves that coincide (a renormalised run on the plain one, two components
+/// that are equal) each show, the later as a line inside the earlier's rim.
+#[must_use]
+pub fn curve_width(k: usize, n: usize, color: [u8; 3]) -> f32 {
+    #[expect(clippy::cast_precision_loss, reason = "at most a few curves")]
+    let rim = 1.6 * n.saturating_sub(k + 1).min(3) as f32;
+    line_width(color).max(2.0 + rim)
+}
 /// The colours of a frame's plotted components w, x, y, z, when it is the only frame plotted:
 /// x, y and z in the colours of the axes.
 pub const COMPONENT_COLORS: [[u8; 3]; 4] = [[140, 140, 140], [220, 50, 47], [40, 170, 60], [38, 110, 230]];
@@ -411,6 +421,18 @@ fn drift_label(series: DriftSeries) -> &'static str {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn curves_of_one_view_narrow_one_after_another_so_that_coinciding_ones_both_show() {
+        let widths: Vec<f32> = (0..4).map(|k| curve_width(k, 4, PLOT_COLORS[0])).collect();
+        assert!(widths.windows(2).all(|w| w[0] > w[1]), "{widths:?}");
+        assert_eq!(widths[3], 2.0, "the last at the plain width");
+        assert_eq!(curve_width(0, 1, PLOT_COLORS[0]), 2.0, "a curve alone is plain");
+        // Six curves: the first three as wide as the widest of four, no wider.
+        assert_eq!(curve_width(0, 6, PLOT_COLORS[0]), widths[0]);
+        // LERP's line, wide so that NLERP's shows inside it, is never narrower.
+        assert_eq!(curve_width(3, 4, LERP_COLOR), 5.0);
+    }
 
     #[test]
     fn a_live_session_clears_the_projected_labels_of_what_it_clears() {

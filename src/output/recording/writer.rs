@@ -316,7 +316,9 @@ impl Writer<'_> {
         let series = style::components(name);
         if let Some(colors) = colors {
             let names = COMPONENTS.map(|component| format!("{name} {component}"));
-            self.static_row(series.as_str(), &SeriesLines::new().with_names(names).with_colors(colors.map(rgb)))?;
+            let widths = [0, 1, 2, 3].map(|k| style::curve_width(k, COMPONENTS.len(), colors[k]));
+            let lines = SeriesLines::new().with_names(names).with_colors(colors.map(rgb)).with_widths(widths);
+            self.static_row(series.as_str(), &lines)?;
         }
         let mut components = Column::new(self, series, |quats: &[DQuat]| {
             let scalars = quats.iter().flat_map(|q| [q.w, q.x, q.y, q.z]);
@@ -513,7 +515,12 @@ impl Writer<'_> {
             // A frame has one colour in every plot it is in.
             _ => rgb(frame.and_then(|f| own_colors[f]).unwrap_or(PLOT_COLORS[0])),
         };
-        let width = style::line_width(frame.and_then(|f| own_colors[f]).unwrap_or(PLOT_COLORS[0]));
+        // Its place among the curves of its view.
+        let group: Vec<&PlotTrack> =
+            self.lesson.plots.iter().filter(|p| style::plot(&p.plot).group == style.group).collect();
+        let place = group.iter().position(|p| std::ptr::eq(*p, plot)).unwrap_or(0);
+        let own = frame.and_then(|f| own_colors[f]).unwrap_or(PLOT_COLORS[0]);
+        let width = style::curve_width(place, group.len(), own);
         self.static_row(
             style.path.as_str(),
             &SeriesLines::new().with_names([style.label.as_str()]).with_colors([color]).with_widths([width]),
