@@ -169,8 +169,7 @@ impl Serve {
 
 impl Drop for Serve {
     fn drop(&mut self) {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
+        crate::support::stop(&mut self.child);
     }
 }
 
@@ -214,6 +213,34 @@ fn listening_at(port: u16) -> Vec<String> {
         .collect()
 }
 
+/// The folder a `serve` of process `pid` serves from, if there is one.
+fn served_folder(pid: u32) -> Option<std::path::PathBuf> {
+    let prefix = format!("quatlesson-serve-{pid}-");
+    std::fs::read_dir(std::env::temp_dir())
+        .unwrap()
+        .flatten()
+        .find(|entry| entry.file_name().to_string_lossy().starts_with(&prefix))
+        .map(|entry| entry.path())
+}
+
+#[test]
+fn a_stopped_server_removes_its_folder_and_the_next_removes_one_a_killed_server_left() {
+    // Killed outright, a server leaves its folder of files (the viewer alone is 80 MB)…
+    let mut killed = Serve::start(&[]);
+    let left = served_folder(killed.child.id()).expect("it serves from a folder of its own");
+    killed.child.kill().unwrap();
+    killed.child.wait().unwrap();
+    assert!(left.exists(), "nothing could remove it");
+    // …which the next server removes; stopped as `kill` or Ctrl-C stops it, it removes its own.
+    let next = Serve::start(&[]);
+    if cfg!(target_os = "linux") {
+        assert!(!left.exists(), "{} is left over", left.display());
+    }
+    let own = served_folder(next.child.id()).expect("its own folder");
+    drop(next);
+    assert!(!own.exists(), "{} is left over", own.display());
+}
+
 #[test]
 fn serve_listens_on_loopback_unless_told_otherwise() {
     let server = Serve::start(&[]);
@@ -221,7 +248,7 @@ fn serve_listens_on_loopback_unless_told_otherwise() {
     drop(server);
     let mut open = Serve::start(&["--bind", "0.0.0.0"]);
     assert_eq!(listening_at(open.port), ["00000000"], "every address, when asked");
-    let _ = open.child.kill();
+    crate::support::stop(&mut open.child);
     let mut out = String::new();
     open.child.stdout.take().unwrap().read_to_string(&mut out).unwrap();
     let serving = format!("serving {} lessons at http://", course_size());

@@ -114,6 +114,35 @@ pub struct LiveSession {
     pub step: std::sync::atomic::AtomicUsize,
 }
 
+/// How the folders served from are named, before the serving process's id.
+const SERVED_PREFIX: &str = "quatlesson-serve-";
+
+/// Removes the folders beside `ours` that servers stopped outright (a `kill -9`, a crash) left
+/// behind, each about 80 MB: those named for a process that no longer runs, owned by whoever
+/// owns `ours`. A server stopped by Ctrl-C or `kill` removes its own. Only where `/proc` says
+/// which processes run.
+fn remove_left_over(ours: &std::path::Path) {
+    #[cfg(target_os = "linux")]
+    {
+        use std::os::unix::fs::MetadataExt as _;
+        let (Some(folder), Ok(me)) = (ours.parent(), ours.symlink_metadata()) else { return };
+        let Ok(entries) = std::fs::read_dir(folder) else { return };
+        for entry in entries.flatten() {
+            let name = entry.file_name();
+            let Some(rest) = name.to_str().and_then(|name| name.strip_prefix(SERVED_PREFIX)) else { continue };
+            let Some(pid) = rest.split('-').next().and_then(|pid| pid.parse::<u32>().ok()) else { continue };
+            let path = entry.path();
+            // A link is not followed, and another user's folder is not ours to remove.
+            let left = path.symlink_metadata().is_ok_and(|it| it.is_dir() && it.uid() == me.uid());
+            if left && path != ours && !std::path::Path::new("/proc").join(pid.to_string()).exists() {
+                let _ = std::fs::remove_dir_all(&path);
+            }
+        }
+    }
+    #[cfg(not(target_os = "linux"))]
+    let _ = ours;
+}
+
 impl Served {
     /// The files of `site`, written to a private folder to be served from; `live` is the
     /// loopback address of a live session's gRPC server.
@@ -123,7 +152,9 @@ impl Served {
     /// If the folder cannot be made or written.
     pub fn new(site: Site, live: Option<SocketAddr>) -> std::io::Result<Self> {
         let mut builder = tempfile::Builder::new();
-        builder.prefix("quatlesson-serve-");
+        // Named for this process, so that a later server can tell it is left over.
+        let prefix = format!("{SERVED_PREFIX}{}-", std::process::id());
+        builder.prefix(&prefix);
         #[cfg(unix)]
         {
             // The teacher's alone: the folder of lessons not yet shown.
@@ -131,6 +162,7 @@ impl Served {
             builder.permissions(std::fs::Permissions::from_mode(0o700));
         }
         let root = builder.tempdir()?;
+        remove_left_over(root.path());
         site.write_to(root.path()).map_err(std::io::Error::other)?;
         let etags = site.files.iter().map(|file| (file.path.clone(), etag(&file.bytes))).collect();
         Ok(Self { site, etags, root, watched: HashMap::new(), live, lessons: HashMap::new(), session: None })

@@ -318,9 +318,30 @@ impl Served {
 
 impl Drop for Served {
     fn drop(&mut self) {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
+        stop(&mut self.child);
     }
+}
+
+/// Stops a `serve` or `play` as `kill` or Ctrl-C would (SIGTERM), so that it removes the folder
+/// it serves from, and waits for it; one still running after ten seconds is killed outright. A
+/// server killed outright leaves its folder (about 80 MB) behind.
+pub fn stop(child: &mut std::process::Child) {
+    // One already reaped must not be signalled: its pid may be another process's by now.
+    if child.try_wait().ok().flatten().is_some() {
+        return;
+    }
+    let pid = libc::pid_t::try_from(child.id()).expect("a pid");
+    // SAFETY: kill with a pid and a signal number touches no memory of ours.
+    unsafe { libc::kill(pid, libc::SIGTERM) };
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(10);
+    while child.try_wait().ok().flatten().is_none() {
+        if std::time::Instant::now() > deadline {
+            let _ = child.kill();
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    let _ = child.wait();
 }
 
 /// A watchdog for the fuzzers: an input still running after [`Watchdog::LIMIT`] is a hang. It
