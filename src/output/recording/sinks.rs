@@ -106,8 +106,10 @@ impl<W: std::io::Write + Send + 'static> Chunks for RrdEncoder<'_, W> {
         if self.cancel.is_some_and(|cancel| cancel.load(Ordering::Relaxed)) {
             return Err(RecordError::Cancelled);
         }
-        // The encoder only stops taking chunks by panicking, which `finish` passes on.
-        self.chunks.send(chunk).map_err(|_| RecordError::Cancelled)
+        // The encoder stops taking chunks only by panicking; its panic is printed as it happens.
+        self.chunks.send(chunk).map_err(|_| {
+            RecordError::Encode(EncodeError::Write(std::io::Error::other("the encoder of the .rrd stopped")))
+        })
     }
 }
 

@@ -71,19 +71,29 @@ impl Writer<'_> {
             self.path(path)?;
         }
         let plots = &self.lesson.plots;
+        // Each plot's place among the curves of its view, and how many the view has.
+        let views: Vec<String> = plots.iter().map(|plot| style::plot(&plot.plot).group).collect();
+        let places: Vec<(usize, usize)> = views
+            .iter()
+            .enumerate()
+            .map(|(n, view)| {
+                let before = views[..n].iter().filter(|other| *other == view).count();
+                (before, views.iter().filter(|other| *other == view).count())
+            })
+            .collect();
         let mut sent = vec![false; plots.len()];
         for (index, plot) in plots.iter().enumerate() {
             if sent[index] {
                 continue;
             }
             // The curves of one quantity of a frame (its yaw, pitch and roll) in one walk.
-            let group: Vec<&PlotTrack> = (index..plots.len())
+            let group: Vec<(&PlotTrack, (usize, usize))> = (index..plots.len())
                 .filter(|&other| {
                     let same = other == index || same_walk(plot, &plots[other]);
                     sent[other] |= same;
                     same
                 })
-                .map(|other| &plots[other])
+                .map(|other| (&plots[other], places[other]))
                 .collect();
             self.plots(&group, &own_colors)?;
         }
@@ -436,11 +446,13 @@ impl Writer<'_> {
 
     /// The plots of `group`: one, or the curves of a quantity that one walk along a frame's
     /// track gives ([`same_walk`]).
-    fn plots(&self, group: &[&PlotTrack], own_colors: &[Option<[u8; 3]>]) -> Result<(), RecordError> {
+    /// Each comes with its place among the curves of its view and how many the view has.
+    fn plots(&self, group: &[(&PlotTrack, (usize, usize))], own_colors: &[Option<[u8; 3]>]) -> Result<(), RecordError> {
         let mut columns = Vec::with_capacity(group.len());
-        for plot in group {
-            columns.push(Column::new(self, self.plot_style(plot, own_colors)?, scalars));
+        for &(plot, place) in group {
+            columns.push(Column::new(self, self.plot_style(plot, place, own_colors)?, scalars));
         }
+        let group: Vec<&PlotTrack> = group.iter().map(|(plot, _)| *plot).collect();
         let Some(span) = group[0].data.span() else { return Ok(()) };
         let window = span.0.max(self.window.start)..(span.1 + 1).min(self.window.end);
         if window.is_empty() {
@@ -500,8 +512,14 @@ impl Writer<'_> {
         Ok(())
     }
 
-    /// Sends a plot's style; returns the path its points go to.
-    fn plot_style(&self, plot: &PlotTrack, own_colors: &[Option<[u8; 3]>]) -> Result<String, RecordError> {
+    /// Sends a plot's style, the `place.0`-th of `place.1` curves of its view; returns the path
+    /// its points go to.
+    fn plot_style(
+        &self,
+        plot: &PlotTrack,
+        place: (usize, usize),
+        own_colors: &[Option<[u8; 3]>],
+    ) -> Result<String, RecordError> {
         let style = style::plot(&plot.plot);
         let frame = plot.plot.frame().and_then(|name| self.lesson.frames.iter().position(|f| f.name == name));
         let color = match &plot.plot {
@@ -515,12 +533,8 @@ impl Writer<'_> {
             // A frame has one colour in every plot it is in.
             _ => rgb(frame.and_then(|f| own_colors[f]).unwrap_or(PLOT_COLORS[0])),
         };
-        // Its place among the curves of its view.
-        let group: Vec<&PlotTrack> =
-            self.lesson.plots.iter().filter(|p| style::plot(&p.plot).group == style.group).collect();
-        let place = group.iter().position(|p| std::ptr::eq(*p, plot)).unwrap_or(0);
         let own = frame.and_then(|f| own_colors[f]).unwrap_or(PLOT_COLORS[0]);
-        let width = style::curve_width(place, group.len(), own);
+        let width = style::curve_width(place.0, place.1, own);
         self.static_row(
             style.path.as_str(),
             &SeriesLines::new().with_names([style.label.as_str()]).with_colors([color]).with_widths([width]),
