@@ -80,3 +80,7 @@ pub const MAX_DEFINITION_DEPTH: usize = 8;
 
 /// The most parameters a lesson's function may take.
 pub const MAX_PARAMETERS: usize = 16;
+
+/// The most operations on `answer` an `ask … accept` condition may hold: a page works each one
+/// out for every answer, and its tree is as deep as it is long.
+pub const MAX_CONDITION_TERMS: usize = 256;

@@ -85,3 +85,41 @@ fn the_example_of_poses_and_their_4x4_matrices_runs_and_its_checks_hold() {
         .unwrap_or_else(|errors| panic!("{}", errors.render(false)));
     assert_eq!(lesson.check_count(), 6);
 }
+
+#[test]
+fn the_example_of_accept_runs_and_quiz_grades_by_its_conditions() {
+    let reference = reference();
+    let section = &reference[reference.find("#### `accept CONDITION`").expect("a heading for `accept`")..];
+    let block = section.split("```").nth(1).expect("an example after the heading");
+    let lesson = quatlesson::compile(&quatlesson::source::Source::new("accept.lesson", block))
+        .unwrap_or_else(|errors| panic!("{}", errors.render(false)));
+    // Right answers other than the lesson's own, each after a wrong one.
+    let answers = "(0, 1, 0, 0)\n(0, 0, 1, 0)\n(1, 1, 0)\n(0, 0, -2)\n(1, 0, 0, 0)\n(0, 1, 0, 0)\n";
+    let mut out = Vec::new();
+    let score = quatlesson::interactive::quiz::run(
+        &lesson,
+        &mut answers.as_bytes(),
+        &mut out,
+        quatlesson::interactive::quiz::Style { color: false, echo: true },
+    )
+    .unwrap();
+    let out = String::from_utf8(out).unwrap();
+    assert_eq!((score.right, score.first_try), (3, 0), "{out}");
+    assert!(
+        out.contains(
+            "Not quite: with your answer, `rotate(answer, a)` is (1, 0, 0) and `-a` is (−1, 0, 0): they are 2 apart, \
+             and must agree within 0.01."
+        ),
+        "{out}"
+    );
+    assert!(
+        out.contains("Right. With your answer, `rotate(answer, a) = -a` holds. The lesson's own answer is k."),
+        "{out}"
+    );
+    assert!(
+        out.contains(
+            "with your answer, `angle(answer)` is 0° and `90deg` is 90°, so `angle(answer) > 90deg` does not hold"
+        ),
+        "{out}"
+    );
+}

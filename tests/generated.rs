@@ -40,6 +40,8 @@ enum Want {
     UnitQuat,
     Complex,
     Angles,
+    /// An `accept` condition on `answer`.
+    Condition,
     Any,
 }
 
@@ -55,6 +57,7 @@ fn want_of(slot: &str) -> Want {
         "QUATERNION" | "PRODUCT" | "EXACT" => Want::UnitQuat,
         "COMPLEX" => Want::Complex,
         "ANGLES" => Want::Angles,
+        "CONDITION" => Want::Condition,
         _ => Want::Any,
     }
 }
@@ -306,6 +309,23 @@ impl Writer {
         match want {
             Want::Count => (1 + self.rng.below(90)).to_string(),
             Want::Tolerance => self.rng.pick(&["1e-9", "1e-6", "0.5", "1"]).to_string(),
+            // Conditions that any answer a condition can judge meets, and, in a hostile lesson,
+            // conditions of any values at all.
+            Want::Condition if self.hostile => {
+                let answer =
+                    self.rng.pick(&["answer", "norm(answer)", "rotate(answer, (1, 0, 0))", "answer.w", "-answer"]);
+                let left = if self.rng.one_in(2) { answer.to_string() } else { self.value(Want::Any, depth) };
+                format!("{left} {} {}", self.rng.pick(&["=", "<", ">"]), self.value(Want::Any, depth))
+            }
+            Want::Condition => self
+                .rng
+                .pick(&[
+                    "answer = answer",
+                    "-(-answer) = answer",
+                    "answer + answer = 2 * answer",
+                    "answer / 1 - answer = 0 * answer",
+                ])
+                .to_string(),
             Want::Number => match self.rng.below(10) {
                 0 if deeper => format!("norm({})", self.wrapped(Want::Vector, depth)),
                 1 if deeper => {

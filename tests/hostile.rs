@@ -339,6 +339,26 @@ fn flat_chains_of_any_length_evaluate_without_overflowing_the_stack() {
 }
 
 #[test]
+fn a_condition_on_an_answer_of_any_length_is_bounded_whatever_its_shape() {
+    let ask = |condition: &str| format!("ask \"Q\" answer 1 accept {condition}\n");
+    // Flat: 200 000 operations on `answer`, on one side or the other.
+    rejected(
+        ask(&format!("{} = 200000", chain("answer", "+"))).as_bytes(),
+        "1:",
+        "more than 256 operations on `answer`",
+    );
+    rejected(ask(&format!("1 = {}", chain("answer", "*"))).as_bytes(), "1:", "more than 256 operations on `answer`");
+    // Flat, with `answer` once: the rest is worked out where the `ask` stands.
+    let output = check(ask(&format!("answer + ({}) = 200001", chain("1", "+"))).as_bytes());
+    assert_eq!(code(&output), 0, "{}", &stderr(&output)[..stderr(&output).len().min(2_000)]);
+    // Deep, through every way a term nests.
+    for (open, close) in [("(", ")"), ("-(", ")"), ("norm(", ")"), ("dot(", ", 1)")] {
+        let deep = format!("{}answer{}", open.repeat(100_000), close.repeat(100_000));
+        rejected(ask(&format!("{deep} = 1")).as_bytes(), "1:", "nested more than 64 levels deep");
+    }
+}
+
+#[test]
 fn wide_tuples_and_long_products_to_expand_are_errors() {
     rejected(format!("vector v = ({})\n", chain("1", ",")).as_bytes(), "1:12", "a tuple needs 4 numbers, found 200000");
     rejected(format!("expand {}\n", chain("i", " ")).as_bytes(), "1:8", "an `expand` writes out at most 64 factors");

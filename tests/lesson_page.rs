@@ -148,6 +148,10 @@ const ANSWERS: &[(usize, &str, &str)] = &[
     (2, "(0.5, 0.5, 0.5, 0.5)", "right"),
     (2, "(1/2, 1/2, 1/2, 1/2)", "right"),
     (2, "(-0.5, -0.5, -0.5, -0.5)", "other sign"),
+    // A quaternion scaled or negated is read, as the language reads it.
+    (2, "-(-0.5, -0.5, -0.5, -0.5)", "right"),
+    (2, "2*(0.25, 0.25, 0.25, 0.25)", "right"),
+    (2, "(1, 1, 1, 1)/2", "right"),
     (2, "(1, 0, 0, 0)", "wrong"),
     (2, "1", "wrong"),
     (2, "(0.5, 0.5)", "wrong"),
@@ -271,6 +275,106 @@ fn the_page_checks_answers_as_quiz_does_right_wrong_and_malformed_alike() {
             .starts_with("Not quite: it is off by 1°; an answer within 0.5° of the lesson's counts as right."),
         "{angle}"
     );
+}
+
+/// Questions with an `accept` condition, one of each kind of answer, using every operation a
+/// condition may apply; and the lesson's own answer to each, to get past it in `quiz`.
+const CONDITIONS: &str = r#"vector a = (1, 0, 0)
+step "Conditions"
+ask "Q0" answer q(z, 180deg) accept rotate(answer, a) = -a
+ask "Q1" answer (0, 1, 0) accept dot(normalize(answer), a) = 0 within 0.001
+ask "Q2" answer 120deg accept answer > 90deg
+ask "Q3" answer q(z, 120deg) accept angle(answer) > 90deg
+ask "Q4" answer 2 accept answer * answer - 4 = 0 within 0.5
+ask "Q5" answer q(x, 90deg) accept angle(inv(answer) * q(x, 90deg)) < 10deg
+ask "Q6" answer (0, 0, 1) accept cross(answer, a).y - answer.z / 2 + norm(answer) = 1.5 within 0.01
+ask "Q7" answer q(y, 30deg) accept angle(conj(answer) (answer + 1) / 2, answer) - 1deg > angle(answer, 1)
+step "Seen"
+"#;
+const CONDITION_RIGHT: [&str; 8] = [
+    "(0, 0, 0, 1)",
+    "(0, 1, 0)",
+    "120",
+    "(0.5, 0, 0, 0.8660254)",
+    "2",
+    "(0.7071068, 0.7071068, 0, 0)",
+    "(0, 0, 1)",
+    "(0.9659258, 0, 0.2588190, 0)",
+];
+
+/// What `quiz` says first to `answer`, given to question `index` of `lesson` after the right
+/// answers to those before.
+fn quiz_says(lesson: &std::path::Path, right: &[&str], index: usize, answer: &str) -> String {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_quatlesson"))
+        .args(["quiz"])
+        .arg(lesson)
+        .env("NO_COLOR", "1")
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let input: String = right[..index].iter().map(|a| format!("{a}\n")).collect::<String>() + answer + "\n";
+    std::io::Write::write_all(child.stdin.as_mut().unwrap(), input.as_bytes()).unwrap();
+    let text = String::from_utf8(child.wait_with_output().unwrap().stdout).unwrap();
+    let question = text.split(&format!("Question {} of", index + 1)).nth(1).expect("the question was asked").to_owned();
+    let said = question.split(&format!("> {answer}\n")).nth(1).expect("the answer was echoed");
+    said.lines().next().unwrap_or_default().to_owned()
+}
+
+#[test]
+#[ignore = "needs Chromium (apt-get install chromium); .ci/run installs it"]
+fn the_page_grades_a_condition_as_quiz_does_word_for_word_on_random_answers() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir(dir.path().join("lessons")).unwrap();
+    let lesson = dir.path().join("lessons/conditions.lesson");
+    std::fs::write(&lesson, CONDITIONS).unwrap();
+    let served = Served::start(dir.path(), &["lessons"]);
+    let browser = browser();
+    let page = open(&browser, &served.url("lessons/conditions.html"));
+    page.wait("!!window.quatlesson && !!window.quatlesson.judge", Duration::from_secs(120));
+    // xorshift64*, so that a failure names answers that come again.
+    let mut state = 0x2545_F491_4F6C_DD1D_u64;
+    let mut random = move || {
+        state ^= state >> 12;
+        state ^= state << 25;
+        state ^= state >> 27;
+        #[expect(clippy::cast_precision_loss, reason = "53 random bits")]
+        let unit = (state.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64;
+        format!("{:.3}", unit * 4.0 - 2.0)
+    };
+    let (mut seen_right, mut seen_refused, mut disagreements) = (0, 0, Vec::new());
+    for (index, right) in CONDITION_RIGHT.iter().enumerate() {
+        let components = [4, 3, 1, 4, 1, 4, 3, 4][index];
+        let mut answers: Vec<String> = (0..6)
+            .map(|_| {
+                let c: Vec<String> = (0..components).map(|_| random()).collect();
+                if components == 1 { c[0].clone() } else { format!("({})", c.join(", ")) }
+            })
+            .collect();
+        // The edges: the lesson's own, zero, and its negative.
+        answers.push((*right).to_owned());
+        answers.push(if components == 1 { "0".to_owned() } else { format!("({})", vec!["0"; components].join(", ")) });
+        answers.push(format!("-{right}"));
+        for answer in &answers {
+            let quiz = quiz_says(&lesson, &CONDITION_RIGHT, index, answer);
+            let said = page.eval(&format!(
+                "(() => {{ const f = document.getElementById('question-1-{index}'); f.dataset.tries = '0'; \
+                 f.elements.answer.value = {answer:?}; f.requestSubmit(); return f.querySelector('.verdict').textContent; }})()"
+            ));
+            let said = said.as_str().unwrap();
+            if said.starts_with("Right.") {
+                seen_right += 1;
+            } else {
+                seen_refused += 1;
+            }
+            // The page says on one line what quiz says on two: the verdict, then the hint.
+            if !said.starts_with(&quiz) || quiz.is_empty() {
+                disagreements.push(format!("Q{index} {answer}:\n  quiz {quiz}\n  page {said}"));
+            }
+        }
+    }
+    assert!(disagreements.is_empty(), "{}", disagreements.join("\n"));
+    assert!(seen_right >= 12 && seen_refused >= 12, "{seen_right} right, {seen_refused} refused");
 }
 
 #[test]

@@ -450,6 +450,36 @@ impl ErrorKind {
                 help: Some("add `throughout`: `expect EXPR increasing throughout` compares every frame of the step's motions with the one before".into()),
                 ..text("`increasing` and `decreasing` compare frame with frame, so they need `throughout`".into(), "needs throughout")
             },
+            Self::NotInCondition { what } => Description {
+                help: Some(format!(
+                    "a lesson's page grades answers itself, so a condition may do to `answer` only this: `+ - * /`, `-`, `.w .x .y .z`, and {}; work the rest out with `let` before the `ask`",
+                    crate::format::ticked(crate::model::condition::Function::ALL.iter().map(|f| f.name()), ", ")
+                )),
+                ..text(
+                    if what.starts_with('`') {
+                        format!("a condition cannot apply {what} to `answer`")
+                    } else {
+                        format!("a condition computes with numbers, angles, vectors and quaternions, not with {what}")
+                    },
+                    "not in a condition",
+                )
+            },
+            Self::ConditionTooLong { limit } => Description {
+                help: Some("work out what does not need the answer with `let` before the `ask`, and name it".into()),
+                ..text(format!("this condition does more than {limit} operations on `answer`"), "too long")
+            },
+            Self::ConditionWithoutAnswer => Description {
+                help: Some("name the student's answer as `answer`: `accept rotate(answer, a) = -a`".into()),
+                ..text("this condition does not name `answer`, so it would accept every answer or none".into(), "no `answer` in it")
+            },
+            Self::ConditionOfKind(kind) => Description {
+                help: Some("a condition judges an answer that is a number, an angle, a vector or a quaternion: ask for one of them".into()),
+                ..text(format!("a condition cannot judge an answer that is {}", kind.article()), "its answer's kind")
+            },
+            Self::OwnAnswerRefused { answer, why } => Description {
+                help: Some("the condition should accept the lesson's own answer: check its sides, or the answer".into()),
+                ..text(format!("the lesson's own answer {} does not meet this condition: {why}", answer.short()), "refuses the lesson's answer")
+            },
             Self::NotMonotone { name, trend, before, after, tolerance } => Description {
                 notes: vec![format!("the frame before  {}", before.labelled()), format!("this frame        {}", after.labelled())],
                 ..text(

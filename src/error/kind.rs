@@ -476,6 +476,28 @@ pub enum ErrorKind {
     },
     /// `increasing` or `decreasing` without `throughout`.
     TrendWithoutThroughout,
+    /// `ask … accept CONDITION` where the condition does something to `answer` that a lesson's
+    /// page cannot work out.
+    NotInCondition {
+        /// What: "`slerp`", "a matrix".
+        what: String,
+    },
+    /// `ask … accept CONDITION` with more operations on `answer` than a page should work out.
+    ConditionTooLong {
+        /// The most it may have.
+        limit: usize,
+    },
+    /// `ask … accept CONDITION` whose condition does not name `answer`.
+    ConditionWithoutAnswer,
+    /// `ask … accept CONDITION` of an answer that is not a number, angle, vector or quaternion.
+    ConditionOfKind(Kind),
+    /// `ask … accept CONDITION` that the lesson's own answer does not meet.
+    OwnAnswerRefused {
+        /// The lesson's answer.
+        answer: Value,
+        /// Why: the sides' values, or what could not be worked out.
+        why: String,
+    },
     /// `expect … increasing throughout` that falls somewhere, or `decreasing` that rises.
     NotMonotone {
         /// What was checked, as written.

@@ -118,6 +118,11 @@ fn one_of_each() -> Vec<ErrorKind> {
         ErrorKind::NotThereYet { name: "b".into() },
         ErrorKind::WholeMotionThroughout { function: "swept" },
         ErrorKind::TrendWithoutThroughout,
+        ErrorKind::NotInCondition { what: "`slerp`".into() },
+        ErrorKind::ConditionTooLong { limit: 256 },
+        ErrorKind::ConditionWithoutAnswer,
+        ErrorKind::ConditionOfKind(Kind::Angles),
+        ErrorKind::OwnAnswerRefused { answer: Value::Number(1.0), why: "with it, `answer` is 1 and `2` is 2".into() },
         ErrorKind::NotMonotone {
             name: "e".into(),
             trend: "increasing",

@@ -493,17 +493,23 @@ impl Evaluator<'_> {
             return Err(self.unknown_function(function));
         };
         if !definition.arity.accepts(args.len()) {
-            let error = ErrorKind::ArgumentCount {
-                function: definition.name,
-                takes: definition.arity.describe(),
-                short: definition.arity.short(),
-                plural: definition.arity.plural(),
-                forms: definition.forms,
-                found: args.len(),
-            };
-            return Err(Error::new(function.span, error));
+            return Err(Error::new(function.span, definition.argument_count(args.len())));
         }
         (definition.eval)(&Call { ev: self, expr, args })
+    }
+}
+
+impl Function {
+    /// The error for a call with `found` arguments, which this function does not take.
+    pub(super) fn argument_count(&self, found: usize) -> ErrorKind {
+        ErrorKind::ArgumentCount {
+            function: self.name,
+            takes: self.arity.describe(),
+            short: self.arity.short(),
+            plural: self.arity.plural(),
+            forms: self.forms,
+            found,
+        }
     }
 }
 

@@ -11,6 +11,7 @@
 pub mod arith;
 pub mod builtins;
 mod call;
+pub mod condition;
 mod definitions;
 mod expr;
 mod expression_plots;

@@ -58,6 +58,8 @@ pub enum Verdict {
     OtherSign,
     /// Wrong, by this much in the worst component.
     Wrong(f64),
+    /// An answer that does not meet the question's `accept` condition: why, in words.
+    Refused(String),
     /// Not even the right kind of value: a vector for a quaternion, say.
     WrongKind {
         /// What was given.
@@ -85,6 +87,18 @@ pub fn judge(question: &Question, given: Value) -> Verdict {
     let given = as_asked(question, given);
     if question.answer.kind() != given.kind() {
         return Verdict::WrongKind { given: given.kind().article(), expected: question.answer.kind().article() };
+    }
+    if let Some(condition) = &question.accept {
+        let outcome = crate::eval::condition::judge(condition, given, question.tolerance);
+        return match outcome {
+            crate::eval::condition::Outcome::Holds => Verdict::Right,
+            outcome => Verdict::Refused(crate::eval::condition::explain(
+                condition,
+                &outcome,
+                question.tolerance,
+                "your answer",
+            )),
+        };
     }
     let answer = question.answer;
     let difference = |sign: f64| answer.max_difference(&given, sign);
@@ -165,9 +179,16 @@ pub fn run(lesson: &Lesson, input: &mut dyn BufRead, output: &mut dyn Write, sty
                 last.tries = tries;
             }
             match judge(question, given) {
-                Verdict::Right => {
-                    writeln!(output, "{}", mark("Right.", color))?;
-                }
+                Verdict::Right => match &question.accept {
+                    Some(condition) => writeln!(
+                        output,
+                        "{} With your answer, `{}` holds. The lesson's own answer is {}.",
+                        mark("Right.", color),
+                        condition.text,
+                        question.answer.short()
+                    )?,
+                    None => writeln!(output, "{}", mark("Right.", color))?,
+                },
                 Verdict::OtherSign => {
                     writeln!(
                         output,
@@ -179,6 +200,11 @@ pub fn run(lesson: &Lesson, input: &mut dyn BufRead, output: &mut dyn Write, sty
                 }
                 Verdict::Wrong(by) => {
                     writeln!(output, "{}", wrong(question, as_asked(question, given), by))?;
+                    hint_or_answer(output, question, tries)?;
+                    continue;
+                }
+                Verdict::Refused(why) => {
+                    writeln!(output, "Not quite: {why}.")?;
                     hint_or_answer(output, question, tries)?;
                     continue;
                 }
@@ -241,7 +267,15 @@ fn in_units(question: &Question, x: f64) -> String {
 
 fn hint_or_answer(output: &mut dyn Write, question: &Question, tries: usize) -> std::io::Result<()> {
     if tries >= TRIES {
-        return writeln!(output, "The answer is {}.", question.answer.short());
+        return match &question.accept {
+            Some(condition) => writeln!(
+                output,
+                "One answer is {}: any answer for which `{}` holds is right.",
+                question.answer.short(),
+                condition.text
+            ),
+            None => writeln!(output, "The answer is {}.", question.answer.short()),
+        };
     }
     match &question.hint {
         Some(hint) => writeln!(output, "Hint: {hint}\nTry again."),
@@ -282,7 +316,7 @@ mod tests {
     use glam::{DQuat, DVec3};
 
     fn question(answer: Value) -> Question {
-        Question { text: "?".into(), answer, tolerance: 0.01, hint: None, line: 1 }
+        Question { text: "?".into(), answer, tolerance: 0.01, hint: None, line: 1, accept: None }
     }
 
     #[test]

@@ -15,6 +15,7 @@ pub use crate::math::pose::Pose;
 use crate::value::Value;
 
 mod color;
+pub mod condition;
 pub mod envelope;
 mod followed;
 pub mod integration;
@@ -241,6 +242,8 @@ pub struct Question {
     pub hint: Option<String>,
     /// Its 1-based line.
     pub line: usize,
+    /// What makes an answer right, when not only the lesson's answer is (`accept …`).
+    pub accept: Option<condition::Condition>,
 }
 
 /// A value with the name of its frame or vector.

@@ -7,11 +7,15 @@ use crate::value::Value;
 
 /// An answer as the class reads it; a quaternion both as (w, x, y, z) and as the note writes it.
 fn answer_text(question: &Question) -> String {
-    match question.answer {
+    let answer = match question.answer {
         Value::Quat(q) => {
             format!("(w, x, y, z) = {} = {}", quat_with(q, signed), question.answer.short())
         }
         answer => answer.short(),
+    };
+    match &question.accept {
+        Some(condition) => format!("{answer}, or any answer for which `{}` holds", condition.text),
+        None => answer,
     }
 }
 

@@ -535,6 +535,37 @@ fn a_question_fills_in_its_placeholders() {
 }
 
 #[test]
+fn a_condition_may_come_among_the_options_in_any_order_and_is_revealed_with_the_answer() {
+    use crate::eval::condition::{Outcome, judge};
+    use crate::value::Value;
+    for options in [
+        "accept angle(answer, a) = 90deg within 0.5 hint \"Any.\"",
+        "within 0.5 accept angle(answer, a) = 90deg",
+        "hint \"Any.\" within 0.5 accept angle(answer, a) = 90deg",
+    ] {
+        // A value named `answer` does not stand for the student's in a condition.
+        let lesson = compiled(&format!(
+            "let a = (1, 0, 0)\nlet answer = (1, 0, 0)\nstep \"q\"\nask \"Q\" answer (0, 1, 0) {options}\nstep \"a\"\n"
+        ));
+        let question = &lesson.steps[1].questions[0];
+        let condition = question.accept.as_ref().expect("the condition is kept");
+        // Half a degree, in radians: the unit of what is compared, an angle.
+        assert!((question.tolerance - 0.5_f64.to_radians()).abs() < 1e-15, "{options}");
+        let at = |degrees: f64| {
+            let r = degrees.to_radians();
+            judge(condition, Value::Vector(glam::DVec3::new(r.cos(), r.sin(), 0.0)), question.tolerance)
+        };
+        assert_eq!(at(90.4), Outcome::Holds);
+        assert_eq!(at(-90.0), Outcome::Holds);
+        assert!(matches!(at(91.0), Outcome::Unmet { by: Some(by), .. } if (by - 1_f64.to_radians()).abs() < 1e-9));
+        assert!(
+            crate::output::narration::markdown(&lesson, 2)
+                .contains("> **Answer:** (0, 1, 0), or any answer for which `angle(answer, a) = 90deg` holds")
+        );
+    }
+}
+
+#[test]
 fn a_placeholder_may_say_how_to_write_its_numbers() {
     let lesson = compiled(
         "let tiny = 3.85e-16\nsay \"{{ tiny }}, {{ tiny :e2 }}, {{ 0.5 :f3 }}, {{ (1, -2, 0.25) :e1 }}, {{ 90deg :f1 }}\"\n",

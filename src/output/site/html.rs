@@ -275,7 +275,7 @@ fn questions(lesson: &crate::model::Lesson, step: usize) -> String {
         let _ = write!(
             out,
             "<form class=\"question\" id=\"question-{step}-{index}\" data-kind=\"{kind}\" data-answer=\"{answer}\" \
-             data-tolerance=\"{tolerance}\" data-degrees=\"{degrees}\" data-short=\"{short}\" data-hint=\"{hint}\">\n\
+             data-tolerance=\"{tolerance}\" data-degrees=\"{degrees}\" data-short=\"{short}\" data-hint=\"{hint}\"{accept}>\n\
              <label>Your answer: <input name=\"answer\" autocomplete=\"off\" spellcheck=\"false\" \
              placeholder=\"a number, 90deg, (x, y, z) or (w, x, y, z)\"></label> <button type=\"submit\">Check</button>\n\
              <output class=\"verdict\" aria-live=\"polite\"></output>\n</form>\n",
@@ -284,9 +284,48 @@ fn questions(lesson: &crate::model::Lesson, step: usize) -> String {
             tolerance = question.tolerance,
             short = escaped(&question.answer.short()),
             hint = escaped(question.hint.as_deref().unwrap_or("")),
+            accept = question.accept.as_ref().map_or_else(String::new, |condition| {
+                format!(" data-accept=\"{}\"", escaped(&condition_json(condition).to_string()))
+            }),
         );
     }
     out
+}
+
+/// An `accept` condition as `site.js` reads it: `{text, compare, left: {text, term}, right}`, each
+/// term `["value", kind, components]`, `["answer"]`, `["neg", t]`, `[op, t, t]`, `["call", name,
+/// [t…]]` or `["component", t, name]`.
+fn condition_json(condition: &crate::model::condition::Condition) -> serde_json::Value {
+    use crate::model::condition::{Side, Term};
+    use crate::value::Operator;
+    use serde_json::json;
+    // As deep as the expression it was folded from, which the parser bounds.
+    fn term(t: &Term) -> serde_json::Value {
+        match t {
+            Term::Value(value) => json!(["value", value.kind().article(), value.components()]),
+            Term::Answer => json!(["answer"]),
+            Term::Negate(inner) => json!(["neg", term(inner)]),
+            Term::Binary(op, left, right) => {
+                let op = match op {
+                    Operator::Add => "+",
+                    Operator::Sub => "-",
+                    Operator::Mul => "*",
+                    Operator::Div => "/",
+                    Operator::Pow => unreachable!("a condition has no power of the answer"),
+                };
+                json!([op, term(left), term(right)])
+            }
+            Term::Call(function, args) => json!(["call", function.name(), args.iter().map(term).collect::<Vec<_>>()]),
+            Term::Component(inner, component) => json!(["component", term(inner), component.name()]),
+        }
+    }
+    let side = |side: &Side| json!({ "text": side.text, "term": term(&side.term) });
+    json!({
+        "text": condition.text,
+        "compare": condition.compare.sign(),
+        "left": side(&condition.left),
+        "right": side(&condition.right),
+    })
 }
 
 /// The page of a lesson whose file was deleted while the course was served.

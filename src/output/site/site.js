@@ -133,9 +133,10 @@
       if ((op === "+" || op === "-") && same && a.kind !== "a number") {
         return { kind: a.kind, c: a.c.map(function (x, i) { return op === "+" ? x + b.c[i] : x - b.c[i]; }) };
       }
-      if (op === "*" && scalar(a) && b.kind !== "a quaternion") return { kind: b.kind, c: b.c.map(function (x) { return a.c[0] * x; }) };
-      if (op === "*" && scalar(b) && a.kind !== "a quaternion") return { kind: a.kind, c: a.c.map(function (x) { return x * b.c[0]; }) };
-      if (op === "/" && scalar(b) && a.kind !== "a quaternion") return { kind: a.kind, c: a.c.map(function (x) { return x / b.c[0]; }) };
+      // A number scales a vector, a quaternion or angles, as the language does: −(0, 0, 0, 1) is −k.
+      if (op === "*" && scalar(a)) return { kind: b.kind, c: b.c.map(function (x) { return a.c[0] * x; }) };
+      if (op === "*" && scalar(b)) return { kind: a.kind, c: a.c.map(function (x) { return x * b.c[0]; }) };
+      if (op === "/" && scalar(b)) return { kind: a.kind, c: a.c.map(function (x) { return x / b.c[0]; }) };
       if (op === "/" && a.kind === "an angle" && b.kind === "an angle") return n(a.c[0] / b.c[0]);
       fail("this page cannot work out " + a.kind + " " + op + " " + b.kind);
     }
@@ -143,6 +144,162 @@
     const value = withUnit();
     if (position < tokens.length) fail("more after the answer, at “" + tokens[position].value + "”");
     return value;
+  }
+
+  // ---- `ask … accept CONDITION`: the condition's tree, worked out as `quiz` works it out
+  // (eval/condition.rs): values are { kind, c } with angles in radians and quaternions
+  // (w, x, y, z); every operation is the language's.
+
+  function Refusal(reason) { this.reason = reason; }
+  function refuse(reason) { throw new Refusal(reason); }
+  const NUMBER = "a number", ANGLE = "an angle", VECTOR = "a vector", QUAT = "a quaternion";
+  function v(kind, c) { return { kind: kind, c: c }; }
+  function asQuat(x) {
+    if (x.kind === QUAT) return x.c;
+    if (x.kind === NUMBER) return [x.c[0], 0, 0, 0];
+    if (x.kind === VECTOR) return [0, x.c[0], x.c[1], x.c[2]];
+    return null;
+  }
+  function qmul(a, b) {
+    return [
+      a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
+      a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
+      a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
+      a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0],
+    ];
+  }
+  function dot(a, b) { return a.reduce(function (sum, x, i) { return sum + x * b[i]; }, 0); }
+  function length(a) { return Math.sqrt(dot(a, a)); }
+  function scale(a, s) { return a.map(function (x) { return x * s; }); }
+  function conj(q) { return [q[0], -q[1], -q[2], -q[3]]; }
+  function inverse(q) { return scale(conj(q), 1 / dot(q, q)); }
+  function cross(a, b) { return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]; }
+  function sandwich(q, p) { return qmul(qmul(q, [0, p[0], p[1], p[2]]), inverse(q)).slice(1); }
+  function angleBetween(a, b) { return Math.atan2(length(cross(a, b)), dot(a, b)); }
+  function rotationAngle(a, b) {
+    const near = dot(a, b) < 0 ? scale(b, -1) : b;
+    const p = scale(a, 1 / length(a)), q = scale(near, 1 / length(near));
+    return 4 * Math.atan2(length(p.map(function (x, i) { return x - q[i]; })), length(p.map(function (x, i) { return x + q[i]; })));
+  }
+  function unitQuat(x) {
+    const q = x.kind === QUAT ? x.c : [x.c[0], 0, 0, 0];
+    const norm = length(q);
+    if (Math.abs(norm - 1) > 1e-6) refuse("`angle` needs a rotation's quaternion, of length 1, and this one has length " + written(v(NUMBER, [norm])));
+    return q.map(function (x) { return x / norm; });
+  }
+  function binary(op, a, b) {
+    const A = a.kind, B = b.kind;
+    const x = a.c, y = b.c;
+    const zip = function (f) { return x.map(function (xi, i) { return f(xi, y[i]); }); };
+    const cannot = function () { refuse("the language does not combine " + A + " " + op + " " + B); };
+    if (op === "+" || op === "-") {
+      const sign = op === "+" ? 1 : -1;
+      if (A === B && A !== QUAT) return v(A, zip(function (p, q) { return p + sign * q; }));
+      if (A === ANGLE || B === ANGLE) cannot();
+      const p = asQuat(a), q = asQuat(b);
+      return v(QUAT, p.map(function (pi, i) { return pi + q[i] * sign; }));
+    }
+    if (op === "*") {
+      if (A === NUMBER && B === NUMBER) return v(NUMBER, [x[0] * y[0]]);
+      if ((A === ANGLE && B === NUMBER) || (A === NUMBER && B === ANGLE)) return v(ANGLE, [x[0] * y[0]]);
+      if (A === ANGLE && B === ANGLE) cannot();
+      if ((A === NUMBER || A === ANGLE) && (B === VECTOR || B === QUAT)) return v(B, scale(y, x[0]));
+      if ((B === NUMBER || B === ANGLE) && (A === VECTOR || A === QUAT)) return v(A, scale(x, y[0]));
+      return v(QUAT, qmul(asQuat(a), asQuat(b)));
+    }
+    if (A === NUMBER && B === NUMBER) return v(NUMBER, [x[0] / y[0]]);
+    if (A === ANGLE && B === NUMBER) return v(ANGLE, [x[0] / y[0]]);
+    if (A === ANGLE && B === ANGLE) return v(NUMBER, [x[0] / y[0]]);
+    if (A === VECTOR && B === NUMBER) return v(VECTOR, x.map(function (xi) { return xi / y[0]; }));
+    if (A === ANGLE || B === ANGLE) cannot();
+    if (B === NUMBER) return v(QUAT, asQuat(a).map(function (xi) { return xi / y[0]; }));
+    const q = asQuat(b);
+    if (dot(q, q) > 0) return v(QUAT, qmul(asQuat(a), inverse(q)));
+    return v(NUMBER, [NaN]);
+  }
+  function apply(name, args) {
+    const a = args[0], b = args[1];
+    const quat = function (x) { const q = asQuat(x); if (!q) refuse("expected a quaternion, found " + x.kind); return q; };
+    switch (name) {
+      case "rotate": return v(VECTOR, sandwich(quat(a), b.c));
+      case "dot": return a.kind === VECTOR && b.kind === VECTOR ? v(NUMBER, [dot(a.c, b.c)]) : v(NUMBER, [dot(asQuat(a), asQuat(b))]);
+      case "cross": return v(VECTOR, cross(a.c, b.c));
+      case "norm": return v(NUMBER, [length(a.kind === VECTOR ? a.c : quat(a))]);
+      case "normalize": {
+        const c = a.kind === VECTOR ? a.c : quat(a);
+        const what = a.kind === VECTOR ? "vector" : "quaternion";
+        if (length(c) < 1e-12) refuse("a " + what + " of length below 1e-12 has no direction");
+        const unit = a.kind === VECTOR ? c.map(function (x) { return x / length(c); }) : scale(c, 1 / length(c));
+        return v(a.kind === VECTOR ? VECTOR : QUAT, unit);
+      }
+      case "angle":
+        if (args.length === 1) return v(ANGLE, [rotationAngle([1, 0, 0, 0], unitQuat(a))]);
+        if (a.kind === VECTOR) return v(ANGLE, [angleBetween(a.c, b.c)]);
+        if (a.kind === QUAT && b.kind === QUAT) return v(ANGLE, [rotationAngle(a.c, b.c)]);
+        return v(ANGLE, [rotationAngle(unitQuat(a), unitQuat(b))]);
+      case "inv": {
+        const q = quat(a);
+        if (dot(q, q) === 0) refuse("it divides by zero");
+        return v(QUAT, inverse(q));
+      }
+      case "conj": return v(QUAT, conj(quat(a)));
+      default: refuse("this page does not know `" + name + "`");
+    }
+  }
+  const COMPONENTS = { "a vector": ["x", "y", "z"], "a quaternion": ["w", "x", "y", "z"] };
+  // A term: ["value", kind, c], ["answer"], ["neg", t], [op, t, t], ["call", name, [t…]],
+  // ["component", t, name].
+  function termValue(term, answer) {
+    let value;
+    switch (term[0]) {
+      case "value": value = v(term[1], term[2]); break;
+      case "answer": value = answer; break;
+      case "neg": { const x = termValue(term[1], answer); value = v(x.kind, scale(x.c, -1)); break; }
+      case "call": value = apply(term[1], term[2].map(function (t) { return termValue(t, answer); })); break;
+      case "component": {
+        const x = termValue(term[1], answer);
+        const at = (COMPONENTS[x.kind] || []).indexOf(term[2]);
+        if (at < 0) refuse(x.kind + " has no component `" + term[2] + "`");
+        value = v(NUMBER, [x.c[at]]);
+        break;
+      }
+      default: value = binary(term[0], termValue(term[1], answer), termValue(term[2], answer));
+    }
+    if (!value.c.every(Number.isFinite)) refuse("it divides by zero");
+    return value;
+  }
+  // A value as the condition's messages write it (eval/condition.rs's `written`).
+  function written(x) {
+    const number = function (n) { return magnitude(n).replace(/-/g, "−"); };
+    if (x.kind === ANGLE) return number(x.c[0] * 180 / Math.PI) + "°";
+    if (x.kind === NUMBER) return number(x.c[0]);
+    return "(" + x.c.map(number).join(", ") + ")";
+  }
+  // Whether the condition holds for `answer`; if not, why (eval/condition.rs's `explain`).
+  function judgeCondition(condition, tolerance, answer) {
+    const text = "`" + condition.text + "`";
+    let left, right;
+    try {
+      left = termValue(condition.left.term, answer);
+      right = termValue(condition.right.term, answer);
+    } catch (error) {
+      if (!(error instanceof Refusal)) throw error;
+      return { verdict: "refused", why: "with your answer, " + text + " cannot be worked out: " + error.reason };
+    }
+    const sides = "with your answer, `" + condition.left.text + "` is " + written(left) + " and `" + condition.right.text + "` is " + written(right);
+    if (condition.compare === "=") {
+      // A number stands for the real quaternion beside a quaternion, as `expect` compares.
+      let p = left.c, q = right.c;
+      if (left.kind !== right.kind) { p = asQuat(left); q = asQuat(right); }
+      let by = 0;
+      p.forEach(function (x, i) { const d = Math.abs(x - q[i]); by = Number.isNaN(d) || Number.isNaN(by) ? NaN : Math.max(by, d); });
+      if (by <= tolerance) return { verdict: "right" };
+      const units = function (x) { return written(v(left.kind === ANGLE ? ANGLE : NUMBER, [x])); };
+      return { verdict: "refused", by: by, why: sides + ": they are " + units(by) + " apart, and must agree within " + units(tolerance) };
+    }
+    const holds = condition.compare === "<" ? left.c[0] < right.c[0] : left.c[0] > right.c[0];
+    if (holds) return { verdict: "right" };
+    return { verdict: "refused", why: sides + ", so " + text + " does not hold" };
   }
 
   // `quatlesson quiz`'s verdict on `given` (its text) for the question of `form`.
@@ -160,6 +317,7 @@
     }
     if (answer.kind === "a quaternion" && value.kind === "a number") value = { kind: "a quaternion", c: [value.c[0], 0, 0, 0] };
     if (answer.kind !== value.kind) return { verdict: "wrong kind", given: value.kind, expected: answer.kind };
+    if (question.accept) return judgeCondition(question.accept, question.tolerance, value);
     const difference = function (sign) {
       let worst = 0;
       for (let i = 0; i < answer.c.length; i += 1) {
@@ -193,6 +351,7 @@
       degrees: form.dataset.degrees === "true",
       short: form.dataset.short,
       hint: form.dataset.hint,
+      accept: form.dataset.accept ? JSON.parse(form.dataset.accept) : null,
     };
   }
 
@@ -203,9 +362,17 @@
   // What the page says to an answer: the words of `quiz`.
   function say(question, result, tries) {
     const last = tries >= 3;
-    const hint = last ? "The answer is " + question.short + "." : question.hint ? "Hint: " + question.hint + " Try again." : "Try again.";
+    const reveal = question.accept
+      ? "One answer is " + question.short + ": any answer for which `" + question.accept.text + "` holds is right."
+      : "The answer is " + question.short + ".";
+    const hint = last ? reveal : question.hint ? "Hint: " + question.hint + " Try again." : "Try again.";
     switch (result.verdict) {
-      case "right": return { right: true, text: "Right." };
+      case "right":
+        if (question.accept) {
+          return { right: true, text: "Right. With your answer, `" + question.accept.text + "` holds. The lesson's own answer is " + question.short + "." };
+        }
+        return { right: true, text: "Right." };
+      case "refused": return { right: false, text: "Not quite: " + result.why + ". " + hint };
       case "other sign": return { right: true, text: "Right. You gave −q: it is the same rotation, because the sandwich (−q) v (−q)⁻¹ equals q v q⁻¹, so q and −q turn every vector alike. The lesson's answer is " + question.short + "." };
       case "wrong": {
         const names = { "a vector": ["x", "y", "z"], "a quaternion": ["w", "x", "y", "z"] };

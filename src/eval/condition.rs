@@ -1,0 +1,445 @@
+//! `ask … accept CONDITION`: a condition folded to a [`Term`] tree when the lesson is evaluated,
+//! and that tree worked out for each answer a student gives.
+//!
+//! The page of a lesson grades answers without the evaluator, in `site.js`, so a condition may
+//! do to `answer` only what that script does too: `+ - * /`, `-`, a component, and the
+//! functions of [`Function::ALL`]. Every operation here mirrors the language's own: the
+//! operators are [`arith::binary`], and each function is checked against the evaluator's on
+//! random values in the tests below.
+
+use glam::DQuat;
+
+use super::{Evaluator, Result, UNIT_TOLERANCE, arith, functions};
+use crate::error::{Error, ErrorKind, QUATERNION};
+use crate::limits::MAX_CONDITION_TERMS;
+use crate::math;
+use crate::model::condition::{Compare, Component, Condition, Function, Term};
+use crate::syntax::ast::{Expr, ExprKind};
+use crate::value::{Kind, Value, comparable};
+
+/// The name the student's answer goes by in a condition.
+pub const ANSWER: &str = "answer";
+
+/// Whether `expr` names the student's answer anywhere.
+#[must_use]
+pub fn names_answer(expr: &Expr) -> bool {
+    let mut found = false;
+    expr.visit(&mut |e| found |= e.word() == Some(ANSWER));
+    found
+}
+
+/// `expr` as a term: each part that does not name `answer` worked out now, the rest kept as
+/// operations a page can compute.
+///
+/// # Errors
+///
+/// If a part without `answer` fails to evaluate, or `answer` meets an operation a page cannot
+/// compute.
+pub fn fold(ev: &Evaluator<'_>, expr: &Expr) -> Result<Term> {
+    fold_counting(ev, expr, &mut 0)
+}
+
+fn fold_counting(ev: &Evaluator<'_>, expr: &Expr, terms: &mut usize) -> Result<Term> {
+    if !names_answer(expr) {
+        let value = ev.value(expr)?;
+        if !computable(value.kind()) {
+            return Err(Error::new(expr.span, ErrorKind::NotInCondition { what: value.kind().article().into() }));
+        }
+        return Ok(Term::Value(value));
+    }
+    let refused = |what: String| Err(Error::new(expr.span, ErrorKind::NotInCondition { what }));
+    // Each node of the chain counts: a chain of n terms folds to a tree n deep.
+    let mut count = |span| {
+        *terms += 1;
+        if *terms > MAX_CONDITION_TERMS {
+            return Err(Error::new(span, ErrorKind::ConditionTooLong { limit: MAX_CONDITION_TERMS }));
+        }
+        Ok(())
+    };
+    count(expr.span)?;
+    match &expr.kind {
+        ExprKind::Name(_) => Ok(Term::Answer),
+        ExprKind::Negate(inner) => Ok(Term::Negate(Box::new(fold_counting(ev, inner, terms)?))),
+        ExprKind::Chain(first, rest) => {
+            let mut term = fold_counting(ev, first, terms)?;
+            for (op, next) in rest {
+                if *op == crate::value::Operator::Pow {
+                    return refused("`^`".into());
+                }
+                term = Term::Binary(*op, Box::new(term), Box::new(fold_counting(ev, next, terms)?));
+                *terms += 1;
+                if *terms > MAX_CONDITION_TERMS {
+                    return Err(Error::new(next.span, ErrorKind::ConditionTooLong { limit: MAX_CONDITION_TERMS }));
+                }
+            }
+            Ok(term)
+        }
+        ExprKind::Call(name, args) => {
+            let Some(function) = Function::named(&name.text) else {
+                return refused(format!("`{}`", name.text));
+            };
+            let definition = functions::get(function.name()).expect("every condition function is a function");
+            if !definition.arity.accepts(args.len()) {
+                return Err(Error::new(name.span, definition.argument_count(args.len())));
+            }
+            Ok(Term::Call(function, args.iter().map(|arg| fold_counting(ev, arg, terms)).collect::<Result<_>>()?))
+        }
+        ExprKind::Component(base, name) => match Component::named(&name.text) {
+            Some(component) => Ok(Term::Component(Box::new(fold_counting(ev, base, terms)?), component)),
+            None => refused(format!("`.{}`", name.text)),
+        },
+        ExprKind::Power(..) => refused("`^`".into()),
+        ExprKind::Tuple(_) => refused("a tuple built from it".into()),
+        ExprKind::Unit(..) => refused("a unit after it".into()),
+        ExprKind::Number(_) => unreachable!("a number does not name `answer`"),
+    }
+}
+
+/// The kinds of value a condition computes with.
+#[must_use]
+pub fn computable(kind: Kind) -> bool {
+    matches!(kind, Kind::Number | Kind::Angle | Kind::Vector | Kind::Quat)
+}
+
+/// What `term` is for `answer`.
+///
+/// # Errors
+///
+/// As the language's own operations fail, and for a result that is not finite.
+pub fn value(term: &Term, answer: Value) -> std::result::Result<Value, Box<ErrorKind>> {
+    let value = match term {
+        Term::Value(value) => *value,
+        Term::Answer => answer,
+        Term::Negate(inner) => value(inner, answer)?.negate(),
+        Term::Binary(op, left, right) => arith::binary(*op, value(left, answer)?, value(right, answer)?)?,
+        Term::Component(inner, component) => component_of(value(inner, answer)?, *component)?,
+        Term::Call(function, args) => {
+            let args = args.iter().map(|arg| value(arg, answer)).collect::<std::result::Result<Vec<_>, _>>()?;
+            apply(*function, &args)?
+        }
+    };
+    match value.components().into_iter().find(|x| !x.is_finite()) {
+        Some(x) => Err(Box::new(ErrorKind::NotFinite(x))),
+        None => Ok(value),
+    }
+}
+
+fn component_of(value: Value, component: Component) -> std::result::Result<Value, Box<ErrorKind>> {
+    let x = match (value, component) {
+        (Value::Vector(v), Component::X) => v.x,
+        (Value::Vector(v), Component::Y) => v.y,
+        (Value::Vector(v), Component::Z) => v.z,
+        (Value::Quat(q), Component::W) => q.w,
+        (Value::Quat(q), Component::X) => q.x,
+        (Value::Quat(q), Component::Y) => q.y,
+        (Value::Quat(q), Component::Z) => q.z,
+        _ => {
+            let kind = value.kind();
+            let components: &[&str] = match kind {
+                Kind::Vector => &["x", "y", "z"],
+                Kind::Quat => &["w", "x", "y", "z"],
+                _ => &[],
+            };
+            return Err(Box::new(ErrorKind::NoComponent { kind, name: component.name().into(), components }));
+        }
+    };
+    Ok(Value::Number(x))
+}
+
+/// A function of the language on values, as `functions.rs` computes it on expressions.
+fn apply(function: Function, args: &[Value]) -> std::result::Result<Value, Box<ErrorKind>> {
+    let wrong = |expected: &'static str, found: &Value| Box::new(ErrorKind::Type { expected, found: found.kind() });
+    let quat = |value: &Value| value.as_quat().ok_or_else(|| wrong(QUATERNION, value));
+    // A unit quaternion, written as one or as a number: what `angle` takes.
+    let unit = |value: &Value| {
+        let q = match *value {
+            Value::Quat(q) => q,
+            Value::Number(n) => DQuat::from_xyzw(0.0, 0.0, 0.0, n),
+            _ => return Err(wrong(QUATERNION, value)),
+        };
+        let norm = q.length();
+        if (norm - 1.0).abs() > UNIT_TOLERANCE {
+            return Err(Box::new(ErrorKind::NotUnit { norm }));
+        }
+        Ok(q / norm)
+    };
+    Ok(match (function, args) {
+        (Function::Rotate, [q, v]) => match v {
+            Value::Vector(v) => Value::Vector(math::sandwich(quat(q)?, *v)),
+            other => return Err(wrong("a vector (x, y, z)", other)),
+        },
+        (Function::Dot, [a, b]) => match (a, b) {
+            (Value::Vector(a), Value::Vector(b)) => Value::Number(a.dot(*b)),
+            _ => match (a.as_quat(), b.as_quat()) {
+                (Some(p), Some(q)) => Value::Number(p.dot(q)),
+                _ => return Err(Box::new(ErrorKind::DotOf { left: a.kind(), right: b.kind() })),
+            },
+        },
+        (Function::Cross, [a, b]) => match (a, b) {
+            (Value::Vector(a), Value::Vector(b)) => Value::Vector(a.cross(*b)),
+            (Value::Vector(_), other) | (other, _) => return Err(wrong("a vector (x, y, z)", other)),
+        },
+        (Function::Norm, [x]) => match x {
+            Value::Vector(v) => Value::Number(v.length()),
+            other => Value::Number(other.as_quat().ok_or_else(|| wrong("a quaternion or vector", other))?.length()),
+        },
+        (Function::Normalize, [x]) => match x {
+            Value::Vector(v) if v.length() < math::MIN_AXIS_LENGTH => {
+                let length = if v.length() > 0.0 { v.length() } else { v.abs().max_element() };
+                return Err(Box::new(ErrorKind::NoDirection { what: "vector", length }));
+            }
+            Value::Vector(v) => Value::Vector(v / v.length()),
+            other => {
+                let q = other.as_quat().ok_or_else(|| wrong("a quaternion or vector", other))?;
+                if q.length() < math::MIN_AXIS_LENGTH {
+                    return Err(Box::new(ErrorKind::NoDirection { what: "quaternion", length: q.length() }));
+                }
+                Value::Quat(math::normalized(q))
+            }
+        },
+        (Function::Angle, [q]) => Value::Angle(math::rotation_angle_between(DQuat::IDENTITY, unit(q)?)),
+        (Function::Angle, [a, b]) => match (a, b) {
+            (Value::Vector(a), Value::Vector(b)) => Value::Angle(math::angle_between(*a, *b)),
+            (Value::Quat(p), Value::Quat(q)) => Value::Angle(math::rotation_angle_between(*p, *q)),
+            (Value::Quat(_), Value::Number(_)) | (Value::Number(_), Value::Quat(_)) => {
+                Value::Angle(math::rotation_angle_between(unit(a)?, unit(b)?))
+            }
+            _ => return Err(Box::new(ErrorKind::AngleOf { left: a.kind(), right: b.kind() })),
+        },
+        (Function::Inv, [q]) => {
+            let q = quat(q)?;
+            if q.length_squared() == 0.0 {
+                return Err(Box::new(ErrorKind::NotFinite(f64::INFINITY)));
+            }
+            Value::Quat(math::inverse(q))
+        }
+        (Function::Conj, [q]) => Value::Quat(quat(q)?.conjugate()),
+        _ => unreachable!("the argument count was checked when the condition was folded"),
+    })
+}
+
+/// How a condition went for one answer.
+#[derive(Debug, Clone, PartialEq)]
+#[expect(clippy::large_enum_variant, reason = "made once an answer, and read at once")]
+pub enum Outcome {
+    /// It holds.
+    Holds,
+    /// It was worked out and does not hold.
+    Unmet {
+        /// The left side's value.
+        left: Value,
+        /// The right side's value.
+        right: Value,
+        /// For `=`: how far apart the sides are, in their worst component.
+        by: Option<f64>,
+    },
+    /// It cannot be worked out for this answer: why.
+    Fails(Box<ErrorKind>),
+}
+
+/// Whether `condition` holds for `answer`, its `=` within `tolerance`.
+#[must_use]
+pub fn judge(condition: &Condition, answer: Value, tolerance: f64) -> Outcome {
+    let sides = value(&condition.left.term, answer).and_then(|left| Ok((left, value(&condition.right.term, answer)?)));
+    let (left, right) = match sides {
+        Ok(sides) => sides,
+        Err(why) => return Outcome::Fails(why),
+    };
+    let holds = match condition.compare {
+        Compare::Equal => match comparable(left, right) {
+            Some((a, b)) => {
+                let by = a.max_difference(&b, 1.0);
+                if by <= tolerance {
+                    return Outcome::Holds;
+                }
+                return Outcome::Unmet { left, right, by: Some(by) };
+            }
+            None => return Outcome::Fails(Box::new(ErrorKind::NotComparable)),
+        },
+        Compare::Less | Compare::Greater => match (scalar(left), scalar(right)) {
+            (Some(a), Some(b)) if left.kind() == right.kind() => {
+                if condition.compare == Compare::Less {
+                    a < b
+                } else {
+                    a > b
+                }
+            }
+            _ => return Outcome::Fails(Box::new(ErrorKind::NotComparable)),
+        },
+    };
+    if holds { Outcome::Holds } else { Outcome::Unmet { left, right, by: None } }
+}
+
+fn scalar(value: Value) -> Option<f64> {
+    match value {
+        Value::Number(x) | Value::Angle(x) => Some(x),
+        _ => None,
+    }
+}
+
+/// Why `outcome` is not [`Outcome::Holds`], in words: "with your answer, `rotate(answer, a)` is
+/// (0, 1, 0) and `-a` is (−1, 0, 0): they are 1 apart, and must agree within 0.01". `whose` is
+/// "your answer" or "it"; `tolerance` is in the sides' unit (radians for angles).
+#[must_use]
+pub fn explain(condition: &Condition, outcome: &Outcome, tolerance: f64, whose: &str) -> String {
+    match outcome {
+        Outcome::Holds => format!("with {whose}, `{}` holds", condition.text),
+        Outcome::Fails(why) => format!("with {whose}, `{}` cannot be worked out: {}", condition.text, reason(why)),
+        Outcome::Unmet { left, right, by } => {
+            let sides = format!(
+                "with {whose}, `{}` is {} and `{}` is {}",
+                condition.left.text,
+                written(*left),
+                condition.right.text,
+                written(*right)
+            );
+            match by {
+                Some(by) => {
+                    let units = |x: f64| {
+                        if matches!(left, Value::Angle(_)) {
+                            written(Value::Angle(x))
+                        } else {
+                            written(Value::Number(x))
+                        }
+                    };
+                    format!("{sides}: they are {} apart, and must agree within {}", units(*by), units(tolerance))
+                }
+                None => format!("{sides}, so `{}` does not hold", condition.text),
+            }
+        }
+    }
+}
+
+/// Why a condition cannot be worked out for an answer, in a student's words (and the page's).
+fn reason(why: &ErrorKind) -> String {
+    match why {
+        ErrorKind::NotFinite(_) => "it divides by zero".into(),
+        ErrorKind::NoDirection { what, .. } => format!("a {what} of length below 1e-12 has no direction"),
+        ErrorKind::NotUnit { norm } => format!(
+            "`angle` needs a rotation's quaternion, of length 1, and this one has length {}",
+            written(Value::Number(*norm))
+        ),
+        other => other.to_string(),
+    }
+}
+
+/// A value as a condition's messages write it, here and on the page: each component to six
+/// decimals at most, angles in degrees.
+#[must_use]
+pub fn written(value: Value) -> String {
+    let number = |x: f64| crate::format::magnitude(x).replace('-', "−");
+    match value {
+        Value::Angle(x) => format!("{}°", number(x.to_degrees())),
+        Value::Number(x) => number(x),
+        other => format!("({})", other.components().into_iter().map(number).collect::<Vec<_>>().join(", ")),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use glam::DVec3;
+
+    use super::*;
+    use crate::source::Source;
+
+    /// A value of each kind a condition computes with, from eight numbers.
+    fn a_value(kind: u8, c: [f64; 4]) -> Value {
+        match kind % 5 {
+            0 => Value::Number(c[0]),
+            1 => Value::Angle(c[0]),
+            2 => Value::Vector(DVec3::new(c[0], c[1], c[2])),
+            3 => Value::Quat(DQuat::from_xyzw(c[1], c[2], c[3], c[0])),
+            // A unit quaternion, which `angle(q)` wants.
+            _ => Value::Quat(DQuat::from_xyzw(c[1], c[2], c[3], c[0]).normalize()),
+        }
+    }
+
+    /// How the language writes a value, exactly.
+    fn written(value: Value) -> String {
+        let c: Vec<String> = value.components().iter().map(|x| format!("{x:?}")).collect();
+        match value {
+            Value::Angle(_) => format!("({}) rad", c[0]),
+            Value::Number(_) => format!("({})", c[0]),
+            _ => format!("({})", c.join(", ")),
+        }
+    }
+
+    /// The evaluator's value of `text`, with `a` and `b` bound; `None` if it refuses it.
+    fn evaluated(text: &str, a: Value, b: Value) -> Option<Value> {
+        let source =
+            Source::new("t.lesson", &format!("let a = {}\nlet b = {}\nlet r = {text}\n", written(a), written(b)));
+        let lesson = crate::compile(&source).ok()?;
+        lesson.steps[0].lets.iter().find(|named| named.name == "r").map(|named| named.value)
+    }
+
+    /// Every operation a condition may apply gives what the language gives, to the bit, and
+    /// fails where it fails: every operation, on every pair of kinds, at values drawn at random.
+    #[test]
+    fn each_operation_is_the_language_s() {
+        // xorshift64*, so that a failure names values that come again.
+        let mut state = 0x9E37_79B9_7F4A_7C15_u64;
+        let mut draw = || {
+            [0; 4].map(|_| {
+                state ^= state >> 12;
+                state ^= state << 25;
+                state ^= state >> 27;
+                (state.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64 * 4.0 - 2.0
+            })
+        };
+        let (mut computed, mut refused) = (0, 0);
+        for _ in 0..3 {
+            for (ka, kb) in (0..5u8).flat_map(|ka| (0..5u8).map(move |kb| (ka, kb))) {
+                let (a, b) = (a_value(ka, draw()), a_value(kb, draw()));
+                for which in 0..19 {
+                    let (text, term) = operation(which, b);
+                    match (value(&term, a).ok(), evaluated(&text, a, b)) {
+                        (Some(ours), Some(theirs)) => {
+                            assert!(
+                                ours.kind() == theirs.kind() && ours.components() == theirs.components(),
+                                "{text} with a = {a:?}, b = {b:?}: ours {ours:?}, the language's {theirs:?}"
+                            );
+                            computed += 1;
+                        }
+                        (None, None) => refused += 1,
+                        (ours, theirs) => {
+                            panic!("{text} with a = {a:?}, b = {b:?}: ours {ours:?}, the language's {theirs:?}")
+                        }
+                    }
+                }
+            }
+        }
+        // Both outcomes were seen often: the comparison is not of two refusals.
+        assert!(computed > 600 && refused > 200, "{computed} computed, {refused} refused");
+    }
+
+    /// Operation `which` of 19, on `answer` (and `b`), as written and as a term.
+    fn operation(which: usize, b: Value) -> (String, Term) {
+        use crate::value::Operator;
+        let answer = || Box::new(Term::Answer);
+        match which {
+            0..=3 => {
+                let (op, sign) =
+                    [(Operator::Add, "+"), (Operator::Sub, "-"), (Operator::Mul, "*"), (Operator::Div, "/")][which];
+                (format!("a {sign} b"), Term::Binary(op, answer(), Box::new(Term::Value(b))))
+            }
+            4 => ("-a".to_owned(), Term::Negate(answer())),
+            5..=8 => {
+                let component = [Component::W, Component::X, Component::Y, Component::Z][which - 5];
+                (format!("a.{}", component.name()), Term::Component(answer(), component))
+            }
+            9..=16 => {
+                let function = Function::ALL[which - 9];
+                match function {
+                    Function::Norm | Function::Normalize | Function::Inv | Function::Conj => {
+                        (format!("{}(a)", function.name()), Term::Call(function, vec![Term::Answer]))
+                    }
+                    _ => {
+                        (format!("{}(a, b)", function.name()), Term::Call(function, vec![Term::Answer, Term::Value(b)]))
+                    }
+                }
+            }
+            17 => ("angle(a)".to_owned(), Term::Call(Function::Angle, vec![Term::Answer])),
+            _ => ("rotate(b, a)".to_owned(), Term::Call(Function::Rotate, vec![Term::Value(b), Term::Answer])),
+        }
+    }
+}
