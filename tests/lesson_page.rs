@@ -367,8 +367,9 @@ fn the_page_grades_a_condition_as_quiz_does_word_for_word_on_random_answers() {
             } else {
                 seen_refused += 1;
             }
-            // The page says on one line what quiz says on two: the verdict, then the hint.
-            if !said.starts_with(&quiz) || quiz.is_empty() {
+            // The page says on one line what quiz says on two: the verdict, then the hint; and
+            // it shows quiz's `code` as code.
+            if !said.starts_with(&quiz.replace('`', "")) || quiz.is_empty() {
                 disagreements.push(format!("Q{index} {answer}:\n  quiz {quiz}\n  page {said}"));
             }
         }

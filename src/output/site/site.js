@@ -390,6 +390,16 @@
     }
   }
 
+  // `text` in `element`, its `…` spans as code, as quiz's Markdown-like words mean them; built
+  // as nodes, so nothing in it is read as HTML.
+  function showWithCode(element, text) {
+    element.replaceChildren();
+    text.split("`").forEach(function (piece, i) {
+      if (i % 2 === 0) element.append(piece);
+      else element.appendChild(document.createElement("code")).textContent = piece;
+    });
+  }
+
   // Answers are checked wherever their form is: the text may be replaced by a new version.
   document.addEventListener("submit", function (event) {
     const form = event.target.closest ? event.target.closest("form.question") : null;
@@ -404,7 +414,7 @@
     form.dataset.tries = String(tries);
     const said = say(question, result, tries);
     const verdict = form.querySelector(".verdict");
-    verdict.textContent = said.text;
+    showWithCode(verdict, said.text);
     verdict.scrollIntoView({ block: "nearest" });
     form.classList.toggle("right", said.right);
     form.classList.toggle("wrong", !said.right);
