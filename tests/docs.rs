@@ -94,7 +94,7 @@ fn the_example_of_accept_runs_and_quiz_grades_by_its_conditions() {
     let lesson = quatlesson::compile(&quatlesson::source::Source::new("accept.lesson", block))
         .unwrap_or_else(|errors| panic!("{}", errors.render(false)));
     // Right answers other than the lesson's own, each after a wrong one.
-    let answers = "(0, 1, 0, 0)\n(0, 0, 1, 0)\n(1, 1, 0)\n(0, 0, -2)\n(1, 0, 0, 0)\n(0, 1, 0, 0)\n";
+    let answers = "(0, 1, 0, 0)\n(0, 0, 1, 0)\n(1, 1, 0)\n(0, 0, -2)\n(0.5, 0.866, 0, 0)\n(0.9239, 0.3827, 0, 0)\n";
     let mut out = Vec::new();
     let score = quatlesson::interactive::quiz::run(
         &lesson,
@@ -107,8 +107,8 @@ fn the_example_of_accept_runs_and_quiz_grades_by_its_conditions() {
     assert_eq!((score.right, score.first_try), (3, 0), "{out}");
     assert!(
         out.contains(
-            "Not quite: with your answer, `rotate(answer, a)` is (1, 0, 0) and `-a` is (−1, 0, 0): they are 2 apart, \
-             and must agree within 0.01."
+            "Not quite: with your answer, `rotate(answer, a)` is (1, 0, 0) and `-a` is (−1, 0, 0): they differ by 2 \
+             in a component, and must agree within 0.01."
         ),
         "{out}"
     );
@@ -116,10 +116,9 @@ fn the_example_of_accept_runs_and_quiz_grades_by_its_conditions() {
         out.contains("Right. With your answer, `rotate(answer, a) = -a` holds. The lesson's own answer is k."),
         "{out}"
     );
+    // A literal side is not said twice; of comparisons joined by `and`, the first that fails.
     assert!(
-        out.contains(
-            "with your answer, `angle(answer)` is 0° and `90deg` is 90°, so `angle(answer) > 90deg` does not hold"
-        ),
+        out.contains("with your answer, `angle(answer)` is 119.998544°, so `angle(answer) < 60deg` does not hold"),
         "{out}"
     );
 }

@@ -348,6 +348,8 @@ fn a_condition_on_an_answer_of_any_length_is_bounded_whatever_its_shape() {
         "more than 256 operations on `answer`",
     );
     rejected(ask(&format!("1 = {}", chain("answer", "*"))).as_bytes(), "1:", "more than 256 operations on `answer`");
+    // Flat in comparisons: 200 000 joined by `and`.
+    rejected(ask(&chain("answer = 1", " and ")).as_bytes(), "1:", "more than 256 operations on `answer`");
     // Flat, with `answer` once: the rest is worked out where the `ask` stands.
     let output = check(ask(&format!("answer + ({}) = 200001", chain("1", "+"))).as_bytes());
     assert_eq!(code(&output), 0, "{}", &stderr(&output)[..stderr(&output).len().min(2_000)]);

@@ -289,9 +289,11 @@ ask "Q4" answer 2 accept answer * answer - 4 = 0 within 0.5
 ask "Q5" answer q(x, 90deg) accept angle(inv(answer) * q(x, 90deg)) < 10deg
 ask "Q6" answer (0, 0, 1) accept cross(answer, a).y - answer.z / 2 + norm(answer) = 1.5 within 0.01
 ask "Q7" answer q(y, 30deg) accept angle(conj(answer) (answer + 1) / 2, answer) - 1deg > angle(answer, 1)
+ask "Q8" answer q(x, 45deg) accept angle(answer) > 30deg and angle(answer) < 60deg and norm(answer) = 1
+ask "Q9" answer (1, 1, 0) accept angle(answer, a) = 45deg within 15
 step "Seen"
 "#;
-const CONDITION_RIGHT: [&str; 8] = [
+const CONDITION_RIGHT: [&str; 10] = [
     "(0, 0, 0, 1)",
     "(0, 1, 0)",
     "120",
@@ -300,6 +302,8 @@ const CONDITION_RIGHT: [&str; 8] = [
     "(0.7071068, 0.7071068, 0, 0)",
     "(0, 0, 1)",
     "(0.9659258, 0, 0.2588190, 0)",
+    "(0.9238795, 0.3826834, 0, 0)",
+    "(1, 1, 0)",
 ];
 
 /// What `quiz` says first to `answer`, given to question `index` of `lesson` after the right
@@ -344,15 +348,23 @@ fn the_page_grades_a_condition_as_quiz_does_word_for_word_on_random_answers() {
     };
     let (mut seen_right, mut seen_refused, mut disagreements) = (0, 0, Vec::new());
     for (index, right) in CONDITION_RIGHT.iter().enumerate() {
-        let components = [4, 3, 1, 4, 1, 4, 3, 4][index];
+        let components = [4, 3, 1, 4, 1, 4, 3, 4, 4, 3][index];
         let mut answers: Vec<String> = (0..6)
             .map(|_| {
                 let c: Vec<String> = (0..components).map(|_| random()).collect();
                 if components == 1 { c[0].clone() } else { format!("({})", c.join(", ")) }
             })
             .collect();
-        // The edges: the lesson's own, zero, and its negative.
+        // The edges: the lesson's own, zero, and its negative; and bounds met up to rounding.
         answers.push((*right).to_owned());
+        if index == 8 {
+            answers.extend(
+                ["(0.9659258, 0.2588190, 0, 0)", "(0.8660254, 0.5, 0, 0)", "(0.92, 0.38, 0, 0)"].map(String::from),
+            );
+        }
+        if index == 9 {
+            answers.extend(["(cos(30deg), sin(30deg), 0)", "(cos(60deg), sin(60deg), 0)"].map(String::from));
+        }
         answers.push(if components == 1 { "0".to_owned() } else { format!("({})", vec!["0"; components].join(", ")) });
         answers.push(format!("-{right}"));
         for answer in &answers {

@@ -9,11 +9,11 @@
 
 use glam::DQuat;
 
-use super::{Evaluator, Result, UNIT_TOLERANCE, arith, functions};
+use super::{ANSWER_TOLERANCE, Evaluator, Result, arith, functions};
 use crate::error::{Error, ErrorKind, QUATERNION};
 use crate::limits::MAX_CONDITION_TERMS;
 use crate::math;
-use crate::model::condition::{Compare, Component, Condition, Function, Term};
+use crate::model::condition::{Clause, Compare, Component, Condition, Function, Term};
 use crate::syntax::ast::{Expr, ExprKind};
 use crate::value::{Kind, Value, comparable};
 
@@ -28,18 +28,28 @@ pub fn names_answer(expr: &Expr) -> bool {
     found
 }
 
+/// Whether `expr` is written as its value: a number, a tuple of numbers, either with a sign or
+/// a unit.
+#[must_use]
+pub fn is_literal(expr: &Expr) -> bool {
+    match &expr.kind {
+        ExprKind::Number(_) => true,
+        ExprKind::Negate(inner) | ExprKind::Unit(inner, _) => is_literal(inner),
+        ExprKind::Tuple(items) => items.iter().all(is_literal),
+        _ => false,
+    }
+}
+
 /// `expr` as a term: each part that does not name `answer` worked out now, the rest kept as
 /// operations a page can compute.
 ///
 /// # Errors
 ///
 /// If a part without `answer` fails to evaluate, or `answer` meets an operation a page cannot
-/// compute.
-pub fn fold(ev: &Evaluator<'_>, expr: &Expr) -> Result<Term> {
-    fold_counting(ev, expr, &mut 0)
-}
-
-fn fold_counting(ev: &Evaluator<'_>, expr: &Expr, terms: &mut usize) -> Result<Term> {
+/// compute, or the condition holds more than [`MAX_CONDITION_TERMS`] operations on it.
+///
+/// `terms` counts the operations on `answer` folded so far, over every side of a condition.
+pub fn fold(ev: &Evaluator<'_>, expr: &Expr, terms: &mut usize) -> Result<Term> {
     if !names_answer(expr) {
         let value = ev.value(expr)?;
         if !computable(value.kind()) {
@@ -59,14 +69,14 @@ fn fold_counting(ev: &Evaluator<'_>, expr: &Expr, terms: &mut usize) -> Result<T
     count(expr.span)?;
     match &expr.kind {
         ExprKind::Name(_) => Ok(Term::Answer),
-        ExprKind::Negate(inner) => Ok(Term::Negate(Box::new(fold_counting(ev, inner, terms)?))),
+        ExprKind::Negate(inner) => Ok(Term::Negate(Box::new(fold(ev, inner, terms)?))),
         ExprKind::Chain(first, rest) => {
-            let mut term = fold_counting(ev, first, terms)?;
+            let mut term = fold(ev, first, terms)?;
             for (op, next) in rest {
                 if *op == crate::value::Operator::Pow {
                     return refused("`^`".into());
                 }
-                term = Term::Binary(*op, Box::new(term), Box::new(fold_counting(ev, next, terms)?));
+                term = Term::Binary(*op, Box::new(term), Box::new(fold(ev, next, terms)?));
                 *terms += 1;
                 if *terms > MAX_CONDITION_TERMS {
                     return Err(Error::new(next.span, ErrorKind::ConditionTooLong { limit: MAX_CONDITION_TERMS }));
@@ -82,10 +92,10 @@ fn fold_counting(ev: &Evaluator<'_>, expr: &Expr, terms: &mut usize) -> Result<T
             if !definition.arity.accepts(args.len()) {
                 return Err(Error::new(name.span, definition.argument_count(args.len())));
             }
-            Ok(Term::Call(function, args.iter().map(|arg| fold_counting(ev, arg, terms)).collect::<Result<_>>()?))
+            Ok(Term::Call(function, args.iter().map(|arg| fold(ev, arg, terms)).collect::<Result<_>>()?))
         }
         ExprKind::Component(base, name) => match Component::named(&name.text) {
-            Some(component) => Ok(Term::Component(Box::new(fold_counting(ev, base, terms)?), component)),
+            Some(component) => Ok(Term::Component(Box::new(fold(ev, base, terms)?), component)),
             None => refused(format!("`.{}`", name.text)),
         },
         ExprKind::Power(..) => refused("`^`".into()),
@@ -157,8 +167,10 @@ fn apply(function: Function, args: &[Value]) -> std::result::Result<Value, Box<E
             Value::Number(n) => DQuat::from_xyzw(0.0, 0.0, 0.0, n),
             _ => return Err(wrong(QUATERNION, value)),
         };
+        // Within a student's rounding of unit length, as the answer is read: where the
+        // language wants 1e-6, 0.9239 + 0.3827 i is a rotation here.
         let norm = q.length();
-        if (norm - 1.0).abs() > UNIT_TOLERANCE {
+        if (norm - 1.0).abs() > ANSWER_TOLERANCE {
             return Err(Box::new(ErrorKind::NotUnit { norm }));
         }
         Ok(q / norm)
@@ -199,7 +211,7 @@ fn apply(function: Function, args: &[Value]) -> std::result::Result<Value, Box<E
         },
         (Function::Angle, [q]) => Value::Angle(math::rotation_angle_between(DQuat::IDENTITY, unit(q)?)),
         (Function::Angle, [a, b]) => match (a, b) {
-            (Value::Vector(a), Value::Vector(b)) => Value::Angle(math::angle_between(*a, *b)),
+            (Value::Vector(a), Value::Vector(b)) => Value::Angle(functions::angle_of_vectors(*a, *b)?),
             (Value::Quat(p), Value::Quat(q)) => Value::Angle(math::rotation_angle_between(*p, *q)),
             (Value::Quat(_), Value::Number(_)) | (Value::Number(_), Value::Quat(_)) => {
                 Value::Angle(math::rotation_angle_between(unit(a)?, unit(b)?))
@@ -222,10 +234,12 @@ fn apply(function: Function, args: &[Value]) -> std::result::Result<Value, Box<E
 #[derive(Debug, Clone, PartialEq)]
 #[expect(clippy::large_enum_variant, reason = "made once an answer, and read at once")]
 pub enum Outcome {
-    /// It holds.
+    /// Every comparison holds.
     Holds,
-    /// It was worked out and does not hold.
+    /// The comparison `clause` was worked out and does not hold.
     Unmet {
+        /// Which comparison, from 0.
+        clause: usize,
         /// The left side's value.
         left: Value,
         /// The right side's value.
@@ -233,41 +247,53 @@ pub enum Outcome {
         /// For `=`: how far apart the sides are, in their worst component.
         by: Option<f64>,
     },
-    /// It cannot be worked out for this answer: why.
-    Fails(Box<ErrorKind>),
+    /// The comparison `clause` cannot be worked out for this answer.
+    Fails {
+        /// Which comparison, from 0.
+        clause: usize,
+        /// Why.
+        why: Box<ErrorKind>,
+    },
 }
 
-/// Whether `condition` holds for `answer`, its `=` within `tolerance`.
+/// How far past a bound a comparison may be and still count as at it: the rounding of a few
+/// operations, so that `angle(q(x, 30deg))`, 29.999999999999993°, is within 15° of 45°, and a
+/// turn of 90° is not more than 90° whichever way it was written.
+pub const ROUNDING: f64 = 1e-9;
+
+/// Whether `condition` holds for `answer`.
 #[must_use]
-pub fn judge(condition: &Condition, answer: Value, tolerance: f64) -> Outcome {
-    let sides = value(&condition.left.term, answer).and_then(|left| Ok((left, value(&condition.right.term, answer)?)));
-    let (left, right) = match sides {
-        Ok(sides) => sides,
-        Err(why) => return Outcome::Fails(why),
-    };
-    let holds = match condition.compare {
-        Compare::Equal => match comparable(left, right) {
-            Some((a, b)) => {
-                let by = a.max_difference(&b, 1.0);
-                if by <= tolerance {
-                    return Outcome::Holds;
-                }
-                return Outcome::Unmet { left, right, by: Some(by) };
-            }
-            None => return Outcome::Fails(Box::new(ErrorKind::NotComparable)),
-        },
+pub fn judge(condition: &Condition, answer: Value) -> Outcome {
+    for (index, clause) in condition.clauses.iter().enumerate() {
+        match judge_clause(clause, answer) {
+            Ok(None) => {}
+            Ok(Some((left, right, by))) => return Outcome::Unmet { clause: index, left, right, by },
+            Err(why) => return Outcome::Fails { clause: index, why },
+        }
+    }
+    Outcome::Holds
+}
+
+type Unmet = Option<(Value, Value, Option<f64>)>;
+
+fn judge_clause(clause: &Clause, answer: Value) -> std::result::Result<Unmet, Box<ErrorKind>> {
+    let (left, right) = (value(&clause.left.term, answer)?, value(&clause.right.term, answer)?);
+    let tolerance = clause.tolerance;
+    let slack = |bound: f64| ROUNDING * bound.abs().max(1.0);
+    match clause.compare {
+        Compare::Equal => {
+            let (a, b) = comparable(left, right).ok_or(Box::new(ErrorKind::NotComparable))?;
+            let by = a.max_difference(&b, 1.0);
+            Ok((by > tolerance + slack(tolerance) || by.is_nan()).then_some((left, right, Some(by))))
+        }
         Compare::Less | Compare::Greater => match (scalar(left), scalar(right)) {
             (Some(a), Some(b)) if left.kind() == right.kind() => {
-                if condition.compare == Compare::Less {
-                    a < b
-                } else {
-                    a > b
-                }
+                let holds = if clause.compare == Compare::Less { a < b - slack(b) } else { a > b + slack(b) };
+                Ok((!holds).then_some((left, right, None)))
             }
-            _ => return Outcome::Fails(Box::new(ErrorKind::NotComparable)),
+            _ => Err(Box::new(ErrorKind::NotComparable)),
         },
-    };
-    if holds { Outcome::Holds } else { Outcome::Unmet { left, right, by: None } }
+    }
 }
 
 fn scalar(value: Value) -> Option<f64> {
@@ -278,33 +304,33 @@ fn scalar(value: Value) -> Option<f64> {
 }
 
 /// Why `outcome` is not [`Outcome::Holds`], in words: "with your answer, `rotate(answer, a)` is
-/// (0, 1, 0) and `-a` is (−1, 0, 0): they are 1 apart, and must agree within 0.01". `whose` is
-/// "your answer" or "it"; `tolerance` is in the sides' unit (radians for angles).
+/// (0, 1, 0) and `-a` is (−1, 0, 0): they differ by 1 in a component, and must agree within
+/// 0.01". `whose` is "your answer" or "it".
 #[must_use]
-pub fn explain(condition: &Condition, outcome: &Outcome, tolerance: f64, whose: &str) -> String {
+pub fn explain(condition: &Condition, outcome: &Outcome, whose: &str) -> String {
     match outcome {
         Outcome::Holds => format!("with {whose}, `{}` holds", condition.text),
-        Outcome::Fails(why) => format!("with {whose}, `{}` cannot be worked out: {}", condition.text, reason(why)),
-        Outcome::Unmet { left, right, by } => {
-            let sides = format!(
-                "with {whose}, `{}` is {} and `{}` is {}",
-                condition.left.text,
-                written(*left),
-                condition.right.text,
-                written(*right)
-            );
+        Outcome::Fails { clause, why } => {
+            format!("with {whose}, `{}` cannot be worked out: {}", condition.clauses[*clause].text, reason(why))
+        }
+        Outcome::Unmet { clause, left, right, by } => {
+            let clause = &condition.clauses[*clause];
+            let mut sides = format!("with {whose}, `{}` is {}", clause.left.text, written(*left));
+            if !clause.right.literal {
+                sides.push_str(&format!(" and `{}` is {}", clause.right.text, written(*right)));
+            }
             match by {
                 Some(by) => {
-                    let units = |x: f64| {
-                        if matches!(left, Value::Angle(_)) {
-                            written(Value::Angle(x))
-                        } else {
-                            written(Value::Number(x))
-                        }
-                    };
-                    format!("{sides}: they are {} apart, and must agree within {}", units(*by), units(tolerance))
+                    let angles = matches!(left, Value::Angle(_));
+                    let units = |x: f64| if angles { written(Value::Angle(x)) } else { written(Value::Number(x)) };
+                    let component = if left.components().len() > 1 { " in a component" } else { "" };
+                    format!(
+                        "{sides}: they differ by {}{component}, and must agree within {}",
+                        units(*by),
+                        units(clause.tolerance)
+                    )
                 }
-                None => format!("{sides}, so `{}` does not hold", condition.text),
+                None => format!("{sides}, so `{}` does not hold", clause.text),
             }
         }
     }

@@ -630,7 +630,9 @@ fn angle(c: &Call<'_>) -> Result<Value> {
         return Ok(Value::Angle(math::rotation_angle_between(DQuat::IDENTITY, q)));
     }
     match (c.value(0)?, c.value(1)?) {
-        (Value::Vector(a), Value::Vector(b)) => Ok(Value::Angle(math::angle_between(a, b))),
+        (Value::Vector(a), Value::Vector(b)) => {
+            Ok(Value::Angle(angle_of_vectors(a, b).map_err(|kind| Error { span: c.expr.span, kind })?))
+        }
         (Value::Quat(a), Value::Quat(b)) => Ok(Value::Angle(math::rotation_angle_between(a, b))),
         // Where a unit quaternion is wanted, 1 and −1 are the identity.
         (Value::Quat(_), Value::Number(_)) | (Value::Number(_), Value::Quat(_)) => {
@@ -638,6 +640,18 @@ fn angle(c: &Call<'_>) -> Result<Value> {
         }
         (a, b) => Err(Error::new(c.expr.span, ErrorKind::AngleOf { left: a.kind(), right: b.kind() })),
     }
+}
+
+/// The angle between two vectors; a vector too short to have a direction has no angle to
+/// another, where atan2(0, 0) would say 0°.
+pub(super) fn angle_of_vectors(a: DVec3, b: DVec3) -> std::result::Result<f64, Box<ErrorKind>> {
+    for v in [a, b] {
+        if v.length() < math::MIN_AXIS_LENGTH {
+            let length = if v.length() > 0.0 { v.length() } else { v.abs().max_element() };
+            return Err(Box::new(ErrorKind::NoDirection { what: "vector", length }));
+        }
+    }
+    Ok(math::angle_between(a, b))
 }
 
 /// The axis of the short way round, as `angle(q)` gives its angle, so `q(axis(q), angle(q))` is

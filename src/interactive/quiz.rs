@@ -89,15 +89,9 @@ pub fn judge(question: &Question, given: Value) -> Verdict {
         return Verdict::WrongKind { given: given.kind().article(), expected: question.answer.kind().article() };
     }
     if let Some(condition) = &question.accept {
-        let outcome = crate::eval::condition::judge(condition, given, question.tolerance);
-        return match outcome {
+        return match crate::eval::condition::judge(condition, given) {
             crate::eval::condition::Outcome::Holds => Verdict::Right,
-            outcome => Verdict::Refused(crate::eval::condition::explain(
-                condition,
-                &outcome,
-                question.tolerance,
-                "your answer",
-            )),
+            outcome => Verdict::Refused(crate::eval::condition::explain(condition, &outcome, "your answer")),
         };
     }
     let answer = question.answer;

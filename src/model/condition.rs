@@ -7,10 +7,19 @@
 
 use crate::value::{Operator, Value};
 
-/// A condition on `answer`: `LEFT = RIGHT`, `LEFT < RIGHT` or `LEFT > RIGHT`.
+/// A condition on `answer`: one comparison, or several joined by `and`, all of which must hold.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Condition {
     /// As written, for messages: `rotate(answer, a) = -a`.
+    pub text: String,
+    /// Its comparisons, in order.
+    pub clauses: Vec<Clause>,
+}
+
+/// One comparison of a condition: `LEFT = RIGHT`, `LEFT < RIGHT` or `LEFT > RIGHT`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Clause {
+    /// As written.
     pub text: String,
     /// The left side.
     pub left: Side,
@@ -18,13 +27,19 @@ pub struct Condition {
     pub compare: Compare,
     /// The right side.
     pub right: Side,
+    /// For `=`: how far apart the sides may be in any component, in their unit (radians for
+    /// angles).
+    pub tolerance: f64,
 }
 
-/// One side of a condition.
+/// One side of a comparison.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Side {
     /// As written: `rotate(answer, a)`.
     pub text: String,
+    /// Whether it is written as its value, `45deg` or `(0, 0, 1)`: a message need not say
+    /// what it is.
+    pub literal: bool,
     /// What it computes.
     pub term: Term,
 }

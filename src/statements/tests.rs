@@ -549,11 +549,13 @@ fn a_condition_may_come_among_the_options_in_any_order_and_is_revealed_with_the_
         ));
         let question = &lesson.steps[1].questions[0];
         let condition = question.accept.as_ref().expect("the condition is kept");
-        // Half a degree, in radians: the unit of what is compared, an angle.
-        assert!((question.tolerance - 0.5_f64.to_radians()).abs() < 1e-15, "{options}");
+        // Half a degree, in radians: the unit of what is compared, an angle; the answer, a
+        // vector, has its tolerance in plain units.
+        assert!((condition.clauses[0].tolerance - 0.5_f64.to_radians()).abs() < 1e-15, "{options}");
+        assert!((question.tolerance - 0.5).abs() < 1e-15, "{options}");
         let at = |degrees: f64| {
             let r = degrees.to_radians();
-            judge(condition, Value::Vector(glam::DVec3::new(r.cos(), r.sin(), 0.0)), question.tolerance)
+            judge(condition, Value::Vector(glam::DVec3::new(r.cos(), r.sin(), 0.0)))
         };
         assert_eq!(at(90.4), Outcome::Holds);
         assert_eq!(at(-90.0), Outcome::Holds);
@@ -563,6 +565,46 @@ fn a_condition_may_come_among_the_options_in_any_order_and_is_revealed_with_the_
                 .contains("> **Answer:** (0, 1, 0), or any answer for which `angle(answer, a) = 90deg` holds")
         );
     }
+}
+
+#[test]
+fn a_condition_at_its_bound_up_to_rounding_counts_as_at_it_and_conditions_join_with_and() {
+    use crate::eval::condition::{Outcome, judge};
+    use crate::value::Value;
+    let lesson = compiled(
+        "ask \"Q\" answer q(x, 45deg) accept angle(answer) = 45deg and angle(answer) > 30deg and norm(answer) = 1 within 1e-6\n",
+    );
+    let condition = lesson.steps[0].questions[0].accept.as_ref().unwrap();
+    assert_eq!(condition.clauses.len(), 3);
+    let turn = |degrees: f64, scale: f64| {
+        let q = glam::DQuat::from_axis_angle(glam::DVec3::X, degrees.to_radians()) * scale;
+        judge(condition, Value::Quat(q))
+    };
+    // One tolerance for every `=`, each in its unit: 1e-6°, and 1e-6 of length.
+    let tolerances: Vec<f64> = condition.clauses.iter().map(|clause| clause.tolerance).collect();
+    assert_eq!(tolerances, [1e-6_f64.to_radians(), 1e-6_f64.to_radians(), 1e-6]);
+    assert_eq!(turn(45.0, 1.0), Outcome::Holds);
+    assert!(matches!(turn(45.001, 1.0), Outcome::Unmet { clause: 0, .. }));
+    // Within a student's rounding of unit length, `angle` reads it; `norm` then judges it.
+    assert!(matches!(turn(45.0, 1.001), Outcome::Unmet { clause: 2, .. }));
+    assert!(matches!(turn(45.0, 1.1), Outcome::Fails { clause: 0, .. }));
+    // 29.999999999999993° is within 15° of 45°; a turn of 30° is not more than 30°.
+    let lesson =
+        compiled("ask \"Q\" answer q(x, 45deg) accept angle(answer) = 45deg and angle(answer) > 30deg within 15\n");
+    let condition = lesson.steps[0].questions[0].accept.as_ref().unwrap();
+    let turn = |degrees: f64| {
+        judge(condition, Value::Quat(glam::DQuat::from_axis_angle(glam::DVec3::X, degrees.to_radians())))
+    };
+    assert!(matches!(turn(30.0), Outcome::Unmet { clause: 1, .. }), "{:?}", turn(30.0));
+    assert_eq!(turn(60.0), Outcome::Holds);
+    assert!(matches!(turn(60.0000001), Outcome::Unmet { clause: 0, .. }));
+}
+
+#[test]
+fn a_zero_vector_has_no_angle_to_another() {
+    let messages: Vec<String> =
+        evaluation_errors("let a = angle((0, 0, 0), z)\n").iter().map(|e| e.describe().message).collect();
+    assert_eq!(messages, ["a vector of length 0 has no direction to normalise to"]);
 }
 
 #[test]

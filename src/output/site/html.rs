@@ -292,8 +292,8 @@ fn questions(lesson: &crate::model::Lesson, step: usize) -> String {
     out
 }
 
-/// An `accept` condition as `site.js` reads it: `{text, compare, left: {text, term}, right}`, each
-/// term `["value", kind, components]`, `["answer"]`, `["neg", t]`, `[op, t, t]`, `["call", name,
+/// An `accept` condition as `site.js` reads it: `{text, clauses: [{text, compare, left: {text,
+/// literal, term}, right, tolerance}]}`, each term `["value", kind, components]`, `["answer"]`, `["neg", t]`, `[op, t, t]`, `["call", name,
 /// [t…]]` or `["component", t, name]`.
 fn condition_json(condition: &crate::model::condition::Condition) -> serde_json::Value {
     use crate::model::condition::{Side, Term};
@@ -319,13 +319,21 @@ fn condition_json(condition: &crate::model::condition::Condition) -> serde_json:
             Term::Component(inner, component) => json!(["component", term(inner), component.name()]),
         }
     }
-    let side = |side: &Side| json!({ "text": side.text, "term": term(&side.term) });
-    json!({
-        "text": condition.text,
-        "compare": condition.compare.sign(),
-        "left": side(&condition.left),
-        "right": side(&condition.right),
-    })
+    let side = |side: &Side| json!({ "text": side.text, "literal": side.literal, "term": term(&side.term) });
+    let clauses: Vec<serde_json::Value> = condition
+        .clauses
+        .iter()
+        .map(|clause| {
+            json!({
+                "text": clause.text,
+                "compare": clause.compare.sign(),
+                "left": side(&clause.left),
+                "right": side(&clause.right),
+                "tolerance": clause.tolerance,
+            })
+        })
+        .collect();
+    json!({ "text": condition.text, "clauses": clauses })
 }
 
 /// The page of a lesson whose file was deleted while the course was served.

@@ -184,7 +184,8 @@
   function unitQuat(x) {
     const q = x.kind === QUAT ? x.c : [x.c[0], 0, 0, 0];
     const norm = length(q);
-    if (Math.abs(norm - 1) > 1e-6) refuse("`angle` needs a rotation's quaternion, of length 1, and this one has length " + written(v(NUMBER, [norm])));
+    // Within a student's rounding of unit length, as eval/condition.rs takes it.
+    if (Math.abs(norm - 1) > 0.01) refuse("`angle` needs a rotation's quaternion, of length 1, and this one has length " + written(v(NUMBER, [norm])));
     return q.map(function (x) { return x / norm; });
   }
   function binary(op, a, b) {
@@ -234,7 +235,10 @@
       }
       case "angle":
         if (args.length === 1) return v(ANGLE, [rotationAngle([1, 0, 0, 0], unitQuat(a))]);
-        if (a.kind === VECTOR) return v(ANGLE, [angleBetween(a.c, b.c)]);
+        if (a.kind === VECTOR) {
+          if (length(a.c) < 1e-12 || length(b.c) < 1e-12) refuse("a vector of length below 1e-12 has no direction");
+          return v(ANGLE, [angleBetween(a.c, b.c)]);
+        }
         if (a.kind === QUAT && b.kind === QUAT) return v(ANGLE, [rotationAngle(a.c, b.c)]);
         return v(ANGLE, [rotationAngle(unitQuat(a), unitQuat(b))]);
       case "inv": {
@@ -275,31 +279,41 @@
     if (x.kind === NUMBER) return number(x.c[0]);
     return "(" + x.c.map(number).join(", ") + ")";
   }
-  // Whether the condition holds for `answer`; if not, why (eval/condition.rs's `explain`).
-  function judgeCondition(condition, tolerance, answer) {
-    const text = "`" + condition.text + "`";
-    let left, right;
-    try {
-      left = termValue(condition.left.term, answer);
-      right = termValue(condition.right.term, answer);
-    } catch (error) {
-      if (!(error instanceof Refusal)) throw error;
-      return { verdict: "refused", why: "with your answer, " + text + " cannot be worked out: " + error.reason };
+  // How far past a bound a comparison may be and still count as at it (eval/condition.rs's
+  // ROUNDING).
+  const ROUNDING = 1e-9;
+  function slack(bound) { return ROUNDING * Math.max(Math.abs(bound), 1); }
+  // Whether every comparison of the condition holds for `answer`; if not, why, for the first
+  // that does not (eval/condition.rs's `judge` and `explain`).
+  function judgeCondition(condition, answer) {
+    for (const clause of condition.clauses) {
+      const text = "`" + clause.text + "`";
+      let left, right;
+      try {
+        left = termValue(clause.left.term, answer);
+        right = termValue(clause.right.term, answer);
+      } catch (error) {
+        if (!(error instanceof Refusal)) throw error;
+        return { verdict: "refused", why: "with your answer, " + text + " cannot be worked out: " + error.reason };
+      }
+      let sides = "with your answer, `" + clause.left.text + "` is " + written(left);
+      if (!clause.right.literal) sides += " and `" + clause.right.text + "` is " + written(right);
+      if (clause.compare === "=") {
+        // A number stands for the real quaternion beside a quaternion, as `expect` compares.
+        let p = left.c, q = right.c;
+        if (left.kind !== right.kind) { p = asQuat(left); q = asQuat(right); }
+        let by = 0;
+        p.forEach(function (x, i) { const d = Math.abs(x - q[i]); by = Number.isNaN(d) || Number.isNaN(by) ? NaN : Math.max(by, d); });
+        if (by <= clause.tolerance + slack(clause.tolerance)) continue;
+        const units = function (x) { return written(v(left.kind === ANGLE ? ANGLE : NUMBER, [x])); };
+        const component = left.c.length > 1 ? " in a component" : "";
+        return { verdict: "refused", by: by, why: sides + ": they differ by " + units(by) + component + ", and must agree within " + units(clause.tolerance) };
+      }
+      const a = left.c[0], b = right.c[0];
+      const holds = clause.compare === "<" ? a < b - slack(b) : a > b + slack(b);
+      if (!holds) return { verdict: "refused", why: sides + ", so " + text + " does not hold" };
     }
-    const sides = "with your answer, `" + condition.left.text + "` is " + written(left) + " and `" + condition.right.text + "` is " + written(right);
-    if (condition.compare === "=") {
-      // A number stands for the real quaternion beside a quaternion, as `expect` compares.
-      let p = left.c, q = right.c;
-      if (left.kind !== right.kind) { p = asQuat(left); q = asQuat(right); }
-      let by = 0;
-      p.forEach(function (x, i) { const d = Math.abs(x - q[i]); by = Number.isNaN(d) || Number.isNaN(by) ? NaN : Math.max(by, d); });
-      if (by <= tolerance) return { verdict: "right" };
-      const units = function (x) { return written(v(left.kind === ANGLE ? ANGLE : NUMBER, [x])); };
-      return { verdict: "refused", by: by, why: sides + ": they are " + units(by) + " apart, and must agree within " + units(tolerance) };
-    }
-    const holds = condition.compare === "<" ? left.c[0] < right.c[0] : left.c[0] > right.c[0];
-    if (holds) return { verdict: "right" };
-    return { verdict: "refused", why: sides + ", so " + text + " does not hold" };
+    return { verdict: "right" };
   }
 
   // `quatlesson quiz`'s verdict on `given` (its text) for the question of `form`.
@@ -317,7 +331,7 @@
     }
     if (answer.kind === "a quaternion" && value.kind === "a number") value = { kind: "a quaternion", c: [value.c[0], 0, 0, 0] };
     if (answer.kind !== value.kind) return { verdict: "wrong kind", given: value.kind, expected: answer.kind };
-    if (question.accept) return judgeCondition(question.accept, question.tolerance, value);
+    if (question.accept) return judgeCondition(question.accept, value);
     const difference = function (sign) {
       let worst = 0;
       for (let i = 0; i < answer.c.length; i += 1) {
