@@ -18,6 +18,10 @@ pub enum Followed {
     Angles,
 }
 
+/// How far above a view's greatest value its scalar range goes, as a factor: the top quarter
+/// of a plot is the legend's, and a curve that rises to its end ends in that corner.
+pub const LEGEND_HEADROOM: f64 = 1.4;
+
 /// How the view of a followed quantity sets its scalar range.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Range {
@@ -149,10 +153,13 @@ impl Followed {
     #[must_use]
     pub fn range(self) -> Range {
         match self {
-            // From zero, so a speed reads as a speed, to a little above the fastest.
-            Self::Speed => Range::FromZero { headroom: 1.15, at_least: 0.0, if_zero: 1.0 },
-            // From zero, so that a norm of 1 reads as 1, to a little above 1 or the longest.
-            Self::Norm => Range::FromZero { headroom: 1.05, at_least: 1.1, if_zero: 1.1 },
+            // From zero, so a speed reads as a speed, to well above the fastest: the legend
+            // stands in the top right corner, where a curve that ends at its greatest ends.
+            Self::Speed => Range::FromZero { headroom: LEGEND_HEADROOM, at_least: 0.0, if_zero: 1.0 },
+            // From zero, so that a norm of 1 reads as 1, to well above 1 or the longest.
+            Self::Norm => {
+                Range::FromZero { headroom: LEGEND_HEADROOM, at_least: LEGEND_HEADROOM, if_zero: LEGEND_HEADROOM }
+            }
             // Angles over their whole range, so that a wrap from +180° to −180° reads as one.
             Self::Angles => Range::Fixed(-180.0, 180.0),
         }

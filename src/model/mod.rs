@@ -23,7 +23,7 @@ pub mod moving;
 pub mod track;
 
 pub use color::Color;
-pub use followed::{Followed, Range};
+pub use followed::{Followed, LEGEND_HEADROOM, Range};
 pub use moving::Moving;
 pub use track::{Movement, Segment, Track, Turn};
 

@@ -28,7 +28,7 @@ use rerun::log::{Chunk, RowId};
 use rerun::{AsComponents, EntityPath, RecordingStream, TimePoint, Timeline};
 
 use super::base::{APPLICATION_ID, RecordError, TIME_TIMELINE};
-use crate::model::{Lesson, Plot};
+use crate::model::{LEGEND_HEADROOM, Lesson, Plot};
 use crate::output::style;
 use crate::output::timing::Pace;
 
@@ -326,13 +326,21 @@ fn plot_groups(lesson: &Lesson) -> Vec<PlotGroup> {
             // From zero, to a little above the worst, but never finer than a thousandth of a
             // degree: an error of rounding alone is the flat line at zero it is.
             Plot::Integration { .. } => {
-                Some((0.0, (1.15 * largest(&|p| matches!(p, Plot::Integration { .. }))).max(1e-3)))
+                Some((0.0, (LEGEND_HEADROOM * largest(&|p| matches!(p, Plot::Integration { .. }))).max(1e-3)))
             }
             // From zero to a few degrees, where a body at rest tilts: while it turns the
             // accelerometer measures more than gravity, and those peaks run off the top.
             Plot::Tilt { .. } => Some((0.0, 4.0)),
-            // Errors span orders of magnitude as they grow: the view follows them.
-            Plot::Drift { .. } => None,
+            // Errors grow as the steps go: from zero to well above the worst of the view's, so
+            // that the worst, where each curve ends, is not under the legend.
+            Plot::Drift { .. } => {
+                let high = members
+                    .iter()
+                    .filter_map(|p| super::base::plot_extent(lesson, p))
+                    .map(|(_, max)| max)
+                    .fold(0.0, f64::max);
+                (high > 0.0).then_some((0.0, LEGEND_HEADROOM * high))
+            }
             // Zero and every value of the group, with a margin: a constant reads as the
             // constant it is, not as its rounding noise stretched over the whole height.
             Plot::Expression { .. } => {
@@ -529,14 +537,15 @@ mod tests {
     #[test]
     fn a_constant_plots_flat_because_the_ranges_are_fixed() {
         let chunks = layout(RACE, Opening::AtStart);
-        // Speeds from 0 to a little above the fastest, so SLERP's constant 3° a frame is a flat
-        // line, whatever its rounding; the norm from 0; the components from −1 to 1.
+        // Speeds from 0 to well above the fastest (the top is the legend's), so SLERP's
+        // constant 3° a frame is a flat line, whatever its rounding; the norm from 0; the
+        // components from −1 to 1.
         let speed = range_of(&chunks, FIRST_PLOT_VIEW);
         assert_eq!(speed.start(), 0.0);
-        assert!((3.4..4.5).contains(&speed.end()), "{speed:?}");
+        assert!((3.0 * LEGEND_HEADROOM..4.5 * LEGEND_HEADROOM).contains(&speed.end()), "{speed:?}");
         assert_eq!(
             (range_of(&chunks, FIRST_PLOT_VIEW + 1).start(), range_of(&chunks, FIRST_PLOT_VIEW + 1).end()),
-            (0.0, 1.1)
+            (0.0, LEGEND_HEADROOM)
         );
         assert_eq!((range_of(&chunks, PLOTS).start(), range_of(&chunks, PLOTS).end()), (-1.05, 1.05));
     }
