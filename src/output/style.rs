@@ -345,7 +345,7 @@ pub fn plot(plot: &Plot) -> PlotStyle {
         Plot::Tilt { frame } => PlotStyle {
             path: plot_group(&format!("tilt/{frame}")),
             group: "tilt".into(),
-            title: "Tilt: degrees from the gravity the accelerometer measures".into(),
+            title: "Tilt from the measured gravity (°)".into(),
             label: frame.clone(),
         },
         // One view for the angles, one for the numbers: two units are not drawn on one axis.
@@ -369,7 +369,7 @@ pub fn plot(plot: &Plot) -> PlotStyle {
             let (group, title) = if series.is_rotation_error() {
                 (format!("drift/{frame}/errors"), format!("{frame} in f32: how far from a rotation"))
             } else if *series == DriftSeries::MatrixFromReference {
-                (format!("drift/{frame}/matrix"), format!("{frame} in f32: the matrix's entries from f64's"))
+                (format!("drift/{frame}/matrix"), format!("{frame} in f32: matrix entries off f64"))
             } else {
                 (format!("drift/{frame}/reference"), format!("{frame} in f32: degrees from f64's"))
             };
