@@ -328,6 +328,31 @@ mod tests {
     }
 
     #[test]
+    fn a_frame_that_comes_later_draws_no_axes_before_it_comes() {
+        // The viewer draws an entity's transform axes from the start, at the origin, at a
+        // length of its own, though the frame's first row is later: a triad nothing named.
+        let text = "frame a at (3, 0, 0)\nstep \"one\"\nrotate a global z 90deg frames 5\nstep \"two\"\nframe b at (-3, 0, 0)\n";
+        let (lesson, chunks) = recorded(text);
+        let length = TransformAxes3D::descriptor_axis_length().component;
+        let rows = |path: &str| -> Vec<(i64, f32)> {
+            chunks
+                .iter()
+                .filter(|c| c.entity_path().to_string() == path && c.components().contains_key(&length))
+                .flat_map(|c| {
+                    let times =
+                        c.timelines()[&rerun::TimelineName::from_static_str(FRAME_TIMELINE)].times_raw().to_vec();
+                    let lengths: Vec<f32> =
+                        c.iter_component::<rerun::components::AxisLength>(length).map(|l| l[0].0.0).collect();
+                    times.into_iter().zip(lengths)
+                })
+                .collect()
+        };
+        let comes = lesson.frames[1].orientation.first_tick() as i64;
+        assert_eq!(rows("/world/frames/b"), [(0, 0.0), (comes, 1.0)]);
+        assert_eq!(rows("/world/frames/a"), [(0, 1.0)]);
+    }
+
+    #[test]
     fn a_perspective_view_has_no_pinhole_and_no_projected_labels() {
         let (_, chunks) = recorded(TURNING);
         let paths = paths(&chunks);

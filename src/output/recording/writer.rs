@@ -285,6 +285,11 @@ impl Writer<'_> {
             // Not in an orthographic view: seen through its far pinhole, Rerun 0.36 draws these
             // thin lines out to the edge of the view.
             if !orthographic {
+                // Before its first row the viewer draws a frame's axes anyway, at the origin and
+                // at a length of its own choosing: a triad nothing named. Length 0 until then.
+                if tick > self.window.start {
+                    self.row(path.as_str(), self.window.start, &TransformAxes3D::new(0.0))?;
+                }
                 self.row(path.as_str(), tick, &TransformAxes3D::new(1.0))?;
             }
             // The frame's own axes, drawn bolder than `TransformAxes3D` draws them, and labelled
