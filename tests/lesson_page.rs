@@ -171,8 +171,9 @@ const ANSWERS: &[(usize, &str, &str)] = &[
 /// The right answers, to get past the questions before the one asked.
 const RIGHT: [&str; 4] = ["(0, 0, 1)", "90deg", "(0.5, 0.5, 0.5, 0.5)", "sqrt(2)/2"];
 
-/// `quiz`'s verdict on `answer` to question `index`, and the difference it names.
-fn quiz_verdict(lesson: &std::path::Path, index: usize, answer: &str) -> (String, Option<f64>) {
+/// What `quiz` says to `answer`, given to question `index` of `lesson` after the answers
+/// `right` to those before: everything after it echoes the answer.
+fn quiz_reply(lesson: &std::path::Path, right: &[&str], index: usize, answer: &str) -> String {
     let mut child = Command::new(env!("CARGO_BIN_EXE_quatlesson"))
         .args(["quiz"])
         .arg(lesson)
@@ -181,12 +182,16 @@ fn quiz_verdict(lesson: &std::path::Path, index: usize, answer: &str) -> (String
         .stdout(Stdio::piped())
         .spawn()
         .unwrap();
-    let input: String = RIGHT[..index].iter().map(|a| format!("{a}\n")).collect::<String>() + answer + "\n";
+    let input: String = right[..index].iter().map(|a| format!("{a}\n")).collect::<String>() + answer + "\n";
     std::io::Write::write_all(child.stdin.as_mut().unwrap(), input.as_bytes()).unwrap();
-    let output = child.wait_with_output().unwrap();
-    let text = String::from_utf8_lossy(&output.stdout).into_owned();
+    let text = String::from_utf8_lossy(&child.wait_with_output().unwrap().stdout).into_owned();
     let question = text.split(&format!("Question {} of", index + 1)).nth(1).expect("the question was asked").to_owned();
-    let said = question.split(&format!("> {answer}\n")).nth(1).expect("the answer was echoed").to_owned();
+    question.split(&format!("> {answer}\n")).nth(1).expect("the answer was echoed").to_owned()
+}
+
+/// `quiz`'s verdict on `answer` to question `index`, and the difference it names.
+fn quiz_verdict(lesson: &std::path::Path, index: usize, answer: &str) -> (String, Option<f64>) {
+    let said = quiz_reply(lesson, &RIGHT, index, answer);
     let verdict = if said.starts_with("Right. You gave −q") {
         "other sign"
     } else if said.starts_with("Right.") {
@@ -309,20 +314,7 @@ const CONDITION_RIGHT: [&str; 10] = [
 /// What `quiz` says first to `answer`, given to question `index` of `lesson` after the right
 /// answers to those before.
 fn quiz_says(lesson: &std::path::Path, right: &[&str], index: usize, answer: &str) -> String {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_quatlesson"))
-        .args(["quiz"])
-        .arg(lesson)
-        .env("NO_COLOR", "1")
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .spawn()
-        .unwrap();
-    let input: String = right[..index].iter().map(|a| format!("{a}\n")).collect::<String>() + answer + "\n";
-    std::io::Write::write_all(child.stdin.as_mut().unwrap(), input.as_bytes()).unwrap();
-    let text = String::from_utf8(child.wait_with_output().unwrap().stdout).unwrap();
-    let question = text.split(&format!("Question {} of", index + 1)).nth(1).expect("the question was asked").to_owned();
-    let said = question.split(&format!("> {answer}\n")).nth(1).expect("the answer was echoed");
-    said.lines().next().unwrap_or_default().to_owned()
+    quiz_reply(lesson, right, index, answer).lines().next().unwrap_or_default().to_owned()
 }
 
 #[test]

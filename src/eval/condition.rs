@@ -58,15 +58,7 @@ pub fn fold(ev: &Evaluator<'_>, expr: &Expr, terms: &mut usize) -> Result<Term> 
         return Ok(Term::Value(value));
     }
     let refused = |what: String| Err(Error::new(expr.span, ErrorKind::NotInCondition { what }));
-    // Each node of the chain counts: a chain of n terms folds to a tree n deep.
-    let mut count = |span| {
-        *terms += 1;
-        if *terms > MAX_CONDITION_TERMS {
-            return Err(Error::new(span, ErrorKind::ConditionTooLong { limit: MAX_CONDITION_TERMS }));
-        }
-        Ok(())
-    };
-    count(expr.span)?;
+    count(terms, expr.span)?;
     match &expr.kind {
         ExprKind::Name(_) => Ok(Term::Answer),
         ExprKind::Negate(inner) => Ok(Term::Negate(Box::new(fold(ev, inner, terms)?))),
@@ -77,10 +69,8 @@ pub fn fold(ev: &Evaluator<'_>, expr: &Expr, terms: &mut usize) -> Result<Term> 
                     return refused("`^`".into());
                 }
                 term = Term::Binary(*op, Box::new(term), Box::new(fold(ev, next, terms)?));
-                *terms += 1;
-                if *terms > MAX_CONDITION_TERMS {
-                    return Err(Error::new(next.span, ErrorKind::ConditionTooLong { limit: MAX_CONDITION_TERMS }));
-                }
+                // Each node of the chain counts: a chain of n terms folds to a tree n deep.
+                count(terms, next.span)?;
             }
             Ok(term)
         }
@@ -103,6 +93,15 @@ pub fn fold(ev: &Evaluator<'_>, expr: &Expr, terms: &mut usize) -> Result<Term> 
         ExprKind::Unit(..) => refused("a unit after it".into()),
         ExprKind::Number(_) => unreachable!("a number does not name `answer`"),
     }
+}
+
+/// One more operation on `answer`, refused past [`MAX_CONDITION_TERMS`].
+fn count(terms: &mut usize, span: crate::source::Span) -> Result<()> {
+    *terms += 1;
+    if *terms > MAX_CONDITION_TERMS {
+        return Err(Error::new(span, ErrorKind::ConditionTooLong { limit: MAX_CONDITION_TERMS }));
+    }
+    Ok(())
 }
 
 /// The kinds of value a condition computes with.
@@ -145,11 +144,7 @@ fn component_of(value: Value, component: Component) -> std::result::Result<Value
         (Value::Quat(q), Component::Z) => q.z,
         _ => {
             let kind = value.kind();
-            let components: &[&str] = match kind {
-                Kind::Vector => &["x", "y", "z"],
-                Kind::Quat => &["w", "x", "y", "z"],
-                _ => &[],
-            };
+            let components = super::expr::components_of(kind);
             return Err(Box::new(ErrorKind::NoComponent { kind, name: component.name().into(), components }));
         }
     };
@@ -180,35 +175,13 @@ fn apply(function: Function, args: &[Value]) -> std::result::Result<Value, Box<E
             Value::Vector(v) => Value::Vector(math::sandwich(quat(q)?, *v)),
             other => return Err(wrong("a vector (x, y, z)", other)),
         },
-        (Function::Dot, [a, b]) => match (a, b) {
-            (Value::Vector(a), Value::Vector(b)) => Value::Number(a.dot(*b)),
-            _ => match (a.as_quat(), b.as_quat()) {
-                (Some(p), Some(q)) => Value::Number(p.dot(q)),
-                _ => return Err(Box::new(ErrorKind::DotOf { left: a.kind(), right: b.kind() })),
-            },
-        },
+        (Function::Dot, [a, b]) => functions::dot_of(*a, *b)?,
         (Function::Cross, [a, b]) => match (a, b) {
             (Value::Vector(a), Value::Vector(b)) => Value::Vector(a.cross(*b)),
             (Value::Vector(_), other) | (other, _) => return Err(wrong("a vector (x, y, z)", other)),
         },
-        (Function::Norm, [x]) => match x {
-            Value::Vector(v) => Value::Number(v.length()),
-            other => Value::Number(other.as_quat().ok_or_else(|| wrong("a quaternion or vector", other))?.length()),
-        },
-        (Function::Normalize, [x]) => match x {
-            Value::Vector(v) if v.length() < math::MIN_AXIS_LENGTH => {
-                let length = if v.length() > 0.0 { v.length() } else { v.abs().max_element() };
-                return Err(Box::new(ErrorKind::NoDirection { what: "vector", length }));
-            }
-            Value::Vector(v) => Value::Vector(v / v.length()),
-            other => {
-                let q = other.as_quat().ok_or_else(|| wrong("a quaternion or vector", other))?;
-                if q.length() < math::MIN_AXIS_LENGTH {
-                    return Err(Box::new(ErrorKind::NoDirection { what: "quaternion", length: q.length() }));
-                }
-                Value::Quat(math::normalized(q))
-            }
-        },
+        (Function::Norm, [x]) => functions::norm_of(*x)?,
+        (Function::Normalize, [x]) => functions::normalized_value(*x)?,
         (Function::Angle, [q]) => Value::Angle(math::rotation_angle_between(DQuat::IDENTITY, unit(q)?)),
         (Function::Angle, [a, b]) => match (a, b) {
             (Value::Vector(a), Value::Vector(b)) => Value::Angle(functions::angle_of_vectors(*a, *b)?),
@@ -218,13 +191,7 @@ fn apply(function: Function, args: &[Value]) -> std::result::Result<Value, Box<E
             }
             _ => return Err(Box::new(ErrorKind::AngleOf { left: a.kind(), right: b.kind() })),
         },
-        (Function::Inv, [q]) => {
-            let q = quat(q)?;
-            if q.length_squared() == 0.0 {
-                return Err(Box::new(ErrorKind::NotFinite(f64::INFINITY)));
-            }
-            Value::Quat(math::inverse(q))
-        }
+        (Function::Inv, [q]) => Value::Quat(functions::inverse_of(quat(q)?)?),
         (Function::Conj, [q]) => Value::Quat(quat(q)?.conjugate()),
         _ => unreachable!("the argument count was checked when the condition was folded"),
     })

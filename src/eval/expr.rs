@@ -319,7 +319,7 @@ fn component(value: Value, name: &Name) -> Result<Value> {
 }
 
 /// The components a kind of value has, as they are written after its `.`.
-fn components_of(kind: Kind) -> &'static [&'static str] {
+pub(super) fn components_of(kind: Kind) -> &'static [&'static str] {
     match kind {
         Kind::Vector => &["x", "y", "z"],
         Kind::Quat => &["w", "x", "y", "z"],

@@ -578,34 +578,54 @@ fn inv(c: &Call<'_>) -> Result<Value> {
     if let Value::Pose(pose) = c.value(0)? {
         return Ok(Value::Pose(pose.inverse()));
     }
-    let q = c.quat(0)?;
+    inverse_of(c.quat(0)?).map(Value::Quat).map_err(|kind| Error { span: c.args[0].span, kind })
+}
+
+/// `q⁻¹`; zero has none.
+pub(super) fn inverse_of(q: DQuat) -> std::result::Result<DQuat, Box<ErrorKind>> {
     if q.length_squared() == 0.0 {
-        return Err(Error::new(c.args[0].span, ErrorKind::NotFinite(f64::INFINITY)));
+        return Err(Box::new(ErrorKind::NotFinite(f64::INFINITY)));
     }
-    Ok(Value::Quat(math::inverse(q)))
+    Ok(math::inverse(q))
 }
 
 fn norm(c: &Call<'_>) -> Result<Value> {
-    match c.value(0)? {
-        Value::Vector(v) => number(v.length()),
-        other => {
-            number(other.as_quat().ok_or_else(|| type_error(&c.args[0], "a quaternion or vector", other))?.length())
-        }
+    norm_of(c.value(0)?).map_err(|kind| Error { span: c.args[0].span, kind })
+}
+
+/// The length of a vector or quaternion.
+pub(super) fn norm_of(value: Value) -> std::result::Result<Value, Box<ErrorKind>> {
+    match value {
+        Value::Vector(v) => Ok(Value::Number(v.length())),
+        other => match other.as_quat() {
+            Some(q) => Ok(Value::Number(q.length())),
+            None => Err(Box::new(ErrorKind::Type { expected: "a quaternion or vector", found: other.kind() })),
+        },
     }
 }
 
 fn normalize(c: &Call<'_>) -> Result<Value> {
-    // Too short, its direction would be rounding noise (or NaN, for zero): refused, not guessed.
-    let no_direction =
-        |what: &'static str, length: f64| Error::new(c.expr.span, ErrorKind::NoDirection { what, length });
-    match c.value(0)? {
+    // A value of the wrong kind is the argument's fault; one too short, the call's.
+    normalized_value(c.value(0)?).map_err(|kind| {
+        let span = if matches!(*kind, ErrorKind::Type { .. }) { c.args[0].span } else { c.expr.span };
+        Error { span, kind }
+    })
+}
+
+/// A vector or quaternion divided by its length. Too short, its direction would be rounding
+/// noise (or NaN, for zero): refused, not guessed.
+pub(super) fn normalized_value(value: Value) -> std::result::Result<Value, Box<ErrorKind>> {
+    let no_direction = |what: &'static str, length: f64| Box::new(ErrorKind::NoDirection { what, length });
+    match value {
         // Its largest component stands for a length that underflows to 0.
         Value::Vector(v) if v.length() < math::MIN_AXIS_LENGTH => {
             Err(no_direction("vector", if v.length() > 0.0 { v.length() } else { v.abs().max_element() }))
         }
         Value::Vector(v) => Ok(Value::Vector(v / v.length())),
         other => {
-            let q = other.as_quat().ok_or_else(|| type_error(&c.args[0], "a quaternion or vector", other))?;
+            let Some(q) = other.as_quat() else {
+                return Err(Box::new(ErrorKind::Type { expected: "a quaternion or vector", found: other.kind() }));
+            };
             if q.length() < math::MIN_AXIS_LENGTH {
                 return Err(no_direction("quaternion", q.length()));
             }
@@ -615,11 +635,16 @@ fn normalize(c: &Call<'_>) -> Result<Value> {
 }
 
 fn dot(c: &Call<'_>) -> Result<Value> {
-    match (c.value(0)?, c.value(1)?) {
-        (Value::Vector(a), Value::Vector(b)) => number(a.dot(b)),
+    dot_of(c.value(0)?, c.value(1)?).map_err(|kind| Error { span: c.expr.span, kind })
+}
+
+/// The dot product of two vectors, or of two quaternions (a number or vector counts as one).
+pub(super) fn dot_of(a: Value, b: Value) -> std::result::Result<Value, Box<ErrorKind>> {
+    match (a, b) {
+        (Value::Vector(a), Value::Vector(b)) => Ok(Value::Number(a.dot(b))),
         (a, b) => match (a.as_quat(), b.as_quat()) {
-            (Some(a), Some(b)) => number(a.dot(b)),
-            _ => Err(Error::new(c.expr.span, ErrorKind::DotOf { left: a.kind(), right: b.kind() })),
+            (Some(p), Some(q)) => Ok(Value::Number(p.dot(q))),
+            _ => Err(Box::new(ErrorKind::DotOf { left: a.kind(), right: b.kind() })),
         },
     }
 }
