@@ -14,18 +14,29 @@ use crate::output::style;
 /// The viewer's vertical field of view, in radians (the 3D view's default).
 pub const FIELD_OF_VIEW: f64 = 55.0 * std::f64::consts::PI / 180.0;
 
-/// The narrowest the 3D view is drawn, its width over its height: beside the plots on a lesson's
-/// page, at 1600 × 900. The eye stands back far enough for what is drawn to fit across that.
+/// The narrowest the 3D view is drawn in the viewer's layout, its width over its height: beside
+/// the narration, over the plots. The eye of a recording for the viewer stands back far enough
+/// for what is drawn to fit across that.
 pub const NARROWEST: f64 = 0.9;
 
-/// How narrow, width over height, an orthographic view's bounds are made for a lesson's page:
-/// measured on the page at 1600 × 900, three quarters of its height across holds the scene
-/// (the page fits the view less tightly than its bounds say).
-pub const PAGE_NARROWEST: f64 = 0.75;
+/// How high a lesson's page draws its scene, in pixels, at 1600 × 900 (measured).
+pub const PAGE_HEIGHT: f64 = 632.0;
 
-/// The size of the 3D view in the default layout, in pixels, at a 1400 × 900 window: what the
-/// warnings measure distances on the screen against.
-pub const VIEW_PIXELS: (f64, f64) = (820.0, 800.0);
+/// How much narrower than the scene an orthographic view's bounds are made for a lesson's page:
+/// measured on the page, the page fits a 2D view's bounds less tightly than they say (three
+/// quarters of the height across where the view is nine tenths).
+pub const PAGE_FIT: f64 = 0.75 / 0.9;
+
+/// How wide a lesson's page draws its scene, over how high (measured at 1600 × 900): the whole
+/// width without plots, three fifths beside up to three plots, half beside more.
+#[must_use]
+pub fn page_aspect(lesson: &Lesson) -> f64 {
+    match style::plot_views(lesson) {
+        0 => 1.5,
+        1..=3 => 0.9,
+        _ => 0.75,
+    }
+}
 
 /// How far an orthographic view's pinhole stands back, in sizes of the scene: its perspective
 /// changes a length by at most the scene's depth over this, a thousandth.
@@ -49,6 +60,8 @@ pub struct Camera {
     /// How far what it shows reaches towards or away from the eye, from the target: what an
     /// orthographic view's far pinhole must stand back beyond. 0 in perspective.
     pub depth: f64,
+    /// How wide the view it is drawn for is, over how high.
+    pub aspect: f64,
 }
 
 /// The camera an orthographic view is drawn through: where it is, how it is turned, and its
@@ -88,13 +101,66 @@ impl Pinhole {
     }
 }
 
+/// How a label's text is sized on screen, in pixels: its height, and its width per character.
+pub const LABEL_TEXT_HEIGHT: f64 = 15.0;
+pub const LABEL_CHAR: f64 = 6.0;
+/// How far below its point Rerun 0.36 draws a label's box (its text 5 px below, the box 4 px
+/// taller than the text each way), and how much wider than the text (6 px each side) and taller.
+const LABEL_DROP: f64 = 1.0;
+const LABEL_BOX_MARGIN: (f64, f64) = (12.0, 8.0);
+/// How far, in degrees on the screen, a frame's name keeps from the directions of its axes.
+const NAME_CLEARANCE: f64 = 40.0;
+/// The clear space left between a label's box and what it labels, in pixels.
+const LABEL_GAP: f64 = 4.0;
+
+/// How wide and high the box of a label of these words is drawn, in pixels: centred across its
+/// point, its top [`LABEL_DROP`] below it.
+#[must_use]
+pub fn label_box(words: &str) -> (f64, f64) {
+    #[expect(clippy::cast_precision_loss, reason = "a label's few characters")]
+    let chars = words.chars().count() as f64;
+    (chars * LABEL_CHAR + LABEL_BOX_MARGIN.0, LABEL_TEXT_HEIGHT + LABEL_BOX_MARGIN.1)
+}
+
+/// Where the labels `x`, `y`, `z` and the name `name` of a frame at `pose` in the world are
+/// drawn, as `camera` sees them: each axis's past its head, the name between the axes.
+#[must_use]
+pub fn frame_labels(camera: &Camera, pose: Pose, name: &str) -> [DVec3; 4] {
+    let axes = crate::math::BODY_AXES.map(|axis| crate::math::local_to_world(pose.q, axis));
+    let tip = |k: usize, word: &str| camera.label_beyond(pose.p + axes[k], axes[k], word);
+    [tip(0, "x"), tip(1, "y"), tip(2, "z"), camera.label_between(pose.p, axes, name)]
+}
+
+/// Where the label `words` of the world's axis `axis` (a unit vector) is drawn, as `camera`
+/// sees it: past its head.
+#[must_use]
+pub fn world_axis_label(camera: &Camera, axis: DVec3, words: &str) -> DVec3 {
+    camera.label_beyond(axis * style::WORLD_AXIS_LENGTH, axis, words)
+}
+
+/// Where the name `name` of a vector `v` drawn from `base`, both in the world, is drawn, as
+/// `camera` sees it: past its head.
+#[must_use]
+pub fn vector_label(camera: &Camera, base: DVec3, v: DVec3, name: &str) -> DVec3 {
+    camera.label_beyond(base + v, v, name)
+}
+
 /// The camera of a lesson: its `view` (straight down, from the front or the side, or from a
 /// direction), or, by default, from the front right and a little above: from (1, −1.6, 0.9).
 /// Either way it looks at the middle of what the lesson draws (unless told otherwise), far
 /// enough back that all of it is in view at every step's end: the world's axes and their
 /// labels, each frame's axes, each vector from base to tip, each `label`.
+///
+/// This is the camera of a lesson's page ([`page_aspect`]), which labels are placed for and
+/// `check` measures: what a student sees.
 #[must_use]
 pub fn camera(lesson: &Lesson) -> Camera {
+    camera_in(lesson, page_aspect(lesson))
+}
+
+/// The camera of a lesson, as [`camera`] places it, for a view `aspect` as wide as it is high.
+#[must_use]
+pub fn camera_in(lesson: &Lesson, aspect: f64) -> Camera {
     let points = drawn_points(lesson);
     let (low, high) =
         points.iter().fold((DVec3::splat(f64::MAX), DVec3::splat(f64::MIN)), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
@@ -111,7 +177,7 @@ pub fn camera(lesson: &Lesson) -> Camera {
             .iter()
             .map(|p| {
                 let r = *p - target;
-                let across = (r.dot(right).abs() / NARROWEST).max(r.dot(screen_up).abs());
+                let across = (r.dot(right).abs() / aspect).max(r.dot(screen_up).abs());
                 // The point's own depth towards the eye brings it nearer.
                 across / half + r.dot(-direction)
             })
@@ -130,7 +196,7 @@ pub fn camera(lesson: &Lesson) -> Camera {
             eye_from(looking, if looking.cross(DVec3::Z).length() < 1e-6 { DVec3::Y } else { DVec3::Z })
         }
     };
-    let camera = Camera { eye, target, up, orthographic: None, depth: 0.0 };
+    let camera = Camera { eye, target, up, orthographic: None, depth: 0.0, aspect };
     if !orthographic {
         return camera;
     }
@@ -205,9 +271,7 @@ impl Camera {
     pub fn project(&self, point: DVec3, (width, height): (f64, f64)) -> Option<(f64, f64)> {
         let (forward, right, up) = self.basis();
         if let Some((half_width, half_height)) = self.orthographic {
-            // As a lesson's page shows it, the smallest it is drawn: its height holds the
-            // image's, or its width over the page's narrowest ([`PAGE_NARROWEST`]).
-            let shown = (2.0 * half_height).max(2.0 * half_width / PAGE_NARROWEST);
+            let shown = self.shown_height(half_width, half_height);
             let scale = height / shown;
             let relative = point - self.target;
             return Some((width / 2.0 + relative.dot(right) * scale, height / 2.0 - relative.dot(up) * scale));
@@ -219,6 +283,88 @@ impl Camera {
         }
         let scale = height / 2.0 / (FIELD_OF_VIEW / 2.0).tan() / depth;
         Some((width / 2.0 + relative.dot(right) * scale, height / 2.0 - relative.dot(up) * scale))
+    }
+
+    /// How big the view it is drawn for is, in pixels: as a lesson's page draws it.
+    #[must_use]
+    pub fn pixels(&self) -> (f64, f64) {
+        (PAGE_HEIGHT * self.aspect, PAGE_HEIGHT)
+    }
+
+    /// How high, in the scene's units, an orthographic view of these half sizes is shown, as a
+    /// lesson's page shows it: its height holds the image's, or its width over the narrowest
+    /// its bounds are fit to ([`PAGE_FIT`]).
+    fn shown_height(&self, half_width: f64, half_height: f64) -> f64 {
+        (2.0 * half_height).max(2.0 * half_width / (self.aspect * PAGE_FIT))
+    }
+
+    /// Where `point` lands in the view ([`Camera::pixels`]), and how many pixels a unit of the
+    /// scene spans across the screen there; `None` behind the eye.
+    fn scale_at(&self, point: DVec3) -> Option<((f64, f64), f64)> {
+        let at = self.project(point, self.pixels())?;
+        let height = self.pixels().1;
+        let scale = match self.orthographic {
+            Some((half_width, half_height)) => height / self.shown_height(half_width, half_height),
+            None => height / 2.0 / (FIELD_OF_VIEW / 2.0).tan() / (point - self.eye).dot(self.basis().0),
+        };
+        Some((at, scale))
+    }
+
+    /// Which way an arrow that ends at `tip`, pointing along `along`, points on the screen: a
+    /// unit direction, x right and y down; `None` for one seen end-on (or of no length).
+    #[must_use]
+    pub fn screen_direction(&self, tip: DVec3, along: DVec3) -> Option<(f64, f64)> {
+        let along = along.try_normalize()?;
+        let ((x, y), scale) = self.scale_at(tip)?;
+        let (bx, by) = self.project(tip - along * (4.0 / scale), self.pixels())?;
+        let (dx, dy) = (x - bx, y - by);
+        let length = dx.hypot(dy);
+        // Less than a pixel across for four along: seen end-on, or nearly.
+        (length > 1.0).then(|| (dx / length, dy / length))
+    }
+
+    /// Where to put the point of a label of `words` so that its box, as the viewer draws it
+    /// ([`label_box`]), lies on the screen just off `point`, `toward` a screen direction (x right,
+    /// y down, of unit length): beside it, not on it.
+    #[must_use]
+    pub fn label_toward(&self, point: DVec3, toward: (f64, f64), words: &str) -> DVec3 {
+        let Some((_, scale)) = self.scale_at(point) else { return point };
+        let (width, height) = label_box(words);
+        // The box's centre, as far along `toward` as its own half extent that way, and a gap.
+        let reach = LABEL_GAP + (toward.0.abs() * width + toward.1.abs() * height) / 2.0;
+        let centre = (toward.0 * reach, toward.1 * reach);
+        // Its point, above the centre by as much as the viewer puts the box below it.
+        let (dx, dy) = (centre.0, centre.1 - LABEL_DROP - height / 2.0);
+        let (_, right, up) = self.basis();
+        point + right * (dx / scale) - up * (dy / scale)
+    }
+
+    /// Where to put the point of the label `words` of an arrow that ends at `tip`, pointing
+    /// along `along`: past its head on the screen, so that neither covers the other. An arrow
+    /// seen end-on has its label below its tip.
+    #[must_use]
+    pub fn label_beyond(&self, tip: DVec3, along: DVec3, words: &str) -> DVec3 {
+        self.label_toward(tip, self.screen_direction(tip, along).unwrap_or((0.0, 1.0)), words)
+    }
+
+    /// Where to put the point of a frame's name `words`, beside its origin `origin`: on the
+    /// screen, below it, unless one of its axes (directions in the world) points within
+    /// [`NAME_CLEARANCE`] of there; then the first of the diagonals below, the sides, the
+    /// diagonals above and above that is as clear; if none is, the clearest of them.
+    #[must_use]
+    pub fn label_between(&self, origin: DVec3, axes: [DVec3; 3], words: &str) -> DVec3 {
+        let drawn: Vec<(f64, f64)> = axes.iter().filter_map(|axis| self.screen_direction(origin + *axis, *axis)).collect();
+        // Below first, then the diagonals below, the sides, the diagonals above, above.
+        let candidates = [90.0_f64, 45.0, 135.0, 0.0, 180.0, -45.0, -135.0, -90.0].map(|deg: f64| {
+            let r = deg.to_radians();
+            (r.cos(), r.sin())
+        });
+        let clearance = |(x, y): (f64, f64)| drawn.iter().map(|(ax, ay)| (x * ax + y * ay).acos()).fold(f64::MAX, f64::min);
+        let clear = candidates.into_iter().find(|c| clearance(*c) >= NAME_CLEARANCE.to_radians());
+        let best = clear.unwrap_or_else(|| {
+            candidates.into_iter().fold((0.0, 1.0), |best, c| if clearance(c) > clearance(best) + 1e-9 { c } else { best })
+        });
+        self.label_toward(origin, best, words)
     }
 
     /// The camera an orthographic view is drawn through, [`FAR`] sizes of the scene back along
@@ -252,6 +398,7 @@ mod tests {
             up: DVec3::Z,
             orthographic: None,
             depth: 0.0,
+            aspect: 1.0,
         };
         let size = (800.0, 600.0);
         assert_eq!(camera.project(DVec3::ZERO, size), Some((400.0, 300.0)));
@@ -261,6 +408,70 @@ mod tests {
         // At distance d a unit spans h / (2 d tan(fov/2)) pixels.
         let expected = 300.0 / 10.0 / (FIELD_OF_VIEW / 2.0).tan();
         assert!((x - 400.0 - expected).abs() < 1e-9);
+    }
+
+    /// The box a label at `anchor` is drawn in, on the screen: left, top, right, bottom.
+    fn drawn_box(camera: &Camera, anchor: DVec3, words: &str) -> (f64, f64, f64, f64) {
+        let (x, y) = camera.project(anchor, camera.pixels()).unwrap();
+        let (width, height) = label_box(words);
+        (x - width / 2.0, y + LABEL_DROP, x + width / 2.0, y + LABEL_DROP + height)
+    }
+
+    #[test]
+    fn a_label_is_drawn_past_its_arrow_s_head_whichever_way_it_points() {
+        for orthographic in [None, Some((4.0, 4.0))] {
+            let camera = Camera {
+                eye: DVec3::new(0.0, -10.0, 0.0),
+                target: DVec3::ZERO,
+                up: DVec3::Z,
+                orthographic,
+                depth: 1.0,
+                aspect: 1.0,
+            };
+            for k in 0..24 {
+                let angle = f64::from(k) * std::f64::consts::TAU / 24.0;
+                // In the screen's plane, and tilted towards the eye.
+                for along in [DVec3::new(angle.cos(), 0.0, angle.sin()), DVec3::new(angle.cos(), -0.7, angle.sin())] {
+                    let base = DVec3::new(0.5, 0.0, -0.3);
+                    let tip = base + along;
+                    let words = "p_world";
+                    let (left, top, right, bottom) = drawn_box(&camera, camera.label_beyond(tip, along, words), words);
+                    let (tx, ty) = camera.project(tip, camera.pixels()).unwrap();
+                    let (bx, by) = camera.project(base, camera.pixels()).unwrap();
+                    let d = ((tx - bx), (ty - by));
+                    let length = d.0.hypot(d.1);
+                    let d = (d.0 / length, d.1 / length);
+                    // Every corner of the box is at least the gap past the tip, along the arrow.
+                    for (x, y) in [(left, top), (right, top), (left, bottom), (right, bottom)] {
+                        let past = (x - tx) * d.0 + (y - ty) * d.1;
+                        assert!(past >= LABEL_GAP - 1e-6, "{along:?} {orthographic:?}: a corner {past} px past the tip");
+                    }
+                }
+            }
+            // Seen end-on, below its tip.
+            let tip = DVec3::new(0.3, -1.0, 0.2);
+            let (_, top, _, _) = drawn_box(&camera, camera.label_beyond(tip, -DVec3::Y, "v"), "v");
+            assert!(top > camera.project(tip, camera.pixels()).unwrap().1, "below the tip");
+        }
+    }
+
+    #[test]
+    fn a_frame_s_name_is_below_its_origin_unless_an_axis_points_there() {
+        let camera =
+            Camera { eye: DVec3::new(0.0, -10.0, 0.0), target: DVec3::ZERO, up: DVec3::Z, orthographic: None, depth: 0.0, aspect: 1.0 };
+        let origin = DVec3::new(1.0, 0.0, 1.0);
+        let at = camera.project(origin, camera.pixels()).unwrap();
+        let centre = |axes: [DVec3; 3]| {
+            let (left, top, right, bottom) = drawn_box(&camera, camera.label_between(origin, axes, "body"), "body");
+            ((left + right) / 2.0 - at.0, (top + bottom) / 2.0 - at.1)
+        };
+        // Lined up with the world: x right, y away, z up; below is clear.
+        let (dx, dy) = centre([DVec3::X, DVec3::Y, DVec3::Z]);
+        assert!(dx.abs() < 1e-6 && dy > 0.0, "{dx} {dy}");
+        // Upside down, z points down the screen: the name goes to a side, off the z axis.
+        let (dx, dy) = centre([DVec3::X, DVec3::Y, -DVec3::Z]);
+        let angle = dy.atan2(dx).to_degrees();
+        assert!((angle - 90.0).abs() >= NAME_CLEARANCE - 1e-6, "{angle}");
     }
 
     #[test]
@@ -293,8 +504,8 @@ mod tests {
         let up = pinhole.image_point(camera.target + DVec3::Z).unwrap();
         assert!(up[1] < centre[1], "up is up the image");
         // `check` measures the same picture: equal offsets, equal distances on the screen.
-        let a = camera.project(camera.target + DVec3::new(1.0, -2.0, 0.0), VIEW_PIXELS).unwrap();
-        let b = camera.project(camera.target + DVec3::new(1.0, 2.0, 0.0), VIEW_PIXELS).unwrap();
+        let a = camera.project(camera.target + DVec3::new(1.0, -2.0, 0.0), camera.pixels()).unwrap();
+        let b = camera.project(camera.target + DVec3::new(1.0, 2.0, 0.0), camera.pixels()).unwrap();
         assert_eq!(a, b);
     }
 }

@@ -219,6 +219,12 @@ pub fn frame_axis_labels(frame: &str) -> String {
     format!("{frame}/axes/labels")
 }
 
+/// Where the name of a frame is: beside its origin, clear of its axes.
+#[must_use]
+pub fn frame_name_label(frame: &str) -> String {
+    format!("{frame}/name/label")
+}
+
 /// Where the dot and name at a frame's origin are.
 #[must_use]
 pub fn frame_name(frame: &str) -> String {
@@ -311,6 +317,16 @@ pub const SCENE_ROOTS: [&str; 11] = [
     "values",
     "plots",
 ];
+
+/// How many plot views a lesson's layout has: one for each group of its plots, and one for the
+/// quaternion components if it plots any.
+#[must_use]
+pub fn plot_views(lesson: &crate::model::Lesson) -> usize {
+    let mut groups: Vec<String> = lesson.plots.iter().map(|p| plot(&p.plot).group).collect();
+    groups.sort_unstable();
+    groups.dedup();
+    groups.len() + usize::from(!lesson.component_plots.is_empty())
+}
 
 /// Where a plot is, its group (one view for each) and the group's title, and its legend.
 #[derive(Debug, Clone, PartialEq, Eq)]

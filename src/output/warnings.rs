@@ -8,7 +8,7 @@ use glam::{DQuat, DVec3};
 use crate::error::warning::{Warning, WarningKind};
 use crate::math;
 use crate::model::{Color, Lesson, Pose};
-use crate::output::camera::{self, VIEW_PIXELS};
+use crate::output::camera;
 use crate::output::style;
 
 /// How near two points are to count as one place.
@@ -16,11 +16,6 @@ const SAME_PLACE: f64 = 0.05;
 /// How near, in degrees, two orientations or directions are to count as one.
 const SAME_TURN_DEG: f64 = 1.0;
 const SAME_DIRECTION_DEG: f64 = 4.0;
-/// How a label's box is sized on screen, in pixels: its height, and its width per character and
-/// beyond them (the box's padding).
-const LABEL_HEIGHT: f64 = 16.0;
-const LABEL_CHAR: f64 = 7.0;
-const LABEL_PADDING: f64 = 10.0;
 
 /// Who draws something: the world's axes, or a statement of the lesson.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -125,11 +120,13 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
                 words: format!("world {name}"),
                 base: DVec3::ZERO,
                 direction: axis * style::WORLD_AXIS_LENGTH,
-                label: axis * style::WORLD_LABEL_AT,
+                label: camera::world_axis_label(&camera, axis, &format!("world {name}")),
             })
             .collect();
+        let frame_labels: Vec<[DVec3; 4]> =
+            frames.iter().zip(&poses).map(|(frame, pose)| camera::frame_labels(&camera, *pose, &frame.name)).collect();
         for (i, frame) in frames.iter().enumerate() {
-            for (axis, name) in math::BODY_AXES.iter().zip(["x", "y", "z"]) {
+            for (k, (axis, name)) in math::BODY_AXES.iter().zip(["x", "y", "z"]).enumerate() {
                 let direction = math::local_to_world(turned[i], *axis);
                 arrows.push(Arrow {
                     owner: Owner::Frame(i),
@@ -137,7 +134,7 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
                     words: name.to_owned(),
                     base: placed_at[i],
                     direction,
-                    label: placed_at[i] + direction * style::FRAME_LABEL_AT,
+                    label: frame_labels[i][k],
                 });
             }
         }
@@ -152,7 +149,7 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
                         Some(f) => (poses[f].carry(track.origin), math::local_to_world(turned[f], named.value)),
                         None => (track.origin, named.value),
                     };
-                let label = style::vector_label_at(base, direction);
+                let label = camera::vector_label(&camera, base, direction, &track.name);
                 Arrow {
                     owner: Owner::Vector(j),
                     name: format!("vector `{}`", track.name),
@@ -205,7 +202,7 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
         texts.extend(frames.iter().enumerate().map(|(i, f)| Text {
             owner: Owner::Frame(i),
             words: f.name.clone(),
-            anchor: placed_at[i],
+            anchor: frame_labels[i][3],
         }));
         let shown = |l: &&crate::model::SceneLabel| l.tick <= end && l.until.is_none_or(|until| until > end);
         texts.extend(lesson.labels.iter().enumerate().filter(|(_, l)| shown(l)).map(|(i, l)| Text {
@@ -213,7 +210,7 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
             words: l.text.clone(),
             anchor: l.position,
         }));
-        let placed: Vec<Option<(f64, f64)>> = texts.iter().map(|t| camera.project(t.anchor, VIEW_PIXELS)).collect();
+        let placed: Vec<Option<(f64, f64)>> = texts.iter().map(|t| camera.project(t.anchor, camera.pixels())).collect();
         for b in 0..texts.len() {
             for a in 0..b {
                 let (ta, tb) = (&texts[a], &texts[b]);
@@ -221,8 +218,10 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
                 if ta.owner == tb.owner || meant(ta.owner) || meant(tb.owner) {
                     continue;
                 }
-                let half_widths = (width(&ta.words) + width(&tb.words)) / 2.0;
-                let overlap = (pa.0 - pb.0).abs() < half_widths && (pa.1 - pb.1).abs() < LABEL_HEIGHT;
+                // Both boxes hang below their points alike: they overlap where their points'
+                // offsets are less than their half sizes.
+                let ((wa, height), (wb, _)) = (camera::label_box(&ta.words), camera::label_box(&tb.words));
+                let overlap = (pa.0 - pb.0).abs() < (wa + wb) / 2.0 && (pa.1 - pb.1).abs() < height;
                 if !overlap {
                     continue;
                 }
@@ -309,10 +308,6 @@ fn still_steps(lesson: &Lesson) -> Vec<Warning> {
     out
 }
 
-/// How wide a label of these words is drawn, in pixels.
-fn width(words: &str) -> f64 {
-    words.chars().count() as f64 * LABEL_CHAR + LABEL_PADDING
-}
 
 #[cfg(test)]
 mod tests {
@@ -325,7 +320,7 @@ mod tests {
     }
 
     /// Far from the world's axes, and from each other.
-    const APART: &str = "frame a at (0, -4, 0)\nframe b at (0, 4, 0)\n";
+    const APART: &str = "frame a at (0, -5, 0)\nframe b at (0, 5, 0)\n";
 
     #[test]
     fn a_lesson_drawn_apart_has_no_warning() {

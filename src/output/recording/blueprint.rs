@@ -110,7 +110,12 @@ pub(crate) fn messages(
     let store_id = StoreId::new(StoreKind::Blueprint, APPLICATION_ID, blueprint_id);
     let mut bp =
         Messages { store_id: store_id.clone(), messages: vec![store_info(StoreKind::Blueprint, blueprint_id)] };
-    let camera = crate::output::camera::camera(lesson);
+    // The page's camera, or, for the viewer's layout, as far back again as its narrower scene
+    // needs.
+    let camera = match layout {
+        Layout::Page => crate::output::camera::camera(lesson),
+        Layout::Viewer => crate::output::camera::camera_in(lesson, crate::output::camera::NARROWEST),
+    };
     if camera.orthographic.is_some() {
         // The 2D view of a far pinhole, which sees the whole world: 3D without perspective.
         let everything = format!("{}/**", style::origin(style::WORLD));
@@ -120,7 +125,7 @@ pub(crate) fn messages(
             // A lesson's page draws its scene narrower than the viewer's layout does.
             let narrowest = match layout {
                 Layout::Viewer => crate::output::camera::NARROWEST,
-                Layout::Page => crate::output::camera::PAGE_NARROWEST,
+                Layout::Page => crate::output::camera::page_aspect(lesson) * crate::output::camera::PAGE_FIT,
             };
             let (x_range, y_range) = pinhole.view_bounds(narrowest);
             let image = rerun::datatypes::Range2D { x_range: x_range.into(), y_range: y_range.into() };
@@ -602,8 +607,9 @@ mod tests {
         assert!(down.abs_diff_eq(-glam::DVec3::Z, 1e-12) && camera.up == glam::DVec3::Y, "{camera:?}");
         assert_eq!(crate::output::camera::world_axes_drawn(&lesson), [true, true, false], "Z would be a point");
         // Everything drawn is in view.
-        let tip = camera.project(glam::DVec3::new(2.0, 1.0, 0.0), crate::output::camera::VIEW_PIXELS).unwrap();
-        assert!((0.0..820.0).contains(&tip.0) && (0.0..800.0).contains(&tip.1), "{tip:?}");
+        let (width, height) = camera.pixels();
+        let tip = camera.project(glam::DVec3::new(2.0, 1.0, 0.0), (width, height)).unwrap();
+        assert!((0.0..width).contains(&tip.0) && (0.0..height).contains(&tip.1), "{tip:?}");
     }
 
     #[test]
@@ -640,7 +646,7 @@ mod tests {
             let (width, height) = pinhole.resolution;
             assert!(x.0[0] <= 0.0 && x.0[1] >= width && y.0[0] <= 0.0 && y.0[1] >= height, "{range:?}");
             let narrowest = if layout == Layout::Page {
-                crate::output::camera::PAGE_NARROWEST
+                crate::output::camera::page_aspect(&lesson) * crate::output::camera::PAGE_FIT
             } else {
                 crate::output::camera::NARROWEST
             };

@@ -172,8 +172,16 @@ pub(crate) fn send_scene(lesson: &Lesson, out: &dyn Chunks) -> Result<(), Record
         WORLD_AXES.into_iter().zip(drawn).filter(|(_, d)| *d).map(|((_, label), _)| format!("world {label}")).collect();
     let axes =
         Arrows3D::from_vectors(pick(axis_points(style::WORLD_AXIS_LENGTH))).with_colors(colors).with_radii([0.008]);
-    // Labelled past their tips, where no frame's or vector's label is.
-    let labels = Points3D::new(pick(axis_points(style::WORLD_LABEL_AT)))
+    // Labelled past their heads, as the camera sees them.
+    let camera = crate::output::camera::camera(lesson);
+    let label_points: Vec<glam::DVec3> = [glam::DVec3::X, glam::DVec3::Y, glam::DVec3::Z]
+        .into_iter()
+        .zip(WORLD_AXES)
+        .zip(drawn)
+        .filter(|(_, d)| *d)
+        .map(|((axis, (_, name)), _)| crate::output::camera::world_axis_label(&camera, axis, &format!("world {name}")))
+        .collect();
+    let labels = Points3D::new(label_points.iter().map(|p| to_f32(*p)))
         .with_labels(names.clone())
         .with_colors(label_colors.clone())
         .with_radii([0.001]);
@@ -194,10 +202,8 @@ pub(crate) fn send_scene(lesson: &Lesson, out: &dyn Chunks) -> Result<(), Record
     let (width, height) = pinhole.resolution;
     let lens =
         Pinhole::from_focal_length_and_resolution([pinhole.focal_length as f32; 2], [width as f32, height as f32]);
-    let tips: Vec<glam::DVec3> =
-        pick(axis_points(style::WORLD_LABEL_AT)).into_iter().map(|p| glam::Vec3::from_array(p).as_dvec3()).collect();
     let labels =
-        Points2D::new(image_points(&pinhole, &tips)).with_labels(names).with_colors(label_colors).with_radii([0.5]);
+        Points2D::new(image_points(&pinhole, &label_points)).with_labels(names).with_colors(label_colors).with_radii([0.5]);
     let rows: [(EntityPath, &dyn AsComponents); 3] = [
         (style::EYE.into(), &at),
         (style::EYE.into(), &lens),
@@ -267,12 +273,22 @@ mod tests {
         let a = points_2d(&chunks, "/world/eye/labels/frames/a");
         assert_eq!(a.len(), 11, "a styled row and one for each frame of the motion");
         let seen = |p: glam::DVec3| pinhole.image_point(p).unwrap().map(|c| c as f32);
-        let origin = glam::DVec3::new(-2.0, 0.0, 0.0);
+        let view = camera::camera(&lesson);
+        let placed = |tick: u64| camera::frame_labels(&view, lesson.world_pose(0, tick).unwrap(), "a");
         let x_label = |row: &[[f32; 2]]| row[0];
-        assert_eq!(x_label(&a[0]), seen(origin + glam::DVec3::X * style::FRAME_LABEL_AT));
+        assert_eq!(x_label(&a[0]), seen(placed(0)[0]));
         let turned = x_label(a.last().unwrap());
-        let expected = seen(origin + glam::DVec3::Y * style::FRAME_LABEL_AT);
+        let expected = seen(placed(lesson.ticks - 1)[0]);
         assert!((turned[0] - expected[0]).abs() < 1e-2 && (turned[1] - expected[1]).abs() < 1e-2, "{turned:?}");
+        // Past the tip of its x, and, turned a quarter, past the tip of its y, where its x is.
+        let origin = glam::DVec3::new(-2.0, 0.0, 0.0);
+        let beyond = |tip: glam::DVec3, label: [f32; 2]| {
+            let [tip, base] = [tip, origin].map(&seen);
+            let along = [tip[0] - base[0], tip[1] - base[1]];
+            (label[0] - tip[0]) * along[0] + (label[1] - tip[1]) * along[1] > 0.0
+        };
+        assert!(beyond(origin + glam::DVec3::X, a[0][0]), "{:?}", a[0]);
+        assert!(beyond(origin + glam::DVec3::Y, turned), "{turned:?}");
         // A frame that never moves, its vector and a label: one row each.
         for path in
             ["/world/eye/labels/frames/b", "/world/eye/labels/frames/b/vectors/v/label", "/world/eye/labels/labels/0"]

@@ -97,32 +97,54 @@ impl Writer<'_> {
                 .collect();
             self.plots(&group, &own_colors)?;
         }
+        let camera = camera::camera(self.lesson);
+        self.placed_labels(&camera, Place::Scene, &own_colors)?;
         if let Some(pinhole) = pinhole {
-            self.projected_labels(&pinhole, &own_colors)?;
+            self.placed_labels(&camera, Place::Image(&pinhole), &own_colors)?;
         }
         self.narration()
     }
 
-    /// In an orthographic view, every label of the scene again, in its camera's image, where
-    /// its 3D twin is seen: Rerun's 2D view does not draw the labels of what it projects.
-    fn projected_labels(&self, pinhole: &camera::Pinhole, own_colors: &[Option<[u8; 3]>]) -> Result<(), RecordError> {
+    /// The labels of the frames and vectors, where `camera` sees them clear of what they label
+    /// ([`camera::frame_labels`], [`camera::vector_label`]), moved as that moves: in the 3D scene,
+    /// or again in an orthographic view's image, where Rerun's 2D view does not draw the labels
+    /// of what it projects. A `label`'s words stay where the lesson put them.
+    fn placed_labels(
+        &self,
+        camera: &camera::Camera,
+        place: Place<'_>,
+        own_colors: &[Option<[u8; 3]>],
+    ) -> Result<(), RecordError> {
         let lesson = self.lesson;
         let axis_colors = BODY_AXIS_COLORS.map(style::label_color);
         for (index, track) in lesson.frames.iter().enumerate() {
             let path = style::frame(&lesson.frames, index);
             let name_color = own_colors[index].map_or(FRAME_NAME_COLOR, style::label_color);
-            let words: Vec<&str> = if track.drawn.plain { vec![&track.name] } else { vec!["x", "y", "z", &track.name] };
-            let mut colors = if track.drawn.plain { vec![] } else { axis_colors.to_vec() };
-            colors.push(name_color);
             let plain = track.drawn.plain;
-            let at = |tick: u64| {
-                let pose = lesson.world_pose(index, tick)?;
-                let axes = style::frame_label_points(pose);
-                Some(if plain { vec![pose.p] } else { vec![axes[0], axes[1], axes[2], pose.p] })
-            };
+            let placed = |tick: u64| Some(camera::frame_labels(camera, lesson.world_pose(index, tick)?, &track.name));
             let mut ticks = Vec::new();
             self.chain_ticks(Some(index), &mut ticks);
-            self.projected(pinhole, &path, track.orientation.first_tick(), ticks, &words, &colors, &at)?;
+            let first = track.orientation.first_tick();
+            match place {
+                Place::Scene => {
+                    if !plain {
+                        let at = |tick: u64| placed(tick).map(|p| p[..3].to_vec());
+                        let labels = Labels { path: &style::frame_axis_labels(&path), words: &["x", "y", "z"], colors: &axis_colors };
+                        self.labels(place, Some(index), &labels, first, ticks.clone(), &at)?;
+                    }
+                    let at = |tick: u64| placed(tick).map(|p| vec![p[3]]);
+                    let labels = Labels { path: &style::frame_name_label(&path), words: &[&track.name], colors: &[name_color] };
+                    self.labels(place, Some(index), &labels, first, ticks, &at)?;
+                }
+                Place::Image(_) => {
+                    let words: Vec<&str> = if plain { vec![&track.name] } else { vec!["x", "y", "z", &track.name] };
+                    let mut colors = if plain { vec![] } else { axis_colors.to_vec() };
+                    colors.push(name_color);
+                    let at = |tick: u64| placed(tick).map(|p| if plain { vec![p[3]] } else { p.to_vec() });
+                    let labels = Labels { path: &path, words: &words, colors: &colors };
+                    self.labels(place, None, &labels, first, ticks, &at)?;
+                }
+            }
         }
         for track in lesson.vectors.iter().filter(|v| !v.drawn.plain) {
             let holder = track.frame.as_ref().and_then(|f| lesson.frames.iter().position(|t| &t.name == f));
@@ -133,19 +155,24 @@ impl Writer<'_> {
                     Some(frame) => lesson.world_pose(frame, tick)?,
                     None => crate::math::pose::Pose::IDENTITY,
                 };
-                Some(vec![style::vector_in_world(pose, track.origin, value).1])
+                let base = pose.carry(track.origin);
+                Some(vec![camera::vector_label(camera, base, crate::math::local_to_world(pose.q, value), &track.name)])
             };
             let path = style::label_of(&style::vector(&lesson.frames, track));
             let mut ticks = Vec::new();
             self.track_ticks(&track.track, &mut ticks);
             self.chain_ticks(holder, &mut ticks);
-            self.projected(pinhole, &path, track.track.first_tick(), ticks, &[&track.name], &[color], &at)?;
+            let labels = Labels { path: &path, words: &[&track.name], colors: &[color] };
+            self.labels(place, holder, &labels, track.track.first_tick(), ticks, &at)?;
         }
-        for (index, label) in lesson.labels.iter().enumerate() {
-            let color = style::label_color(label.color.map_or(LABEL_COLOR, style::rgb));
-            let at = |tick: u64| label.until.is_none_or(|until| tick < until).then(|| vec![label.position]);
-            // Still: only where it appears.
-            self.projected(pinhole, &style::label(index), label.tick, Vec::new(), &[&label.text], &[color], &at)?;
+        if let Place::Image(_) = place {
+            for (index, label) in lesson.labels.iter().enumerate() {
+                let color = style::label_color(label.color.map_or(LABEL_COLOR, style::rgb));
+                let at = |tick: u64| label.until.is_none_or(|until| tick < until).then(|| vec![label.position]);
+                // Still: only where it appears.
+                let labels = Labels { path: &style::label(index), words: &[&label.text], colors: &[color] };
+                self.labels(place, None, &labels, label.tick, Vec::new(), &at)?;
+            }
         }
         Ok(())
     }
@@ -169,37 +196,84 @@ impl Writer<'_> {
         }
     }
 
-    /// The `words` labelling what is drawn at `path` from tick `first`, in the image of an
-    /// orthographic view's camera: at the points `at` gives in the world, in `colors`, at its
-    /// first tick in the window and at each of `ticks` (those at which what carries it has a
-    /// row) where they moved.
-    #[expect(clippy::too_many_arguments, reason = "one label's words, colours, place and rows")]
-    fn projected(
+    /// `labels`, for what is drawn from tick `first` on, at the points `at` gives in the world:
+    /// at its first tick in the window, and at each of `ticks` (those at which what carries it
+    /// has a row) where they moved. In the 3D scene they are given in the coordinates of frame
+    /// `holder`, whose transform carries them (the world's if `None`); in an orthographic view,
+    /// in its camera's image, at the path [`style::projected`] gives.
+    fn labels(
         &self,
-        pinhole: &camera::Pinhole,
+        place: Place<'_>,
+        holder: Option<usize>,
+        labels: &Labels<'_>,
+        first: u64,
+        ticks: Vec<u64>,
+        at: &dyn Fn(u64) -> Option<Vec<glam::DVec3>>,
+    ) -> Result<(), RecordError> {
+        let Labels { path, words, colors } = *labels;
+        let colors = || colors.iter().copied().map(rgb);
+        match place {
+            Place::Scene => {
+                let local = |tick: u64| {
+                    let into = match holder {
+                        Some(frame) => self.lesson.world_pose(frame, tick)?.inverse(),
+                        None => crate::math::pose::Pose::IDENTITY,
+                    };
+                    let points: Vec<[f32; 3]> = at(tick)?.into_iter().map(|p| to_f32(into.carry(p))).collect();
+                    points.iter().flatten().all(|c| c.is_finite()).then_some(points)
+                };
+                let full = |points: &[[f32; 3]]| -> Box<dyn AsComponents> {
+                    Box::new(
+                        Points3D::new(points.iter().copied()).with_labels(words.iter().copied()).with_colors(colors()).with_radii([0.001]),
+                    )
+                };
+                let moves = |rows: &[Vec<[f32; 3]>]| {
+                    Ok(Points3D::update_fields()
+                        .with_positions(rows.iter().flatten().copied())
+                        .columns(rows.iter().map(Vec::len))?
+                        .collect())
+                };
+                self.moving_points(path, first, ticks, &local, &full, moves)
+            }
+            Place::Image(pinhole) => {
+                // A point the camera cannot see (behind it, or a quaternion of zero length): no row.
+                let image = |tick: u64| {
+                    let points = image_points(pinhole, &at(tick)?);
+                    points.iter().flatten().all(|c| c.is_finite()).then_some(points)
+                };
+                let full = |points: &[[f32; 2]]| -> Box<dyn AsComponents> {
+                    Box::new(
+                        Points2D::new(points.iter().copied()).with_labels(words.iter().copied()).with_colors(colors()).with_radii([0.5]),
+                    )
+                };
+                let moves = |rows: &[Vec<[f32; 2]>]| {
+                    Ok(Points2D::update_fields()
+                        .with_positions(rows.iter().flatten().copied())
+                        .columns(rows.iter().map(Vec::len))?
+                        .collect())
+                };
+                self.moving_points(&style::projected(path), first, ticks, &image, &full, moves)
+            }
+        }
+    }
+
+    /// Points at `path` that appear at tick `first` and move: the whole archetype `full` makes at
+    /// its first tick in the window, then their positions (`place`) at each of `ticks` where they
+    /// moved, in columns `moves` makes.
+    fn moving_points<P: Clone + PartialEq>(
+        &self,
         path: &str,
         first: u64,
         mut ticks: Vec<u64>,
-        words: &[&str],
-        colors: &[[u8; 3]],
-        at: &dyn Fn(u64) -> Option<Vec<glam::DVec3>>,
+        place: &dyn Fn(u64) -> Option<Vec<P>>,
+        full: &dyn Fn(&[P]) -> Box<dyn AsComponents>,
+        moves: impl Fn(&[Vec<P>]) -> Result<Vec<SerializedComponentColumn>, RecordError>,
     ) -> Result<(), RecordError> {
-        let twin = style::projected(path);
-        // A point the camera cannot see (behind it, or a quaternion of zero length): no row.
-        let image = |tick: u64| {
-            let points = image_points(pinhole, &at(tick)?);
-            points.iter().flatten().all(|c| c.is_finite()).then_some(points)
-        };
-        let mut moves = Column::new(self, twin.clone(), |rows: &[Vec<[f32; 2]>]| {
-            Ok(Points2D::update_fields()
-                .with_positions(rows.iter().flatten().copied())
-                .columns(rows.iter().map(Vec::len))?
-                .collect())
-        });
+        let mut column = Column::new(self, path.to_owned(), moves);
         let start = self.appears_at(first);
         // Where they were before the window, if it goes on from there.
         let mut last = match start {
-            None => self.window.start.checked_sub(1).and_then(image),
+            None => self.window.start.checked_sub(1).and_then(place),
             Some(_) => None,
         };
         ticks.extend(start);
@@ -207,19 +281,15 @@ impl Writer<'_> {
         ticks.sort_unstable();
         ticks.dedup();
         for tick in ticks {
-            let Some(now) = image(tick) else { continue };
+            let Some(now) = place(tick) else { continue };
             if start == Some(tick) {
-                let points = Points2D::new(now.clone())
-                    .with_labels(words.iter().copied())
-                    .with_colors(colors.iter().copied().map(rgb))
-                    .with_radii([0.5]);
-                self.row(twin.as_str(), tick, &points)?;
+                self.row(path, tick, full(&now).as_ref())?;
             } else if last.as_ref() != Some(&now) {
-                moves.push(tick, now.clone())?;
+                column.push(tick, now.clone())?;
             }
             last = Some(now);
         }
-        moves.finish()
+        column.finish()
     }
 
     fn static_row(&self, path: impl Into<EntityPath>, archetype: &dyn AsComponents) -> Result<(), RecordError> {
@@ -292,23 +362,17 @@ impl Writer<'_> {
                 }
                 self.row(path.as_str(), tick, &TransformAxes3D::new(1.0))?;
             }
-            // The frame's own axes, drawn bolder than `TransformAxes3D` draws them, and labelled
-            // just past their tips: child entities, so the frame's transform turns them.
+            // The frame's own axes, drawn bolder than `TransformAxes3D` draws them: a child
+            // entity, so the frame's transform turns them.
             let axes =
                 Arrows3D::from_vectors(axis_points(1.0)).with_colors(BODY_AXIS_COLORS.map(rgb)).with_radii([0.03]);
             self.row(style::frame_axes(&path), tick, &axes)?;
-            if !track.drawn.plain {
-                let labels = Points3D::new(axis_points(style::FRAME_LABEL_AT))
-                    .with_labels(["x", "y", "z"])
-                    .with_colors(BODY_AXIS_COLORS.map(|c| rgb(style::label_color(c))))
-                    .with_radii([0.001]);
-                self.row(style::frame_axis_labels(&path), tick, &labels)?;
-            }
-            let label = Points3D::new([[0.0, 0.0, 0.0]])
-                .with_labels([name.as_str()])
+            // The dot at its origin; its name and its axes' labels are placed where the camera
+            // sees them clear ([`Writer::placed_labels`]).
+            let dot = Points3D::new([[0.0, 0.0, 0.0]])
                 .with_radii([0.05])
                 .with_colors([rgb(own.map_or(FRAME_NAME_COLOR, style::label_color))]);
-            self.row(style::frame_name(&path), tick, &label)?;
+            self.row(style::frame_name(&path), tick, &dot)?;
         }
         // The viewer reads a transform's components as one: a row without a translation stands
         // for none. A frame at its parent's origin that never moves needs none; one placed
@@ -382,39 +446,20 @@ impl Writer<'_> {
                 .columns_of_unit_batches()?
                 .collect())
         });
-        // Labelled just past its tip, off the arrow and clear of its own colour.
-        let label_path = style::label_of(&path);
-        let origin = track.origin;
-        let mut labels = Column::new(self, label_path.clone(), |values: &[DVec3]| {
-            Ok(Points3D::update_fields()
-                .with_positions(values.iter().map(|v| to_f32(style::vector_label_at(origin, *v))))
-                .columns_of_unit_batches()?
-                .collect())
-        });
         let color = rgb(style::rgb(track.color));
-        let named = !track.drawn.plain;
+        // Its name is placed where the camera sees it clear ([`Writer::placed_labels`]).
         rows::rows(&track.track, self.window.clone(), self.hold, &[], &mut |row| {
             if styled {
-                arrows.push(row.tick, row.value)?;
-                return if named { labels.push(row.tick, row.value) } else { Ok(()) };
+                return arrows.push(row.tick, row.value);
             }
             styled = true;
             let style = Arrows3D::from_vectors([to_f32(row.value)])
-                .with_origins([to_f32(origin)])
+                .with_origins([to_f32(track.origin)])
                 .with_colors([color])
                 .with_radii([0.02]);
-            self.row(path.as_str(), row.tick, &style)?;
-            if !named {
-                return Ok(());
-            }
-            let label = Points3D::new([to_f32(style::vector_label_at(origin, row.value))])
-                .with_labels([track.name.as_str()])
-                .with_colors([rgb(style::label_color(style::rgb(track.color)))])
-                .with_radii([0.001]);
-            self.row(label_path.as_str(), row.tick, &label)
+            self.row(path.as_str(), row.tick, &style)
         })?;
-        arrows.finish()?;
-        labels.finish()
+        arrows.finish()
     }
 
     /// Words in the scene: a point too small to see, labelled.
@@ -577,6 +622,21 @@ fn same_walk(a: &PlotTrack, b: &PlotTrack) -> bool {
         }
         _ => false,
     }
+}
+
+/// Where labels are written: in the 3D scene, or in an orthographic view's image.
+#[derive(Debug, Clone, Copy)]
+enum Place<'p> {
+    Scene,
+    Image(&'p camera::Pinhole),
+}
+
+/// Labels of one entity: its path in the 3D scene, their words and their colours.
+#[derive(Debug, Clone, Copy)]
+struct Labels<'a> {
+    path: &'a str,
+    words: &'a [&'a str],
+    colors: &'a [[u8; 3]],
 }
 
 /// One entity's temporal rows, sent in chunks of [`ROWS_PER_CHUNK`] as they come: one column per
