@@ -271,6 +271,11 @@ impl Writer {
                 self.pending.push((name.clone(), defines));
                 name
             }
+            // A vector hidden is not moved again: it leaves the ones statements pick.
+            ("NAME", _) if keyword == "hide" && !self.hostile && !self.vectors.is_empty() => {
+                let k = self.rng.below(self.vectors.len());
+                self.vectors.remove(k)
+            }
             // A point of the plane, kept for `multiply` alone.
             ("TARGET", _) if keyword == "multiply" && !self.hostile => "p0".into(),
             ("NAME", _) if keyword == "set" && !self.values.is_empty() => self.rng.pick(&self.values).clone(),

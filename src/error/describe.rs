@@ -377,6 +377,16 @@ impl ErrorKind {
                 earlier: Some(Earlier { span: *open, label: "the first starts here" }),
                 ..text("`together` inside `together`".into(), "already together")
             },
+            Self::AlreadyHidden { name, hidden } => Description {
+                help: Some("hide it once; it stays hidden from there on".into()),
+                earlier: Some(Earlier { span: *hidden, label: "hidden here" }),
+                ..text(format!("vector `{name}` is already hidden"), "hidden already")
+            },
+            Self::MovesHidden { name, hidden } => Description {
+                help: Some(format!("move `{name}` before its `hide`, or define a new vector to move")),
+                earlier: Some(Earlier { span: *hidden, label: "hidden here" }),
+                ..text(format!("vector `{name}` is hidden: a motion of it would show nothing"), "hidden earlier")
+            },
             Self::EndWithoutTogether => Description {
                 help: Some("`end` closes a `together` or a `repeat` block".into()),
                 ..text("`end` without `together` or `repeat`".into(), "nothing to end")

@@ -385,6 +385,20 @@ pub enum ErrorKind {
         /// Where the open one starts.
         open: Span,
     },
+    /// `hide` of a vector already hidden.
+    AlreadyHidden {
+        /// The vector.
+        name: String,
+        /// Where it was hidden.
+        hidden: Span,
+    },
+    /// A motion of a vector after `hide`.
+    MovesHidden {
+        /// The vector.
+        name: String,
+        /// Where it was hidden.
+        hidden: Span,
+    },
     /// `end` without `together`.
     EndWithoutTogether,
     /// `together` never ended.

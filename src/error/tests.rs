@@ -85,6 +85,8 @@ fn one_of_each() -> Vec<ErrorKind> {
         ErrorKind::FrameCount { max: 10, found: 0.0 },
         ErrorKind::TooManyFrames { max: 10 },
         ErrorKind::NestedTogether { open: span },
+        ErrorKind::AlreadyHidden { name: "v".into(), hidden: span },
+        ErrorKind::MovesHidden { name: "v".into(), hidden: span },
         ErrorKind::EndWithoutTogether,
         ErrorKind::UnclosedTogether,
         ErrorKind::StepInTogether { open: span },

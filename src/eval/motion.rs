@@ -116,6 +116,9 @@ impl Evaluator<'_> {
     /// Past the limit on animation frames.
     pub fn animate_vector(&mut self, index: usize, span: Span, count: u64, curve: Movement, end: DVec3) -> Result<()> {
         let vector = &self.scene.vectors[index];
+        if let Some((_, hidden)) = vector.hidden {
+            return Err(Error::new(span, ErrorKind::MovesHidden { name: vector.name.clone(), hidden }));
+        }
         let start_tick = self.motion_start(vector.track.last_tick());
         let end_tick = super::ticks_after(start_tick, span, count)?;
         // A vector given in a frame's coordinates traces its path where the frame holds it.

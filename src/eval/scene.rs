@@ -143,6 +143,20 @@ impl Evaluator<'_> {
             self.scene.components.push(frame);
         }
     }
+    /// Takes a vector off the screen from now on, its name and the paths it traced with it.
+    ///
+    /// # Errors
+    ///
+    /// If it is hidden already.
+    pub fn hide_vector(&mut self, index: usize, span: Span) -> Result<()> {
+        let tick = self.timeline.tick;
+        let vector = &mut self.scene.vectors[index];
+        if let Some((_, hidden)) = vector.hidden {
+            return Err(Error::new(span, ErrorKind::AlreadyHidden { name: vector.name.clone(), hidden }));
+        }
+        vector.hidden = Some((tick, span));
+        Ok(())
+    }
     /// Draws words in the scene from now on.
     pub fn push_label(&mut self, text: String, position: DVec3, color: Option<Color>, span: Span) {
         let tick = self.timeline.tick;

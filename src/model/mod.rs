@@ -375,6 +375,22 @@ pub struct VectorTrack {
     pub maps_axis: Option<usize>,
     /// Its value over time, from its definition on.
     pub track: Track<DVec3>,
+    /// The tick from which it is not drawn, and the `hide` that said so: its value stays.
+    pub hidden: Option<(u64, crate::source::Span)>,
+}
+
+impl VectorTrack {
+    /// Whether it is drawn at `tick`: from its definition until it is hidden.
+    #[must_use]
+    pub fn drawn_at(&self, tick: u64) -> bool {
+        tick >= self.track.first_tick() && self.hidden.is_none_or(|(hidden, _)| tick < hidden)
+    }
+
+    /// The tick from which it is not drawn, if it is hidden.
+    #[must_use]
+    pub fn hidden_at(&self) -> Option<u64> {
+        self.hidden.map(|(tick, _)| tick)
+    }
 }
 
 /// What a plot follows.

@@ -242,7 +242,7 @@ fn drawn_points(lesson: &Lesson) -> Vec<DVec3> {
             points.push(pose.p);
             points.extend(style::frame_label_points(*pose));
         }
-        for (vector, state) in lesson.vectors.iter().zip(&step.vectors) {
+        for (vector, state) in lesson.vectors.iter().zip(&step.vectors).filter(|(v, _)| v.drawn_at(end)) {
             let holder = vector
                 .frame
                 .as_ref()
@@ -353,16 +353,20 @@ impl Camera {
     /// diagonals above and above that is as clear; if none is, the clearest of them.
     #[must_use]
     pub fn label_between(&self, origin: DVec3, axes: [DVec3; 3], words: &str) -> DVec3 {
-        let drawn: Vec<(f64, f64)> = axes.iter().filter_map(|axis| self.screen_direction(origin + *axis, *axis)).collect();
+        let drawn: Vec<(f64, f64)> =
+            axes.iter().filter_map(|axis| self.screen_direction(origin + *axis, *axis)).collect();
         // Below first, then the diagonals below, the sides, the diagonals above, above.
         let candidates = [90.0_f64, 45.0, 135.0, 0.0, 180.0, -45.0, -135.0, -90.0].map(|deg: f64| {
             let r = deg.to_radians();
             (r.cos(), r.sin())
         });
-        let clearance = |(x, y): (f64, f64)| drawn.iter().map(|(ax, ay)| (x * ax + y * ay).acos()).fold(f64::MAX, f64::min);
+        let clearance =
+            |(x, y): (f64, f64)| drawn.iter().map(|(ax, ay)| (x * ax + y * ay).acos()).fold(f64::MAX, f64::min);
         let clear = candidates.into_iter().find(|c| clearance(*c) >= NAME_CLEARANCE.to_radians());
         let best = clear.unwrap_or_else(|| {
-            candidates.into_iter().fold((0.0, 1.0), |best, c| if clearance(c) > clearance(best) + 1e-9 { c } else { best })
+            candidates
+                .into_iter()
+                .fold((0.0, 1.0), |best, c| if clearance(c) > clearance(best) + 1e-9 { c } else { best })
         });
         self.label_toward(origin, best, words)
     }
@@ -444,7 +448,10 @@ mod tests {
                     // Every corner of the box is at least the gap past the tip, along the arrow.
                     for (x, y) in [(left, top), (right, top), (left, bottom), (right, bottom)] {
                         let past = (x - tx) * d.0 + (y - ty) * d.1;
-                        assert!(past >= LABEL_GAP - 1e-6, "{along:?} {orthographic:?}: a corner {past} px past the tip");
+                        assert!(
+                            past >= LABEL_GAP - 1e-6,
+                            "{along:?} {orthographic:?}: a corner {past} px past the tip"
+                        );
                     }
                 }
             }
@@ -457,8 +464,14 @@ mod tests {
 
     #[test]
     fn a_frame_s_name_is_below_its_origin_unless_an_axis_points_there() {
-        let camera =
-            Camera { eye: DVec3::new(0.0, -10.0, 0.0), target: DVec3::ZERO, up: DVec3::Z, orthographic: None, depth: 0.0, aspect: 1.0 };
+        let camera = Camera {
+            eye: DVec3::new(0.0, -10.0, 0.0),
+            target: DVec3::ZERO,
+            up: DVec3::Z,
+            orthographic: None,
+            depth: 0.0,
+            aspect: 1.0,
+        };
         let origin = DVec3::new(1.0, 0.0, 1.0);
         let at = camera.project(origin, camera.pixels()).unwrap();
         let centre = |axes: [DVec3; 3]| {

@@ -67,7 +67,13 @@ pub fn markdown(lesson: &Lesson, index: usize) -> String {
         .collect();
     let vectors: Vec<_> =
         step.vectors.iter().zip(&lesson.vectors).filter(|(_, v)| v.track.changes_in(&ticks)).map(|(v, _)| v).collect();
-    if !frames.is_empty() || !vectors.is_empty() || !new_lets.is_empty() {
+    let hidden: Vec<&str> = lesson
+        .vectors
+        .iter()
+        .filter(|v| v.hidden_at().is_some_and(|at| ticks.contains(&at)))
+        .map(|v| v.name.as_str())
+        .collect();
+    if !frames.is_empty() || !vectors.is_empty() || !new_lets.is_empty() || !hidden.is_empty() {
         out.push_str("**What this step changed**\n\n");
         for frame in frames {
             out.push_str(&format!("- frame `{}`: (w, x, y, z) = {}\n", frame.name, quat_with(frame.value, signed)));
@@ -82,6 +88,9 @@ pub fn markdown(lesson: &Lesson, index: usize) -> String {
         }
         for named in new_lets {
             out.push_str(&format!("- `{}` = {}\n", named.name, named.value.short()));
+        }
+        for name in hidden {
+            out.push_str(&format!("- vector `{name}`: hidden\n"));
         }
     }
     let last = index + 1 == lesson.steps.len() && !lesson.cut;

@@ -68,6 +68,10 @@ pub fn line_width(color: [u8; 3]) -> f32 {
     if color == LERP_COLOR { 5.0 } else { 2.0 }
 }
 
+/// How wide a curve of measured, noisy data is drawn: thin, so that curves through the same
+/// noise each show.
+pub const NOISY_WIDTH: f32 = 1.25;
+
 /// How wide the `k`-th of `n` curves of one view is drawn: the first widest, each later one
 /// narrower, so that curves that coincide (a renormalised run on the plain one, two components
 /// that are equal) each show, the later as a line inside the earlier's rim.

@@ -138,10 +138,12 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
                 });
             }
         }
+        // Those hidden by then are not drawn.
         let vector_arrows: Vec<Arrow> = step
             .vectors
             .iter()
             .enumerate()
+            .filter(|(j, _)| lesson.vectors[*j].drawn_at(end))
             .map(|(j, named)| {
                 let track = &lesson.vectors[j];
                 let (base, direction) =
@@ -163,12 +165,13 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
 
         // A vector along another arrow from the same point, however long: one covers the other,
         // or the shorter hides the longer's shaft and lies on its label's line.
-        for (j, vector) in vector_arrows.iter().enumerate() {
+        for (k, vector) in vector_arrows.iter().enumerate() {
+            let Owner::Vector(j) = vector.owner else { continue };
             let length = vector.direction.length();
             if length < 1e-6 || meant(vector.owner) {
                 continue;
             }
-            let others = arrows.iter().chain(&vector_arrows[..j]);
+            let others = arrows.iter().chain(&vector_arrows[..k]);
             for other in others {
                 let other_length = other.direction.length();
                 let along = vector.base.distance(other.base) < SAME_PLACE
@@ -299,15 +302,15 @@ fn still_steps(lesson: &Lesson) -> Vec<Warning> {
         let moves = lesson.motions.iter().any(|(first, last)| ticks.contains(first) || ticks.contains(last));
         let labelled = lesson.labels.iter().any(|l| ticks.contains(&l.tick));
         let traced = lesson.paths.iter().any(|p| ticks.contains(&p.tick));
+        let hidden = lesson.vectors.iter().any(|v| v.hidden_at().is_some_and(|at| ticks.contains(&at)));
         let plotted = lesson.plots.iter().any(|p| p.data.span().is_some_and(|(first, _)| ticks.contains(&first)));
         let same = before.frames == step.frames && before.positions == step.positions && before.vectors == step.vectors;
-        if same && !moves && !labelled && !traced && !plotted {
+        if same && !moves && !labelled && !traced && !plotted && !hidden {
             out.push(Warning { span, kind: WarningKind::NothingChanges { step: step.index } });
         }
     }
     out
 }
-
 
 #[cfg(test)]
 mod tests {
@@ -429,6 +432,18 @@ mod tests {
         ] {
             assert_eq!(kinds(&format!("{text}{change}\n")), [], "{change}");
         }
+    }
+
+    #[test]
+    fn a_hidden_vector_is_not_warned_of_and_hiding_changes_the_screen() {
+        // A frame comes where the vector was, along its y: drawn over it, unless it is hidden.
+        let text = format!("{APART}vector v = (0, 1, 0) at (0, 0, 3)\nstep \"gone\"\nframe c at (0, 0, 3)\n");
+        let found = kinds(&text);
+        assert!(matches!(&found[..], [WarningKind::AlongArrow { step: 1, .. }]), "{found:?}");
+        assert_eq!(kinds(&text.replace("frame c", "hide v\nframe c")), []);
+        // A step that only hides something is no still step.
+        let still = kinds(&format!("{APART}vector v = (0, 0, 1) at (0, 0, 3)\nstep \"gone\"\nhide v\n"));
+        assert_eq!(still, []);
     }
 
     #[test]

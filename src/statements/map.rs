@@ -76,6 +76,7 @@ impl Statement for Map {
             color: color.as_ref().ok().copied().flatten().unwrap_or(default),
             maps_axis,
             track: Track::new(ev.tick(), v),
+            hidden: None,
         });
         mapped?;
         color?;

@@ -83,6 +83,7 @@ statements! {
     interpolate::Interpolate,
     plot::Plot,
     trace::Trace,
+    hide::Hide,
     view::View,
     label::Label,
     together::Together,

@@ -866,3 +866,24 @@ fn a_named_expression_plot_is_a_value_and_a_series_from_the_next_line_on() {
     let errors = evaluation_errors("let s = series(nothing)\n");
     assert!(matches!(&errors[..], [ErrorKind::NotAnExpressionPlot { name }] if name == "nothing"), "{errors:?}");
 }
+
+#[test]
+fn a_hidden_vector_keeps_its_value_but_cannot_move_or_be_hidden_again() {
+    let lesson = compiled("vector p = (1, 0, 0)\nstep \"a\"\nhide p\nexpect p = (1, 0, 0)\n");
+    assert_eq!(lesson.vectors[0].hidden_at(), Some(lesson.steps[1].first_tick));
+    assert!(lesson.vectors[0].drawn_at(0) && !lesson.vectors[0].drawn_at(lesson.steps[1].first_tick));
+    let narration = crate::output::narration::markdown(&lesson, 1);
+    assert!(narration.contains("- vector `p`: hidden"), "{narration}");
+    assert!(matches!(
+        &evaluation_errors("vector p = (1, 0, 0)\nhide p\nrotate p global z 90deg\n")[..],
+        [ErrorKind::MovesHidden { name, .. }] if name == "p"
+    ));
+    assert!(matches!(
+        &evaluation_errors("vector p = (1, 0, 0)\nhide p\nhide p\n")[..],
+        [ErrorKind::AlreadyHidden { name, .. }] if name == "p"
+    ));
+    assert!(matches!(
+        &evaluation_errors("frame b\nhide b\n")[..],
+        [ErrorKind::WrongKind { found: "frame", wanted: "vector", .. }]
+    ));
+}

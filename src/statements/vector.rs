@@ -76,6 +76,7 @@ impl Statement for Vector {
             color: color.as_ref().ok().copied().flatten().unwrap_or_else(|| Color::in_turn(index)),
             maps_axis: None,
             track: Track::new(ev.tick(), *v.as_ref().unwrap_or(&DVec3::ZERO)),
+            hidden: None,
         };
         ev.push_vector(track);
         v?;

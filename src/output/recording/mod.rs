@@ -202,8 +202,10 @@ pub(crate) fn send_scene(lesson: &Lesson, out: &dyn Chunks) -> Result<(), Record
     let (width, height) = pinhole.resolution;
     let lens =
         Pinhole::from_focal_length_and_resolution([pinhole.focal_length as f32; 2], [width as f32, height as f32]);
-    let labels =
-        Points2D::new(image_points(&pinhole, &label_points)).with_labels(names).with_colors(label_colors).with_radii([0.5]);
+    let labels = Points2D::new(image_points(&pinhole, &label_points))
+        .with_labels(names)
+        .with_colors(label_colors)
+        .with_radii([0.5]);
     let rows: [(EntityPath, &dyn AsComponents); 3] = [
         (style::EYE.into(), &at),
         (style::EYE.into(), &lens),
@@ -341,6 +343,32 @@ mod tests {
                 .iter()
                 .any(|c| c.entity_path().to_string() == "/world/labels/1" && c.components().contains_key(&clear))
         );
+    }
+
+    #[test]
+    fn a_hidden_vector_its_name_and_its_path_are_cleared_then_and_never_drawn_again() {
+        let text = "view front orthographic\nframe b at (3, 0, 0)\nvector p = (1, 0, 0)\nstep \"turn\"\n\
+                    rotate p global z 90deg frames 5\nstep \"on\"\nhide p\nrotate b global z 90deg frames 5\n";
+        let (lesson, chunks) = recorded(text);
+        let hidden = lesson.vectors[0].hidden_at().expect("hidden");
+        assert_eq!(hidden, lesson.steps[2].first_tick, "from the step it is hidden in");
+        let clear = rerun::Clear::descriptor_is_recursive().component;
+        let frames = |path: &str, cleared: bool| -> Vec<i64> {
+            chunks
+                .iter()
+                .filter(|c| c.entity_path().to_string() == path && c.components().contains_key(&clear) == cleared)
+                .flat_map(|c| c.timelines()[&rerun::TimelineName::from_static_str(FRAME_TIMELINE)].times_raw().to_vec())
+                .collect()
+        };
+        for path in ["/world/vectors/p", "/world/eye/labels/vectors/p/label", "/world/paths/p/1"] {
+            assert_eq!(frames(path, true), [hidden as i64], "{path} is cleared when hidden");
+        }
+        for path in
+            ["/world/vectors/p", "/world/vectors/p/label", "/world/eye/labels/vectors/p/label", "/world/paths/p/1"]
+        {
+            let drawn = frames(path, false);
+            assert!(!drawn.is_empty() && drawn.iter().all(|&t| t < hidden as i64), "{path}: {drawn:?}");
+        }
     }
 
     #[test]

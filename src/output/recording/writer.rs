@@ -129,11 +129,16 @@ impl Writer<'_> {
                 Place::Scene => {
                     if !plain {
                         let at = |tick: u64| placed(tick).map(|p| p[..3].to_vec());
-                        let labels = Labels { path: &style::frame_axis_labels(&path), words: &["x", "y", "z"], colors: &axis_colors };
+                        let labels = Labels {
+                            path: &style::frame_axis_labels(&path),
+                            words: &["x", "y", "z"],
+                            colors: &axis_colors,
+                        };
                         self.labels(place, Some(index), &labels, first, ticks.clone(), &at)?;
                     }
                     let at = |tick: u64| placed(tick).map(|p| vec![p[3]]);
-                    let labels = Labels { path: &style::frame_name_label(&path), words: &[&track.name], colors: &[name_color] };
+                    let labels =
+                        Labels { path: &style::frame_name_label(&path), words: &[&track.name], colors: &[name_color] };
                     self.labels(place, Some(index), &labels, first, ticks, &at)?;
                 }
                 Place::Image(_) => {
@@ -150,6 +155,9 @@ impl Writer<'_> {
             let holder = track.frame.as_ref().and_then(|f| lesson.frames.iter().position(|t| &t.name == f));
             let color = style::label_color(style::rgb(track.color));
             let at = |tick: u64| {
+                if !track.drawn_at(tick) {
+                    return None;
+                }
                 let value = track.track.at(tick)?;
                 let pose = match holder {
                     Some(frame) => lesson.world_pose(frame, tick)?,
@@ -224,7 +232,10 @@ impl Writer<'_> {
                 };
                 let full = |points: &[[f32; 3]]| -> Box<dyn AsComponents> {
                     Box::new(
-                        Points3D::new(points.iter().copied()).with_labels(words.iter().copied()).with_colors(colors()).with_radii([0.001]),
+                        Points3D::new(points.iter().copied())
+                            .with_labels(words.iter().copied())
+                            .with_colors(colors())
+                            .with_radii([0.001]),
                     )
                 };
                 let moves = |rows: &[Vec<[f32; 3]>]| {
@@ -243,7 +254,10 @@ impl Writer<'_> {
                 };
                 let full = |points: &[[f32; 2]]| -> Box<dyn AsComponents> {
                     Box::new(
-                        Points2D::new(points.iter().copied()).with_labels(words.iter().copied()).with_colors(colors()).with_radii([0.5]),
+                        Points2D::new(points.iter().copied())
+                            .with_labels(words.iter().copied())
+                            .with_colors(colors())
+                            .with_radii([0.5]),
                     )
                 };
                 let moves = |rows: &[Vec<[f32; 2]>]| {
@@ -449,6 +463,9 @@ impl Writer<'_> {
         let color = rgb(style::rgb(track.color));
         // Its name is placed where the camera sees it clear ([`Writer::placed_labels`]).
         rows::rows(&track.track, self.window.clone(), self.hold, &[], &mut |row| {
+            if !track.drawn_at(row.tick) {
+                return Ok(());
+            }
             if styled {
                 return arrows.push(row.tick, row.value);
             }
@@ -459,7 +476,20 @@ impl Writer<'_> {
                 .with_radii([0.02]);
             self.row(path.as_str(), row.tick, &style)
         })?;
-        arrows.finish()
+        arrows.finish()?;
+        // Hidden: gone from then on, its name with it, in an orthographic view's image too.
+        if let Some(hidden) = track.hidden_at().filter(|tick| self.window.contains(tick)) {
+            self.row(path.as_str(), hidden, &rerun::Clear::recursive())?;
+            if camera::orthographic(self.lesson).is_some() {
+                self.row(style::projected(&style::label_of(&path)), hidden, &rerun::Clear::flat())?;
+            }
+        }
+        Ok(())
+    }
+
+    /// The tick from which the vector `owner` (if it is one) is hidden.
+    fn hidden_at(&self, owner: &str) -> Option<u64> {
+        self.lesson.vectors.iter().find(|v| v.name == owner).and_then(crate::model::VectorTrack::hidden_at)
     }
 
     /// Words in the scene: a point too small to see, labelled.
@@ -483,7 +513,15 @@ impl Writer<'_> {
     }
 
     fn path(&self, path: &crate::model::Path) -> Result<(), RecordError> {
-        let Some(tick) = self.appears_at(path.tick) else { return Ok(()) };
+        let hidden = self.hidden_at(&path.owner);
+        let entity = style::path(&self.lesson.frames, path);
+        // Hidden with the vector that traced it.
+        if let Some(at) = hidden.filter(|at| self.window.contains(at) && *at >= path.tick) {
+            self.row(entity.as_str(), at, &rerun::Clear::flat())?;
+        }
+        let Some(tick) = self.appears_at(path.tick).filter(|&tick| hidden.is_none_or(|at| tick < at)) else {
+            return Ok(());
+        };
         let colors = path.strips.iter().map(|strip| match strip.tracer {
             Tracer::Axis(axis) => rgb(BODY_AXIS_COLORS[axis]),
             Tracer::Vector(color) => rgb(style::rgb(color)),
@@ -491,7 +529,7 @@ impl Writer<'_> {
         });
         let strips = path.strips.iter().map(|strip| strip.points.iter().copied().map(to_f32).collect::<Vec<_>>());
         let lines = LineStrips3D::new(strips).with_colors(colors).with_radii([0.006]);
-        self.row(style::path(&self.lesson.frames, path), tick, &lines)
+        self.row(entity, tick, &lines)
     }
 
     /// The plots of `group`: one, or the curves of a quantity that one walk along a frame's
@@ -584,7 +622,12 @@ impl Writer<'_> {
             _ => rgb(frame.and_then(|f| own_colors[f]).unwrap_or(PLOT_COLORS[0])),
         };
         let own = frame.and_then(|f| own_colors[f]).unwrap_or(PLOT_COLORS[0]);
-        let width = style::curve_width(place.0, place.1, own);
+        // A measured tilt is noise around a few degrees: rims would make a wall of the first
+        // curve, over the others. Each is a thin line.
+        let width = match &plot.plot {
+            crate::model::Plot::Tilt { .. } => style::NOISY_WIDTH,
+            _ => style::curve_width(place.0, place.1, own),
+        };
         self.static_row(
             style.path.as_str(),
             &SeriesLines::new().with_names([style.label.as_str()]).with_colors([color]).with_widths([width]),
