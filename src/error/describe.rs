@@ -382,6 +382,17 @@ impl ErrorKind {
                 earlier: Some(Earlier { span: *hidden, label: "hidden here" }),
                 ..text(format!("vector `{name}` is already hidden"), "hidden already")
             },
+            Self::NoSuchLabel { written, shown } => Description {
+                help: Some(if shown.is_empty() {
+                    "no label is shown here".into()
+                } else {
+                    format!(
+                        "write the words as their `label` does, quotes and placeholders too; shown here: {}",
+                        shown.iter().take(5).map(String::as_str).collect::<Vec<_>>().join(", ")
+                    )
+                }),
+                ..text(format!("no label {written} is shown here to hide"), "no such label shown")
+            },
             Self::MovesHidden { name, hidden } => Description {
                 help: Some(format!("move `{name}` before its `hide`, or define a new vector to move")),
                 earlier: Some(Earlier { span: *hidden, label: "hidden here" }),

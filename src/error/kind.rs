@@ -392,6 +392,13 @@ pub enum ErrorKind {
         /// Where it was hidden.
         hidden: Span,
     },
+    /// `hide` of words no label shows.
+    NoSuchLabel {
+        /// The words, as written.
+        written: String,
+        /// The labels shown, as written.
+        shown: Vec<String>,
+    },
     /// A motion of a vector after `hide`.
     MovesHidden {
         /// The vector.

@@ -157,8 +157,26 @@ impl Evaluator<'_> {
         vector.hidden = Some((tick, span));
         Ok(())
     }
+    /// Takes the labels written `written` (quotes included) off the screen from now on.
+    ///
+    /// # Errors
+    ///
+    /// If none is shown.
+    pub fn hide_label(&mut self, written: &str, span: Span) -> Result<()> {
+        let tick = self.timeline.tick;
+        let mut found = false;
+        for label in self.scene.labels.iter_mut().filter(|l| l.until.is_none() && l.written == written) {
+            label.until = Some(tick);
+            found = true;
+        }
+        if found {
+            return Ok(());
+        }
+        let shown = self.scene.labels.iter().filter(|l| l.until.is_none()).map(|l| l.written.clone()).collect();
+        Err(Error::new(span, ErrorKind::NoSuchLabel { written: written.to_owned(), shown }))
+    }
     /// Draws words in the scene from now on.
-    pub fn push_label(&mut self, text: String, position: DVec3, color: Option<Color>, span: Span) {
+    pub fn push_label(&mut self, text: String, written: String, position: DVec3, color: Option<Color>, span: Span) {
         let tick = self.timeline.tick;
         // A label at the point of an earlier one replaces it: a step's result updated in place.
         for earlier in self.scene.labels.iter_mut().filter(|l| l.until.is_none()) {
@@ -166,7 +184,7 @@ impl Evaluator<'_> {
                 earlier.until = Some(tick);
             }
         }
-        self.scene.labels.push(SceneLabel { text, position, tick, until: None, color, span });
+        self.scene.labels.push(SceneLabel { text, written, position, tick, until: None, color, span });
     }
     /// Follows a quantity of a frame in a plot, from its next motion on.
     pub fn follow(&mut self, frame: usize, quantity: Followed) {

@@ -296,11 +296,15 @@ pub struct View {
 pub struct SceneLabel {
     /// The words.
     pub text: String,
+    /// The words as the lesson writes them, quotes and placeholders included: what `hide`
+    /// names them by.
+    pub written: String,
     /// Where.
     pub position: DVec3,
     /// From when.
     pub tick: u64,
-    /// Until when, if a later label at the same point replaces them then.
+    /// Until when, if a later label at the same point replaces them then, or a `hide` hides
+    /// them.
     pub until: Option<u64>,
     /// Their colour, if not the default.
     pub color: Option<Color>,

@@ -300,7 +300,8 @@ fn still_steps(lesson: &Lesson) -> Vec<Warning> {
         let Some(span) = step.span else { continue };
         let ticks = lesson.ticks_of_step(step.index);
         let moves = lesson.motions.iter().any(|(first, last)| ticks.contains(first) || ticks.contains(last));
-        let labelled = lesson.labels.iter().any(|l| ticks.contains(&l.tick));
+        let labelled =
+            lesson.labels.iter().any(|l| ticks.contains(&l.tick) || l.until.is_some_and(|u| ticks.contains(&u)));
         let traced = lesson.paths.iter().any(|p| ticks.contains(&p.tick));
         let hidden = lesson.vectors.iter().any(|v| v.hidden_at().is_some_and(|at| ticks.contains(&at)));
         let plotted = lesson.plots.iter().any(|p| p.data.span().is_some_and(|(first, _)| ticks.contains(&first)));

@@ -1,34 +1,49 @@
-//! `hide VECTOR`: takes a vector off the screen from here on, with its name and the paths its
-//! motions traced: an arrow a step is done with, so that the next step's are not drawn among
-//! it. Its value stays, for the expressions and checks that name it; it cannot move again.
+//! `hide VECTOR`, `hide "TEXT"`: takes a vector, or a label, off the screen from here on: an
+//! arrow or a caption a step is done with, so that the next step's are not drawn among it. A
+//! vector goes with its name and the paths its motions traced; its value stays, for the
+//! expressions and checks that name it, and it cannot move again.
 
 use super::statement::{Statement, Syntax};
 use crate::error::Error;
 use crate::eval::Evaluator;
 use crate::source::Span;
 use crate::syntax::ast::Name;
+use crate::syntax::lexer::TokenKind;
 use crate::syntax::parser::Parser;
 
-/// `hide VECTOR`
+/// `hide VECTOR` or `hide "TEXT"`
 #[derive(Debug, Clone, PartialEq)]
-pub struct Hide {
-    /// The vector.
-    pub vector: Name,
+pub enum Hide {
+    /// A vector, by its name.
+    Vector(Name),
+    /// The labels written so, quotes included, as the lesson writes them.
+    Label(Span),
 }
 
 impl Statement for Hide {
     const SYNTAX: Syntax = Syntax {
         keyword: "hide",
-        forms: &["hide NAME"],
-        summary: "takes a vector, its name and the paths it traced off the screen from here on; its value stays",
+        forms: &["hide NAME", "hide TEXT"],
+        summary: "takes a vector (with its name and paths) or a label off the screen from here on; a vector's value stays",
     };
 
     fn parse(p: &mut Parser<'_>) -> Result<Self, Error> {
-        Ok(Self { vector: p.name("the vector to hide")? })
+        if matches!(p.peek_kind(), TokenKind::Str(_)) {
+            return Ok(Self::Label(p.text()?.span));
+        }
+        Ok(Self::Vector(p.name("the vector, or the label in quotes, to hide")?))
     }
 
     fn evaluate(&self, ev: &mut Evaluator<'_>, span: Span) -> Result<(), Error> {
-        let index = ev.vector(&self.vector)?;
-        ev.hide_vector(index, span)
+        match self {
+            Self::Vector(name) => {
+                let index = ev.vector(name)?;
+                ev.hide_vector(index, span)
+            }
+            Self::Label(words) => {
+                let written = ev.source().slice(*words).to_owned();
+                ev.hide_label(&written, *words)
+            }
+        }
     }
 }

@@ -43,7 +43,8 @@ impl Statement for Label {
         let position = ev.vector_value(&self.at)?;
         let color = self.color.as_ref().map(color_named).transpose()?;
         let text = ev.one_line(&self.text)?;
-        ev.push_label(text, position, color, span);
+        let written = ev.source().slice(self.text.span).to_owned();
+        ev.push_label(text, written, position, color, span);
         Ok(())
     }
 }

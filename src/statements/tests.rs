@@ -887,3 +887,18 @@ fn a_hidden_vector_keeps_its_value_but_cannot_move_or_be_hidden_again() {
         [ErrorKind::WrongKind { found: "frame", wanted: "vector", .. }]
     ));
 }
+
+#[test]
+fn a_label_is_hidden_by_its_words_as_written() {
+    let text = "let a = 30deg\nlabel \"turned {{ a }}\" at (0, 0, 2)\nlabel \"here\" at (0, 0, 3)\nstep \"on\"\n\
+                hide \"turned {{ a }}\"\n";
+    let lesson = compiled(text);
+    assert_eq!(lesson.labels[0].until, Some(lesson.steps[1].first_tick));
+    assert_eq!(lesson.labels[1].until, None, "the other stays");
+    // Words no label shown has: an error that lists those shown.
+    let found = evaluation_errors(&text.replace("hide \"turned {{ a }}\"", "hide \"turned 30°\""));
+    assert!(
+        matches!(&found[..], [ErrorKind::NoSuchLabel { written, shown }] if written == "\"turned 30°\"" && shown.len() == 2),
+        "{found:?}"
+    );
+}
