@@ -166,12 +166,24 @@ pub fn camera_in(lesson: &Lesson, aspect: f64) -> Camera {
         points.iter().fold((DVec3::splat(f64::MAX), DVec3::splat(f64::MIN)), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
     let middle = (low + high) / 2.0;
     let view = lesson.view;
-    let target = view.and_then(|v| v.target).unwrap_or(middle);
     let eye_from = |direction: DVec3, up: DVec3| {
         // Far enough that every point is inside the field of view, with a margin.
         let direction = direction.normalize();
         let right = direction.cross(up).normalize();
         let screen_up = right.cross(direction);
+        // Unless told where to look, at the middle of what is drawn as the screen shows it, so
+        // that it fills the view evenly, not at the middle of its box in the scene.
+        let centred = || {
+            let span = |axis: DVec3| {
+                let (low, high) = points
+                    .iter()
+                    .map(|p| (*p - middle).dot(axis))
+                    .fold((f64::MAX, f64::MIN), |(low, high), d| (low.min(d), high.max(d)));
+                (low + high) / 2.0
+            };
+            middle + right * span(right) + screen_up * span(screen_up)
+        };
+        let target = view.and_then(|v| v.target).unwrap_or_else(centred);
         let half = (FIELD_OF_VIEW / 2.0).tan();
         let back = points
             .iter()
@@ -182,10 +194,10 @@ pub fn camera_in(lesson: &Lesson, aspect: f64) -> Camera {
                 across / half + r.dot(-direction)
             })
             .fold(1.0, f64::max);
-        (target - direction * back * 1.12, up)
+        (target - direction * back * 1.12, up, target)
     };
     let orthographic = view.is_some_and(|v| v.orthographic);
-    let (eye, up) = match view.map(|v| v.eye) {
+    let (eye, up, target) = match view.map(|v| v.eye) {
         None => eye_from(DVec3::new(-1.0, 1.6, -0.9), DVec3::Z),
         Some(Eye::Top) => eye_from(-DVec3::Z, DVec3::Y),
         Some(Eye::Front) => eye_from(DVec3::Y, DVec3::Z),
