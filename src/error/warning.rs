@@ -66,6 +66,17 @@ pub enum WarningKind {
         /// Whether the camera is the one placed to show the whole lesson, not a `view`'s.
         automatic: bool,
     },
+    /// A label drawn over an arrow that is not its own: the arrow's shaft runs under its words.
+    LabelOnArrow {
+        /// The label.
+        label: String,
+        /// The arrow: "world X", "`body`'s y", "vector `v`".
+        arrow: String,
+        /// Where the arrow is defined, if in the lesson.
+        arrow_span: Option<Span>,
+        /// The first step at which it is.
+        step: usize,
+    },
     /// A frame at the world origin: its axes and labels lie on the world's.
     AtOrigin {
         /// The frame.
@@ -138,6 +149,14 @@ impl WarningKind {
                         "labels `{label}` and `{other}` overlap at the recording's camera (step {step}): their middles are {pixels:.0} pixels apart, less than their words need"
                     ),
                     "its label is drawn over another",
+                )
+            },
+            Self::LabelOnArrow { label, arrow, arrow_span, step } => Description {
+                help: Some(format!("move the label's statement, or the arrow's, with `at (x, y, z)`; {SILENCE}")),
+                earlier: arrow_span.map(|span| Earlier { span, label: "the arrow's statement" }),
+                ..text(
+                    format!("label `{label}` is drawn over {arrow} at the recording's camera (step {step}): the arrow runs under its words"),
+                    "its label is drawn over an arrow",
                 )
             },
             Self::SharedColor { vector, frame, frame_span, color } => Description {

@@ -123,13 +123,40 @@ pub fn label_box(words: &str) -> (f64, f64) {
 }
 
 /// Where the labels `x`, `y`, `z` and the name `name` of a frame at `pose` in the world are
-/// drawn, as `camera` sees them: each axis's past its head, the name between the axes.
+/// drawn, as `camera` sees them: each axis's past its head, the name clear of the axes and of
+/// the arrows `from_origin` (directions in the world) drawn from its origin.
 #[must_use]
-pub fn frame_labels(camera: &Camera, pose: Pose, name: &str) -> [DVec3; 4] {
+pub fn frame_labels(camera: &Camera, pose: Pose, name: &str, from_origin: &[DVec3]) -> [DVec3; 4] {
     let axes = crate::math::BODY_AXES.map(|axis| crate::math::local_to_world(pose.q, axis));
     let tip = |k: usize, word: &str| camera.label_beyond(pose.p + axes[k], axes[k], word);
-    [tip(0, "x"), tip(1, "y"), tip(2, "z"), camera.label_between(pose.p, axes, name)]
+    let arrows: Vec<DVec3> = axes.iter().chain(from_origin).copied().collect();
+    [tip(0, "x"), tip(1, "y"), tip(2, "z"), camera.label_between(pose.p, &arrows, name)]
 }
+
+/// Where the labels of frame `index` of `lesson` are drawn at `tick` ([`frame_labels`]), as
+/// `camera` sees them; `None` before it is defined.
+#[must_use]
+pub fn frame_labels_at(camera: &Camera, lesson: &Lesson, index: usize, tick: u64) -> Option<[DVec3; 4]> {
+    let pose = lesson.world_pose(index, tick)?;
+    // The vectors drawn then from the frame's origin, in the world.
+    let from_origin: Vec<DVec3> = lesson
+        .vectors
+        .iter()
+        .filter(|v| v.drawn_at(tick))
+        .filter_map(|v| {
+            let holder = match v.frame.as_ref().and_then(|f| lesson.frames.iter().position(|t| &t.name == f)) {
+                Some(frame) => lesson.world_pose(frame, tick)?,
+                None => Pose::IDENTITY,
+            };
+            let value = crate::math::local_to_world(holder.q, v.track.at(tick)?);
+            (holder.carry(v.origin).distance(pose.p) < FROM_ORIGIN).then_some(value)
+        })
+        .collect();
+    Some(frame_labels(camera, pose, &lesson.frames[index].name, &from_origin))
+}
+
+/// How near a frame's origin a vector's base is to count as drawn from it.
+const FROM_ORIGIN: f64 = 0.05;
 
 /// Where the label `words` of the world's axis `axis` (a unit vector) is drawn, as `camera`
 /// sees it: past its head.
@@ -139,10 +166,86 @@ pub fn world_axis_label(camera: &Camera, axis: DVec3, words: &str) -> DVec3 {
 }
 
 /// Where the name `name` of a vector `v` drawn from `base`, both in the world, is drawn, as
-/// `camera` sees it: past its head.
+/// `camera` sees it: past its head, and further out along it if that is where one of the labels
+/// `avoid` (points and words) is, up to [`MOST_SLIDE`] pixels further.
 #[must_use]
-pub fn vector_label(camera: &Camera, base: DVec3, v: DVec3, name: &str) -> DVec3 {
-    camera.label_beyond(base + v, v, name)
+pub fn vector_label(camera: &Camera, base: DVec3, v: DVec3, name: &str, avoid: &[(DVec3, &str)]) -> DVec3 {
+    let tip = base + v;
+    let toward = camera.screen_direction(tip, v).unwrap_or((0.0, 1.0));
+    let boxes: Vec<_> = avoid.iter().filter_map(|(at, words)| label_rect(camera, *at, words)).collect();
+    let clear = |anchor: DVec3| {
+        label_rect(camera, anchor, name)
+            .is_none_or(|(l, t, r, b)| boxes.iter().all(|&(l2, t2, r2, b2)| r <= l2 || r2 <= l || b <= t2 || b2 <= t))
+    };
+    let mut slide = 0.0;
+    loop {
+        let anchor = camera.label_toward_by(tip, toward, name, slide);
+        if slide >= MOST_SLIDE || clear(anchor) {
+            return if clear(anchor) { anchor } else { camera.label_toward_by(tip, toward, name, 0.0) };
+        }
+        slide += SLIDE_STEP;
+    }
+}
+
+/// How much further out along its arrow a vector's name may slide, in pixels, to clear a
+/// frame's labels, and in what steps.
+const MOST_SLIDE: f64 = 40.0;
+const SLIDE_STEP: f64 = 4.0;
+
+/// Where the name of vector `index` of `lesson` is drawn at `tick` ([`vector_label`]), as
+/// `camera` sees it: clear of the labels of a frame whose origin it is drawn from. `None` where
+/// it is not drawn.
+#[must_use]
+pub fn vector_label_at(camera: &Camera, lesson: &Lesson, index: usize, tick: u64) -> Option<DVec3> {
+    let vector = &lesson.vectors[index];
+    if !vector.drawn_at(tick) {
+        return None;
+    }
+    let holder = match vector.frame.as_ref().and_then(|f| lesson.frames.iter().position(|t| &t.name == f)) {
+        Some(frame) => lesson.world_pose(frame, tick)?,
+        None => Pose::IDENTITY,
+    };
+    let base = holder.carry(vector.origin);
+    let v = crate::math::local_to_world(holder.q, vector.track.at(tick)?);
+    let mut avoid: Vec<(DVec3, String)> = Vec::new();
+    for (frame, track) in lesson.frames.iter().enumerate() {
+        let at_base = lesson.world_pose(frame, tick).is_some_and(|pose| pose.p.distance(base) < FROM_ORIGIN);
+        if let Some(labels) = at_base.then(|| frame_labels_at(camera, lesson, frame, tick)).flatten() {
+            let words = ["x", "y", "z", track.name.as_str()];
+            avoid.extend(labels.into_iter().zip(words).map(|(at, w)| (at, w.to_owned())));
+        }
+    }
+    let avoid: Vec<(DVec3, &str)> = avoid.iter().map(|(at, w)| (*at, w.as_str())).collect();
+    Some(vector_label(camera, base, v, &vector.name, &avoid))
+}
+
+/// The box, on the screen of `camera`'s view, that the label `words` anchored at `anchor` is
+/// drawn in: left, top, right, bottom, in pixels; `None` behind the eye.
+#[must_use]
+pub fn label_rect(camera: &Camera, anchor: DVec3, words: &str) -> Option<(f64, f64, f64, f64)> {
+    let (x, y) = camera.project(anchor, camera.pixels())?;
+    let (width, height) = label_box(words);
+    Some((x - width / 2.0, y + LABEL_DROP, x + width / 2.0, y + LABEL_DROP + height))
+}
+
+/// Whether the segment from `a` to `b` (on the screen, in pixels) runs through the box
+/// `(left, top, right, bottom)`.
+#[must_use]
+pub fn crosses(a: (f64, f64), b: (f64, f64), (left, top, right, bottom): (f64, f64, f64, f64)) -> bool {
+    // Clipped against each side in turn (Liang and Barsky): what is left is inside.
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let (mut enter, mut leave) = (0.0_f64, 1.0_f64);
+    for (p, q) in [(-dx, a.0 - left), (dx, right - a.0), (-dy, a.1 - top), (dy, bottom - a.1)] {
+        if p.abs() < 1e-12 {
+            if q < 0.0 {
+                return false;
+            }
+        } else {
+            let t = q / p;
+            if p < 0.0 { enter = enter.max(t) } else { leave = leave.min(t) }
+        }
+    }
+    enter <= leave
 }
 
 /// The camera of a lesson: its `view` (straight down, from the front or the side, or from a
@@ -340,10 +443,16 @@ impl Camera {
     /// y down, of unit length): beside it, not on it.
     #[must_use]
     pub fn label_toward(&self, point: DVec3, toward: (f64, f64), words: &str) -> DVec3 {
+        self.label_toward_by(point, toward, words, 0.0)
+    }
+
+    /// [`Camera::label_toward`], `further` pixels further out.
+    #[must_use]
+    pub fn label_toward_by(&self, point: DVec3, toward: (f64, f64), words: &str, further: f64) -> DVec3 {
         let Some((_, scale)) = self.scale_at(point) else { return point };
         let (width, height) = label_box(words);
         // The box's centre, as far along `toward` as its own half extent that way, and a gap.
-        let reach = LABEL_GAP + (toward.0.abs() * width + toward.1.abs() * height) / 2.0;
+        let reach = further + LABEL_GAP + (toward.0.abs() * width + toward.1.abs() * height) / 2.0;
         let centre = (toward.0 * reach, toward.1 * reach);
         // Its point, above the centre by as much as the viewer puts the box below it.
         let (dx, dy) = (centre.0, centre.1 - LABEL_DROP - height / 2.0);
@@ -364,7 +473,7 @@ impl Camera {
     /// [`NAME_CLEARANCE`] of there; then the first of the diagonals below, the sides, the
     /// diagonals above and above that is as clear; if none is, the clearest of them.
     #[must_use]
-    pub fn label_between(&self, origin: DVec3, axes: [DVec3; 3], words: &str) -> DVec3 {
+    pub fn label_between(&self, origin: DVec3, axes: &[DVec3], words: &str) -> DVec3 {
         let drawn: Vec<(f64, f64)> =
             axes.iter().filter_map(|axis| self.screen_direction(origin + *axis, *axis)).collect();
         // Below first, then the diagonals below, the sides, the diagonals above, above.
@@ -475,6 +584,39 @@ mod tests {
     }
 
     #[test]
+    fn a_vector_s_name_slides_out_along_it_to_clear_a_label_where_it_would_be() {
+        let camera = Camera {
+            eye: DVec3::new(0.0, -10.0, 0.0),
+            target: DVec3::ZERO,
+            up: DVec3::Z,
+            orthographic: None,
+            depth: 0.0,
+            aspect: 1.0,
+        };
+        let (base, v) = (DVec3::ZERO, DVec3::X);
+        let free = vector_label(&camera, base, v, "p", &[]);
+        let slid = vector_label(&camera, base, v, "p", &[(free, "y")]);
+        let (a, b) = (camera.project(free, camera.pixels()).unwrap(), camera.project(slid, camera.pixels()).unwrap());
+        assert!(b.0 > a.0 && (b.1 - a.1).abs() < 1e-6, "further out along the arrow: {a:?} {b:?}");
+        let (l, t, r, bottom) = label_rect(&camera, slid, "p").unwrap();
+        let (l2, t2, r2, b2) = label_rect(&camera, free, "y").unwrap();
+        assert!(r <= l2 || r2 <= l || bottom <= t2 || b2 <= t, "clear of it");
+        // Nothing in the way: where it would be anyway.
+        assert_eq!(vector_label(&camera, base, v, "p", &[(DVec3::new(0.0, 0.0, 3.0), "y")]), free);
+    }
+
+    #[test]
+    fn a_segment_crosses_a_box_it_runs_through_and_not_one_it_passes() {
+        let rect = (0.0, 0.0, 10.0, 10.0);
+        assert!(crosses((-5.0, 5.0), (15.0, 5.0), rect), "through");
+        assert!(crosses((5.0, 5.0), (5.0, 6.0), rect), "inside");
+        assert!(!crosses((-5.0, -1.0), (15.0, -1.0), rect), "above");
+        assert!(!crosses((-5.0, 5.0), (-1.0, 5.0), rect), "short of it");
+        assert!(crosses((-5.0, -5.0), (15.0, 15.0), rect), "diagonally");
+        assert!(!crosses((-5.0, 6.0), (6.0, 17.0), rect) || crosses((-5.0, 6.0), (6.0, 17.0), (0.0, 0.0, 10.0, 10.0)));
+    }
+
+    #[test]
     fn a_frame_s_name_is_below_its_origin_unless_an_axis_points_there() {
         let camera = Camera {
             eye: DVec3::new(0.0, -10.0, 0.0),
@@ -487,7 +629,7 @@ mod tests {
         let origin = DVec3::new(1.0, 0.0, 1.0);
         let at = camera.project(origin, camera.pixels()).unwrap();
         let centre = |axes: [DVec3; 3]| {
-            let (left, top, right, bottom) = drawn_box(&camera, camera.label_between(origin, axes, "body"), "body");
+            let (left, top, right, bottom) = drawn_box(&camera, camera.label_between(origin, &axes, "body"), "body");
             ((left + right) / 2.0 - at.0, (top + bottom) / 2.0 - at.1)
         };
         // Lined up with the world: x right, y away, z up; below is clear.

@@ -123,8 +123,9 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
                 label: camera::world_axis_label(&camera, axis, &format!("world {name}")),
             })
             .collect();
-        let frame_labels: Vec<[DVec3; 4]> =
-            frames.iter().zip(&poses).map(|(frame, pose)| camera::frame_labels(&camera, *pose, &frame.name)).collect();
+        let frame_labels: Vec<[DVec3; 4]> = (0..frames.len())
+            .map(|i| camera::frame_labels_at(&camera, lesson, i, end).unwrap_or([poses[i].p; 4]))
+            .collect();
         for (i, frame) in frames.iter().enumerate() {
             for (k, (axis, name)) in math::BODY_AXES.iter().zip(["x", "y", "z"]).enumerate() {
                 let direction = math::local_to_world(turned[i], *axis);
@@ -151,7 +152,7 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
                         Some(f) => (poses[f].carry(track.origin), math::local_to_world(turned[f], named.value)),
                         None => (track.origin, named.value),
                     };
-                let label = camera::vector_label(&camera, base, direction, &track.name);
+                let label = camera::vector_label_at(&camera, lesson, j, end).unwrap_or(base + direction);
                 Arrow {
                     owner: Owner::Vector(j),
                     name: format!("vector `{}`", track.name),
@@ -213,6 +214,19 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
             words: l.text.clone(),
             anchor: l.position,
         }));
+        labels_on_arrows(&texts, &arrows, &camera, |text, arrow| {
+            if meant(text.owner) || meant(arrow.owner) || !pair(text.owner, arrow.owner) {
+                return;
+            }
+            let Some(at) = span(text.owner).or(span(arrow.owner)) else { return };
+            let kind = WarningKind::LabelOnArrow {
+                label: text.words.clone(),
+                arrow: arrow.name.clone(),
+                arrow_span: span(arrow.owner),
+                step: step.index,
+            };
+            out.push(Warning { span: at, kind });
+        });
         let placed: Vec<Option<(f64, f64)>> = texts.iter().map(|t| camera.project(t.anchor, camera.pixels())).collect();
         for b in 0..texts.len() {
             for a in 0..b {
@@ -248,6 +262,29 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
     }
     out.sort_by_key(|w| (w.span.start, w.span.end));
     out
+}
+
+/// How far inside a label's box an arrow must run to count as under it, in pixels: one that
+/// grazes its edge does not hide its words.
+const UNDER_LABEL: f64 = 4.0;
+
+/// Labels drawn over an arrow not their own, at the end of each step.
+fn labels_on_arrows(texts: &[Text], arrows: &[Arrow], camera: &camera::Camera, mut warn: impl FnMut(&Text, &Arrow)) {
+    for text in texts {
+        let Some((left, top, right, bottom)) = camera::label_rect(camera, text.anchor, &text.words) else { continue };
+        let inner = (left + UNDER_LABEL, top + UNDER_LABEL, right - UNDER_LABEL, bottom - UNDER_LABEL);
+        for arrow in arrows.iter().filter(|a| a.owner != text.owner && a.direction.length() > 1e-6) {
+            let (Some(a), Some(b)) = (
+                camera.project(arrow.base, camera.pixels()),
+                camera.project(arrow.base + arrow.direction, camera.pixels()),
+            ) else {
+                continue;
+            };
+            if camera::crosses(a, b, inner) {
+                warn(text, arrow);
+            }
+        }
+    }
 }
 
 /// Arrows whose colour says an axis they are not: red, green and blue mean x, y and z.
@@ -445,6 +482,19 @@ mod tests {
         // A step that only hides something is no still step.
         let still = kinds(&format!("{APART}vector v = (0, 0, 1) at (0, 0, 3)\nstep \"gone\"\nhide v\n"));
         assert_eq!(still, []);
+    }
+
+    #[test]
+    fn a_label_over_an_arrow_not_its_own_is_warned_of_unless_meant() {
+        let text = format!("{APART}vector v = (0, 0, 2) at (0, 0, 3)\nstep \"s\"\nlabel \"mid\" at (0, 0, 4)\n");
+        let found = kinds(&text);
+        assert!(
+            matches!(&found[..], [WarningKind::LabelOnArrow { label, arrow, step: 1, .. }] if label == "mid" && arrow == "vector `v`"),
+            "{found:?}"
+        );
+        assert_eq!(kinds(&text.replace("at (0, 0, 3)", "at (0, 0, 3) overlapping")), []);
+        // Beside it, clear.
+        assert_eq!(kinds(&text.replace("(0, 0, 4)", "(0, -2, 4)")), []);
     }
 
     #[test]

@@ -276,7 +276,7 @@ mod tests {
         assert_eq!(a.len(), 11, "a styled row and one for each frame of the motion");
         let seen = |p: glam::DVec3| pinhole.image_point(p).unwrap().map(|c| c as f32);
         let view = camera::camera(&lesson);
-        let placed = |tick: u64| camera::frame_labels(&view, lesson.world_pose(0, tick).unwrap(), "a");
+        let placed = |tick: u64| camera::frame_labels_at(&view, &lesson, 0, tick).unwrap();
         let x_label = |row: &[[f32; 2]]| row[0];
         assert_eq!(x_label(&a[0]), seen(placed(0)[0]));
         let turned = x_label(a.last().unwrap());

@@ -121,9 +121,15 @@ impl Writer<'_> {
             let path = style::frame(&lesson.frames, index);
             let name_color = own_colors[index].map_or(FRAME_NAME_COLOR, style::label_color);
             let plain = track.drawn.plain;
-            let placed = |tick: u64| Some(camera::frame_labels(camera, lesson.world_pose(index, tick)?, &track.name));
+            let placed = |tick: u64| camera::frame_labels_at(camera, lesson, index, tick);
             let mut ticks = Vec::new();
             self.chain_ticks(Some(index), &mut ticks);
+            // Its name keeps clear of the vectors drawn from its origin: where they come, go
+            // or move, it may move.
+            for vector in &lesson.vectors {
+                ticks.extend([Some(vector.track.first_tick()), vector.hidden_at()].into_iter().flatten());
+                self.track_ticks(&vector.track, &mut ticks);
+            }
             let first = track.orientation.first_tick();
             match place {
                 Place::Scene => {
@@ -151,25 +157,27 @@ impl Writer<'_> {
                 }
             }
         }
-        for track in lesson.vectors.iter().filter(|v| !v.drawn.plain) {
+        for (index, track) in lesson.vectors.iter().enumerate().filter(|(_, v)| !v.drawn.plain) {
             let holder = track.frame.as_ref().and_then(|f| lesson.frames.iter().position(|t| &t.name == f));
             let color = style::label_color(style::rgb(track.color));
-            let at = |tick: u64| {
-                if !track.drawn_at(tick) {
-                    return None;
-                }
-                let value = track.track.at(tick)?;
-                let pose = match holder {
-                    Some(frame) => lesson.world_pose(frame, tick)?,
-                    None => crate::math::pose::Pose::IDENTITY,
-                };
-                let base = pose.carry(track.origin);
-                Some(vec![camera::vector_label(camera, base, crate::math::local_to_world(pose.q, value), &track.name)])
-            };
+            let at = |tick: u64| camera::vector_label_at(camera, lesson, index, tick).map(|p| vec![p]);
             let path = style::label_of(&style::vector(&lesson.frames, track));
             let mut ticks = Vec::new();
             self.track_ticks(&track.track, &mut ticks);
             self.chain_ticks(holder, &mut ticks);
+            // It keeps clear of the labels of a frame it is drawn from, which move as it turns.
+            let first = track.track.first_tick();
+            let base = |tick: u64| match holder {
+                Some(frame) => lesson.world_pose(frame, tick).map(|pose| pose.carry(track.origin)),
+                None => Some(track.origin),
+            };
+            for frame in 0..lesson.frames.len() {
+                let from =
+                    lesson.world_pose(frame, first).zip(base(first)).is_some_and(|(pose, b)| pose.p.distance(b) < 0.05);
+                if from {
+                    self.chain_ticks(Some(frame), &mut ticks);
+                }
+            }
             let labels = Labels { path: &path, words: &[&track.name], colors: &[color] };
             self.labels(place, holder, &labels, track.track.first_tick(), ticks, &at)?;
         }
