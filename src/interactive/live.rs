@@ -114,6 +114,8 @@ pub struct Live<'a> {
     session: Option<Arc<LiveSession>>,
     /// The step last shown whole, if it was: the next one then carries on from its end.
     complete: Option<usize>,
+    /// The camera of the viewer's layout, which labels are placed for.
+    camera: crate::output::camera::Camera,
 }
 
 /// Where a live session's chunks go: to the viewer and to the saved file.
@@ -257,8 +259,9 @@ impl<'a> Live<'a> {
             .map(|path| RrdFile::create(lesson, &id, Opening::Live, Layout::Viewer, pace, path, None).map(Batched::new))
             .transpose()?;
         let clock = pace.clock(lesson);
-        let live = Self { lesson, viewer, save, clock, started, web, session, complete: None };
-        recording::send_scene(lesson, &live.outputs())?;
+        let camera = Layout::Viewer.camera(lesson);
+        let live = Self { lesson, viewer, save, clock, started, web, session, complete: None, camera };
+        recording::send_scene(lesson, &live.outputs(), &live.camera)?;
         Ok(live)
     }
 
@@ -336,7 +339,8 @@ impl<'a> Live<'a> {
         let stamp = |tick: u64| Stamp { step: index as i64, frame: tick as i64, seconds: clock.seconds(tick) - base };
         let first = ticks.start;
         let hold = !carries_on;
-        Writer { lesson: self.lesson, out: &out, stamp: &stamp, window: first..first + 1, hold }.send()?;
+        Writer { lesson: self.lesson, out: &out, camera: &self.camera, stamp: &stamp, window: first..first + 1, hold }
+            .send()?;
         for tick in first + 1..ticks.end {
             let due = Duration::from_secs_f64(stamp(tick).seconds.max(0.0));
             while let Some(left) = due.checked_sub(self.started.elapsed()) {
@@ -352,12 +356,28 @@ impl<'a> Live<'a> {
                             seconds: now + 1e-6 * (t - tick + 1) as f64,
                         };
                         let window = tick..ticks.end;
-                        Writer { lesson: self.lesson, out: &out, stamp: &at_once, window, hold: false }.send()?;
+                        Writer {
+                            lesson: self.lesson,
+                            out: &out,
+                            camera: &self.camera,
+                            stamp: &at_once,
+                            window,
+                            hold: false,
+                        }
+                        .send()?;
                         return Ok(Shown::Complete);
                     }
                 }
             }
-            Writer { lesson: self.lesson, out: &out, stamp: &stamp, window: tick..tick + 1, hold: false }.send()?;
+            Writer {
+                lesson: self.lesson,
+                out: &out,
+                camera: &self.camera,
+                stamp: &stamp,
+                window: tick..tick + 1,
+                hold: false,
+            }
+            .send()?;
         }
         Ok(Shown::Complete)
     }

@@ -19,6 +19,18 @@ pub const FIELD_OF_VIEW: f64 = 55.0 * std::f64::consts::PI / 180.0;
 /// for what is drawn to fit across that.
 pub const NARROWEST: f64 = 0.9;
 
+/// How high the viewer's layout draws the scene, in points, at a 1400 × 900 window: over the
+/// plots, three fifths of the height; without them, all of it.
+const VIEWER_HEIGHT: (f64, f64) = (480.0, 800.0);
+
+/// How wide the viewer's layout draws the scene, over how high, at a 1400 × 900 window: three
+/// fifths of the width beside the narration, over the plots if there are any. Measured, it is
+/// wider still; this keeps a narrower window's scene whole.
+#[must_use]
+pub fn viewer_aspect(lesson: &Lesson) -> f64 {
+    if style::plot_views(lesson) == 0 { 1.0 } else { 1.6 }
+}
+
 /// How high a lesson's page draws its scene, in pixels, at 1600 × 900 (measured).
 pub const PAGE_HEIGHT: f64 = 632.0;
 
@@ -62,6 +74,8 @@ pub struct Camera {
     pub depth: f64,
     /// How wide the view it is drawn for is, over how high.
     pub aspect: f64,
+    /// How high the view it is drawn for is, in pixels (points, on a screen that has them).
+    pub height: f64,
 }
 
 /// The camera an orthographic view is drawn through: where it is, how it is turned, and its
@@ -258,12 +272,21 @@ pub fn crosses(a: (f64, f64), b: (f64, f64), (left, top, right, bottom): (f64, f
 /// `check` measures: what a student sees.
 #[must_use]
 pub fn camera(lesson: &Lesson) -> Camera {
-    camera_in(lesson, page_aspect(lesson))
+    camera_in(lesson, page_aspect(lesson), PAGE_HEIGHT)
 }
 
-/// The camera of a lesson, as [`camera`] places it, for a view `aspect` as wide as it is high.
+/// The camera of a lesson as the viewer's layout draws it: as [`camera`] places it, further back
+/// for its narrower scene.
 #[must_use]
-pub fn camera_in(lesson: &Lesson, aspect: f64) -> Camera {
+pub fn viewer_camera(lesson: &Lesson) -> Camera {
+    let height = if style::plot_views(lesson) == 0 { VIEWER_HEIGHT.1 } else { VIEWER_HEIGHT.0 };
+    camera_in(lesson, viewer_aspect(lesson), height)
+}
+
+/// The camera of a lesson, as [`camera`] places it, for a view `aspect` as wide as it is high
+/// and `height` pixels high.
+#[must_use]
+pub fn camera_in(lesson: &Lesson, aspect: f64, height: f64) -> Camera {
     let points = drawn_points(lesson);
     let (low, high) =
         points.iter().fold((DVec3::splat(f64::MAX), DVec3::splat(f64::MIN)), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
@@ -311,7 +334,7 @@ pub fn camera_in(lesson: &Lesson, aspect: f64) -> Camera {
             eye_from(looking, if looking.cross(DVec3::Z).length() < 1e-6 { DVec3::Y } else { DVec3::Z })
         }
     };
-    let camera = Camera { eye, target, up, orthographic: None, depth: 0.0, aspect };
+    let camera = Camera { eye, target, up, orthographic: None, depth: 0.0, aspect, height };
     if !orthographic {
         return camera;
     }
@@ -403,7 +426,7 @@ impl Camera {
     /// How big the view it is drawn for is, in pixels: as a lesson's page draws it.
     #[must_use]
     pub fn pixels(&self) -> (f64, f64) {
-        (PAGE_HEIGHT * self.aspect, PAGE_HEIGHT)
+        (self.height * self.aspect, self.height)
     }
 
     /// How high, in the scene's units, an orthographic view of these half sizes is shown, as a
@@ -524,6 +547,7 @@ mod tests {
             orthographic: None,
             depth: 0.0,
             aspect: 1.0,
+            height: PAGE_HEIGHT,
         };
         let size = (800.0, 600.0);
         assert_eq!(camera.project(DVec3::ZERO, size), Some((400.0, 300.0)));
@@ -552,6 +576,7 @@ mod tests {
                 orthographic,
                 depth: 1.0,
                 aspect: 1.0,
+                height: PAGE_HEIGHT,
             };
             for k in 0..24 {
                 let angle = f64::from(k) * std::f64::consts::TAU / 24.0;
@@ -592,6 +617,7 @@ mod tests {
             orthographic: None,
             depth: 0.0,
             aspect: 1.0,
+            height: PAGE_HEIGHT,
         };
         let (base, v) = (DVec3::ZERO, DVec3::X);
         let free = vector_label(&camera, base, v, "p", &[]);
@@ -625,6 +651,7 @@ mod tests {
             orthographic: None,
             depth: 0.0,
             aspect: 1.0,
+            height: PAGE_HEIGHT,
         };
         let origin = DVec3::new(1.0, 0.0, 1.0);
         let at = camera.project(origin, camera.pixels()).unwrap();

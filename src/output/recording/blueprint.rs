@@ -51,6 +51,18 @@ pub enum Layout {
     Page,
 }
 
+impl Layout {
+    /// The camera the scene is seen through in this layout: the page's, or the viewer's, which
+    /// stands further back for its scene, drawn smaller. Labels are placed for it.
+    #[must_use]
+    pub fn camera(self, lesson: &Lesson) -> crate::output::camera::Camera {
+        match self {
+            Self::Page => crate::output::camera::camera(lesson),
+            Self::Viewer => crate::output::camera::viewer_camera(lesson),
+        }
+    }
+}
+
 /// How the viewer should open the recording.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Opening {
@@ -112,10 +124,7 @@ pub(crate) fn messages(
         Messages { store_id: store_id.clone(), messages: vec![store_info(StoreKind::Blueprint, blueprint_id)] };
     // The page's camera, or, for the viewer's layout, as far back again as its narrower scene
     // needs.
-    let camera = match layout {
-        Layout::Page => crate::output::camera::camera(lesson),
-        Layout::Viewer => crate::output::camera::camera_in(lesson, crate::output::camera::NARROWEST),
-    };
+    let camera = layout.camera(lesson);
     if camera.orthographic.is_some() {
         // The 2D view of a far pinhole, which sees the whole world: 3D without perspective.
         let everything = format!("{}/**", style::origin(style::WORLD));
@@ -124,7 +133,7 @@ pub(crate) fn messages(
         if let Some(pinhole) = camera.pinhole() {
             // A lesson's page draws its scene narrower than the viewer's layout does.
             let narrowest = match layout {
-                Layout::Viewer => crate::output::camera::NARROWEST,
+                Layout::Viewer => crate::output::camera::viewer_aspect(lesson),
                 Layout::Page => crate::output::camera::page_aspect(lesson) * crate::output::camera::PAGE_FIT,
             };
             let (x_range, y_range) = pinhole.view_bounds(narrowest);
@@ -648,7 +657,7 @@ mod tests {
             let narrowest = if layout == Layout::Page {
                 crate::output::camera::page_aspect(&lesson) * crate::output::camera::PAGE_FIT
             } else {
-                crate::output::camera::NARROWEST
+                crate::output::camera::viewer_aspect(&lesson)
             };
             assert!((y.0[1] - y.0[0]) * narrowest >= width - 1e-9, "{range:?}");
         }

@@ -112,7 +112,7 @@ pub fn write_rrd(
         path,
         Some(options.cancel),
     )?;
-    send_lesson_to(lesson, &file, options.pace).map_err(|e| file.error(e))?;
+    send_lesson_to(lesson, &file, options.pace, options.layout).map_err(|e| file.error(e))?;
     file.finish()
 }
 
@@ -131,7 +131,7 @@ pub fn rrd_bytes(lesson: &Lesson, recording_id: &str, options: RecordOptions<'_>
         Vec::new(),
         Some(options.cancel),
     )?;
-    send_lesson_to(lesson, &encoder, options.pace)?;
+    send_lesson_to(lesson, &encoder, options.pace, options.layout)?;
     encoder.finish()
 }
 
@@ -142,15 +142,16 @@ pub fn rrd_bytes(lesson: &Lesson, recording_id: &str, options: RecordOptions<'_>
 ///
 /// [`RecordError`] if the SDK refuses the data.
 pub fn send_lesson(lesson: &Lesson, rec: &RecordingStream, pace: Pace) -> Result<(), RecordError> {
-    send_lesson_to(lesson, &Streams(&[rec]), pace)
+    send_lesson_to(lesson, &Streams(&[rec]), pace, Layout::Viewer)
 }
 
-pub(crate) fn send_lesson_to(lesson: &Lesson, out: &dyn Chunks, pace: Pace) -> Result<(), RecordError> {
+pub(crate) fn send_lesson_to(lesson: &Lesson, out: &dyn Chunks, pace: Pace, layout: Layout) -> Result<(), RecordError> {
     let clock = pace.clock(lesson);
     let stamp =
         |tick: u64| Stamp { step: lesson.step_of_tick(tick) as i64, frame: tick as i64, seconds: clock.seconds(tick) };
-    send_scene(lesson, out)?;
-    Writer { lesson, out, stamp: &stamp, window: 0..lesson.ticks, hold: false }.send()
+    let camera = layout.camera(lesson);
+    send_scene(lesson, out, &camera)?;
+    Writer { lesson, out, camera: &camera, stamp: &stamp, window: 0..lesson.ticks, hold: false }.send()
 }
 
 /// The static part of the scene: the recording's name, the view coordinates, the world axes.
@@ -158,7 +159,11 @@ pub(crate) fn send_lesson_to(lesson: &Lesson, out: &dyn Chunks, pace: Pace) -> R
 /// # Errors
 ///
 /// [`RecordError`] if the SDK refuses the data.
-pub(crate) fn send_scene(lesson: &Lesson, out: &dyn Chunks) -> Result<(), RecordError> {
+pub(crate) fn send_scene(
+    lesson: &Lesson,
+    out: &dyn Chunks,
+    camera: &crate::output::camera::Camera,
+) -> Result<(), RecordError> {
     let info = rerun::RecordingInfo::update_fields().with_name(lesson.title.as_str());
     // Not the axis the view looks straight along, which would be a point under its label.
     let drawn = crate::output::camera::world_axes_drawn(lesson);
@@ -173,13 +178,12 @@ pub(crate) fn send_scene(lesson: &Lesson, out: &dyn Chunks) -> Result<(), Record
     let axes =
         Arrows3D::from_vectors(pick(axis_points(style::WORLD_AXIS_LENGTH))).with_colors(colors).with_radii([0.008]);
     // Labelled past their heads, as the camera sees them.
-    let camera = crate::output::camera::camera(lesson);
     let label_points: Vec<glam::DVec3> = [glam::DVec3::X, glam::DVec3::Y, glam::DVec3::Z]
         .into_iter()
         .zip(WORLD_AXES)
         .zip(drawn)
         .filter(|(_, d)| *d)
-        .map(|((axis, (_, name)), _)| crate::output::camera::world_axis_label(&camera, axis, &format!("world {name}")))
+        .map(|((axis, (_, name)), _)| crate::output::camera::world_axis_label(camera, axis, &format!("world {name}")))
         .collect();
     let labels = Points3D::new(label_points.iter().map(|p| to_f32(*p)))
         .with_labels(names.clone())
@@ -239,7 +243,7 @@ mod tests {
     fn recorded(text: &str) -> (Lesson, Vec<Chunk>) {
         let lesson = crate::compile(&Source::new("o.lesson", text)).unwrap();
         let out = Collected(RefCell::new(Vec::new()));
-        send_lesson_to(&lesson, &out, Pace::default()).unwrap();
+        send_lesson_to(&lesson, &out, Pace::default(), Layout::Page).unwrap();
         (lesson, out.0.into_inner())
     }
 

@@ -40,6 +40,8 @@ pub(crate) struct Writer<'a> {
     pub lesson: &'a Lesson,
     /// Where the chunks go.
     pub out: &'a dyn Chunks,
+    /// The camera the scene is seen through, which labels are placed for.
+    pub camera: &'a camera::Camera,
     /// Where each tick is shown on the timelines.
     pub stamp: &'a dyn Fn(u64) -> Stamp,
     /// The ticks to send.
@@ -97,10 +99,9 @@ impl Writer<'_> {
                 .collect();
             self.plots(&group, &own_colors)?;
         }
-        let camera = camera::camera(self.lesson);
-        self.placed_labels(&camera, Place::Scene, &own_colors)?;
+        self.placed_labels(self.camera, Place::Scene, &own_colors)?;
         if let Some(pinhole) = pinhole {
-            self.placed_labels(&camera, Place::Image(&pinhole), &own_colors)?;
+            self.placed_labels(self.camera, Place::Image(&pinhole), &own_colors)?;
         }
         self.narration()
     }
