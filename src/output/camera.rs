@@ -122,8 +122,10 @@ pub const LABEL_CHAR: f64 = 6.0;
 /// taller than the text each way), and how much wider than the text (6 px each side) and taller.
 const LABEL_DROP: f64 = 1.0;
 const LABEL_BOX_MARGIN: (f64, f64) = (12.0, 8.0);
-/// How far, in degrees on the screen, a frame's name keeps from the directions of its axes.
-const NAME_CLEARANCE: f64 = 40.0;
+/// How far inside a frame's name's box an arrow may graze it, in pixels, and how much further out
+/// the name goes when no direction is clear.
+const NAME_MARGIN: f64 = 2.0;
+const NAME_FURTHER: f64 = 12.0;
 /// The clear space left between a label's box and what it labels, in pixels.
 const LABEL_GAP: f64 = 4.0;
 
@@ -136,24 +138,86 @@ pub fn label_box(words: &str) -> (f64, f64) {
     (chars * LABEL_CHAR + LABEL_BOX_MARGIN.0, LABEL_TEXT_HEIGHT + LABEL_BOX_MARGIN.1)
 }
 
-/// Where the labels `x`, `y`, `z` and the name `name` of a frame at `pose` in the world are
-/// drawn, as `camera` sees them: each axis's past its head, the name clear of the axes and of
-/// the arrows `from_origin` (directions in the world) drawn from its origin.
+/// Where the labels `x`, `y`, `z` of a frame at `pose` in the world are drawn, as `camera` sees
+/// them: each past its axis's head.
 #[must_use]
-pub fn frame_labels(camera: &Camera, pose: Pose, name: &str, from_origin: &[DVec3]) -> [DVec3; 4] {
+pub fn frame_letters(camera: &Camera, pose: Pose) -> [DVec3; 3] {
     let axes = crate::math::BODY_AXES.map(|axis| crate::math::local_to_world(pose.q, axis));
-    let tip = |k: usize, word: &str| camera.label_beyond(pose.p + axes[k], axes[k], word);
-    let arrows: Vec<DVec3> = axes.iter().chain(from_origin).copied().collect();
-    [tip(0, "x"), tip(1, "y"), tip(2, "z"), camera.label_between(pose.p, &arrows, name)]
+    [0, 1, 2].map(|k| camera.label_beyond(pose.p + axes[k], axes[k], ["x", "y", "z"][k]))
 }
 
-/// Where the labels of frame `index` of `lesson` are drawn at `tick` ([`frame_labels`]), as
-/// `camera` sees them; `None` before it is defined.
+/// Where the labels of every frame of `lesson` are drawn at `tick`, as `camera` sees them: its
+/// letters `x`, `y`, `z` past its axes' heads ([`frame_letters`]), and its name beside its
+/// origin ([`Camera::label_between`]), clear of its axes and of the vectors drawn from its
+/// origin, and of the other frames' axes, the world's, and every label placed before it: the
+/// letters of every frame, the world axes' labels, the lesson's `label`s, the names of vectors
+/// not drawn from a frame, the names of the frames before it. `None`
+/// for a frame not yet defined then.
 #[must_use]
-pub fn frame_labels_at(camera: &Camera, lesson: &Lesson, index: usize, tick: u64) -> Option<[DVec3; 4]> {
-    let pose = lesson.world_pose(index, tick)?;
-    // The vectors drawn then from the frame's origin, in the world.
-    let from_origin: Vec<DVec3> = lesson
+pub fn frames_labels_at(camera: &Camera, lesson: &Lesson, tick: u64) -> Vec<Option<[DVec3; 4]>> {
+    let poses: Vec<Option<Pose>> = (0..lesson.frames.len()).map(|i| lesson.world_pose(i, tick)).collect();
+    let letters: Vec<Option<[DVec3; 3]>> = poses.iter().map(|p| p.map(|pose| frame_letters(camera, pose))).collect();
+    let world: Vec<(DVec3, String)> = [DVec3::X, DVec3::Y, DVec3::Z]
+        .into_iter()
+        .zip(["X", "Y", "Z"])
+        .zip(world_axes_drawn(lesson))
+        .filter(|(_, drawn)| *drawn)
+        .map(|((axis, name), _)| {
+            let words = format!("world {name}");
+            (world_axis_label(camera, axis, &words), words)
+        })
+        .collect();
+    // Every label drawn, but the names: what each name keeps clear of, with the names placed.
+    let mut placed: Vec<(DVec3, String)> = world;
+    for (i, frame) in lesson.frames.iter().enumerate() {
+        if let (Some(l), false) = (letters[i], frame.drawn.plain) {
+            placed.extend(l.into_iter().zip(["x", "y", "z"]).map(|(at, w)| (at, w.to_owned())));
+        }
+    }
+    // Every arrow drawn, as segments in the world: the world's axes and every frame's.
+    let mut segments: Vec<(DVec3, DVec3)> = [DVec3::X, DVec3::Y, DVec3::Z]
+        .into_iter()
+        .zip(world_axes_drawn(lesson))
+        .filter(|(_, drawn)| *drawn)
+        .map(|(axis, _)| (DVec3::ZERO, axis * style::WORLD_AXIS_LENGTH))
+        .collect();
+    for pose in poses.iter().flatten() {
+        segments.extend(crate::math::BODY_AXES.map(|a| (pose.p, pose.p + crate::math::local_to_world(pose.q, a))));
+    }
+    // The lesson's own words, where it put them.
+    let shown = |l: &&crate::model::SceneLabel| l.tick <= tick && l.until.is_none_or(|until| until > tick);
+    placed.extend(lesson.labels.iter().filter(shown).map(|l| (l.position, l.text.clone())));
+    // The names of the vectors not drawn from a frame's origin, which are placed on their own.
+    for vector in lesson.vectors.iter().filter(|v| v.drawn_at(tick) && !v.drawn.plain) {
+        let holder = match vector.frame.as_ref().and_then(|f| lesson.frames.iter().position(|t| &t.name == f)) {
+            Some(frame) => poses[frame],
+            None => Some(Pose::IDENTITY),
+        };
+        let (Some(holder), Some(value)) = (holder, vector.track.at(tick)) else { continue };
+        let base = holder.carry(vector.origin);
+        if poses.iter().flatten().any(|pose| pose.p.distance(base) < FROM_ORIGIN) {
+            continue;
+        }
+        let v = crate::math::local_to_world(holder.q, value);
+        placed.push((vector_label(camera, base, v, &vector.name, &[]), vector.name.clone()));
+        segments.push((base, base + v));
+    }
+    let mut out = vec![None; lesson.frames.len()];
+    for (i, frame) in lesson.frames.iter().enumerate() {
+        let (Some(pose), Some(l)) = (poses[i], letters[i]) else { continue };
+        let axes = crate::math::BODY_AXES.map(|axis| crate::math::local_to_world(pose.q, axis));
+        let arrows: Vec<DVec3> = axes.iter().copied().chain(vectors_from(lesson, pose.p, tick)).collect();
+        let avoid: Vec<(DVec3, &str)> = placed.iter().map(|(at, w)| (*at, w.as_str())).collect();
+        let name = camera.label_between(pose.p, &arrows, &segments, &avoid, &frame.name);
+        placed.push((name, frame.name.clone()));
+        out[i] = Some([l[0], l[1], l[2], name]);
+    }
+    out
+}
+
+/// The vectors of `lesson` drawn at `tick` from the point `origin`, as directions in the world.
+fn vectors_from(lesson: &Lesson, origin: DVec3, tick: u64) -> Vec<DVec3> {
+    lesson
         .vectors
         .iter()
         .filter(|v| v.drawn_at(tick))
@@ -163,11 +227,20 @@ pub fn frame_labels_at(camera: &Camera, lesson: &Lesson, index: usize, tick: u64
                 None => Pose::IDENTITY,
             };
             let value = crate::math::local_to_world(holder.q, v.track.at(tick)?);
-            (holder.carry(v.origin).distance(pose.p) < FROM_ORIGIN).then_some(value)
+            (holder.carry(v.origin).distance(origin) < FROM_ORIGIN).then_some(value)
         })
-        .collect();
-    Some(frame_labels(camera, pose, &lesson.frames[index].name, &from_origin))
+        .collect()
 }
+
+/// Where the labels of frame `index` of `lesson` are drawn at `tick` ([`frames_labels_at`]).
+#[must_use]
+pub fn frame_labels_at(camera: &Camera, lesson: &Lesson, index: usize, tick: u64) -> Option<[DVec3; 4]> {
+    frames_labels_at(camera, lesson, tick)[index]
+}
+
+/// How nearly a `view from` direction must lie along a world axis for the axis to be seen
+/// end-on: the cosine of the angle between them (about 18°).
+const END_ON: f64 = 0.95;
 
 /// How near a frame's origin a vector's base is to count as drawn from it.
 const FROM_ORIGIN: f64 = 0.05;
@@ -207,10 +280,17 @@ const MOST_SLIDE: f64 = 40.0;
 const SLIDE_STEP: f64 = 4.0;
 
 /// Where the name of vector `index` of `lesson` is drawn at `tick` ([`vector_label`]), as
-/// `camera` sees it: clear of the labels of a frame whose origin it is drawn from. `None` where
-/// it is not drawn.
+/// `camera` sees it: clear of the labels of a frame whose origin it is drawn from, `frames`
+/// being where every frame's labels are then ([`frames_labels_at`]). `None` where it is not
+/// drawn.
 #[must_use]
-pub fn vector_label_at(camera: &Camera, lesson: &Lesson, index: usize, tick: u64) -> Option<DVec3> {
+pub fn vector_label_at(
+    camera: &Camera,
+    lesson: &Lesson,
+    index: usize,
+    tick: u64,
+    frames: &[Option<[DVec3; 4]>],
+) -> Option<DVec3> {
     let vector = &lesson.vectors[index];
     if !vector.drawn_at(tick) {
         return None;
@@ -221,15 +301,14 @@ pub fn vector_label_at(camera: &Camera, lesson: &Lesson, index: usize, tick: u64
     };
     let base = holder.carry(vector.origin);
     let v = crate::math::local_to_world(holder.q, vector.track.at(tick)?);
-    let mut avoid: Vec<(DVec3, String)> = Vec::new();
+    let mut avoid: Vec<(DVec3, &str)> = Vec::new();
     for (frame, track) in lesson.frames.iter().enumerate() {
         let at_base = lesson.world_pose(frame, tick).is_some_and(|pose| pose.p.distance(base) < FROM_ORIGIN);
-        if let Some(labels) = at_base.then(|| frame_labels_at(camera, lesson, frame, tick)).flatten() {
+        if let Some(labels) = frames.get(frame).copied().flatten().filter(|_| at_base) {
             let words = ["x", "y", "z", track.name.as_str()];
-            avoid.extend(labels.into_iter().zip(words).map(|(at, w)| (at, w.to_owned())));
+            avoid.extend(labels.into_iter().zip(words));
         }
     }
-    let avoid: Vec<(DVec3, &str)> = avoid.iter().map(|(at, w)| (*at, w.as_str())).collect();
     Some(vector_label(camera, base, v, &vector.name, &avoid))
 }
 
@@ -350,15 +429,20 @@ pub fn orthographic(lesson: &Lesson) -> Option<Pinhole> {
     lesson.view.is_some_and(|v| v.orthographic).then(|| camera(lesson).pinhole()).flatten()
 }
 
-/// The world axes a lesson draws: not the one its `view` looks straight along, which would be a
-/// point under its own label. `[X, Y, Z]`.
+/// The world axes a lesson draws: not the one its `view` looks straight or nearly along, which
+/// would be a point or a stub under its own label. `[X, Y, Z]`.
 #[must_use]
 pub fn world_axes_drawn(lesson: &Lesson) -> [bool; 3] {
     match lesson.view.map(|v| v.eye) {
         Some(Eye::Side) => [false, true, true],
         Some(Eye::Front) => [true, false, true],
         Some(Eye::Top) => [true, true, false],
-        None | Some(Eye::From(_)) => [true; 3],
+        None => [true; 3],
+        // Nor one seen so nearly end-on that it is a stub under its label.
+        Some(Eye::From(direction)) => {
+            let along = direction.normalize_or_zero();
+            [DVec3::X, DVec3::Y, DVec3::Z].map(|axis| along.dot(axis).abs() < END_ON)
+        }
     }
 }
 
@@ -492,26 +576,55 @@ impl Camera {
     }
 
     /// Where to put the point of a frame's name `words`, beside its origin `origin`: on the
-    /// screen, below it, unless one of its axes (directions in the world) points within
-    /// [`NAME_CLEARANCE`] of there; then the first of the diagonals below, the sides, the
-    /// diagonals above and above that is as clear; if none is, the clearest of them.
+    /// screen, below it, unless its box would lie on one of the `arrows` drawn from the origin
+    /// (directions in the world: its axes, and vectors), on one of the `others` (segments in the
+    /// world: other arrows) or on one of the labels `avoid`; then the first of the diagonals
+    /// below, the sides, the diagonals above and above where it lies clear; then the same, a
+    /// little further out, and further; if none is clear, the direction furthest from the
+    /// arrows.
     #[must_use]
-    pub fn label_between(&self, origin: DVec3, axes: &[DVec3], words: &str) -> DVec3 {
-        let drawn: Vec<(f64, f64)> =
-            axes.iter().filter_map(|axis| self.screen_direction(origin + *axis, *axis)).collect();
+    pub fn label_between(
+        &self,
+        origin: DVec3,
+        arrows: &[DVec3],
+        others: &[(DVec3, DVec3)],
+        avoid: &[(DVec3, &str)],
+        words: &str,
+    ) -> DVec3 {
+        let pixels = self.pixels();
+        let segments: Vec<((f64, f64), (f64, f64))> = arrows
+            .iter()
+            .map(|arrow| (origin, origin + *arrow))
+            .chain(others.iter().copied())
+            .filter_map(|(a, b)| Some((self.project(a, pixels)?, self.project(b, pixels)?)))
+            .collect();
+        let boxes: Vec<_> = avoid.iter().filter_map(|(at, w)| label_rect(self, *at, w)).collect();
+        let clear = |anchor: DVec3| {
+            let Some((l, t, r, b)) = label_rect(self, anchor, words) else { return false };
+            let inner = (l + NAME_MARGIN, t + NAME_MARGIN, r - NAME_MARGIN, b - NAME_MARGIN);
+            segments.iter().all(|(a, z)| !crosses(*a, *z, inner))
+                && boxes.iter().all(|&(l2, t2, r2, b2)| r <= l2 || r2 <= l || b <= t2 || b2 <= t)
+        };
         // Below first, then the diagonals below, the sides, the diagonals above, above.
         let candidates = [90.0_f64, 45.0, 135.0, 0.0, 180.0, -45.0, -135.0, -90.0].map(|deg: f64| {
             let r = deg.to_radians();
             (r.cos(), r.sin())
         });
+        for further in [0.0, NAME_FURTHER, 2.0 * NAME_FURTHER] {
+            for toward in candidates {
+                let anchor = self.label_toward_by(origin, toward, words, further);
+                if clear(anchor) {
+                    return anchor;
+                }
+            }
+        }
+        let drawn: Vec<(f64, f64)> =
+            arrows.iter().filter_map(|arrow| self.screen_direction(origin + *arrow, *arrow)).collect();
         let clearance =
             |(x, y): (f64, f64)| drawn.iter().map(|(ax, ay)| (x * ax + y * ay).acos()).fold(f64::MAX, f64::min);
-        let clear = candidates.into_iter().find(|c| clearance(*c) >= NAME_CLEARANCE.to_radians());
-        let best = clear.unwrap_or_else(|| {
-            candidates
-                .into_iter()
-                .fold((0.0, 1.0), |best, c| if clearance(c) > clearance(best) + 1e-9 { c } else { best })
-        });
+        let best = candidates
+            .into_iter()
+            .fold((0.0, 1.0), |best, c| if clearance(c) > clearance(best) + 1e-9 { c } else { best });
         self.label_toward(origin, best, words)
     }
 
@@ -655,17 +768,22 @@ mod tests {
         };
         let origin = DVec3::new(1.0, 0.0, 1.0);
         let at = camera.project(origin, camera.pixels()).unwrap();
-        let centre = |axes: [DVec3; 3]| {
-            let (left, top, right, bottom) = drawn_box(&camera, camera.label_between(origin, &axes, "body"), "body");
-            ((left + right) / 2.0 - at.0, (top + bottom) / 2.0 - at.1)
-        };
+        let placed =
+            |axes: [DVec3; 3]| drawn_box(&camera, camera.label_between(origin, &axes, &[], &[], "body"), "body");
         // Lined up with the world: x right, y away, z up; below is clear.
-        let (dx, dy) = centre([DVec3::X, DVec3::Y, DVec3::Z]);
-        assert!(dx.abs() < 1e-6 && dy > 0.0, "{dx} {dy}");
-        // Upside down, z points down the screen: the name goes to a side, off the z axis.
-        let (dx, dy) = centre([DVec3::X, DVec3::Y, -DVec3::Z]);
-        let angle = dy.atan2(dx).to_degrees();
-        assert!((angle - 90.0).abs() >= NAME_CLEARANCE - 1e-6, "{angle}");
+        let (left, top, right, _) = placed([DVec3::X, DVec3::Y, DVec3::Z]);
+        assert!(((left + right) / 2.0 - at.0).abs() < 1e-6 && top > at.1, "below: {left} {top}");
+        // Upside down, z points down the screen, and x down and to the right: no axis runs
+        // through the name's box.
+        for axes in [[DVec3::X, DVec3::Y, -DVec3::Z], [DVec3::new(0.7, 0.0, -0.7), DVec3::Y, DVec3::new(0.7, 0.0, 0.7)]]
+        {
+            let (l, t, r, b) = placed(axes);
+            let rect = (l + NAME_MARGIN, t + NAME_MARGIN, r - NAME_MARGIN, b - NAME_MARGIN);
+            for axis in axes {
+                let tip = camera.project(origin + axis, camera.pixels()).unwrap();
+                assert!(!crosses(at, tip, rect), "{axis:?} through {rect:?}");
+            }
+        }
     }
 
     #[test]

@@ -123,9 +123,9 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
                 label: camera::world_axis_label(&camera, axis, &format!("world {name}")),
             })
             .collect();
-        let frame_labels: Vec<[DVec3; 4]> = (0..frames.len())
-            .map(|i| camera::frame_labels_at(&camera, lesson, i, end).unwrap_or([poses[i].p; 4]))
-            .collect();
+        let all_labels = camera::frames_labels_at(&camera, lesson, end);
+        let frame_labels: Vec<[DVec3; 4]> =
+            (0..frames.len()).map(|i| all_labels[i].unwrap_or([poses[i].p; 4])).collect();
         for (i, frame) in frames.iter().enumerate() {
             for (k, (axis, name)) in math::BODY_AXES.iter().zip(["x", "y", "z"]).enumerate() {
                 let direction = math::local_to_world(turned[i], *axis);
@@ -152,7 +152,7 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
                         Some(f) => (poses[f].carry(track.origin), math::local_to_world(turned[f], named.value)),
                         None => (track.origin, named.value),
                     };
-                let label = camera::vector_label_at(&camera, lesson, j, end).unwrap_or(base + direction);
+                let label = camera::vector_label_at(&camera, lesson, j, end, &all_labels).unwrap_or(base + direction);
                 Arrow {
                     owner: Owner::Vector(j),
                     name: format!("vector `{}`", track.name),

@@ -118,15 +118,28 @@ impl Writer<'_> {
     ) -> Result<(), RecordError> {
         let lesson = self.lesson;
         let axis_colors = BODY_AXIS_COLORS.map(style::label_color);
+        // Where every frame's labels are at a tick, worked out once for all of them.
+        let cache: std::cell::RefCell<std::collections::HashMap<u64, std::rc::Rc<Vec<Option<[glam::DVec3; 4]>>>>> =
+            std::cell::RefCell::default();
+        let frames_at = |tick: u64| {
+            let mut cache = cache.borrow_mut();
+            std::rc::Rc::clone(
+                cache.entry(tick).or_insert_with(|| std::rc::Rc::new(camera::frames_labels_at(camera, lesson, tick))),
+            )
+        };
         for (index, track) in lesson.frames.iter().enumerate() {
             let path = style::frame(&lesson.frames, index);
             let name_color = own_colors[index].map_or(FRAME_NAME_COLOR, style::label_color);
             let plain = track.drawn.plain;
-            let placed = |tick: u64| camera::frame_labels_at(camera, lesson, index, tick);
+            let placed = |tick: u64| frames_at(tick)[index];
             let mut ticks = Vec::new();
             self.chain_ticks(Some(index), &mut ticks);
-            // Its name keeps clear of the vectors drawn from its origin: where they come, go
-            // or move, it may move.
+            // Its name keeps clear of the other frames' labels and axes, and of the vectors drawn
+            // from its origin: where they come, go or move, it may move.
+            for other in 0..lesson.frames.len() {
+                self.chain_ticks(Some(other), &mut ticks);
+                ticks.push(lesson.frames[other].orientation.first_tick());
+            }
             for vector in &lesson.vectors {
                 ticks.extend([Some(vector.track.first_tick()), vector.hidden_at()].into_iter().flatten());
                 self.track_ticks(&vector.track, &mut ticks);
@@ -161,7 +174,8 @@ impl Writer<'_> {
         for (index, track) in lesson.vectors.iter().enumerate().filter(|(_, v)| !v.drawn.plain) {
             let holder = track.frame.as_ref().and_then(|f| lesson.frames.iter().position(|t| &t.name == f));
             let color = style::label_color(style::rgb(track.color));
-            let at = |tick: u64| camera::vector_label_at(camera, lesson, index, tick).map(|p| vec![p]);
+            let at =
+                |tick: u64| camera::vector_label_at(camera, lesson, index, tick, &frames_at(tick)).map(|p| vec![p]);
             let path = style::label_of(&style::vector(&lesson.frames, track));
             let mut ticks = Vec::new();
             self.track_ticks(&track.track, &mut ticks);
