@@ -47,8 +47,9 @@ pub enum Command {
     },
     /// Parse and evaluate lessons and test every `expect`; write nothing. Warns, as a compiler
     /// does, about what will look wrong in a lesson's picture: frames drawn on top of each other,
-    /// a vector along another arrow, labels too close to read, a frame at the world origin, red,
-    /// green or blue on what is not x, y or z, a step that changes nothing on screen
+    /// a vector along another arrow, labels too close to read or on an arrow, a frame at the
+    /// world origin, red, green or blue on what is not x, y or z, a step that changes nothing on
+    /// screen
     Check {
         /// Lesson files or folders.
         #[arg(required = true)]
