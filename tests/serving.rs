@@ -627,13 +627,13 @@ fn serve_draws_a_students_answer_as_a_small_recording_of_the_lessons_own() {
     assert_eq!(frame.status, 200);
     std::fs::write(&file, &frame.body).unwrap();
     let (_, _, chunks) = crate::recording::read_rrd(&file);
-    // At the body, (3, 0, 0), whose state the question asks for.
+    // At the body, (3.5, 0, 0), whose state the question asks for.
     let origin: rerun::components::Position3D = crate::recording::last_value(
         &chunks,
         "/world/answers/your_answer",
         rerun::Arrows3D::descriptor_origins().component,
     );
-    assert_eq!(origin.0.0, [3.0, 0.0, 0.0]);
+    assert_eq!(origin.0.0, [3.5, 0.0, 0.0]);
     // What cannot be read, is too long, or asks for no question, is refused.
     assert_eq!(fetch("(1, 1", "question-0-0").status, 400);
     assert_eq!(fetch(&"1+".repeat(600), "question-0-0").status, 400);
