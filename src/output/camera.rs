@@ -122,9 +122,10 @@ pub const LABEL_CHAR: f64 = 6.0;
 /// taller than the text each way), and how much wider than the text (6 px each side) and taller.
 const LABEL_DROP: f64 = 1.0;
 const LABEL_BOX_MARGIN: (f64, f64) = (12.0, 8.0);
-/// How far inside a frame's name's box an arrow may graze it, in pixels, and how much further out
-/// the name goes when no direction is clear.
-const NAME_MARGIN: f64 = 2.0;
+/// How far outside a frame's name's box an arrow must pass, in pixels (negative: the box is
+/// reckoned a little larger than [`label_box`], which some words outgrow), and how much further
+/// out the name goes when no direction is clear.
+const NAME_MARGIN: f64 = -3.0;
 const NAME_FURTHER: f64 = 12.0;
 /// The clear space left between a label's box and what it labels, in pixels.
 const LABEL_GAP: f64 = 4.0;
