@@ -353,7 +353,7 @@ fn plot_groups(lesson: &Lesson) -> Vec<PlotGroup> {
                     .filter_map(|p| super::base::plot_extent(lesson, p))
                     .map(|(_, max)| max)
                     .fold(0.0, f64::max);
-                (high > 0.0).then_some((0.0, LEGEND_HEADROOM * high))
+                (high > 0.0).then_some((0.0, RISING_HEADROOM * high))
             }
             // Zero and every value of the group, with a margin: a constant reads as the
             // constant it is, not as its rounding noise stretched over the whole height.
@@ -398,6 +398,10 @@ fn scalar_range(bp: &mut Messages, id: u8, (low, high): (f64, f64)) -> Result<()
     let axis = ScalarAxis::new().with_range(Range1D::new(low, high)).with_zoom_lock(LockRangeDuringZoom(false.into()));
     bp.log(format!("{}/ScalarAxis", path("view", id)), &axis)
 }
+
+/// How far above its worst a drift's view goes: its errors rise to their worst at the very end,
+/// where the legend stands, and a legend of two or three rows is a third of a short plot.
+const RISING_HEADROOM: f64 = 1.8;
 
 /// The share of a plot's time span its axis adds after the last point, where the legend stands:
 /// this much for names of up to [`SHORT_NAME`] characters, more for longer ones, up to
