@@ -119,7 +119,7 @@ impl Writer<'_> {
         let lesson = self.lesson;
         let axis_colors = BODY_AXIS_COLORS.map(style::label_color);
         // Where every frame's labels are at a tick, worked out once for all of them.
-        let cache: std::cell::RefCell<std::collections::HashMap<u64, std::rc::Rc<Vec<Option<[glam::DVec3; 4]>>>>> =
+        let cache: std::cell::RefCell<std::collections::HashMap<u64, std::rc::Rc<FrameLabels>>> =
             std::cell::RefCell::default();
         let frames_at = |tick: u64| {
             let mut cache = cache.borrow_mut();
@@ -689,6 +689,9 @@ fn same_walk(a: &PlotTrack, b: &PlotTrack) -> bool {
         _ => false,
     }
 }
+
+/// Where every frame's labels are at a tick ([`camera::frames_labels_at`]).
+type FrameLabels = Vec<Option<[glam::DVec3; 4]>>;
 
 /// Where labels are written: in the 3D scene, or in an orthographic view's image.
 #[derive(Debug, Clone, Copy)]
