@@ -652,9 +652,9 @@ impl Camera {
 mod tests {
     use super::*;
 
-    #[test]
-    fn the_target_is_in_the_middle_and_up_is_up() {
-        let camera = Camera {
+    /// A camera 10 back along −y, looking at the origin, z up, in perspective.
+    fn facing_y() -> Camera {
+        Camera {
             eye: DVec3::new(0.0, -10.0, 0.0),
             target: DVec3::ZERO,
             up: DVec3::Z,
@@ -662,7 +662,12 @@ mod tests {
             depth: 0.0,
             aspect: 1.0,
             height: PAGE_HEIGHT,
-        };
+        }
+    }
+
+    #[test]
+    fn the_target_is_in_the_middle_and_up_is_up() {
+        let camera = facing_y();
         let size = (800.0, 600.0);
         assert_eq!(camera.project(DVec3::ZERO, size), Some((400.0, 300.0)));
         let (x, y) = camera.project(DVec3::new(1.0, 0.0, 1.0), size).unwrap();
@@ -683,15 +688,7 @@ mod tests {
     #[test]
     fn a_label_is_drawn_past_its_arrow_s_head_whichever_way_it_points() {
         for orthographic in [None, Some((4.0, 4.0))] {
-            let camera = Camera {
-                eye: DVec3::new(0.0, -10.0, 0.0),
-                target: DVec3::ZERO,
-                up: DVec3::Z,
-                orthographic,
-                depth: 1.0,
-                aspect: 1.0,
-                height: PAGE_HEIGHT,
-            };
+            let camera = Camera { orthographic, depth: 1.0, ..facing_y() };
             for k in 0..24 {
                 let angle = f64::from(k) * std::f64::consts::TAU / 24.0;
                 // In the screen's plane, and tilted towards the eye.
@@ -724,15 +721,7 @@ mod tests {
 
     #[test]
     fn a_vector_s_name_slides_out_along_it_to_clear_a_label_where_it_would_be() {
-        let camera = Camera {
-            eye: DVec3::new(0.0, -10.0, 0.0),
-            target: DVec3::ZERO,
-            up: DVec3::Z,
-            orthographic: None,
-            depth: 0.0,
-            aspect: 1.0,
-            height: PAGE_HEIGHT,
-        };
+        let camera = facing_y();
         let (base, v) = (DVec3::ZERO, DVec3::X);
         let free = vector_label(&camera, base, v, "p", &[]);
         let slid = vector_label(&camera, base, v, "p", &[(free, "y")]);
@@ -758,15 +747,7 @@ mod tests {
 
     #[test]
     fn a_frame_s_name_is_below_its_origin_unless_an_axis_points_there() {
-        let camera = Camera {
-            eye: DVec3::new(0.0, -10.0, 0.0),
-            target: DVec3::ZERO,
-            up: DVec3::Z,
-            orthographic: None,
-            depth: 0.0,
-            aspect: 1.0,
-            height: PAGE_HEIGHT,
-        };
+        let camera = facing_y();
         let origin = DVec3::new(1.0, 0.0, 1.0);
         let at = camera.project(origin, camera.pixels()).unwrap();
         let placed =
