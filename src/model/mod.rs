@@ -154,6 +154,25 @@ impl Lesson {
         self
     }
 
+    /// The frame vector `index` is given in, which carries it; `None` for the world.
+    #[must_use]
+    pub fn holder(&self, index: usize) -> Option<usize> {
+        let frame = self.vectors[index].frame.as_ref()?;
+        self.frames.iter().position(|t| &t.name == frame)
+    }
+
+    /// Where vector `index` is drawn from at `tick`, and which way it points, both in the
+    /// world; `None` before it (or its frame) is defined.
+    #[must_use]
+    pub fn vector_in_world(&self, index: usize, tick: u64) -> Option<(DVec3, DVec3)> {
+        let vector = &self.vectors[index];
+        let holder = match self.holder(index) {
+            Some(frame) => self.world_pose(frame, tick)?,
+            None => Pose::IDENTITY,
+        };
+        Some((holder.carry(vector.origin), crate::math::local_to_world(holder.q, vector.track.at(tick)?)))
+    }
+
     /// The pose of frame `frame` in the world at `tick`.
     #[must_use]
     pub fn world_pose(&self, frame: usize, tick: u64) -> Option<Pose> {

@@ -158,29 +158,18 @@ pub fn frame_letters(camera: &Camera, pose: Pose) -> [DVec3; 3] {
 pub fn frames_labels_at(camera: &Camera, lesson: &Lesson, tick: u64) -> Vec<Option<[DVec3; 4]>> {
     let poses: Vec<Option<Pose>> = (0..lesson.frames.len()).map(|i| lesson.world_pose(i, tick)).collect();
     let letters: Vec<Option<[DVec3; 3]>> = poses.iter().map(|p| p.map(|pose| frame_letters(camera, pose))).collect();
-    let world: Vec<(DVec3, String)> = [DVec3::X, DVec3::Y, DVec3::Z]
-        .into_iter()
-        .zip(["X", "Y", "Z"])
-        .zip(world_axes_drawn(lesson))
-        .filter(|(_, drawn)| *drawn)
-        .map(|((axis, name), _)| {
-            let words = format!("world {name}");
-            (world_axis_label(camera, axis, &words), words)
-        })
-        .collect();
     // Every label drawn, but the names: what each name keeps clear of, with the names placed.
-    let mut placed: Vec<(DVec3, String)> = world;
+    let mut placed: Vec<(DVec3, String)> =
+        world_labels(camera, lesson).into_iter().map(|(_, words, at)| (at, words)).collect();
     for (i, frame) in lesson.frames.iter().enumerate() {
         if let (Some(l), false) = (letters[i], frame.drawn.plain) {
             placed.extend(l.into_iter().zip(["x", "y", "z"]).map(|(at, w)| (at, w.to_owned())));
         }
     }
     // Every arrow drawn, as segments in the world: the world's axes and every frame's.
-    let mut segments: Vec<(DVec3, DVec3)> = [DVec3::X, DVec3::Y, DVec3::Z]
+    let mut segments: Vec<(DVec3, DVec3)> = world_labels(camera, lesson)
         .into_iter()
-        .zip(world_axes_drawn(lesson))
-        .filter(|(_, drawn)| *drawn)
-        .map(|(axis, _)| (DVec3::ZERO, axis * style::WORLD_AXIS_LENGTH))
+        .map(|(axis, _, _)| (DVec3::ZERO, axis * style::WORLD_AXIS_LENGTH))
         .collect();
     for pose in poses.iter().flatten() {
         segments.extend(crate::math::BODY_AXES.map(|a| (pose.p, pose.p + crate::math::local_to_world(pose.q, a))));
@@ -189,17 +178,11 @@ pub fn frames_labels_at(camera: &Camera, lesson: &Lesson, tick: u64) -> Vec<Opti
     let shown = |l: &&crate::model::SceneLabel| l.tick <= tick && l.until.is_none_or(|until| until > tick);
     placed.extend(lesson.labels.iter().filter(shown).map(|l| (l.position, l.text.clone())));
     // The names of the vectors not drawn from a frame's origin, which are placed on their own.
-    for vector in lesson.vectors.iter().filter(|v| v.drawn_at(tick) && !v.drawn.plain) {
-        let holder = match vector.frame.as_ref().and_then(|f| lesson.frames.iter().position(|t| &t.name == f)) {
-            Some(frame) => poses[frame],
-            None => Some(Pose::IDENTITY),
-        };
-        let (Some(holder), Some(value)) = (holder, vector.track.at(tick)) else { continue };
-        let base = holder.carry(vector.origin);
+    for (index, vector) in lesson.vectors.iter().enumerate().filter(|(_, v)| v.drawn_at(tick) && !v.drawn.plain) {
+        let Some((base, v)) = lesson.vector_in_world(index, tick) else { continue };
         if poses.iter().flatten().any(|pose| pose.p.distance(base) < FROM_ORIGIN) {
             continue;
         }
-        let v = crate::math::local_to_world(holder.q, value);
         placed.push((vector_label(camera, base, v, &vector.name, &[]), vector.name.clone()));
         segments.push((base, base + v));
     }
@@ -218,18 +201,10 @@ pub fn frames_labels_at(camera: &Camera, lesson: &Lesson, tick: u64) -> Vec<Opti
 
 /// The vectors of `lesson` drawn at `tick` from the point `origin`, as directions in the world.
 fn vectors_from(lesson: &Lesson, origin: DVec3, tick: u64) -> Vec<DVec3> {
-    lesson
-        .vectors
-        .iter()
-        .filter(|v| v.drawn_at(tick))
-        .filter_map(|v| {
-            let holder = match v.frame.as_ref().and_then(|f| lesson.frames.iter().position(|t| &t.name == f)) {
-                Some(frame) => lesson.world_pose(frame, tick)?,
-                None => Pose::IDENTITY,
-            };
-            let value = crate::math::local_to_world(holder.q, v.track.at(tick)?);
-            (holder.carry(v.origin).distance(origin) < FROM_ORIGIN).then_some(value)
-        })
+    (0..lesson.vectors.len())
+        .filter(|&index| lesson.vectors[index].drawn_at(tick))
+        .filter_map(|index| lesson.vector_in_world(index, tick))
+        .filter_map(|(base, v)| (base.distance(origin) < FROM_ORIGIN).then_some(v))
         .collect()
 }
 
@@ -244,13 +219,28 @@ pub fn frame_labels_at(camera: &Camera, lesson: &Lesson, index: usize, tick: u64
 const END_ON: f64 = 0.95;
 
 /// How near a frame's origin a vector's base is to count as drawn from it.
-const FROM_ORIGIN: f64 = 0.05;
+pub const FROM_ORIGIN: f64 = 0.05;
 
-/// Where the label `words` of the world's axis `axis` (a unit vector) is drawn, as `camera`
-/// sees it: past its head.
+/// The world's axes a lesson draws ([`world_axes_drawn`]), each with its label's words
+/// (`world X`, …) and where `camera` sees the label: past the axis's head.
 #[must_use]
-pub fn world_axis_label(camera: &Camera, axis: DVec3, words: &str) -> DVec3 {
-    camera.label_beyond(axis * style::WORLD_AXIS_LENGTH, axis, words)
+pub fn world_labels(camera: &Camera, lesson: &Lesson) -> Vec<(DVec3, String, DVec3)> {
+    [DVec3::X, DVec3::Y, DVec3::Z]
+        .into_iter()
+        .zip(["X", "Y", "Z"])
+        .zip(world_axes_drawn(lesson))
+        .filter(|(_, drawn)| *drawn)
+        .map(|((axis, name), _)| {
+            let words = format!("world {name}");
+            let at = camera.label_beyond(axis * style::WORLD_AXIS_LENGTH, axis, &words);
+            (axis, words, at)
+        })
+        .collect()
+}
+
+/// Whether two boxes on the screen, `(left, top, right, bottom)`, overlap.
+fn overlap(a: (f64, f64, f64, f64), b: (f64, f64, f64, f64)) -> bool {
+    a.0 < b.2 && b.0 < a.2 && a.1 < b.3 && b.1 < a.3
 }
 
 /// Where the name `name` of a vector `v` drawn from `base`, both in the world, is drawn, as
@@ -261,18 +251,14 @@ pub fn vector_label(camera: &Camera, base: DVec3, v: DVec3, name: &str, avoid: &
     let tip = base + v;
     let toward = camera.screen_direction(tip, v).unwrap_or((0.0, 1.0));
     let boxes: Vec<_> = avoid.iter().filter_map(|(at, words)| label_rect(camera, *at, words)).collect();
-    let clear = |anchor: DVec3| {
-        label_rect(camera, anchor, name)
-            .is_none_or(|(l, t, r, b)| boxes.iter().all(|&(l2, t2, r2, b2)| r <= l2 || r2 <= l || b <= t2 || b2 <= t))
-    };
-    let mut slide = 0.0;
-    loop {
-        let anchor = camera.label_toward_by(tip, toward, name, slide);
-        if slide >= MOST_SLIDE || clear(anchor) {
-            return if clear(anchor) { anchor } else { camera.label_toward_by(tip, toward, name, 0.0) };
-        }
-        slide += SLIDE_STEP;
-    }
+    let clear =
+        |anchor: &DVec3| label_rect(camera, *anchor, name).is_none_or(|own| !boxes.iter().any(|b| overlap(own, *b)));
+    // Out along it in steps; where none is clear, where it would be anyway.
+    let slides = std::iter::successors(Some(0.0), |slide| Some(slide + SLIDE_STEP)).take_while(|s| *s <= MOST_SLIDE);
+    slides
+        .map(|slide| camera.label_toward_by(tip, toward, name, slide))
+        .find(clear)
+        .unwrap_or_else(|| camera.label_toward_by(tip, toward, name, 0.0))
 }
 
 /// How much further out along its arrow a vector's name may slide, in pixels, to clear a
@@ -296,12 +282,7 @@ pub fn vector_label_at(
     if !vector.drawn_at(tick) {
         return None;
     }
-    let holder = match vector.frame.as_ref().and_then(|f| lesson.frames.iter().position(|t| &t.name == f)) {
-        Some(frame) => lesson.world_pose(frame, tick)?,
-        None => Pose::IDENTITY,
-    };
-    let base = holder.carry(vector.origin);
-    let v = crate::math::local_to_world(holder.q, vector.track.at(tick)?);
+    let (base, v) = lesson.vector_in_world(index, tick)?;
     let mut avoid: Vec<(DVec3, &str)> = Vec::new();
     for (frame, track) in lesson.frames.iter().enumerate() {
         let at_base = lesson.world_pose(frame, tick).is_some_and(|pose| pose.p.distance(base) < FROM_ORIGIN);
@@ -601,10 +582,9 @@ impl Camera {
             .collect();
         let boxes: Vec<_> = avoid.iter().filter_map(|(at, w)| label_rect(self, *at, w)).collect();
         let clear = |anchor: DVec3| {
-            let Some((l, t, r, b)) = label_rect(self, anchor, words) else { return false };
+            let Some(own @ (l, t, r, b)) = label_rect(self, anchor, words) else { return false };
             let inner = (l + NAME_MARGIN, t + NAME_MARGIN, r - NAME_MARGIN, b - NAME_MARGIN);
-            segments.iter().all(|(a, z)| !crosses(*a, *z, inner))
-                && boxes.iter().all(|&(l2, t2, r2, b2)| r <= l2 || r2 <= l || b <= t2 || b2 <= t)
+            segments.iter().all(|(a, z)| !crosses(*a, *z, inner)) && !boxes.iter().any(|other| overlap(own, *other))
         };
         // Below first, then the diagonals below, the sides, the diagonals above, above.
         let candidates = [90.0_f64, 45.0, 135.0, 0.0, 180.0, -45.0, -135.0, -90.0].map(|deg: f64| {

@@ -109,18 +109,15 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
         }
 
         // Arrows: the world's axes, each frame's, each vector.
-        let mut arrows: Vec<Arrow> = ["X", "Y", "Z"]
-            .iter()
-            .zip([DVec3::X, DVec3::Y, DVec3::Z])
-            .zip(camera::world_axes_drawn(lesson))
-            .filter(|(_, drawn)| *drawn)
-            .map(|((name, axis), _)| Arrow {
+        let mut arrows: Vec<Arrow> = camera::world_labels(&camera, lesson)
+            .into_iter()
+            .map(|(axis, words, label)| Arrow {
                 owner: Owner::World,
-                name: format!("world {name}"),
-                words: format!("world {name}"),
+                name: words.clone(),
+                words,
                 base: DVec3::ZERO,
                 direction: axis * style::WORLD_AXIS_LENGTH,
-                label: camera::world_axis_label(&camera, axis, &format!("world {name}")),
+                label,
             })
             .collect();
         let all_labels = camera::frames_labels_at(&camera, lesson, end);

@@ -173,18 +173,11 @@ pub(crate) fn send_scene(
         WORLD_AXES.into_iter().zip(drawn).filter(|(_, d)| *d).map(|((color, _), _)| color).collect();
     let colors: Vec<Color> = shown.iter().map(|c| rgb(*c)).collect();
     let label_colors: Vec<Color> = shown.iter().map(|c| rgb(style::label_color(*c))).collect();
-    let names: Vec<String> =
-        WORLD_AXES.into_iter().zip(drawn).filter(|(_, d)| *d).map(|((_, label), _)| format!("world {label}")).collect();
+    // Labelled past their heads, as the camera sees them.
+    let (names, label_points): (Vec<String>, Vec<glam::DVec3>) =
+        crate::output::camera::world_labels(camera, lesson).into_iter().map(|(_, words, at)| (words, at)).unzip();
     let axes =
         Arrows3D::from_vectors(pick(axis_points(style::WORLD_AXIS_LENGTH))).with_colors(colors).with_radii([0.008]);
-    // Labelled past their heads, as the camera sees them.
-    let label_points: Vec<glam::DVec3> = [glam::DVec3::X, glam::DVec3::Y, glam::DVec3::Z]
-        .into_iter()
-        .zip(WORLD_AXES)
-        .zip(drawn)
-        .filter(|(_, d)| *d)
-        .map(|((axis, (_, name)), _)| crate::output::camera::world_axis_label(camera, axis, &format!("world {name}")))
-        .collect();
     let labels = Points3D::new(label_points.iter().map(|p| to_f32(*p)))
         .with_labels(names.clone())
         .with_colors(label_colors.clone())

@@ -172,7 +172,7 @@ impl Writer<'_> {
             }
         }
         for (index, track) in lesson.vectors.iter().enumerate().filter(|(_, v)| !v.drawn.plain) {
-            let holder = track.frame.as_ref().and_then(|f| lesson.frames.iter().position(|t| &t.name == f));
+            let holder = lesson.holder(index);
             let color = style::label_color(style::rgb(track.color));
             let at =
                 |tick: u64| camera::vector_label_at(camera, lesson, index, tick, &frames_at(tick)).map(|p| vec![p]);
@@ -182,13 +182,12 @@ impl Writer<'_> {
             self.chain_ticks(holder, &mut ticks);
             // It keeps clear of the labels of a frame it is drawn from, which move as it turns.
             let first = track.track.first_tick();
-            let base = |tick: u64| match holder {
-                Some(frame) => lesson.world_pose(frame, tick).map(|pose| pose.carry(track.origin)),
-                None => Some(track.origin),
-            };
+            let base = lesson.vector_in_world(index, first).map(|(base, _)| base);
             for frame in 0..lesson.frames.len() {
-                let from =
-                    lesson.world_pose(frame, first).zip(base(first)).is_some_and(|(pose, b)| pose.p.distance(b) < 0.05);
+                let from = lesson
+                    .world_pose(frame, first)
+                    .zip(base)
+                    .is_some_and(|(pose, b)| pose.p.distance(b) < camera::FROM_ORIGIN);
                 if from {
                     self.chain_ticks(Some(frame), &mut ticks);
                 }
