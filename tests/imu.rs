@@ -21,15 +21,28 @@ fn real_log() -> Vec<Sample> {
         .collect()
 }
 
+/// The gravity measured around sample `j` of `log`, as lessons/README.md says: if every sample
+/// within half a second of it turns slower than 5°/s and measures within 0.05 g of one g, the
+/// mean of their accelerations; `None` if the sensor is not at rest there.
+fn gravity_at_rest(log: &[Sample], j: usize) -> Option<Vector3<f64>> {
+    let near = |k: &usize| (log[*k].0 - log[j].0).abs() <= 0.5;
+    let first = (0..j).rev().take_while(near).last().unwrap_or(j);
+    let last = (j..log.len()).take_while(near).last().unwrap_or(j);
+    let around = &log[first..=last];
+    let still = around.iter().all(|s| s.1.norm() < 5f64.to_radians() && (s.2.norm() - 1.0).abs() < 0.05);
+    still.then(|| around.iter().map(|s| s.2).sum::<Vector3<f64>>() / around.len() as f64)
+}
+
 /// Mahony's filter with a proportional gain, as lessons/README.md states it: `e = â × v̂`,
 /// `ω ← ω + K e` with â and v̂ where the step starts, then the exponential step with the mean of
 /// the two gyroscope samples around it (or an Euler step, ω at the step's start).
-fn filtered(log: &[Sample], gain: f64, exponential: bool) -> (UnitQuaternion<f64>, Vec<f64>) {
+/// The tilt after each step is `None` where the sensor is not at rest there ([`at_rest`]).
+fn filtered(log: &[Sample], gain: f64, exponential: bool) -> (UnitQuaternion<f64>, Vec<Option<f64>>) {
     let mut q = Quaternion::identity();
     let mut tilts = Vec::new();
     let up = |q: &Quaternion<f64>| UnitQuaternion::from_quaternion(*q).inverse_transform_vector(&Vector3::z());
-    for pair in log.windows(2) {
-        let ((t0, g0, a0), (t1, g1, a1)) = (pair[0], pair[1]);
+    for (k, pair) in log.windows(2).enumerate() {
+        let ((t0, g0, a0), (t1, g1, _)) = (pair[0], pair[1]);
         let dt = t1 - t0;
         let omega = if exponential { (g0 + g1) / 2.0 } else { g0 };
         let omega = omega + gain * a0.normalize().cross(&up(&q));
@@ -43,20 +56,20 @@ fn filtered(log: &[Sample], gain: f64, exponential: bool) -> (UnitQuaternion<f64
         } else {
             q + q * Quaternion::from_parts(0.0, omega) * (dt / 2.0)
         };
-        tilts.push(a1.angle(&up(&q)).to_degrees());
+        tilts.push(gravity_at_rest(log, k + 1).map(|gravity| gravity.angle(&up(&q)).to_degrees()));
     }
     (UnitQuaternion::new_unchecked(q), tilts)
 }
 
 /// The final orientation (w, x, y, z) of `frame`, and its `FRAME_tilt` in degrees, from the
-/// lesson's values.
-fn lesson_result(lesson: &str, text: &str, frame: &str) -> (Quaternion<f64>, f64) {
+/// lesson's values: `None` if the sensor was never at rest.
+fn lesson_result(lesson: &str, text: &str, frame: &str) -> (Quaternion<f64>, Option<f64>) {
     let lesson = quatlesson::compile(&Source::new(lesson, text)).unwrap_or_else(|e| panic!("{}", e.render(false)));
     let json: serde_json::Value = serde_json::from_str(&quatlesson::output::values::json(&lesson)).unwrap();
     let last = json["steps"].as_array().unwrap().last().unwrap().clone();
     let q = &last["frames"][frame];
     let c = |k: &str| q[k].as_f64().unwrap();
-    let tilt = last["values"][format!("{frame}_tilt")]["rad"].as_f64().unwrap().to_degrees();
+    let tilt = last["values"][format!("{frame}_tilt")]["rad"].as_f64().map(f64::to_degrees);
     (Quaternion::new(c("w"), c("x"), c("y"), c("z")), tilt)
 }
 
@@ -73,14 +86,14 @@ fn the_real_log_integrates_and_filters_as_nalgebra_steps_the_same_samples() {
             "{READ}frame body\nintegrate body with imu.gyro at imu.time in body by {method} fused with imu.accel gain {gain}\n"
         );
         let (ours, tilt) = lesson_result(&lesson, &text, "body");
+        let tilt = tilt.expect("the real log rests");
         let (theirs, tilts) = filtered(&log, gain, method == "exponential");
         let worst = (ours.coords - theirs.coords).abs().max();
         assert!(worst < 1e-12, "gain {gain}, {method}: off by {worst:e}");
-        assert!(
-            (tilt - tilts.last().unwrap()).abs() < 1e-9,
-            "gain {gain}: tilt {tilt} against {}",
-            tilts.last().unwrap()
-        );
+        // The last tilt at rest; the log ends at rest.
+        let last = tilts.iter().rev().find_map(|t| *t).unwrap();
+        assert!(tilts.last().unwrap().is_some(), "the log ends at rest");
+        assert!((tilt - last).abs() < 1e-9, "gain {gain}: tilt {tilt} against {last}");
     }
 }
 
@@ -99,13 +112,13 @@ fn each_step_read_back_at_its_tick_is_the_step_nalgebra_takes() {
     let mut q = Quaternion::identity();
     let mut theirs = Vec::new();
     let up = |q: &Quaternion<f64>| UnitQuaternion::from_quaternion(*q).inverse_transform_vector(&Vector3::z());
-    for pair in log.windows(2) {
-        let ((t0, g0, a0), (t1, g1, a1)) = (pair[0], pair[1]);
+    for (k, pair) in log.windows(2).enumerate() {
+        let ((t0, g0, a0), (t1, g1, _)) = (pair[0], pair[1]);
         let omega = (g0 + g1) / 2.0 + 0.5 * a0.normalize().cross(&up(&q));
         let half = omega * ((t1 - t0) / 2.0);
         let n = half.norm();
         q *= if n == 0.0 { Quaternion::identity() } else { Quaternion::from_parts(n.cos(), half * (n.sin() / n)) };
-        theirs.push((q, a1.angle(&up(&q)).to_degrees()));
+        theirs.push((q, gravity_at_rest(&log, k + 1).map(|gravity| gravity.angle(&up(&q)).to_degrees())));
     }
     let body = &lesson.frames[0].orientation;
     let tilt =
@@ -113,6 +126,9 @@ fn each_step_read_back_at_its_tick_is_the_step_nalgebra_takes() {
     let (first, _) = tilt.data.span().expect("tilts");
     assert_eq!(tilt.data.span(), Some((first, first + theirs.len() as u64 - 1)));
     let n = theirs.len() as u64;
+    // Both at rest and in motion, where the plot has no point.
+    let resting = theirs.iter().filter(|(_, tilt)| tilt.is_some()).count();
+    assert!((n as usize / 4..n as usize * 9 / 10).contains(&resting), "{resting} of {n} steps at rest");
     let order = (0..n).chain((0..n).rev()).chain((0..2_000).map(|k| (k * 7_919) % n));
     for k in order {
         let tick = first + k;
@@ -120,8 +136,13 @@ fn each_step_read_back_at_its_tick_is_the_step_nalgebra_takes() {
         let ours = body.at(tick).unwrap();
         let off = (Quaternion::new(ours.w, ours.x, ours.y, ours.z).coords - q.coords).abs().max();
         assert!(off < 1e-12, "step {k}: orientation off by {off:e}");
-        let tilt_ours = lesson.plot_value(tilt, tick).unwrap();
-        assert!((tilt_ours - tilt_theirs).abs() < 1e-9, "step {k}: tilt {tilt_ours} against {tilt_theirs}");
+        match (lesson.plot_value(tilt, tick), tilt_theirs) {
+            (Some(ours), Some(theirs)) => {
+                assert!((ours - theirs).abs() < 1e-9, "step {k}: tilt {ours} against {theirs}")
+            }
+            (None, None) => {}
+            (ours, theirs) => panic!("step {k}: tilt {ours:?} against {theirs:?}"),
+        }
     }
 }
 
@@ -149,7 +170,7 @@ fn synthetic(
     (dir, log)
 }
 
-fn run(dir: &tempfile::TempDir, gain: f64) -> (Quaternion<f64>, f64) {
+fn run(dir: &tempfile::TempDir, gain: f64) -> (Quaternion<f64>, Option<f64>) {
     let text = format!(
         "data imu from \"log.csv\" with time = column 1 in s, gyro = columns 2 to 4 in rad/s, accel = columns 5 to 7 in g\n\
          frame body\nintegrate body with imu.gyro at imu.time in body by exponential fused with imu.accel gain {gain}\n"
@@ -173,7 +194,9 @@ fn the_filter_on_synthetic_logs_matches_its_equations_and_the_known_truth() {
     let truth = move |t: f64| UnitQuaternion::from_scaled_axis(axis * (0.8 * t));
     let (dir, log) = synthetic(400, 0.01, truth, |_, _| axis * 0.8, |_| Vector3::zeros());
     for gain in [0.0, 1.0] {
-        let (ours, _) = run(&dir, gain);
+        // Turning at 46°/s throughout, it never rests: no tilt is plotted, and none is the last.
+        let (ours, tilt) = run(&dir, gain);
+        assert_eq!(tilt, None, "gain {gain}");
         let (theirs, _) = filtered(&log, gain, true);
         assert!((ours.coords - theirs.coords).abs().max() < 1e-12, "gain {gain}");
         let from_truth = UnitQuaternion::from_quaternion(ours).angle_to(&truth(3.99));
@@ -186,6 +209,7 @@ fn the_filter_on_synthetic_logs_matches_its_equations_and_the_known_truth() {
     let (dir, log) = synthetic(2_001, 0.01, |_| UnitQuaternion::identity(), move |_, _| bias, |_| Vector3::zeros());
     let (_, alone) = run(&dir, 0.0);
     let (ours, pulled) = run(&dir, 2.0);
+    let (alone, pulled) = (alone.expect("at rest"), pulled.expect("at rest"));
     assert!((alone - 20.0).abs() < 1e-6, "20 s at 1°/s alone: {alone}°");
     assert!((pulled - 0.5).abs() < 0.01, "held at bias / K: {pulled}°");
     let (theirs, _) = filtered(&log, 2.0, true);
@@ -201,6 +225,7 @@ fn the_filter_on_synthetic_logs_matches_its_equations_and_the_known_truth() {
     let tilt_from_truth =
         UnitQuaternion::from_quaternion(ours).inverse_transform_vector(&Vector3::z()).angle(&Vector3::z());
     assert!(tilt_from_truth.to_degrees() < 1.0, "pulled, near level: {}°", tilt_from_truth.to_degrees());
+    let pulled = pulled.expect("its noise is within what is at rest");
     assert!(pulled < 2.0, "{pulled}");
 }
 

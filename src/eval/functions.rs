@@ -275,7 +275,7 @@ pub static FUNCTIONS: &[Function] = &[
     Function {
         name: "tilts",
         forms: &["tilts(frame)"],
-        summary: "what an `integrate … fused with` plots so far, the frame's tilt from the gravity its accelerometer measures, sample by sample",
+        summary: "what an `integrate … fused with` plots so far, the frame's tilt from the gravity its accelerometer measures, at each sample at rest",
         arity: Arity::OneOf(&[1]),
         eval: |c| frame_series(c, |frame| Plot::Tilt { frame }, "tilt", "tilts"),
     },

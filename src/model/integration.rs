@@ -30,6 +30,18 @@ pub const MAX_CHECKPOINTS: usize = 4096;
 /// The fewest steps between two orientations kept.
 const FEWEST_BETWEEN: usize = 64;
 
+/// The fastest a sensor at rest turns, in radians a second: 5°/s, above a gyroscope's noise at
+/// rest and below any turn a hand makes.
+pub const REST_TURN: f64 = 5.0 * std::f64::consts::PI / 180.0;
+
+/// How long before and after a sample the sensor must be still for the sample to be at rest,
+/// in seconds; the gravity it measures there is the mean over that second.
+pub const REST_FOR: f64 = 0.5;
+
+/// How far from one g the acceleration a sensor at rest measures may be, in g: its noise and
+/// its calibration's error, not a push.
+pub const REST_PULL: f64 = 0.05;
+
 /// Whose axes an angular velocity is given in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Axes {
@@ -138,12 +150,34 @@ impl Source {
     }
 
     /// How far, in degrees, the body turned `q` after `k` steps tilts from the gravity its
-    /// accelerometer measures at that sample; `None` if not fused.
+    /// accelerometer measures around that sample: the mean of the accelerations measured within
+    /// [`REST_FOR`] of it, where the noise of one sample is averaged away. `None` if not fused,
+    /// or if the sensor is not at rest there ([`Source::rest_around`]): then the accelerometer
+    /// measures its own acceleration too, and the angle says nothing of the body's tilt.
     #[must_use]
     pub fn tilt(&self, k: usize, q: DQuat) -> Option<f64> {
         let (accel, _) = self.fused?;
-        let measured = self.table.vector(accel, k);
-        Some(if measured == DVec3::ZERO { 0.0 } else { math::angle_between(measured, self.up_in_body(q)).to_degrees() })
+        let around = self.rest_around(k)?;
+        let count = around.len() as f64;
+        let measured = around.map(|j| self.table.vector(accel, j)).sum::<DVec3>() / count;
+        Some(math::angle_between(measured, self.up_in_body(q)).to_degrees())
+    }
+
+    /// The samples within [`REST_FOR`] of sample `k`, before and after, if all of them are still:
+    /// turning slower than [`REST_TURN`] and measuring, when fused, an acceleration within
+    /// [`REST_PULL`] of one g, gravity's alone. A turn that reverses passes through a still
+    /// sample; a rest lasts.
+    #[must_use]
+    pub fn rest_around(&self, k: usize) -> Option<std::ops::Range<usize>> {
+        let still = |j: usize| {
+            self.table.vector(self.gyro, j).length() < REST_TURN
+                && self.fused.is_none_or(|(accel, _)| (self.table.vector(accel, j).length() - 1.0).abs() < REST_PULL)
+        };
+        let time = |j: usize| self.table.number(self.time, j, 0);
+        let near = |j: &usize| (time(*j) - time(k)).abs() <= REST_FOR;
+        let last = (k..self.table.rows).take_while(near).last()?;
+        let first = (0..k).rev().take_while(near).last().unwrap_or(k);
+        (first..=last).all(still).then_some(first..last + 1)
     }
 }
 

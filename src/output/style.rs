@@ -72,6 +72,10 @@ pub fn line_width(color: [u8; 3]) -> f32 {
 /// noise each show.
 pub const NOISY_WIDTH: f32 = 1.25;
 
+/// How thick the paths that axis tips and vectors trace are drawn, in the viewer's points (half
+/// the width): two pixels whatever the scene's size, thinner than an arrow and never a hairline.
+pub const TRACE_RADIUS: f32 = 1.0;
+
 /// How wide the `k`-th of `n` curves of one view is drawn: the first widest, each later one
 /// narrower, so that curves that coincide (a renormalised run on the plain one, two components
 /// that are equal) each show, the later as a line inside the earlier's rim.
@@ -365,7 +369,7 @@ pub fn plot(plot: &Plot) -> PlotStyle {
         Plot::Tilt { frame } => PlotStyle {
             path: plot_group(&format!("tilt/{frame}")),
             group: "tilt".into(),
-            title: "Tilt from the measured gravity (°)".into(),
+            title: "Tilt at rest, from the measured gravity (°)".into(),
             label: frame.clone(),
         },
         // One view for the angles, one for the numbers: two units are not drawn on one axis.
@@ -385,8 +389,12 @@ pub fn plot(plot: &Plot) -> PlotStyle {
         Plot::Drift { frame, series } => {
             let index = DriftSeries::ALL.iter().position(|s| s == series).unwrap_or(0);
             // One unit a plot: a matrix's entries and a quaternion's degrees are not drawn on
-            // one axis.
-            let (group, title) = if series.is_rotation_error() {
+            // one axis. The fixed runs have a plot of their own: at the limit of f32, ten
+            // thousand times below the plain runs' errors, on their axis they are its zero line.
+            let fixed = matches!(series, DriftSeries::MatrixOrthogonalityFixed | DriftSeries::QuatNormFixed);
+            let (group, title) = if fixed {
+                (format!("drift/{frame}/fixed"), format!("{frame} in f32, renormalised: how far from a rotation"))
+            } else if series.is_rotation_error() {
                 (format!("drift/{frame}/errors"), format!("{frame} in f32: how far from a rotation"))
             } else if *series == DriftSeries::MatrixFromReference {
                 (format!("drift/{frame}/matrix"), format!("{frame} in f32: matrix entries off f64"))

@@ -171,7 +171,10 @@ pub(crate) fn messages(
     // Plots of the same motions share one time axis, so that a moment is at one place in each.
     let axes: Vec<(Option<(u64, u64)>, f64)> = groups
         .iter()
-        .map(|group| (group.ticks, if group.only_label.is_some() { 0.04 } else { legend_room(group.longest_label) }))
+        .map(|group| {
+            let legend_at_right = group.only_label.is_none() && !group.legend_left;
+            (group.ticks, if legend_at_right { legend_room(group.longest_label) } else { 0.04 })
+        })
         .chain(components)
         .collect();
     let shared = shared_axes(&axes);
@@ -185,7 +188,8 @@ pub(crate) fn messages(
         let (ticks, room) = shared[n];
         time_range(&mut bp, id, time_axis(ticks), room)?;
         up_to_now(&mut bp, id)?;
-        legend(&mut bp, id, group.only_label.is_none())?;
+        let corner = if group.legend_left { Corner2D::LeftTop } else { Corner2D::RightTop };
+        legend(&mut bp, id, corner, group.only_label.is_none())?;
         if let Some(range) = group.range {
             scalar_range(&mut bp, id, range)?;
         }
@@ -196,7 +200,7 @@ pub(crate) fn messages(
         let (ticks, room) = shared[shared.len() - 1];
         time_range(&mut bp, PLOTS, time_axis(ticks), room)?;
         up_to_now(&mut bp, PLOTS)?;
-        legend(&mut bp, PLOTS, true)?;
+        legend(&mut bp, PLOTS, Corner2D::RightTop, true)?;
         scalar_range(&mut bp, PLOTS, (-1.05, 1.05))?;
         plots.push(view_path(PLOTS));
     }
@@ -305,6 +309,9 @@ struct PlotGroup {
     range: Option<(f64, f64)>,
     /// The first and last ticks of what it plots.
     ticks: Option<(u64, u64)>,
+    /// Whether its legend stands at the top left, not in the room the time axis leaves after
+    /// the last point at the right: for errors that grow from zero, whose worst is at the end.
+    legend_left: bool,
 }
 
 /// The groups of plotted quantities, in the order they first appear. At most as many as there
@@ -342,9 +349,11 @@ fn plot_groups(lesson: &Lesson) -> Vec<PlotGroup> {
             Plot::Integration { .. } => {
                 Some((0.0, (LEGEND_HEADROOM * largest(&|p| matches!(p, Plot::Integration { .. }))).max(1e-3)))
             }
-            // From zero to a few degrees, where a body at rest tilts: while it turns the
-            // accelerometer measures more than gravity, and those peaks run off the top.
-            Plot::Tilt { .. } => Some((0.0, 4.0)),
+            // From zero to above the worst tilt at rest, the only tilt plotted: the legend stands
+            // over the top of it.
+            Plot::Tilt { .. } => {
+                Some((0.0, (LEGEND_HEADROOM * largest(&|p| matches!(p, Plot::Tilt { .. }))).max(1e-3)))
+            }
             // Errors grow as the steps go: from zero to well above the worst of the view's, so
             // that the worst, where each curve ends, is not under the legend.
             Plot::Drift { .. } => {
@@ -370,7 +379,16 @@ fn plot_groups(lesson: &Lesson) -> Vec<PlotGroup> {
                 }
             }
         };
-        groups.push(PlotGroup { path: style.group, title: style.title, only_label, longest_label, range, ticks });
+        let legend_left = matches!(plot.plot, Plot::Drift { .. });
+        groups.push(PlotGroup {
+            path: style.group,
+            title: style.title,
+            only_label,
+            longest_label,
+            range,
+            ticks,
+            legend_left,
+        });
     }
     groups
 }
@@ -386,10 +404,11 @@ fn up_to_now(bp: &mut Messages, id: u8) -> Result<(), RecordError> {
     bp.log(format!("{}/VisibleTimeRanges", path("view", id)), &ranges)
 }
 
-/// Shows plot view `id`'s legend, at the top right, where the time axis leaves room after the
-/// last point; or hides it.
-fn legend(bp: &mut Messages, id: u8, shown: bool) -> Result<(), RecordError> {
-    let legend = PlotLegend::new().with_corner(Corner2D::RightTop).with_visible(shown);
+/// Shows plot view `id`'s legend in `corner`: at the top right, where the time axis leaves room
+/// after the last point, or at the top left, over the start of curves that rise from zero; or
+/// hides it.
+fn legend(bp: &mut Messages, id: u8, corner: Corner2D, shown: bool) -> Result<(), RecordError> {
+    let legend = PlotLegend::new().with_corner(corner).with_visible(shown);
     bp.log(format!("{}/PlotLegend", path("view", id)), &legend)
 }
 
@@ -566,6 +585,29 @@ mod tests {
             (0.0, LEGEND_HEADROOM)
         );
         assert_eq!((range_of(&chunks, PLOTS).start(), range_of(&chunks, PLOTS).end()), (-1.05, 1.05));
+    }
+
+    #[test]
+    fn a_drift_s_fixed_runs_have_a_plot_of_their_own_and_its_legends_stand_at_the_left() {
+        let text = "step \"drift\"\ndrift spin about (1, 2, 3) by 0.01deg steps 20000 every 1000\n";
+        let lesson = crate::compile(&crate::source::Source::new("d.lesson", text)).unwrap();
+        let groups = plot_groups(&lesson);
+        let titles: Vec<&str> = groups.iter().map(|g| g.title.as_str()).collect();
+        assert_eq!(
+            titles,
+            [
+                "spin in f32: how far from a rotation",
+                "spin in f32, renormalised: how far from a rotation",
+                "spin in f32: matrix entries off f64",
+                "spin in f32: degrees from f64's"
+            ]
+        );
+        // Their errors rise from zero at the left: the legend stands over where they start.
+        assert!(groups.iter().all(|g| g.legend_left));
+        // At the limit of f32, the fixed runs are far below the plain ones, and their axis too.
+        let top = |g: &PlotGroup| g.range.expect("a range").1;
+        assert!(top(&groups[1]) * 100.0 < top(&groups[0]), "{} against {}", top(&groups[1]), top(&groups[0]));
+        assert!(top(&groups[1]) > 0.0);
     }
 
     /// The ids a container holds, in order.
