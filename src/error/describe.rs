@@ -393,6 +393,16 @@ impl ErrorKind {
                 }),
                 ..text(format!("no label {written} is shown here to hide"), "no such label shown")
             },
+            Self::WorldAxesLate { first_step } => Description {
+                help: Some("put `hide world axes` before the first `step`: the world's axes are drawn for the whole lesson or not at all, so that the camera and every label are placed once for them".into()),
+                earlier: Some(Earlier { span: *first_step, label: "the first step begins here" }),
+                ..text("the world's axes can only be hidden before the first step".into(), "inside a step")
+            },
+            Self::WorldAxesHiddenTwice { hidden } => Description {
+                help: Some("hide them once, before the first step".into()),
+                earlier: Some(Earlier { span: *hidden, label: "hidden here" }),
+                ..text("the world's axes are already hidden".into(), "hidden already")
+            },
             Self::MovesHidden { name, hidden } => Description {
                 help: Some(format!("move `{name}` before its `hide`, or define a new vector to move")),
                 earlier: Some(Earlier { span: *hidden, label: "hidden here" }),

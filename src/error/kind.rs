@@ -399,6 +399,17 @@ pub enum ErrorKind {
         /// The labels shown, as written.
         shown: Vec<String>,
     },
+    /// `hide world axes` once a step has begun: the world's axes are drawn for a whole lesson
+    /// or not at all.
+    WorldAxesLate {
+        /// Where the first step begins.
+        first_step: Span,
+    },
+    /// `hide world axes` a second time.
+    WorldAxesHiddenTwice {
+        /// Where they were hidden first.
+        hidden: Span,
+    },
     /// A motion of a vector after `hide`.
     MovesHidden {
         /// The vector.

@@ -87,6 +87,8 @@ fn one_of_each() -> Vec<ErrorKind> {
         ErrorKind::NestedTogether { open: span },
         ErrorKind::AlreadyHidden { name: "v".into(), hidden: span },
         ErrorKind::MovesHidden { name: "v".into(), hidden: span },
+        ErrorKind::WorldAxesLate { first_step: span },
+        ErrorKind::WorldAxesHiddenTwice { hidden: span },
         ErrorKind::NoSuchLabel { written: "\"30°\"".into(), shown: vec!["\"60°\"".into()] },
         ErrorKind::EndWithoutTogether,
         ErrorKind::UnclosedTogether,

@@ -177,6 +177,7 @@ impl<'a> Evaluator<'a> {
             component_plots,
             quiet: self.scene.quiet,
             view: self.scene.view.map(|(view, _)| view),
+            world_axes_hidden: self.scene.world_axes_hidden.is_some(),
             cut: false,
             step_count,
             ticks: self.timeline.tick + 1,

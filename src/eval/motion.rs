@@ -72,7 +72,7 @@ impl Evaluator<'_> {
             .collect();
         let (owner, parent) = (frame.name.clone(), frame.parent);
         self.scene.frames[index].orientation.push_motion(start_tick, end_tick, curve, end);
-        self.push_path(owner, parent, start_tick, strips);
+        self.push_traced(count, owner, parent, start_tick, strips);
         self.take_motion(start_tick, end_tick);
         self.follow_motion(index, (start_tick + 1, end_tick));
         Ok(())
@@ -129,7 +129,7 @@ impl Evaluator<'_> {
         let strips = vec![Strip { tracer: Tracer::Vector(vector.color), points }];
         let owner = vector.name.clone();
         self.scene.vectors[index].track.push_motion(start_tick, end_tick, curve, end);
-        self.push_path(owner, holder, start_tick, strips);
+        self.push_traced(count, owner, holder, start_tick, strips);
         self.take_motion(start_tick, end_tick);
         Ok(())
     }
@@ -155,7 +155,7 @@ impl Evaluator<'_> {
         let strips = vec![Strip { tracer: Tracer::Origin, points }];
         let (owner, parent) = (frame.name.clone(), frame.parent);
         self.scene.frames[index].position.push_motion(start_tick, end_tick, curve, end);
-        self.push_path(owner, parent, start_tick, strips);
+        self.push_traced(count, owner, parent, start_tick, strips);
         self.take_motion(start_tick, end_tick);
         Ok(())
     }
@@ -262,6 +262,14 @@ impl Evaluator<'_> {
         self.take_motion(start, start + moves);
         frame.orientation = track;
         self.scene.frames.push(frame);
+    }
+
+    /// The path a motion of `count` frames traced, unless it is a jump of one frame: the straight
+    /// chord between its ends would be a path nothing took.
+    fn push_traced(&mut self, count: u64, owner: String, frame: Option<usize>, tick: u64, strips: Vec<Strip>) {
+        if count > 1 {
+            self.push_path(owner, frame, tick, strips);
+        }
     }
 
     pub(super) fn push_path(&mut self, owner: String, frame: Option<usize>, tick: u64, strips: Vec<Strip>) {

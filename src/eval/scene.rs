@@ -157,6 +157,21 @@ impl Evaluator<'_> {
         vector.hidden = Some((tick, span));
         Ok(())
     }
+    /// Leaves the world's axes out of the whole lesson.
+    ///
+    /// # Errors
+    ///
+    /// Once a step has begun, or if they are hidden already.
+    pub fn hide_world_axes(&mut self, span: Span) -> Result<()> {
+        if let Some(first_step) = self.timeline.steps.get(1).and_then(|step| step.span) {
+            return Err(Error::new(span, ErrorKind::WorldAxesLate { first_step }));
+        }
+        if let Some(hidden) = self.scene.world_axes_hidden {
+            return Err(Error::new(span, ErrorKind::WorldAxesHiddenTwice { hidden }));
+        }
+        self.scene.world_axes_hidden = Some(span);
+        Ok(())
+    }
     /// Takes the labels written `written` (quotes included) off the screen from now on.
     ///
     /// # Errors

@@ -69,6 +69,8 @@ pub struct Scene {
     pub(super) quiet: Vec<String>,
     /// The `view`, and where it was written.
     pub(super) view: Option<(View, Span)>,
+    /// Where `hide world axes` was written, if it was.
+    pub(super) world_axes_hidden: Option<Span>,
     /// The tables of samples read, with their names.
     pub(super) tables: Vec<(String, std::sync::Arc<crate::data::Table>)>,
     /// The frames `trace` follows.

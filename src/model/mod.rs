@@ -60,6 +60,9 @@ pub struct Lesson {
     pub labels: Vec<SceneLabel>,
     /// Where the class looks from, if the lesson says (`view`).
     pub view: Option<View>,
+    /// Whether the lesson leaves out the world's axes (`hide world axes`): one that draws its own
+    /// references, such as a row of unturned frames.
+    pub world_axes_hidden: bool,
     /// Whether later steps were cut off ([`Lesson::until_step`]): then the last step's
     /// questions are still answered "at the next step", not given away.
     pub cut: bool,

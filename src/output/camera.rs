@@ -411,10 +411,13 @@ pub fn orthographic(lesson: &Lesson) -> Option<Pinhole> {
     lesson.view.is_some_and(|v| v.orthographic).then(|| camera(lesson).pinhole()).flatten()
 }
 
-/// The world axes a lesson draws: not the one its `view` looks straight or nearly along, which
-/// would be a point or a stub under its own label. `[X, Y, Z]`.
+/// The world axes a lesson draws: none after `hide world axes`, and not the one its `view` looks
+/// straight or nearly along, which would be a point or a stub under its own label. `[X, Y, Z]`.
 #[must_use]
 pub fn world_axes_drawn(lesson: &Lesson) -> [bool; 3] {
+    if lesson.world_axes_hidden {
+        return [false; 3];
+    }
     match lesson.view.map(|v| v.eye) {
         Some(Eye::Side) => [false, true, true],
         Some(Eye::Front) => [true, false, true],
@@ -438,7 +441,9 @@ fn drawn_points(lesson: &Lesson) -> Vec<DVec3> {
         .filter(|(_, d)| *d)
         .map(|(axis, _)| axis * reach)
         .collect();
-    points.push(DVec3::ZERO);
+    if !lesson.world_axes_hidden {
+        points.push(DVec3::ZERO);
+    }
     for step in &lesson.steps {
         let end = lesson.ticks_of_step(step.index).end - 1;
         let poses: Vec<Option<Pose>> = (0..step.frames.len()).map(|f| lesson.world_pose(f, end)).collect();
@@ -458,6 +463,10 @@ fn drawn_points(lesson: &Lesson) -> Vec<DVec3> {
         }
     }
     points.extend(lesson.labels.iter().map(|l| l.position));
+    // A lesson that draws nothing yet is looked at around the origin.
+    if points.is_empty() {
+        points.push(DVec3::ZERO);
+    }
     points
 }
 

@@ -2,6 +2,9 @@
 //! arrow or a caption a step is done with, so that the next step's are not drawn among it. A
 //! vector goes with its name and the paths its motions traced; its value stays, for the
 //! expressions and checks that name it, and it cannot move again.
+//!
+//! `hide world axes`, before the first step, leaves the world's axes out of the lesson, for one
+//! that draws its own references.
 
 use super::statement::{Statement, Syntax};
 use crate::error::Error;
@@ -18,18 +21,27 @@ pub enum Hide {
     Vector(Name),
     /// The labels written so, quotes included, as the lesson writes them.
     Label(Span),
+    /// The world's axes, for the whole lesson.
+    WorldAxes,
 }
 
 impl Statement for Hide {
     const SYNTAX: Syntax = Syntax {
         keyword: "hide",
-        forms: &["hide NAME", "hide TEXT"],
-        summary: "takes a vector (with its name and paths) or a label off the screen from here on; a vector's value stays",
+        forms: &["hide NAME", "hide TEXT", "hide world axes"],
+        summary: "takes a vector (with its name and paths) or a label off the screen from here on; a vector's value stays. `hide world axes`, before the first step, draws no world axes",
     };
 
     fn parse(p: &mut Parser<'_>) -> Result<Self, Error> {
         if matches!(p.peek_kind(), TokenKind::Str(_)) {
             return Ok(Self::Label(p.text()?.span));
+        }
+        // A vector may be called `world`; then `hide world` is it, and `hide world axes` still
+        // the world's.
+        if p.peek_word() == Some("world") && p.peek_second_word() == Some("axes") {
+            p.advance();
+            p.advance();
+            return Ok(Self::WorldAxes);
         }
         Ok(Self::Vector(p.name("the vector, or the label in quotes, to hide")?))
     }
@@ -40,6 +52,7 @@ impl Statement for Hide {
                 let index = ev.vector(name)?;
                 ev.hide_vector(index, span)
             }
+            Self::WorldAxes => ev.hide_world_axes(span),
             Self::Label(words) => {
                 let written = ev.source().slice(*words).to_owned();
                 ev.hide_label(&written, *words)

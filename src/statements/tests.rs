@@ -889,6 +889,32 @@ fn a_hidden_vector_keeps_its_value_but_cannot_move_or_be_hidden_again() {
 }
 
 #[test]
+fn the_world_s_axes_are_hidden_for_a_whole_lesson_or_not_at_all() {
+    let lesson = compiled("hide world axes\nframe b at (3, 0, 0)\nstep \"turn\"\nrotate b global z 90deg\n");
+    assert!(lesson.world_axes_hidden);
+    assert_eq!(crate::output::camera::world_axes_drawn(&lesson), [false; 3]);
+    assert!(crate::output::camera::world_labels(&crate::output::camera::camera(&lesson), &lesson).is_empty());
+    assert!(!compiled("frame b\n").world_axes_hidden);
+    // A vector called `world` is still hidden by `hide world`.
+    let lesson = compiled("vector world = (1, 0, 0)\nstep \"a\"\nhide world\n");
+    assert!(!lesson.world_axes_hidden && lesson.vectors[0].hidden_at().is_some());
+    let found = evaluation_errors("frame b\nstep \"a\"\nhide world axes\n");
+    assert!(matches!(&found[..], [ErrorKind::WorldAxesLate { .. }]), "{found:?}");
+    let found = evaluation_errors("hide world axes\nhide world axes\n");
+    assert!(matches!(&found[..], [ErrorKind::WorldAxesHiddenTwice { .. }]), "{found:?}");
+}
+
+#[test]
+fn a_jump_of_one_frame_traces_nothing() {
+    let lesson = compiled(
+        "frame a\nvector v = (1, 0, 0) at (0, 3, 0)\nstep \"jump\"\nrotate a global z 90deg frames 1\n\
+         rotate v global z 90deg frames 1\nmove a by (1, 0, 0) frames 1\nstep \"turn\"\nrotate a global z 90deg frames 2\n",
+    );
+    assert_eq!(lesson.paths.len(), 1, "only the turn of two frames: {:?}", lesson.paths);
+    assert_eq!(lesson.paths[0].tick, lesson.steps[2].first_tick);
+}
+
+#[test]
 fn a_label_is_hidden_by_its_words_as_written() {
     let text = "let a = 30deg\nlabel \"turned {{ a }}\" at (0, 0, 2)\nlabel \"here\" at (0, 0, 3)\nstep \"on\"\n\
                 hide \"turned {{ a }}\"\n";

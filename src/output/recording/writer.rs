@@ -550,7 +550,9 @@ impl Writer<'_> {
             Tracer::Origin => rgb(FRAME_NAME_COLOR),
         });
         let strips = path.strips.iter().map(|strip| strip.points.iter().copied().map(to_f32).collect::<Vec<_>>());
-        let lines = LineStrips3D::new(strips).with_colors(colors).with_radii([0.006]);
+        let lines = LineStrips3D::new(strips)
+            .with_colors(colors)
+            .with_radii([rerun::components::Radius::new_ui_points(style::TRACE_RADIUS)]);
         self.row(entity, tick, &lines)
     }
 
