@@ -377,10 +377,15 @@ impl ErrorKind {
                 earlier: Some(Earlier { span: *open, label: "the first starts here" }),
                 ..text("`together` inside `together`".into(), "already together")
             },
-            Self::AlreadyHidden { name, hidden } => Description {
+            Self::AlreadyHidden { what, name, hidden } => Description {
                 help: Some("hide it once; it stays hidden from there on".into()),
                 earlier: Some(Earlier { span: *hidden, label: "hidden here" }),
-                ..text(format!("vector `{name}` is already hidden"), "hidden already")
+                ..text(format!("{what} `{name}` is already hidden"), "hidden already")
+            },
+            Self::HidesHolder { frame, held, held_span } => Description {
+                help: Some(format!("hide {held} first: what is placed in `{frame}` goes where it goes")),
+                earlier: Some(Earlier { span: *held_span, label: "placed in it here" }),
+                ..text(format!("frame `{frame}` holds {held}, which is still shown"), "holds what is shown")
             },
             Self::NoSuchLabel { written, shown } => Description {
                 help: Some(if shown.is_empty() {
@@ -403,10 +408,10 @@ impl ErrorKind {
                 earlier: Some(Earlier { span: *hidden, label: "hidden here" }),
                 ..text("the world's axes are already hidden".into(), "hidden already")
             },
-            Self::MovesHidden { name, hidden } => Description {
-                help: Some(format!("move `{name}` before its `hide`, or define a new vector to move")),
+            Self::MovesHidden { what, name, hidden } => Description {
+                help: Some(format!("move `{name}` before its `hide`, or define a new {what} to move")),
                 earlier: Some(Earlier { span: *hidden, label: "hidden here" }),
-                ..text(format!("vector `{name}` is hidden: a motion of it would show nothing"), "hidden earlier")
+                ..text(format!("{what} `{name}` is hidden: a motion of it would show nothing"), "hidden earlier")
             },
             Self::EndWithoutTogether => Description {
                 help: Some("`end` closes a `together` or a `repeat` block".into()),

@@ -385,9 +385,11 @@ pub enum ErrorKind {
         /// Where the open one starts.
         open: Span,
     },
-    /// `hide` of a vector already hidden.
+    /// `hide` of a vector or a frame already hidden.
     AlreadyHidden {
-        /// The vector.
+        /// `"vector"` or `"frame"`.
+        what: &'static str,
+        /// Its name.
         name: String,
         /// Where it was hidden.
         hidden: Span,
@@ -398,6 +400,15 @@ pub enum ErrorKind {
         written: String,
         /// The labels shown, as written.
         shown: Vec<String>,
+    },
+    /// `hide` of a frame that something still shown is placed in.
+    HidesHolder {
+        /// The frame.
+        frame: String,
+        /// What is placed in it: "frame `b`" or "vector `v`".
+        held: String,
+        /// Where that was defined.
+        held_span: Span,
     },
     /// `hide world axes` once a step has begun: the world's axes are drawn for a whole lesson
     /// or not at all.
@@ -410,9 +421,11 @@ pub enum ErrorKind {
         /// Where they were hidden first.
         hidden: Span,
     },
-    /// A motion of a vector after `hide`.
+    /// A motion of a vector or a frame after `hide`.
     MovesHidden {
-        /// The vector.
+        /// `"vector"` or `"frame"`.
+        what: &'static str,
+        /// Its name.
         name: String,
         /// Where it was hidden.
         hidden: Span,

@@ -53,6 +53,7 @@ impl Evaluator<'_> {
     ///
     /// Past the limit on animation frames.
     pub fn animate_frame(&mut self, index: usize, span: Span, count: u64, curve: Turn, end: DQuat) -> Result<()> {
+        self.ensure_shown(index, span)?;
         let frame = &self.scene.frames[index];
         let start_tick = self.motion_start(frame.orientation.last_tick());
         let end_tick = super::ticks_after(start_tick, span, count)?;
@@ -117,7 +118,7 @@ impl Evaluator<'_> {
     pub fn animate_vector(&mut self, index: usize, span: Span, count: u64, curve: Movement, end: DVec3) -> Result<()> {
         let vector = &self.scene.vectors[index];
         if let Some((_, hidden)) = vector.hidden {
-            return Err(Error::new(span, ErrorKind::MovesHidden { name: vector.name.clone(), hidden }));
+            return Err(Error::new(span, ErrorKind::MovesHidden { what: "vector", name: vector.name.clone(), hidden }));
         }
         let start_tick = self.motion_start(vector.track.last_tick());
         let end_tick = super::ticks_after(start_tick, span, count)?;
@@ -148,6 +149,7 @@ impl Evaluator<'_> {
         curve: Movement,
         end: DVec3,
     ) -> Result<()> {
+        self.ensure_shown(index, span)?;
         let frame = &self.scene.frames[index];
         let start_tick = self.motion_start(frame.position.last_tick());
         let end_tick = super::ticks_after(start_tick, span, count)?;

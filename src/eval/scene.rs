@@ -152,10 +152,58 @@ impl Evaluator<'_> {
         let tick = self.timeline.tick;
         let vector = &mut self.scene.vectors[index];
         if let Some((_, hidden)) = vector.hidden {
-            return Err(Error::new(span, ErrorKind::AlreadyHidden { name: vector.name.clone(), hidden }));
+            return Err(Error::new(
+                span,
+                ErrorKind::AlreadyHidden { what: "vector", name: vector.name.clone(), hidden },
+            ));
         }
         vector.hidden = Some((tick, span));
         Ok(())
+    }
+    /// Takes a frame off the screen from now on: its axes, its labels and the paths its motions
+    /// traced.
+    ///
+    /// # Errors
+    ///
+    /// If it is hidden already, or holds a frame or a vector still shown.
+    pub fn hide_frame(&mut self, index: usize, span: Span) -> Result<()> {
+        let tick = self.timeline.tick;
+        let frame = &self.scene.frames[index];
+        if let Some((_, hidden)) = frame.hidden {
+            return Err(Error::new(span, ErrorKind::AlreadyHidden { what: "frame", name: frame.name.clone(), hidden }));
+        }
+        let held_frame = self
+            .scene
+            .frames
+            .iter()
+            .find(|f| f.parent == Some(index) && f.hidden.is_none())
+            .map(|f| (format!("frame `{}`", f.name), f.drawn.span));
+        let held_vector = || {
+            self.scene
+                .vectors
+                .iter()
+                .find(|v| v.frame.as_deref() == Some(frame.name.as_str()) && v.hidden.is_none())
+                .map(|v| (format!("vector `{}`", v.name), v.drawn.span))
+        };
+        if let Some((held, held_span)) = held_frame.or_else(held_vector) {
+            return Err(Error::new(span, ErrorKind::HidesHolder { frame: frame.name.clone(), held, held_span }));
+        }
+        self.scene.frames[index].hidden = Some((tick, span));
+        Ok(())
+    }
+    /// An error if frame `index` is hidden: a motion of it would show nothing.
+    ///
+    /// # Errors
+    ///
+    /// If it is hidden.
+    pub fn ensure_shown(&self, index: usize, span: Span) -> Result<()> {
+        let frame = &self.scene.frames[index];
+        match frame.hidden {
+            Some((_, hidden)) => {
+                Err(Error::new(span, ErrorKind::MovesHidden { what: "frame", name: frame.name.clone(), hidden }))
+            }
+            None => Ok(()),
+        }
     }
     /// Leaves the world's axes out of the whole lesson.
     ///

@@ -176,9 +176,13 @@ impl Lesson {
         Some((holder.carry(vector.origin), crate::math::local_to_world(holder.q, vector.track.at(tick)?)))
     }
 
-    /// The pose of frame `frame` in the world at `tick`.
+    /// The pose of frame `frame` in the world at `tick`, as it is drawn: `None` before it is
+    /// defined and once it is hidden.
     #[must_use]
     pub fn world_pose(&self, frame: usize, tick: u64) -> Option<Pose> {
+        if self.frames[frame].hidden_at().is_some_and(|hidden| tick >= hidden) {
+            return None;
+        }
         world_pose(&self.frames, frame, Some(tick))
     }
 
@@ -361,6 +365,22 @@ pub struct FrameTrack {
     pub position: Track<DVec3>,
     /// Its orientation, in its parent's coordinates, over time, from its definition on.
     pub orientation: Track<DQuat>,
+    /// The tick from which `hide` takes it off the screen, and the `hide`'s span.
+    pub hidden: Option<(u64, crate::source::Span)>,
+}
+
+impl FrameTrack {
+    /// Whether it is drawn at `tick`: from its definition until it is hidden.
+    #[must_use]
+    pub fn drawn_at(&self, tick: u64) -> bool {
+        tick >= self.orientation.first_tick() && self.hidden.is_none_or(|(hidden, _)| tick < hidden)
+    }
+
+    /// The tick from which it is not drawn, if it is hidden.
+    #[must_use]
+    pub fn hidden_at(&self) -> Option<u64> {
+        self.hidden.map(|(tick, _)| tick)
+    }
 }
 
 /// The pose of frame `frame` in the world: its own, carried by its parents'. At `tick`, or now

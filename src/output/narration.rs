@@ -67,11 +67,13 @@ pub fn markdown(lesson: &Lesson, index: usize) -> String {
         .collect();
     let vectors: Vec<_> =
         step.vectors.iter().zip(&lesson.vectors).filter(|(_, v)| v.track.changes_in(&ticks)).map(|(v, _)| v).collect();
-    let hidden: Vec<&str> = lesson
-        .vectors
+    let hidden_in_step = |at: Option<u64>| at.is_some_and(|at| ticks.contains(&at));
+    let hidden: Vec<String> = lesson
+        .frames
         .iter()
-        .filter(|v| v.hidden_at().is_some_and(|at| ticks.contains(&at)))
-        .map(|v| v.name.as_str())
+        .filter(|f| hidden_in_step(f.hidden_at()))
+        .map(|f| format!("frame `{}`", f.name))
+        .chain(lesson.vectors.iter().filter(|v| hidden_in_step(v.hidden_at())).map(|v| format!("vector `{}`", v.name)))
         .collect();
     if !frames.is_empty() || !vectors.is_empty() || !new_lets.is_empty() || !hidden.is_empty() {
         out.push_str("**What this step changed**\n\n");
@@ -89,8 +91,8 @@ pub fn markdown(lesson: &Lesson, index: usize) -> String {
         for named in new_lets {
             out.push_str(&format!("- `{}` = {}\n", named.name, named.value.short()));
         }
-        for name in hidden {
-            out.push_str(&format!("- vector `{name}`: hidden\n"));
+        for what in hidden {
+            out.push_str(&format!("- {what}: hidden\n"));
         }
     }
     let last = index + 1 == lesson.steps.len() && !lesson.cut;

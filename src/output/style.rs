@@ -392,14 +392,15 @@ pub fn plot(plot: &Plot) -> PlotStyle {
             // one axis. The fixed runs have a plot of their own: at the limit of f32, ten
             // thousand times below the plain runs' errors, on their axis they are its zero line.
             let fixed = matches!(series, DriftSeries::MatrixOrthogonalityFixed | DriftSeries::QuatNormFixed);
+            // Short, for four views side by side: the legend says the rest.
             let (group, title) = if fixed {
-                (format!("drift/{frame}/fixed"), format!("{frame} in f32, renormalised: how far from a rotation"))
+                (format!("drift/{frame}/fixed"), format!("{frame} renormalised"))
             } else if series.is_rotation_error() {
-                (format!("drift/{frame}/errors"), format!("{frame} in f32: how far from a rotation"))
+                (format!("drift/{frame}/errors"), format!("{frame}: off a rotation"))
             } else if *series == DriftSeries::MatrixFromReference {
-                (format!("drift/{frame}/matrix"), format!("{frame} in f32: matrix entries off f64"))
+                (format!("drift/{frame}/matrix"), format!("{frame}: matrix off f64"))
             } else {
-                (format!("drift/{frame}/reference"), format!("{frame} in f32: degrees from f64's"))
+                (format!("drift/{frame}/reference"), format!("{frame}: degrees off f64"))
             };
             PlotStyle {
                 path: plot_group(&format!("{group}/{index}")),

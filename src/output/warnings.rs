@@ -85,6 +85,8 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
         let poses: Vec<Pose> = (0..frames.len()).map(|f| lesson.world_pose(f, end).unwrap_or(Pose::IDENTITY)).collect();
         let turned: Vec<DQuat> = poses.iter().map(|p| p.q).collect();
         let placed_at: Vec<DVec3> = poses.iter().map(|p| p.p).collect();
+        // Those hidden by then are not drawn.
+        let shown_frame = |i: usize| lesson.frames[i].drawn_at(end);
 
         // Frames at one place, turned differently.
         for j in 0..frames.len() {
@@ -93,6 +95,8 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
                 let differ = math::rotation_angle_between(turned[i], turned[j]).to_degrees() > SAME_TURN_DEG;
                 if same_place
                     && differ
+                    && shown_frame(i)
+                    && shown_frame(j)
                     && !meant(Owner::Frame(i))
                     && !meant(Owner::Frame(j))
                     && pair(Owner::Frame(i), Owner::Frame(j))
@@ -123,7 +127,7 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
         let all_labels = camera::frames_labels_at(&camera, lesson, end);
         let frame_labels: Vec<[DVec3; 4]> =
             (0..frames.len()).map(|i| all_labels[i].unwrap_or([poses[i].p; 4])).collect();
-        for (i, frame) in frames.iter().enumerate() {
+        for (i, frame) in frames.iter().enumerate().filter(|(i, _)| shown_frame(*i)) {
             for (k, (axis, name)) in math::BODY_AXES.iter().zip(["x", "y", "z"]).enumerate() {
                 let direction = math::local_to_world(turned[i], *axis);
                 arrows.push(Arrow {
@@ -200,7 +204,7 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
             .filter(|a| a.direction.length() > 1e-6 && !plain(a.owner))
             .map(|a| Text { owner: a.owner, words: a.words.clone(), anchor: a.label })
             .collect();
-        texts.extend(frames.iter().enumerate().map(|(i, f)| Text {
+        texts.extend(frames.iter().enumerate().filter(|(i, _)| shown_frame(*i)).map(|(i, f)| Text {
             owner: Owner::Frame(i),
             words: f.name.clone(),
             anchor: frame_labels[i][3],
@@ -337,7 +341,12 @@ fn still_steps(lesson: &Lesson) -> Vec<Warning> {
         let labelled =
             lesson.labels.iter().any(|l| ticks.contains(&l.tick) || l.until.is_some_and(|u| ticks.contains(&u)));
         let traced = lesson.paths.iter().any(|p| ticks.contains(&p.tick));
-        let hidden = lesson.vectors.iter().any(|v| v.hidden_at().is_some_and(|at| ticks.contains(&at)));
+        let hidden = lesson
+            .vectors
+            .iter()
+            .map(crate::model::VectorTrack::hidden_at)
+            .chain(lesson.frames.iter().map(crate::model::FrameTrack::hidden_at))
+            .any(|at| at.is_some_and(|at| ticks.contains(&at)));
         let plotted = lesson.plots.iter().any(|p| p.data.span().is_some_and(|(first, _)| ticks.contains(&first)));
         let same = before.frames == step.frames && before.positions == step.positions && before.vectors == step.vectors;
         if same && !moves && !labelled && !traced && !plotted && !hidden {
@@ -478,6 +487,18 @@ mod tests {
         assert_eq!(kinds(&text.replace("frame c", "hide v\nframe c")), []);
         // A step that only hides something is no still step.
         let still = kinds(&format!("{APART}vector v = (0, 0, 1) at (0, 0, 3)\nstep \"gone\"\nhide v\n"));
+        assert_eq!(still, []);
+    }
+
+    #[test]
+    fn a_hidden_frame_is_not_warned_of_and_hiding_it_changes_the_screen() {
+        // A second frame comes where the first is, turned: two frames at one place, unless the
+        // first is hidden by then.
+        let text = format!("{APART}frame f = q(z, 30deg) at (0, 0, 3)\nstep \"gone\"\nframe g at (0, 0, 3)\n");
+        let found = kinds(&text);
+        assert!(found.iter().any(|k| matches!(k, WarningKind::SamePlace { step: 1, .. })), "{found:?}");
+        assert_eq!(kinds(&text.replace("frame g", "hide f\nframe g")), []);
+        let still = kinds(&format!("{APART}frame f at (0, 0, 3)\nstep \"gone\"\nhide f\n"));
         assert_eq!(still, []);
     }
 

@@ -86,6 +86,7 @@ impl Statement for Drift {
             parent: None,
             position: Track::new(ev.tick(), position),
             orientation: Track::new(0, DQuat::IDENTITY),
+            hidden: None,
         };
         ev.push_computed_frame(frame, orientations);
         let definition = format!("drift {}", self.name.text);

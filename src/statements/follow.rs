@@ -49,6 +49,7 @@ impl Statement for Follow {
 
     fn evaluate(&self, ev: &mut Evaluator<'_>, _: Span) -> Result<(), Error> {
         let index = ev.frame(&self.frame)?;
+        ev.ensure_shown(index, self.frame.span)?;
         ev.no_moving_names(&self.exact, &self.frame.text, "follow")?;
         let seconds = ev.number(&self.seconds)?;
         if !(seconds.is_finite() && seconds > 0.0) {

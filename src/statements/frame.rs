@@ -87,6 +87,7 @@ impl Statement for Frame {
             parent: *parent.as_ref().unwrap_or(&None),
             position: Track::new(ev.tick(), *position.as_ref().unwrap_or(&DVec3::ZERO)),
             orientation: Track::new(ev.tick(), *q.as_ref().unwrap_or(&DQuat::IDENTITY)),
+            hidden: None,
         };
         ev.push_frame(frame);
         parent?;

@@ -1,14 +1,14 @@
-//! `hide VECTOR`, `hide "TEXT"`: takes a vector, or a label, off the screen from here on: an
-//! arrow or a caption a step is done with, so that the next step's are not drawn among it. A
-//! vector goes with its name and the paths its motions traced; its value stays, for the
-//! expressions and checks that name it, and it cannot move again.
+//! `hide NAME`, `hide "TEXT"`: takes a vector or a frame, or a label, off the screen from here
+//! on: an arrow, a body or a caption a step is done with, so that the next step's are not drawn
+//! among it. A vector or a frame goes with its labels and the paths its motions traced; its
+//! value stays, for the expressions and checks that name it, and it cannot move again.
 //!
 //! `hide world axes`, before the first step, leaves the world's axes out of the lesson, for one
 //! that draws its own references.
 
 use super::statement::{Statement, Syntax};
 use crate::error::Error;
-use crate::eval::Evaluator;
+use crate::eval::{Entity, Evaluator};
 use crate::source::Span;
 use crate::syntax::ast::Name;
 use crate::syntax::lexer::TokenKind;
@@ -17,8 +17,8 @@ use crate::syntax::parser::Parser;
 /// `hide VECTOR` or `hide "TEXT"`
 #[derive(Debug, Clone, PartialEq)]
 pub enum Hide {
-    /// A vector, by its name.
-    Vector(Name),
+    /// A vector or a frame, by its name.
+    Named(Name),
     /// The labels written so, quotes included, as the lesson writes them.
     Label(Span),
     /// The world's axes, for the whole lesson.
@@ -29,7 +29,7 @@ impl Statement for Hide {
     const SYNTAX: Syntax = Syntax {
         keyword: "hide",
         forms: &["hide NAME", "hide TEXT", "hide world axes"],
-        summary: "takes a vector (with its name and paths) or a label off the screen from here on; a vector's value stays. `hide world axes`, before the first step, draws no world axes",
+        summary: "takes a vector or a frame (with its labels and paths) or a label off the screen from here on; its value stays. `hide world axes`, before the first step, draws no world axes",
     };
 
     fn parse(p: &mut Parser<'_>) -> Result<Self, Error> {
@@ -43,15 +43,16 @@ impl Statement for Hide {
             p.advance();
             return Ok(Self::WorldAxes);
         }
-        Ok(Self::Vector(p.name("the vector, or the label in quotes, to hide")?))
+        Ok(Self::Named(p.name("the vector or frame, or the label in quotes, to hide")?))
     }
 
     fn evaluate(&self, ev: &mut Evaluator<'_>, span: Span) -> Result<(), Error> {
         match self {
-            Self::Vector(name) => {
-                let index = ev.vector(name)?;
-                ev.hide_vector(index, span)
-            }
+            Self::Named(name) => match ev.lookup(name, "vector or frame")? {
+                Entity::Vector(index) => ev.hide_vector(index, span),
+                Entity::Frame(index) => ev.hide_frame(index, span),
+                other => Err(crate::eval::wrong_kind(name, other, "vector or frame")),
+            },
             Self::WorldAxes => ev.hide_world_axes(span),
             Self::Label(words) => {
                 let written = ev.source().slice(*words).to_owned();

@@ -119,6 +119,7 @@ impl Statement for Integrate {
             return self.evaluate_samples(ev, span);
         };
         let index = ev.frame(&self.frame)?;
+        ev.ensure_shown(index, self.frame.span)?;
         for expr in std::iter::once(&self.omega).chain(&self.against) {
             ev.no_moving_names(expr, &self.frame.text, "integrate")?;
         }
@@ -182,6 +183,7 @@ impl Integrate {
     /// `integrate FRAME with GYRO at TIME …`: one step a sample of a table.
     fn evaluate_samples(&self, ev: &mut Evaluator<'_>, span: Span) -> Result<(), Error> {
         let index = ev.frame(&self.frame)?;
+        ev.ensure_shown(index, self.frame.span)?;
         let at = self.at.as_ref().expect("parsed with `at`, as it has no `for`");
         let (table, gyro) = column(ev, &self.omega, Quantity::AngularVelocity)?;
         let (_, time) = column_in(ev, at, Quantity::Time, table)?;

@@ -876,16 +876,47 @@ fn a_hidden_vector_keeps_its_value_but_cannot_move_or_be_hidden_again() {
     assert!(narration.contains("- vector `p`: hidden"), "{narration}");
     assert!(matches!(
         &evaluation_errors("vector p = (1, 0, 0)\nhide p\nrotate p global z 90deg\n")[..],
-        [ErrorKind::MovesHidden { name, .. }] if name == "p"
+        [ErrorKind::MovesHidden { what: "vector", name, .. }] if name == "p"
     ));
     assert!(matches!(
         &evaluation_errors("vector p = (1, 0, 0)\nhide p\nhide p\n")[..],
-        [ErrorKind::AlreadyHidden { name, .. }] if name == "p"
+        [ErrorKind::AlreadyHidden { what: "vector", name, .. }] if name == "p"
     ));
     assert!(matches!(
-        &evaluation_errors("frame b\nhide b\n")[..],
-        [ErrorKind::WrongKind { found: "frame", wanted: "vector", .. }]
+        &evaluation_errors("let a = 1\nhide a\n")[..],
+        [ErrorKind::WrongKind { found: "value", wanted: "vector or frame", .. }]
     ));
+}
+
+#[test]
+fn a_hidden_frame_keeps_its_value_but_cannot_move_nor_leave_what_it_holds_shown() {
+    let lesson = compiled(
+        "frame b at (3, 0, 0)\nstep \"a\"\nrotate b global z 90deg\nstep \"b\"\nhide b\nexpect b = q(z, 90deg)\n",
+    );
+    let hidden = lesson.steps[2].first_tick;
+    assert_eq!(lesson.frames[0].hidden_at(), Some(hidden));
+    assert!(lesson.frames[0].drawn_at(hidden - 1) && !lesson.frames[0].drawn_at(hidden));
+    assert!(lesson.world_pose(0, hidden - 1).is_some() && lesson.world_pose(0, hidden).is_none(), "not drawn");
+    let narration = crate::output::narration::markdown(&lesson, 2);
+    assert!(narration.contains("- frame `b`: hidden"), "{narration}");
+    for motion in
+        ["rotate b global z 90deg", "move b by (1, 0, 0)", "slerp b to c", "euler b intrinsic zyx (1deg, 2deg, 3deg)"]
+    {
+        let found = evaluation_errors(&format!("frame b\nframe c at (3, 0, 0)\nhide b\n{motion}\n"));
+        assert!(
+            matches!(&found[..], [ErrorKind::MovesHidden { what: "frame", name, .. }] if name == "b"),
+            "{motion}: {found:?}"
+        );
+    }
+    let found = evaluation_errors("frame b\nhide b\nhide b\n");
+    assert!(matches!(&found[..], [ErrorKind::AlreadyHidden { what: "frame", .. }]), "{found:?}");
+    // What it holds goes where it goes: hidden first, or an error.
+    let found = evaluation_errors("frame b\nframe c in b at (1, 0, 0)\nhide b\n");
+    assert!(matches!(&found[..], [ErrorKind::HidesHolder { held, .. }] if held == "frame `c`"), "{found:?}");
+    let found = evaluation_errors("frame b\nvector v = (1, 0, 0) in b\nhide b\n");
+    assert!(matches!(&found[..], [ErrorKind::HidesHolder { held, .. }] if held == "vector `v`"), "{found:?}");
+    let lesson = compiled("frame b\nframe c in b at (1, 0, 0)\nvector v = (1, 0, 0) in b\nhide c\nhide v\nhide b\n");
+    assert!(lesson.frames.iter().all(|f| f.hidden.is_some()));
 }
 
 #[test]

@@ -595,12 +595,7 @@ mod tests {
         let titles: Vec<&str> = groups.iter().map(|g| g.title.as_str()).collect();
         assert_eq!(
             titles,
-            [
-                "spin in f32: how far from a rotation",
-                "spin in f32, renormalised: how far from a rotation",
-                "spin in f32: matrix entries off f64",
-                "spin in f32: degrees from f64's"
-            ]
+            ["spin: off a rotation", "spin renormalised", "spin: matrix off f64", "spin: degrees off f64"]
         );
         // Their errors rise from zero at the left: the legend stands over where they start.
         assert!(groups.iter().all(|g| g.legend_left));

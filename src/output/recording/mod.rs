@@ -369,6 +369,38 @@ mod tests {
     }
 
     #[test]
+    fn a_hidden_frame_its_labels_and_its_paths_are_cleared_then_and_never_drawn_again() {
+        let text = "view front orthographic\nframe b at (3, 0, 0)\nframe c at (-3, 0, 0)\nstep \"turn\"\n\
+                    rotate b global z 90deg frames 5\nstep \"on\"\nhide b\nrotate c global z 90deg frames 5\n";
+        let (lesson, chunks) = recorded(text);
+        let hidden = lesson.frames[0].hidden_at().expect("hidden");
+        assert_eq!(hidden, lesson.steps[2].first_tick);
+        let clear = rerun::Clear::descriptor_is_recursive().component;
+        let frames = |path: &str, cleared: bool| -> Vec<i64> {
+            chunks
+                .iter()
+                .filter(|c| c.entity_path().to_string() == path && c.components().contains_key(&clear) == cleared)
+                .flat_map(|c| c.timelines()[&rerun::TimelineName::from_static_str(FRAME_TIMELINE)].times_raw().to_vec())
+                .collect()
+        };
+        for path in ["/world/frames/b", "/world/paths/b/1", "/world/eye/labels/frames/b"] {
+            assert_eq!(frames(path, true), [hidden as i64], "{path} is cleared when hidden");
+        }
+        // Nothing of it is drawn again, though c turns and the labels are placed again then.
+        let below = |prefix: &str| {
+            chunks
+                .iter()
+                .filter(|c| c.entity_path().to_string().starts_with(prefix) && !c.components().contains_key(&clear))
+                .flat_map(|c| c.timelines()[&rerun::TimelineName::from_static_str(FRAME_TIMELINE)].times_raw().to_vec())
+                .collect::<Vec<i64>>()
+        };
+        for prefix in ["/world/frames/b", "/world/eye/labels/frames/b"] {
+            let drawn = below(prefix);
+            assert!(!drawn.is_empty() && drawn.iter().all(|&t| t < hidden as i64), "{prefix}: {drawn:?}");
+        }
+    }
+
+    #[test]
     fn a_frame_that_comes_later_draws_no_axes_before_it_comes() {
         // The viewer draws an entity's transform axes from the start, at the origin, at a
         // length of its own, though the frame's first row is later: a triad nothing named.

@@ -15,7 +15,7 @@ use super::base::{
 use super::rows;
 use super::sinks::Chunks;
 use crate::model::envelope::Envelope;
-use crate::model::{Lesson, PlotData, PlotTrack, SceneLabel, Tracer, VectorTrack};
+use crate::model::{FrameTrack, Lesson, PlotData, PlotTrack, SceneLabel, Tracer, VectorTrack};
 use crate::output::camera;
 use crate::output::style::{self, BODY_AXIS_COLORS, COMPONENTS, FRAME_NAME_COLOR, LABEL_COLOR, PLOT_COLORS};
 
@@ -417,7 +417,7 @@ impl Writer<'_> {
         let moves = track.position.segments().len() > 1;
         let fixed = track.position.last();
         let position = (moves || fixed != DVec3::ZERO).then_some(&track.position);
-        let mut transforms = Column::new(self, path, |rows: &[(DQuat, DVec3)]| {
+        let mut transforms = Column::new(self, path.clone(), |rows: &[(DQuat, DVec3)]| {
             let quats = rows.iter().map(|(q, _)| {
                 rerun::Quaternion::from_xyzw(crate::math::normalized_or_identity(*q).as_quat().to_array())
             });
@@ -469,7 +469,16 @@ impl Writer<'_> {
             }
         }
         transforms.finish()?;
-        components.finish()
+        components.finish()?;
+        // Hidden: its axes, its dot and its labels are gone from then on, in an orthographic
+        // view's image too. Nothing is placed in it by then, and it does not move again.
+        if let Some(hidden) = track.hidden_at().filter(|tick| self.window.contains(tick)) {
+            self.row(path.as_str(), hidden, &rerun::Clear::recursive())?;
+            if orthographic {
+                self.row(style::projected(&path), hidden, &rerun::Clear::flat())?;
+            }
+        }
+        Ok(())
     }
 
     fn vector(&self, track: &VectorTrack) -> Result<(), RecordError> {
@@ -509,9 +518,10 @@ impl Writer<'_> {
         Ok(())
     }
 
-    /// The tick from which the vector `owner` (if it is one) is hidden.
+    /// The tick from which the vector or frame `owner` is hidden, if it is.
     fn hidden_at(&self, owner: &str) -> Option<u64> {
-        self.lesson.vectors.iter().find(|v| v.name == owner).and_then(crate::model::VectorTrack::hidden_at)
+        let vector = self.lesson.vectors.iter().find(|v| v.name == owner).and_then(VectorTrack::hidden_at);
+        vector.or_else(|| self.lesson.frames.iter().find(|f| f.name == owner).and_then(FrameTrack::hidden_at))
     }
 
     /// Words in the scene: a point too small to see, labelled.
@@ -537,7 +547,7 @@ impl Writer<'_> {
     fn path(&self, path: &crate::model::Path) -> Result<(), RecordError> {
         let hidden = self.hidden_at(&path.owner);
         let entity = style::path(&self.lesson.frames, path);
-        // Hidden with the vector that traced it.
+        // Hidden with the vector or the frame that traced it.
         if let Some(at) = hidden.filter(|at| self.window.contains(at) && *at >= path.tick) {
             self.row(entity.as_str(), at, &rerun::Clear::flat())?;
         }
