@@ -271,7 +271,12 @@ impl Writer {
                 self.pending.push((name.clone(), defines));
                 name
             }
-            // A vector hidden is not moved again: it leaves the ones statements pick.
+            // A frame or a vector hidden is not moved again: it leaves the ones statements pick.
+            // A frame that holds something still shown is an error, as it should be.
+            ("NAME", _) if keyword == "hide" && !self.hostile && self.frames.len() > 1 && self.rng.one_in(4) => {
+                let k = self.rng.below(self.frames.len());
+                self.frames.remove(k)
+            }
             ("NAME", _) if keyword == "hide" && !self.hostile && !self.vectors.is_empty() => {
                 let k = self.rng.below(self.vectors.len());
                 self.vectors.remove(k)
