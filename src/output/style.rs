@@ -65,7 +65,7 @@ pub const PLOT_COLORS: [[u8; 3]; 6] =
 /// as it does in a speed plot, both are seen, one as the other's rim.
 #[must_use]
 pub fn line_width(color: [u8; 3]) -> f32 {
-    if color == LERP_COLOR { 5.0 } else { 2.0 }
+    if color == LERP_COLOR { 5.0 } else { MIN_CURVE_WIDTH }
 }
 
 /// How wide a curve of measured, noisy data is drawn: thin, so that curves through the same
@@ -83,8 +83,12 @@ pub const TRACE_RADIUS: f32 = 1.0;
 pub fn curve_width(k: usize, n: usize, color: [u8; 3]) -> f32 {
     #[expect(clippy::cast_precision_loss, reason = "at most a few curves")]
     let rim = 1.6 * n.saturating_sub(k + 1).min(3) as f32;
-    line_width(color).max(2.0 + rim)
+    line_width(color).max(MIN_CURVE_WIDTH + rim)
 }
+
+/// The narrowest a curve is drawn, in the viewer's points: a light colour two points wide read
+/// as a hairline beside the others in screenshots at 1600×900.
+const MIN_CURVE_WIDTH: f32 = 3.0;
 /// The colours of a frame's plotted components w, x, y, z, when it is the only frame plotted:
 /// x, y and z in the colours of the axes.
 pub const COMPONENT_COLORS: [[u8; 3]; 4] = [[140, 140, 140], [220, 50, 47], [40, 170, 60], [38, 110, 230]];
