@@ -432,11 +432,12 @@ fn repetitions_in_every_shape_stop_at_the_limits() {
 
 #[test]
 fn many_motions_trace_at_most_the_limit_of_paths() {
-    let text = "frame f\nrepeat 5000\nrotate f global z 1deg\nend\n";
+    // 6° a turn, two animation frames: traced (a jump of one frame is not).
+    let text = "frame f\nrepeat 5000\nrotate f global z 6deg\nend\n";
     let lesson = quatlesson::compile(&quatlesson::source::Source::new("many.lesson", text)).unwrap();
     assert_eq!(lesson.paths.len(), quatlesson::limits::MAX_PATHS);
-    // Every motion still plays: the frame turned 5 000 times by 1°.
-    let turned = quatlesson::math::quat_from_axis_angle(glam::DVec3::Z, 5000_f64.to_radians()).unwrap();
+    // Every motion still plays: the frame turned 5 000 times by 6°.
+    let turned = quatlesson::math::quat_from_axis_angle(glam::DVec3::Z, 30_000_f64.to_radians()).unwrap();
     let last = lesson.steps.last().unwrap().frames[0].value;
     assert!(quatlesson::math::rotation_angle_between(last, turned) < 1e-9);
 }

@@ -459,8 +459,8 @@ mod tests {
     fn curves_of_one_view_narrow_one_after_another_so_that_coinciding_ones_both_show() {
         let widths: Vec<f32> = (0..4).map(|k| curve_width(k, 4, PLOT_COLORS[0])).collect();
         assert!(widths.windows(2).all(|w| w[0] > w[1]), "{widths:?}");
-        assert_eq!(widths[3], 2.0, "the last at the plain width");
-        assert_eq!(curve_width(0, 1, PLOT_COLORS[0]), 2.0, "a curve alone is plain");
+        assert_eq!(widths[3], MIN_CURVE_WIDTH, "the last at the plain width");
+        assert_eq!(curve_width(0, 1, PLOT_COLORS[0]), MIN_CURVE_WIDTH, "a curve alone is plain");
         // Six curves: the first three as wide as the widest of four, no wider.
         assert_eq!(curve_width(0, 6, PLOT_COLORS[0]), widths[0]);
         // LERP's line, wide so that NLERP's shows inside it, is never narrower.
