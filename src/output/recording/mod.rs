@@ -342,6 +342,17 @@ mod tests {
         );
     }
 
+    /// The `frame` timeline's ticks of the rows logged to the entities `at` picks: the clears,
+    /// or every other row.
+    fn ticks_of(chunks: &[Chunk], cleared: bool, at: impl Fn(&str) -> bool) -> Vec<i64> {
+        let clear = rerun::Clear::descriptor_is_recursive().component;
+        chunks
+            .iter()
+            .filter(|c| at(&c.entity_path().to_string()) && c.components().contains_key(&clear) == cleared)
+            .flat_map(|c| c.timelines()[&rerun::TimelineName::from_static_str(FRAME_TIMELINE)].times_raw().to_vec())
+            .collect()
+    }
+
     #[test]
     fn a_hidden_vector_its_name_and_its_path_are_cleared_then_and_never_drawn_again() {
         let text = "view front orthographic\nframe b at (3, 0, 0)\nvector p = (1, 0, 0)\nstep \"turn\"\n\
@@ -349,14 +360,7 @@ mod tests {
         let (lesson, chunks) = recorded(text);
         let hidden = lesson.vectors[0].hidden_at().expect("hidden");
         assert_eq!(hidden, lesson.steps[2].first_tick, "from the step it is hidden in");
-        let clear = rerun::Clear::descriptor_is_recursive().component;
-        let frames = |path: &str, cleared: bool| -> Vec<i64> {
-            chunks
-                .iter()
-                .filter(|c| c.entity_path().to_string() == path && c.components().contains_key(&clear) == cleared)
-                .flat_map(|c| c.timelines()[&rerun::TimelineName::from_static_str(FRAME_TIMELINE)].times_raw().to_vec())
-                .collect()
-        };
+        let frames = |path: &str, cleared: bool| ticks_of(&chunks, cleared, |at| at == path);
         for path in ["/world/vectors/p", "/world/eye/labels/vectors/p/label", "/world/paths/p/1"] {
             assert_eq!(frames(path, true), [hidden as i64], "{path} is cleared when hidden");
         }
@@ -375,27 +379,12 @@ mod tests {
         let (lesson, chunks) = recorded(text);
         let hidden = lesson.frames[0].hidden_at().expect("hidden");
         assert_eq!(hidden, lesson.steps[2].first_tick);
-        let clear = rerun::Clear::descriptor_is_recursive().component;
-        let frames = |path: &str, cleared: bool| -> Vec<i64> {
-            chunks
-                .iter()
-                .filter(|c| c.entity_path().to_string() == path && c.components().contains_key(&clear) == cleared)
-                .flat_map(|c| c.timelines()[&rerun::TimelineName::from_static_str(FRAME_TIMELINE)].times_raw().to_vec())
-                .collect()
-        };
         for path in ["/world/frames/b", "/world/paths/b/1", "/world/eye/labels/frames/b"] {
-            assert_eq!(frames(path, true), [hidden as i64], "{path} is cleared when hidden");
+            assert_eq!(ticks_of(&chunks, true, |at| at == path), [hidden as i64], "{path} is cleared when hidden");
         }
         // Nothing of it is drawn again, though c turns and the labels are placed again then.
-        let below = |prefix: &str| {
-            chunks
-                .iter()
-                .filter(|c| c.entity_path().to_string().starts_with(prefix) && !c.components().contains_key(&clear))
-                .flat_map(|c| c.timelines()[&rerun::TimelineName::from_static_str(FRAME_TIMELINE)].times_raw().to_vec())
-                .collect::<Vec<i64>>()
-        };
         for prefix in ["/world/frames/b", "/world/eye/labels/frames/b"] {
-            let drawn = below(prefix);
+            let drawn = ticks_of(&chunks, false, |at| at.starts_with(prefix));
             assert!(!drawn.is_empty() && drawn.iter().all(|&t| t < hidden as i64), "{prefix}: {drawn:?}");
         }
     }
