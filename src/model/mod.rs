@@ -545,6 +545,13 @@ impl DriftSeries {
         matches!(self, Self::QuatAngleFromReference | Self::QuatFixedAngleFromReference)
     }
 
+    /// Whether the series is how far from a rotation a run renormalised every step is:
+    /// rounding noise at the limit of `f32`, which does not grow.
+    #[must_use]
+    pub fn is_fixed(self) -> bool {
+        matches!(self, Self::MatrixOrthogonalityFixed | Self::QuatNormFixed)
+    }
+
     /// Whether the series measures how far from a rotation the result is, rather than how far
     /// from the `f64` result.
     #[must_use]

@@ -72,6 +72,14 @@ pub fn line_width(color: [u8; 3]) -> f32 {
 /// noise each show.
 pub const NOISY_WIDTH: f32 = 1.25;
 
+/// How thick the world's axes, a frame's own and a vector are drawn, in the viewer's points (half
+/// the width), whatever the scene's size: a scene of many frames drew them as hairlines in
+/// world units, a scene of one as bars. A frame's axes are the boldest, the world's the faintest,
+/// a reference behind the lesson's own.
+pub const WORLD_AXIS_RADIUS: f32 = 1.0;
+pub const FRAME_AXIS_RADIUS: f32 = 2.5;
+pub const VECTOR_RADIUS: f32 = 2.0;
+
 /// How thick the paths that axis tips and vectors trace are drawn, in the viewer's points (half
 /// the width): two pixels whatever the scene's size, thinner than an arrow and never a hairline.
 pub const TRACE_RADIUS: f32 = 1.0;
@@ -82,7 +90,7 @@ pub const TRACE_RADIUS: f32 = 1.0;
 #[must_use]
 pub fn curve_width(k: usize, n: usize, color: [u8; 3]) -> f32 {
     #[expect(clippy::cast_precision_loss, reason = "at most a few curves")]
-    let rim = 1.6 * n.saturating_sub(k + 1).min(3) as f32;
+    let rim = 2.4 * n.saturating_sub(k + 1).min(3) as f32;
     line_width(color).max(MIN_CURVE_WIDTH + rim)
 }
 
@@ -395,9 +403,8 @@ pub fn plot(plot: &Plot) -> PlotStyle {
             // One unit a plot: a matrix's entries and a quaternion's degrees are not drawn on
             // one axis. The fixed runs have a plot of their own: at the limit of f32, ten
             // thousand times below the plain runs' errors, on their axis they are its zero line.
-            let fixed = matches!(series, DriftSeries::MatrixOrthogonalityFixed | DriftSeries::QuatNormFixed);
             // Short, for four views side by side: the legend says the rest.
-            let (group, title) = if fixed {
+            let (group, title) = if series.is_fixed() {
                 (format!("drift/{frame}/fixed"), format!("{frame} renormalised"))
             } else if series.is_rotation_error() {
                 (format!("drift/{frame}/errors"), format!("{frame}: off a rotation"))

@@ -103,7 +103,7 @@ pub fn answer_rrd(
     let arrows = Arrows3D::from_vectors(axes.clone())
         .with_origins(vec![from; axes.len()])
         .with_colors([rgb(ghost)])
-        .with_radii([0.02]);
+        .with_radii([rerun::components::Radius::new_ui_points(crate::output::style::VECTOR_RADIUS)]);
     let label = Points3D::new([tips[0]])
         .with_labels(["your answer"])
         .with_colors([rgb(style::label_color(ghost))])

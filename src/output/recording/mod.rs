@@ -35,6 +35,7 @@
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
 
+use rerun::components::Radius;
 use rerun::log::{Chunk, RowId};
 use rerun::{
     Arrows3D, AsComponents, Color, EntityPath, Pinhole, Points2D, Points3D, RecordingStream, TimePoint, Transform3D,
@@ -176,8 +177,9 @@ pub(crate) fn send_scene(
     // Labelled past their heads, as the camera sees them.
     let (names, label_points): (Vec<String>, Vec<glam::DVec3>) =
         crate::output::camera::world_labels(camera, lesson).into_iter().map(|(_, words, at)| (words, at)).unzip();
-    let axes =
-        Arrows3D::from_vectors(pick(axis_points(style::WORLD_AXIS_LENGTH))).with_colors(colors).with_radii([0.008]);
+    let axes = Arrows3D::from_vectors(pick(axis_points(style::WORLD_AXIS_LENGTH)))
+        .with_colors(colors)
+        .with_radii([Radius::new_ui_points(style::WORLD_AXIS_RADIUS)]);
     let labels = Points3D::new(label_points.iter().map(|p| to_f32(*p)))
         .with_labels(names.clone())
         .with_colors(label_colors.clone())

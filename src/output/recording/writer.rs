@@ -2,6 +2,7 @@
 //! plots and narration, each entity's rows sent in columns.
 
 use glam::{DQuat, DVec3};
+use rerun::components::Radius;
 use rerun::log::{Chunk, RowId};
 use rerun::{
     Arrows3D, AsComponents, EntityPath, LineStrips3D, Points2D, Points3D, Scalars, SerializedComponentColumn,
@@ -400,8 +401,9 @@ impl Writer<'_> {
             }
             // The frame's own axes, drawn bolder than `TransformAxes3D` draws them: a child
             // entity, so the frame's transform turns them.
-            let axes =
-                Arrows3D::from_vectors(axis_points(1.0)).with_colors(BODY_AXIS_COLORS.map(rgb)).with_radii([0.03]);
+            let axes = Arrows3D::from_vectors(axis_points(1.0))
+                .with_colors(BODY_AXIS_COLORS.map(rgb))
+                .with_radii([Radius::new_ui_points(style::FRAME_AXIS_RADIUS)]);
             self.row(style::frame_axes(&path), tick, &axes)?;
             // The dot at its origin; its name and its axes' labels are placed where the camera
             // sees them clear ([`Writer::placed_labels`]).
@@ -504,7 +506,7 @@ impl Writer<'_> {
             let style = Arrows3D::from_vectors([to_f32(row.value)])
                 .with_origins([to_f32(track.origin)])
                 .with_colors([color])
-                .with_radii([0.02]);
+                .with_radii([Radius::new_ui_points(style::VECTOR_RADIUS)]);
             self.row(path.as_str(), row.tick, &style)
         })?;
         arrows.finish()?;
@@ -560,9 +562,8 @@ impl Writer<'_> {
             Tracer::Origin => rgb(FRAME_NAME_COLOR),
         });
         let strips = path.strips.iter().map(|strip| strip.points.iter().copied().map(to_f32).collect::<Vec<_>>());
-        let lines = LineStrips3D::new(strips)
-            .with_colors(colors)
-            .with_radii([rerun::components::Radius::new_ui_points(style::TRACE_RADIUS)]);
+        let lines =
+            LineStrips3D::new(strips).with_colors(colors).with_radii([Radius::new_ui_points(style::TRACE_RADIUS)]);
         self.row(entity, tick, &lines)
     }
 
