@@ -109,6 +109,14 @@ pub enum WarningKind {
         /// The step.
         step: usize,
     },
+    /// Narration that writes a value in single braces, `{ x }`, which is shown as it is: a
+    /// placeholder is written `{{ x }}`.
+    SingleBraces {
+        /// The step.
+        step: usize,
+        /// What stands between the braces, braces included.
+        written: String,
+    },
 }
 
 const SILENCE: &str = "if it is meant, end the statement with `overlapping`";
@@ -191,6 +199,16 @@ impl WarningKind {
                 ..text(
                     format!("step {step} changes nothing on screen: the scene looks as it did at the end of step {}", step - 1),
                     "the scene stays as it was",
+                )
+            },
+            Self::SingleBraces { step, written } => Description {
+                help: Some(format!(
+                    "a value is shown with two braces on each side, {{{{ {} }}}}; single braces are shown as they are",
+                    written.trim_start_matches('{').trim_end_matches('}').trim()
+                )),
+                ..text(
+                    format!("step {step}'s narration shows `{written}` as it is written, not its value"),
+                    "its narration has a value in single braces",
                 )
             },
             Self::AtOrigin { frame } => Description {

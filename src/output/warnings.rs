@@ -79,6 +79,7 @@ pub fn warnings(lesson: &Lesson) -> Vec<Warning> {
     }
     out.extend(colour_warnings(lesson));
     out.extend(still_steps(lesson));
+    out.extend(single_braces(lesson));
     for step in &lesson.steps {
         let end = lesson.ticks_of_step(step.index).end - 1;
         let frames = &lesson.frames[..step.frames.len()];
@@ -329,6 +330,46 @@ fn colour_warnings(lesson: &Lesson) -> Vec<Warning> {
     out
 }
 
+/// Narration that writes a name or a call in single braces, `{ matrix(a) }`: one brace short of a
+/// placeholder, it reaches the page as it is written. Said at the step's `step` line (the first
+/// step's narration at the lesson's first line), once a step.
+fn single_braces(lesson: &Lesson) -> Vec<Warning> {
+    let mut out = Vec::new();
+    for step in &lesson.steps {
+        let Some(written) = single_braced(&step.narration) else { continue };
+        let span = step.span.unwrap_or(crate::source::Span { start: 0, end: 0 });
+        out.push(Warning { span, kind: WarningKind::SingleBraces { step: step.index, written } });
+    }
+    out
+}
+
+/// The first `{ … }` in `text` that is no part of a `{{ … }}` and holds what reads as a value: a
+/// name, maybe called, with nothing but names, numbers, operators and spaces.
+fn single_braced(text: &str) -> Option<String> {
+    let bytes = text.as_bytes();
+    let mut at = 0;
+    while let Some(offset) = text[at..].find('{') {
+        let open = at + offset;
+        at = open + 1;
+        if bytes.get(open + 1) == Some(&b'{') || (open > 0 && bytes[open - 1] == b'{') {
+            at = open + 2;
+            continue;
+        }
+        let Some(length) = text[open + 1..].find(['}', '{', '\n']) else { break };
+        let close = open + 1 + length;
+        if bytes[close] != b'}' || bytes.get(close + 1) == Some(&b'}') {
+            continue;
+        }
+        let inner = text[open + 1..close].trim();
+        let reads_as_value = inner.chars().next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+            && inner.chars().all(|c| c.is_ascii_alphanumeric() || " _.,()+-*/^:".contains(c));
+        if reads_as_value {
+            return Some(text[open..=close].to_owned());
+        }
+    }
+    None
+}
+
 /// Steps after which the scene looks as it did before them: no motion, nothing new drawn, no
 /// frame or vector changed, no plot begun.
 fn still_steps(lesson: &Lesson) -> Vec<Warning> {
@@ -500,6 +541,19 @@ mod tests {
         assert_eq!(kinds(&text.replace("frame g", "hide f\nframe g")), []);
         let still = kinds(&format!("{APART}frame f at (0, 0, 3)\nstep \"gone\"\nhide f\n"));
         assert_eq!(still, []);
+    }
+
+    #[test]
+    fn a_value_in_single_braces_is_warned_of_and_placeholders_and_prose_are_not() {
+        let found = kinds(&format!("{APART}say \"R = {{ matrix(a) }}, and a set {{1, 2}}\"\n"));
+        assert!(
+            matches!(&found[..], [WarningKind::SingleBraces { step: 0, written }] if written == "{ matrix(a) }"),
+            "{found:?}"
+        );
+        // A placeholder, and braces around what reads as no value, are not.
+        assert_eq!(kinds(&format!("{APART}say \"R = {{{{ matrix(a) }}}}, a set {{1, 2}}, {{}}\"\n")), []);
+        assert_eq!(single_braced("{{ a }} and {b}"), Some("{b}".into()));
+        assert_eq!(single_braced("{ 2 x }, {a\nb}, {{a}}"), None);
     }
 
     #[test]
