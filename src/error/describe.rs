@@ -387,6 +387,12 @@ impl ErrorKind {
                 earlier: Some(Earlier { span: *held_span, label: "placed in it here" }),
                 ..text(format!("frame `{frame}` holds {held}, which is still shown"), "holds what is shown")
             },
+            Self::NoPathsShown { what, name } => Description {
+                help: Some(format!(
+                    "only a motion of more than one frame traces a path, and `hide {name}` or an earlier `hide paths of {name}` takes it off the screen"
+                )),
+                ..text(format!("{what} `{name}` shows no traced path here to hide"), "no path shown")
+            },
             Self::NoSuchLabel { written, shown } => Description {
                 help: Some(if shown.is_empty() {
                     "no label is shown here".into()

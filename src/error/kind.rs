@@ -401,6 +401,13 @@ pub enum ErrorKind {
         /// The labels shown, as written.
         shown: Vec<String>,
     },
+    /// `hide paths of` a vector or a frame that shows no path.
+    NoPathsShown {
+        /// `"vector"` or `"frame"`.
+        what: &'static str,
+        /// Its name.
+        name: String,
+    },
     /// `hide` of a frame that something still shown is placed in.
     HidesHolder {
         /// The frame.

@@ -91,6 +91,7 @@ fn one_of_each() -> Vec<ErrorKind> {
         ErrorKind::WorldAxesLate { first_step: span },
         ErrorKind::WorldAxesHiddenTwice { hidden: span },
         ErrorKind::NoSuchLabel { written: "\"30°\"".into(), shown: vec!["\"60°\"".into()] },
+        ErrorKind::NoPathsShown { what: "frame", name: "b".into() },
         ErrorKind::EndWithoutTogether,
         ErrorKind::UnclosedTogether,
         ErrorKind::StepInTogether { open: span },

@@ -281,7 +281,7 @@ impl Evaluator<'_> {
         let count = self.scene.path_counts.entry(owner.clone()).or_insert(0);
         *count += 1;
         let number = *count;
-        self.scene.paths.push(Path { owner, frame, number, tick, strips });
+        self.scene.paths.push(Path { owner, frame, number, tick, until: None, strips });
     }
 }
 

@@ -220,6 +220,28 @@ impl Evaluator<'_> {
         self.scene.world_axes_hidden = Some(span);
         Ok(())
     }
+    /// Takes the paths that the vector or frame `owner` traced so far off the screen from now on,
+    /// and leaves it shown: a step is done with the road, and the next step compares poses.
+    ///
+    /// # Errors
+    ///
+    /// If none is shown.
+    pub fn hide_paths(&mut self, what: &'static str, owner: &str, span: Span) -> Result<()> {
+        let tick = self.timeline.tick;
+        let hidden = match what {
+            "frame" => self.scene.frames.iter().any(|f| f.name == owner && f.hidden.is_some()),
+            _ => self.scene.vectors.iter().any(|v| v.name == owner && v.hidden.is_some()),
+        };
+        let mut shown =
+            self.scene.paths.iter_mut().filter(|p| p.owner == owner && p.until.is_none() && p.tick < tick).peekable();
+        if hidden || shown.peek().is_none() {
+            return Err(Error::new(span, ErrorKind::NoPathsShown { what, name: owner.to_owned() }));
+        }
+        for path in shown {
+            path.until = Some(tick);
+        }
+        Ok(())
+    }
     /// Takes the labels written `written` (quotes included) off the screen from now on.
     ///
     /// # Errors

@@ -133,6 +133,9 @@ impl Lesson {
             vector.track.truncate(end);
         }
         self.paths.retain(|p| p.tick < end);
+        for path in &mut self.paths {
+            path.until = path.until.filter(|&until| until < end);
+        }
         self.labels.retain(|l| l.tick < end);
         // A label replaced by one that is gone now stays.
         for label in &mut self.labels {
@@ -699,6 +702,8 @@ pub struct Path {
     pub number: usize,
     /// The tick at which the motion starts; the path is shown from then on.
     pub tick: u64,
+    /// The tick from which `hide paths of` takes it off the screen, if it does.
+    pub until: Option<u64>,
     /// The curves, in the coordinates of [`Path::frame`].
     pub strips: Vec<Strip>,
 }

@@ -75,6 +75,16 @@ pub fn markdown(lesson: &Lesson, index: usize) -> String {
         .map(|f| format!("frame `{}`", f.name))
         .chain(lesson.vectors.iter().filter(|v| hidden_in_step(v.hidden_at())).map(|v| format!("vector `{}`", v.name)))
         .collect();
+    // Paths taken away on their own, by their owner's name, once for all its motions.
+    let mut erased: Vec<String> = Vec::new();
+    for path in lesson.paths.iter().filter(|p| hidden_in_step(p.until)) {
+        let what = if lesson.vectors.iter().any(|v| v.name == path.owner) { "vector" } else { "frame" };
+        let entry = format!("the paths of {what} `{}`", path.owner);
+        if !erased.contains(&entry) {
+            erased.push(entry);
+        }
+    }
+    let hidden: Vec<String> = hidden.into_iter().chain(erased).collect();
     if !frames.is_empty() || !vectors.is_empty() || !new_lets.is_empty() || !hidden.is_empty() {
         out.push_str("**What this step changed**\n\n");
         for frame in frames {

@@ -381,7 +381,8 @@ fn still_steps(lesson: &Lesson) -> Vec<Warning> {
         let moves = lesson.motions.iter().any(|(first, last)| ticks.contains(first) || ticks.contains(last));
         let labelled =
             lesson.labels.iter().any(|l| ticks.contains(&l.tick) || l.until.is_some_and(|u| ticks.contains(&u)));
-        let traced = lesson.paths.iter().any(|p| ticks.contains(&p.tick));
+        let traced =
+            lesson.paths.iter().any(|p| ticks.contains(&p.tick) || p.until.is_some_and(|until| ticks.contains(&until)));
         let hidden = lesson
             .vectors
             .iter()

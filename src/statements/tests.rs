@@ -920,6 +920,47 @@ fn a_hidden_frame_keeps_its_value_but_cannot_move_nor_leave_what_it_holds_shown(
 }
 
 #[test]
+fn hide_paths_of_takes_the_roads_travelled_so_far_and_leaves_the_body_shown() {
+    let lesson = compiled(
+        "frame b at (3, 0, 0)\nvector v = (1, 0, 0)\ntrace b\nstep \"turn\"\nrotate b global z 90deg frames 5\n\
+         rotate b global x 90deg frames 5\nrotate v global z 90deg frames 5\nstep \"compare\"\nhide paths of b\n\
+         rotate b global y 90deg frames 5\n",
+    );
+    let erased = lesson.steps[2].first_tick;
+    let of_b: Vec<_> = lesson.paths.iter().filter(|p| p.owner == "b").map(|p| (p.tick < erased, p.until)).collect();
+    // Both turns of step 1 go, and the later one, traced after the `hide`, stays.
+    assert_eq!(of_b.iter().filter(|(before, until)| *before && *until == Some(erased)).count(), 2, "{of_b:?}");
+    assert!(of_b.iter().any(|(before, until)| !before && until.is_none()), "{of_b:?}");
+    assert!(lesson.paths.iter().filter(|p| p.owner == "v").all(|p| p.until.is_none()), "v's stays");
+    assert!(lesson.frames[0].hidden.is_none() && lesson.frames[0].drawn_at(erased), "b itself stays");
+    let narration = crate::output::narration::markdown(&lesson, 2);
+    assert_eq!(narration.matches("- the paths of frame `b`: hidden").count(), 1, "{narration}");
+    // A vector's too; `hide paths` alone is a vector or a frame called `paths`.
+    let lesson =
+        compiled("vector paths = (1, 0, 0)\nrotate paths global z 90deg frames 5\nhide paths of paths\nhide paths\n");
+    assert!(lesson.paths[0].until.is_some() && lesson.vectors[0].hidden.is_some());
+    // Nothing traced, hidden already, or hidden with its owner: an error that says so.
+    for text in [
+        "frame b\nhide paths of b\n",
+        "frame b\nrotate b global z 90deg frames 1\nhide paths of b\n",
+        "frame b\nrotate b global z 90deg frames 5\nhide paths of b\nhide paths of b\n",
+        "vector v = (1, 0, 0)\nrotate v global z 90deg frames 5\nhide v\nhide paths of v\n",
+    ] {
+        let found = evaluation_errors(text);
+        assert!(matches!(&found[..], [ErrorKind::NoPathsShown { .. }]), "{text}: {found:?}");
+    }
+    let found = evaluation_errors("let a = 1\nhide paths of a\n");
+    assert!(matches!(&found[..], [ErrorKind::WrongKind { found: "value", .. }]), "{found:?}");
+    // A step that only takes a road away changes the screen.
+    let lesson = compiled("frame b\nstep \"a\"\nrotate b global z 90deg frames 5\nstep \"b\"\nhide paths of b\n");
+    let warnings = crate::output::warnings::warnings(&lesson);
+    assert!(
+        warnings.iter().all(|w| !matches!(w.kind, crate::error::warning::WarningKind::NothingChanges { .. })),
+        "{warnings:?}"
+    );
+}
+
+#[test]
 fn the_world_s_axes_are_hidden_for_a_whole_lesson_or_not_at_all() {
     let lesson = compiled("hide world axes\nframe b at (3, 0, 0)\nstep \"turn\"\nrotate b global z 90deg\n");
     assert!(lesson.world_axes_hidden);

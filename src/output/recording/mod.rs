@@ -392,6 +392,19 @@ mod tests {
     }
 
     #[test]
+    fn hide_paths_of_clears_the_paths_traced_so_far_and_nothing_else() {
+        let text = "frame b at (3, 0, 0)\nstep \"turn\"\nrotate b global z 90deg frames 5\nstep \"on\"\nhide paths of b\n\
+                    rotate b global x 90deg frames 5\n";
+        let (lesson, chunks) = recorded(text);
+        let erased = lesson.steps[2].first_tick as i64;
+        assert_eq!(ticks_of(&chunks, true, |at| at == "/world/paths/b/1"), [erased]);
+        assert!(ticks_of(&chunks, true, |at| at == "/world/paths/b/2" || at.starts_with("/world/frames/b")).is_empty());
+        let drawn = ticks_of(&chunks, false, |at| at == "/world/paths/b/1");
+        assert!(!drawn.is_empty() && drawn.iter().all(|&t| t < erased), "{drawn:?}");
+        assert!(!ticks_of(&chunks, false, |at| at == "/world/paths/b/2").is_empty(), "the later road is drawn");
+    }
+
+    #[test]
     fn a_frame_that_comes_later_draws_no_axes_before_it_comes() {
         // The viewer draws an entity's transform axes from the start, at the origin, at a
         // length of its own, though the frame's first row is later: a triad nothing named.

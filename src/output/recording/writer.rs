@@ -547,9 +547,9 @@ impl Writer<'_> {
     }
 
     fn path(&self, path: &crate::model::Path) -> Result<(), RecordError> {
-        let hidden = self.hidden_at(&path.owner);
+        // Hidden with the vector or the frame that traced it, or on its own by `hide paths of`.
+        let hidden = [self.hidden_at(&path.owner), path.until].into_iter().flatten().min();
         let entity = style::path(&self.lesson.frames, path);
-        // Hidden with the vector or the frame that traced it.
         if let Some(at) = hidden.filter(|at| self.window.contains(at) && *at >= path.tick) {
             self.row(entity.as_str(), at, &rerun::Clear::flat())?;
         }
