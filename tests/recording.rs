@@ -260,6 +260,30 @@ fn components_plot_as_one_entity_of_four_series_and_translations_only_where_a_fr
     assert!(!target.is_empty() && target.iter().all(|(_, t)| t[0].0.0 == [0.0, 3.0, 0.0]));
 }
 
+#[test]
+fn a_view_s_curves_narrow_in_the_order_the_viewer_draws_them_so_each_later_one_shows_inside() {
+    // Declared zeta first: the viewer draws a view's curves in the natural order of their
+    // entity paths, each over the ones before, so `alpha` is drawn first and must be the widest,
+    // and `frame10` comes after `frame9`.
+    let text = "frame zeta at (3, 0, 0)\nframe alpha at (-3, 0, 0)\nframe frame10 at (0, 3, 0)\nframe frame9 at (0, -3, 0)\n\
+                plot zeta norm\nplot alpha norm\nplot frame10 norm\nplot frame9 norm\nstep \"turn\"\n\
+                rotate zeta global z 90deg\nrotate alpha global z 90deg\nrotate frame10 global z 90deg\n\
+                rotate frame9 global z 90deg\n";
+    let chunks = record_text(text);
+    let width = |frame: &str| -> f32 {
+        let widths: Vec<rerun::components::StrokeWidth> =
+            last_static(&chunks, &format!("/plots/norm/{frame}"), rerun::SeriesLines::descriptor_widths().component);
+        widths[0].0.0
+    };
+    let drawn = ["alpha", "frame9", "frame10", "zeta"].map(width);
+    assert!(drawn.windows(2).all(|w| w[0] > w[1]), "widest first in the viewer's order: {drawn:?}");
+    let mut paths: Vec<rerun::EntityPath> =
+        ["zeta", "alpha", "frame10", "frame9"].map(|f| rerun::EntityPath::from(format!("/plots/norm/{f}"))).to_vec();
+    paths.sort();
+    let sorted: Vec<String> = paths.iter().map(ToString::to_string).collect();
+    assert_eq!(sorted, ["/plots/norm/alpha", "/plots/norm/frame9", "/plots/norm/frame10", "/plots/norm/zeta"]);
+}
+
 /// The value of a static component of an entity.
 fn last_static<C: rerun::Component + Clone>(
     chunks: &[Chunk],

@@ -74,14 +74,21 @@ impl Writer<'_> {
             self.path(path)?;
         }
         let plots = &self.lesson.plots;
-        // Each plot's place among the curves of its view, and how many the view has.
-        let views: Vec<String> = plots.iter().map(|plot| style::plot(&plot.plot).group).collect();
-        let places: Vec<(usize, usize)> = views
+        // Each plot's place among the curves of its view, and how many the view has. The viewer
+        // draws a view's curves in the order of their entity paths, each over the ones before,
+        // so the place is that order: the wider curves drawn first show as the later ones' rims.
+        let styles: Vec<(String, rerun::EntityPath)> = plots
             .iter()
-            .enumerate()
-            .map(|(n, view)| {
-                let before = views[..n].iter().filter(|other| *other == view).count();
-                (before, views.iter().filter(|other| *other == view).count())
+            .map(|plot| {
+                let style = style::plot(&plot.plot);
+                (style.group, rerun::EntityPath::from(style.path.as_str()))
+            })
+            .collect();
+        let places: Vec<(usize, usize)> = styles
+            .iter()
+            .map(|(view, path)| {
+                let others = styles.iter().filter(|(other, _)| other == view);
+                (others.clone().filter(|(_, other)| other < path).count(), others.count())
             })
             .collect();
         let mut sent = vec![false; plots.len()];
