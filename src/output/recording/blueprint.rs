@@ -425,9 +425,9 @@ fn scalar_range(bp: &mut Messages, id: u8, (low, high): (f64, f64)) -> Result<()
 /// where the legend stands, and a legend of two or three rows is a third of a short plot.
 const RISING_HEADROOM: f64 = 1.8;
 
-/// How far above its worst a view of rounding noise goes: the noise is a band in its lowest
-/// fifth.
-const NOISE_HEADROOM: f64 = 5.0;
+/// How far above its worst a view of rounding noise goes: as far as a rising error's, so the
+/// band fills the view's lower half, readable against its ticks, below the legend.
+const NOISE_HEADROOM: f64 = RISING_HEADROOM;
 
 /// The share of a plot's time span its axis adds after the last point, where the legend stands:
 /// this much for names of up to [`SHORT_NAME`] characters, more for longer ones, up to
