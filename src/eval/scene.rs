@@ -3,12 +3,13 @@
 
 use glam::{DQuat, DVec3};
 
-use super::state::{Swept, SweptKey};
+use super::state::{Entity, Swept, SweptKey};
 use super::{Evaluator, Result};
 use crate::error::{Error, ErrorKind};
 use crate::math;
 use crate::model::{Color, Followed, FrameTrack, Plot, SceneLabel, VectorTrack, View};
 use crate::source::Span;
+use crate::syntax::ast::Name;
 use crate::value::Series;
 
 impl Evaluator<'_> {
@@ -225,17 +226,22 @@ impl Evaluator<'_> {
     ///
     /// # Errors
     ///
-    /// If none is shown.
-    pub fn hide_paths(&mut self, what: &'static str, owner: &str, span: Span) -> Result<()> {
+    /// If none is shown: it traced none, they are hidden already, or it is.
+    pub fn hide_paths(&mut self, owner: &Name, span: Span) -> Result<()> {
         let tick = self.timeline.tick;
-        let hidden = match what {
-            "frame" => self.scene.frames.iter().any(|f| f.name == owner && f.hidden.is_some()),
-            _ => self.scene.vectors.iter().any(|v| v.name == owner && v.hidden.is_some()),
+        let (what, hidden) = match self.lookup(owner, "vector or frame")? {
+            Entity::Frame(index) => ("frame", self.scene.frames[index].hidden.is_some()),
+            Entity::Vector(index) => ("vector", self.scene.vectors[index].hidden.is_some()),
+            other => return Err(super::wrong_kind(owner, other, "vector or frame")),
         };
-        let mut shown =
-            self.scene.paths.iter_mut().filter(|p| p.owner == owner && p.until.is_none() && p.tick < tick).peekable();
+        let mut shown = self
+            .scene
+            .paths
+            .iter_mut()
+            .filter(|p| p.owner == owner.text && p.until.is_none() && p.tick < tick)
+            .peekable();
         if hidden || shown.peek().is_none() {
-            return Err(Error::new(span, ErrorKind::NoPathsShown { what, name: owner.to_owned() }));
+            return Err(Error::new(span, ErrorKind::NoPathsShown { what, name: owner.text.clone() }));
         }
         for path in shown {
             path.until = Some(tick);

@@ -64,11 +64,7 @@ impl Statement for Hide {
                 Entity::Frame(index) => ev.hide_frame(index, span),
                 other => Err(crate::eval::wrong_kind(name, other, "vector or frame")),
             },
-            Self::Paths(name) => match ev.lookup(name, "vector or frame")? {
-                Entity::Vector(_) => ev.hide_paths("vector", &name.text, span),
-                Entity::Frame(_) => ev.hide_paths("frame", &name.text, span),
-                other => Err(crate::eval::wrong_kind(name, other, "vector or frame")),
-            },
+            Self::Paths(name) => ev.hide_paths(name, span),
             Self::WorldAxes => ev.hide_world_axes(span),
             Self::Label(words) => {
                 let written = ev.source().slice(*words).to_owned();

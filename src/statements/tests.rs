@@ -935,6 +935,11 @@ fn hide_paths_of_takes_the_roads_travelled_so_far_and_leaves_the_body_shown() {
     assert!(lesson.frames[0].hidden.is_none() && lesson.frames[0].drawn_at(erased), "b itself stays");
     let narration = crate::output::narration::markdown(&lesson, 2);
     assert_eq!(narration.matches("- the paths of frame `b`: hidden").count(), 1, "{narration}");
+    // The path `trace` draws of a frame's origin goes with its own.
+    let lesson =
+        compiled("frame b\ntrace b\nstep \"move\"\nmove b to (2, 0, 0) frames 5\nstep \"on\"\nhide paths of b\n");
+    assert_eq!(lesson.paths.len(), 2, "the move's and trace's: {:?}", lesson.paths);
+    assert!(lesson.paths.iter().all(|p| p.until == Some(lesson.steps[2].first_tick)));
     // A vector's too; `hide paths` alone is a vector or a frame called `paths`.
     let lesson =
         compiled("vector paths = (1, 0, 0)\nrotate paths global z 90deg frames 5\nhide paths of paths\nhide paths\n");
