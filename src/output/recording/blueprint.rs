@@ -355,17 +355,15 @@ fn plot_groups(lesson: &Lesson) -> Vec<PlotGroup> {
                 Some((0.0, (RISING_HEADROOM * largest(&|p| matches!(p, Plot::Tilt { .. }))).max(1e-3)))
             }
             // Errors grow as the steps go: from zero to well above the worst of the view's, so
-            // that the worst, where each curve ends, is not under the legend.
-            Plot::Drift { series, .. } => {
+            // that the worst, where each curve ends, is not under the legend. A renormalised
+            // run's rounding noise, which does not grow, so fills the view's lower half.
+            Plot::Drift { .. } => {
                 let high = members
                     .iter()
                     .filter_map(|p| super::base::plot_extent(lesson, p))
                     .map(|(_, max)| max)
                     .fold(0.0, f64::max);
-                // A renormalised run is rounding noise at the limit of f32, which does not grow:
-                // drawn as the low band it is, not stretched into a comb over the whole plot.
-                let headroom = if series.is_fixed() { NOISE_HEADROOM } else { RISING_HEADROOM };
-                (high > 0.0).then_some((0.0, headroom * high))
+                (high > 0.0).then_some((0.0, RISING_HEADROOM * high))
             }
             // Zero and every value of the group, with a margin: a constant reads as the
             // constant it is, not as its rounding noise stretched over the whole height.
@@ -424,10 +422,6 @@ fn scalar_range(bp: &mut Messages, id: u8, (low, high): (f64, f64)) -> Result<()
 /// How far above its worst a drift's view goes: its errors rise to their worst at the very end,
 /// where the legend stands, and a legend of two or three rows is a third of a short plot.
 const RISING_HEADROOM: f64 = 1.8;
-
-/// How far above its worst a view of rounding noise goes: as far as a rising error's, so the
-/// band fills the view's lower half, readable against its ticks, below the legend.
-const NOISE_HEADROOM: f64 = RISING_HEADROOM;
 
 /// The share of a plot's time span its axis adds after the last point, where the legend stands:
 /// this much for names of up to [`SHORT_NAME`] characters, more for longer ones, up to
